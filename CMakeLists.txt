@@ -1,0 +1,138 @@
+cmake_minimum_required(VERSION 3.16)
+project(prismbot)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+set(PRISMBOT_ROS_DEPS roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs
+    visualization_msgs rosgraph_msgs tf2_ros)
+find_package(catkin REQUIRED COMPONENTS ${PRISMBOT_ROS_DEPS} message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# Before generate_messages: src/prismbot and the generated messages share one Python package.
+catkin_python_setup()
+add_message_files(FILES MotorCommand.msg Tracking.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES prismbot_common prismbot_sim_core prismbot_control_core
+  CATKIN_DEPENDS ${PRISMBOT_ROS_DEPS} message_runtime
+  DEPENDS EIGEN3
+)
+
+# shared/ (the thesis' data and captures) sits beside the repository.
+get_filename_component(PRISMBOT_REAL_SOURCE_DIR "${PROJECT_SOURCE_DIR}" REALPATH)
+set(PRISMBOT_SHARED_DIR "${PRISMBOT_REAL_SOURCE_DIR}/../shared" CACHE PATH "the project's shared/ folder")
+
+set(PRISMBOT_WARNINGS -Wall -Wextra -Werror)
+include_directories(include ${EIGEN3_INCLUDE_DIR})
+
+# --- ROS-free cores: Eigen, yaml-cpp and the standard library only ----------
+add_library(prismbot_common src/common/yaml_fields.cpp)
+target_link_libraries(prismbot_common yaml-cpp)
+
+add_library(prismbot_sim_core
+  src/sim/motion_table.cpp
+  src/sim/plant_config.cpp
+  src/sim/prism_plant.cpp
+  src/sim/sim_rig.cpp)
+target_link_libraries(prismbot_sim_core prismbot_common)
+
+add_library(prismbot_control_core
+  src/control/path.cpp
+  src/control/tracking.cpp
+  src/control/diff_drive.cpp
+  src/control/path_follower.cpp
+  src/control/strategy_factory.cpp)
+target_link_libraries(prismbot_control_core prismbot_common)
+
+add_library(prismbot_eval_core
+  src/eval/episode.cpp
+  src/eval/batch.cpp
+  src/eval/eval_options.cpp)
+target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core)
+target_compile_definitions(prismbot_eval_core PRIVATE
+  PRISMBOT_CONFIG_DIR="${PRISMBOT_REAL_SOURCE_DIR}/config")
+
+add_executable(prismbot_eval src/eval/eval_main.cpp)
+target_link_libraries(prismbot_eval prismbot_eval_core)
+add_executable(prismbot_tune_diff_drive src/eval/tune_diff_drive_main.cpp)
+target_link_libraries(prismbot_tune_diff_drive prismbot_eval_core)
+
+# --- nodelets: the thin ROS wrappers, and a nodelet::Loader shim per node ---
+add_library(prismbot_ros_util src/common/ros_params.cpp)
+target_include_directories(prismbot_ros_util SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(prismbot_ros_util ${catkin_LIBRARIES})
+
+add_library(prismbot_sim_nodelet src/sim/sim_bot_nodelet.cpp)
+target_link_libraries(prismbot_sim_nodelet prismbot_sim_core prismbot_ros_util ${catkin_LIBRARIES})
+add_dependencies(prismbot_sim_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+
+add_library(prismbot_controller_nodelet src/control/controller_nodelet.cpp)
+target_link_libraries(prismbot_controller_nodelet prismbot_control_core prismbot_ros_util
+  ${catkin_LIBRARIES})
+add_dependencies(prismbot_controller_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(sim_bot_node src/nodes/nodelet_shim.cpp)
+target_compile_definitions(sim_bot_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/SimBot")
+add_executable(controller_node src/nodes/nodelet_shim.cpp)
+target_compile_definitions(controller_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Controller")
+foreach(node sim_bot_node controller_node)
+  target_include_directories(${node} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${node} ${catkin_LIBRARIES})
+endforeach()
+
+foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_eval_core
+    prismbot_eval prismbot_tune_diff_drive prismbot_ros_util prismbot_sim_nodelet
+    prismbot_controller_nodelet sim_bot_node controller_node)
+  target_compile_options(${target} PRIVATE ${PRISMBOT_WARNINGS})
+endforeach()
+
+
+install(TARGETS prismbot_common prismbot_sim_core prismbot_control_core prismbot_sim_nodelet
+  prismbot_controller_nodelet
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS prismbot_eval prismbot_tune_diff_drive sim_bot_node controller_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# --- tests -------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  set(PRISMBOT_TEST_DEFS PRISMBOT_SHARED_DIR="${PRISMBOT_SHARED_DIR}"
+      PRISMBOT_CONFIG_DIR="${PRISMBOT_REAL_SOURCE_DIR}/config"
+      PRISMBOT_TEST_DIR="${PRISMBOT_REAL_SOURCE_DIR}/test")
+  catkin_add_gtest(test_sim_core
+    test/gtest/gtest_main.cpp
+    test/gtest/test_motion_table.cpp
+    test/gtest/test_plant_reproduces_table.cpp
+    test/gtest/test_plant_effects.cpp
+    test/gtest/test_plant_config.cpp)
+  target_link_libraries(test_sim_core prismbot_sim_core)
+  catkin_add_gtest(test_control_core
+    test/gtest/gtest_main.cpp
+    test/gtest/test_path.cpp
+    test/gtest/test_tracking.cpp
+    test/gtest/test_diff_drive.cpp
+    test/gtest/test_path_follower.cpp)
+  target_link_libraries(test_control_core prismbot_control_core)
+  catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp)
+  target_link_libraries(test_eval prismbot_eval_core)
+  foreach(t test_sim_core test_control_core test_eval)
+    target_compile_definitions(${t} PRIVATE ${PRISMBOT_TEST_DEFS})
+    target_compile_options(${t} PRIVATE ${PRISMBOT_WARNINGS})
+  endforeach()
+
+  add_rostest(test/rostest/sim_baseline_lap.test)
+  add_rostest(test/rostest/stale_pose_stops.test)
+  add_rostest(test/rostest/bad_parameter.test)
+endif()

@@ -1,0 +1,37 @@
+// Planar pose and angle helpers shared by every part (SI units, REP 103).
+#pragma once
+
+#include <cmath>
+
+namespace prismbot {
+
+// A pose in the world frame: metres, and yaw in radians counter-clockwise about z.
+struct Pose2D {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+};
+
+// Wraps an angle to [-pi, pi).
+inline double wrapAngle(double a) {
+  const double two_pi = 2.0 * M_PI;
+  double w = std::fmod(a + M_PI, two_pi);
+  if (w < 0.0) w += two_pi;
+  return w - M_PI;
+}
+
+inline bool isFinite(const Pose2D& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
+}
+
+// A pair of raw motor PWM values as the firmware takes them.
+struct MotorPwm {
+  unsigned left = 0;
+  unsigned right = 0;
+};
+
+inline bool operator==(const MotorPwm& a, const MotorPwm& b) {
+  return a.left == b.left && a.right == b.right;
+}
+
+}  // namespace prismbot

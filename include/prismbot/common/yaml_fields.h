@@ -1,0 +1,51 @@
+// Reading YAML with errors that name the file and the field, so a bad plant,
+// path or model file says exactly what is wrong with it.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace prismbot {
+
+class YamlError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A YAML node together with where it came from ("file.yaml: noise.tau").
+class YamlField {
+ public:
+  YamlField(YAML::Node node, std::string file, std::string path = "");
+
+  static YamlField loadFile(const std::string& file);
+
+  bool has(const std::string& key) const;
+  YamlField operator[](const std::string& key) const;  // throws if missing
+  YamlField at(std::size_t index) const;
+  std::size_t size() const;
+
+  double asDouble() const;  // finite, else throws
+  double asDouble(double min, double max) const;
+  bool asBool() const;
+  long asInt(long min, long max) const;
+  std::string asString() const;
+  std::vector<double> asDoubles() const;
+
+  // Optional scalars: the default when the key is absent.
+  double getDouble(const std::string& key, double fallback, double min, double max) const;
+  bool getBool(const std::string& key, bool fallback) const;
+
+  [[noreturn]] void fail(const std::string& why) const;
+  const std::string& where() const { return path_; }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace prismbot

@@ -1,0 +1,58 @@
+// The path-following controller as a nodelet: pose in; cmd, tracking,
+// reference_path (latched), trail and the robot's marker out. The strategy
+// (diff_drive; the MDP later) is chosen by the `controller` parameter.
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <mutex>
+
+#include "prismbot/control/path_follower.h"
+#include "prismbot/control/strategy_factory.h"
+
+namespace prismbot {
+namespace control {
+
+struct ControllerParams {
+  StrategyConfig strategy;
+  FollowerParams follower;
+  std::string path_file;  // empty: the figure-8 below
+  double figure8_a = 0.3, figure8_b = 0.3;  // m
+  double path_spacing = 0.005;              // m
+  std::string world_frame = "world";
+  std::string base_frame;  // default <robot name>/base_link
+  double tick_rate = 50.0;      // Hz, staleness checks
+  int trail_length = 2000;      // poses kept in the trail
+  int trail_decimation = 6;     // every n-th pose goes into the trail
+};
+
+class ControllerNodelet : public nodelet::Nodelet {
+ public:
+  ~ControllerNodelet() override;
+
+ private:
+  void onInit() override;
+  void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onTick(const ros::TimerEvent&);
+  void sendCommand(const MotorPwm& pwm, const ros::Time& stamp);
+  void publishReferencePath();
+  void publishRobotMarker();
+
+  ControllerParams params_;
+  std::unique_ptr<Path> path_;
+  std::unique_ptr<PathFollower> follower_;
+  std::mutex mutex_;
+  ros::Publisher cmd_pub_, tracking_pub_, path_pub_, trail_pub_, marker_pub_;
+  ros::Subscriber pose_sub_;
+  ros::Timer tick_timer_;
+  nav_msgs::Path trail_;
+  unsigned pose_count_ = 0;
+  bool zero_sent_ = false;
+};
+
+}  // namespace control
+}  // namespace prismbot

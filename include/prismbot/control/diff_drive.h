@@ -1,0 +1,38 @@
+// The thesis' differential-drive baseline (Algorithm 1), a P controller: the
+// signed steering error e = -scale_factor * cross_track - heading_error (rad;
+// positive means turn left), and left = nominal - gain * e, right = nominal +
+// gain * e, clamped. Algorithm 1 writes the sign of the angle term by which side
+// of the path the robot is on; with both errors signed left-positive that is
+// this one formula.
+#pragma once
+
+#include "prismbot/control/strategy.h"
+
+namespace prismbot {
+namespace control {
+
+struct DiffDriveParams {
+  double pwm_nominal = 22000;  // PWM of both motors on the path
+  double gain = 10000;         // PWM per radian of steering error
+  double scale_factor = 20;    // rad of steering per metre of cross-track error
+  double pwm_min = 0;
+  double pwm_max = 30000;
+};
+
+// Throws std::invalid_argument naming the parameter and why.
+void validate(const DiffDriveParams& p);
+
+class DiffDriveStrategy : public Strategy {
+ public:
+  explicit DiffDriveStrategy(const DiffDriveParams& params);
+  MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
+                  const Path& path) override;
+  std::string name() const override { return "diff_drive"; }
+  const DiffDriveParams& params() const { return params_; }
+
+ private:
+  DiffDriveParams params_;
+};
+
+}  // namespace control
+}  // namespace prismbot

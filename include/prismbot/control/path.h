@@ -1,0 +1,58 @@
+// A reference path: a polyline resampled at even arc-length spacing, in the
+// world frame, metres. Closed paths (a figure-8) wrap around.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace prismbot {
+namespace control {
+
+struct PathProjection {
+  double s = 0.0;         // arc length of the nearest point, m, in [0, length)
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();  // the nearest point
+  double heading = 0.0;   // path tangent direction there, rad
+  double distance = 0.0;  // unsigned, m
+  double signed_distance = 0.0;  // positive left of the direction of travel
+};
+
+class Path {
+ public:
+  // points: at least two distinct points; closed: the last joins the first.
+  Path(const std::vector<Eigen::Vector2d>& points, bool closed, double spacing = 0.005);
+
+  // The lemniscate of Gerono, x = a cos t, y = b sin t cos t: 2a wide, b high,
+  // starting at the right lobe tip heading +y. Its curvature at the tips is a/b^2.
+  static Path figureEight(double a, double b, double spacing = 0.005);
+  // A CSV (x,y per line, optional header) or YAML ({closed: bool, points: [[x, y], ...]})
+  // file, metres. Throws with the file and line or field on bad input.
+  static Path loadFile(const std::string& file, double spacing = 0.005);
+
+  double length() const { return length_; }
+  bool closed() const { return closed_; }
+  const std::vector<Eigen::Vector2d>& points() const { return points_; }
+  Eigen::Vector2d pointAt(double s) const;
+  double headingAt(double s) const;
+  // Signed curvature at s (1/m, positive turning left), from the resampled polyline.
+  double curvatureAt(double s) const;
+
+  // The nearest point of the whole path.
+  PathProjection nearest(const Eigen::Vector2d& p) const;
+  // The nearest point within [s_from, s_to] of arc length (wrapping on a closed path).
+  PathProjection nearestInRange(const Eigen::Vector2d& p, double s_from, double s_to) const;
+
+ private:
+  PathProjection projectOnSegment(const Eigen::Vector2d& p, std::size_t i) const;
+  std::size_t segmentCount() const { return closed_ ? points_.size() : points_.size() - 1; }
+  double wrapS(double s) const;
+
+  std::vector<Eigen::Vector2d> points_;
+  std::vector<double> s_;  // arc length at each point
+  double length_ = 0.0;
+  double spacing_ = 0.005;
+  bool closed_ = false;
+};
+
+}  // namespace control
+}  // namespace prismbot

@@ -1,0 +1,26 @@
+// A path-following strategy: from the robot's pose and its tracking error, the
+// PWM pair to send. The controller nodelet and the evaluator hold one by name.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "prismbot/common/pose2d.h"
+#include "prismbot/control/path.h"
+#include "prismbot/control/tracking.h"
+
+namespace prismbot {
+namespace control {
+
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  // t: time of the pose, s. Returns the command to send from now on.
+  virtual MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
+                          const Path& path) = 0;
+  virtual void reset() {}
+  virtual std::string name() const = 0;
+};
+
+}  // namespace control
+}  // namespace prismbot

@@ -1,0 +1,27 @@
+// Builds a strategy by name from its parameters. The nodelet fills the struct
+// from rosparam, the evaluator from the same YAML file (config/diff_drive.yaml).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "prismbot/control/diff_drive.h"
+#include "prismbot/control/strategy.h"
+
+namespace prismbot {
+namespace control {
+
+struct StrategyConfig {
+  std::string name = "diff_drive";  // diff_drive
+  DiffDriveParams diff_drive;
+};
+
+// Throws std::invalid_argument naming the unknown strategy or the bad parameter.
+std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config);
+
+// Reads the `diff_drive:` section of a parameter file (the one the launch files
+// load); keys absent keep their defaults. Throws YamlError naming file and field.
+void loadStrategyParams(const std::string& file, StrategyConfig& config);
+
+}  // namespace control
+}  // namespace prismbot

@@ -1,0 +1,44 @@
+// One closed-loop run of a controller against the simulated robot, with no ROS:
+// the same plant, rig and follower the nodelets use, stepped in one thread.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "prismbot/control/path.h"
+#include "prismbot/control/path_follower.h"
+#include "prismbot/control/strategy_factory.h"
+#include "prismbot/sim/plant_config.h"
+
+namespace prismbot {
+namespace eval {
+
+struct EpisodeSpec {
+  sim::PlantConfig plant;
+  control::StrategyConfig strategy;
+  control::FollowerParams follower;
+  double laps = 1.0;               // run until this much of the path is covered
+  double max_time_per_lap = 300;   // s; a run that is slower counts as not completed
+  double start_lateral_sd = 0.005; // m, spread of the start pose across the path
+  double start_heading_sd = 0.1;   // rad
+  double tick_period = 0.02;       // s, the staleness check's period
+};
+
+struct EpisodeResult {
+  std::uint64_t seed = 0;
+  double rms_cross_track = 0.0;  // m
+  double rms_heading = 0.0;      // rad
+  double mean_speed = 0.0;       // m/s along the path
+  double laps = 0.0;             // path lengths covered
+  double sim_time = 0.0;         // s
+  bool completed = false;
+};
+
+// The start pose for a seed: the path's start, offset across it and turned a
+// little; the same for every controller.
+Pose2D startPose(const control::Path& path, const EpisodeSpec& spec, std::uint64_t seed);
+
+EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std::uint64_t seed);
+
+}  // namespace eval
+}  // namespace prismbot

@@ -1,0 +1,40 @@
+// Command-line options shared by prismbot_eval and prismbot_tune_diff_drive.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "prismbot/control/path.h"
+#include "prismbot/eval/episode.h"
+
+namespace prismbot {
+namespace eval {
+
+struct EvalOptions {
+  std::string controller = "diff_drive";
+  std::string params_file;  // default: config/diff_drive.yaml of this package
+  std::string plant_file;   // default: config/plant_default.yaml
+  std::string path_file;    // empty: the figure-8
+  double figure8_a = 0.3, figure8_b = 0.3;
+  int seeds = 10;
+  std::uint64_t first_seed = 1;
+  double laps = 1.0;
+  double command_period = 0.0;
+  std::vector<std::string> disabled;
+  bool ablation = false;
+  bool json = false;
+  std::string write_file;  // tuner: where to write the tuned parameters
+};
+
+std::string defaultConfigDir();
+
+// Parses argv; prints usage and exits on --help, throws std::invalid_argument on bad options.
+EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bool tuner);
+
+control::Path loadPath(const EvalOptions& o);
+EpisodeSpec makeSpec(const EvalOptions& o);
+std::vector<std::uint64_t> seedList(const EvalOptions& o);
+
+}  // namespace eval
+}  // namespace prismbot

@@ -1,0 +1,89 @@
+// Everything that makes one simulated Prism bot: its measured motion table and
+// the effects no table holds. Loaded from a plant YAML file (config/plant_*.yaml
+// documents every field), so another robot is another file.
+#pragma once
+
+#include <string>
+
+#include "prismbot/sim/motion_table.h"
+
+namespace prismbot {
+namespace sim {
+
+struct NoiseConfig {
+  bool enabled = true;
+  double tau = 0.5;    // s, correlation time of the velocity disturbance
+  double scale = 1.0;  // multiplies the table's spread
+};
+
+struct SpinUpConfig {
+  bool enabled = true;
+  double tau = 0.04;  // s, first-order lag of an eccentric-mass motor
+};
+
+struct LatencyConfig {
+  bool enabled = true;
+  double command = 0.015;  // s, host to motors (radio, firmware)
+  double mocap = 0.010;    // s, exposure to pose on the host
+};
+
+struct BatteryConfig {
+  bool enabled = true;
+  double capacity = 1200.0;      // s of running at full duty on one charge
+  double initial_used = 0.3;     // fraction of the charge already used at start
+  double end_pwm_factor = 0.8;   // effective PWM factor of an empty battery
+  double full_duty_pwm = 30000;  // PWM counted as full duty for the drain
+};
+
+struct FloorConfig {
+  bool enabled = true;
+  double amplitude = 0.15;   // relative spread of the grip over the floor
+  double wavelength = 0.12;  // m
+  int waves = 6;
+  unsigned seed = 7;  // the floor is a place: the same for every run by default
+};
+
+struct LurchConfig {
+  bool enabled = true;
+  double period = 0.3;   // s
+  double depth = 0.6;    // 0: steady motion, 1: all of it in the lurch
+  double sharpness = 4;  // exponent of the raised-cosine pulse
+};
+
+struct MocapConfig {
+  double rate = 120.0;            // Hz
+  double position_noise = 0.0005; // m, standard deviation per axis
+  double yaw_noise = 0.005;       // rad
+  double drop_probability = 0.0;  // chance a frame is lost
+};
+
+struct FirmwareConfig {
+  double min_pwm = 1000;   // below this the firmware sends 0
+  double max_pwm = 60000;  // firmware cap
+  double watchdog_stop = 2.0;  // s without a setpoint before the firmware stops the motors
+};
+
+struct PlantConfig {
+  std::string name = "prismbot";
+  MotionTable table;
+  double physics_dt = 0.001;  // s
+  NoiseConfig noise;
+  SpinUpConfig spin_up;
+  LatencyConfig latency;
+  BatteryConfig battery;
+  FloorConfig floor;
+  LurchConfig lurch;
+  MocapConfig mocap;
+  FirmwareConfig firmware;
+};
+
+// Throws YamlError naming the file and field when anything is missing or out of range.
+PlantConfig loadPlantConfig(const std::string& file);
+
+// Switches one realism effect off by name (noise, spin_up, latency, battery,
+// floor, lurch); throws std::invalid_argument naming the effects on a bad name.
+void disableEffect(PlantConfig& config, const std::string& effect);
+const char* const* effectNames();  // null-terminated
+
+}  // namespace sim
+}  // namespace prismbot

@@ -1,0 +1,60 @@
+// The simulated Prism bot's body: from the PWM pair its motors get to its true
+// pose on the floor. Deterministic for a seed.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+
+#include "prismbot/common/pose2d.h"
+#include "prismbot/sim/plant_config.h"
+
+namespace prismbot {
+namespace sim {
+
+// Body twist (vx, vy in m/s, wz in rad/s) held constant over `dt` that moves
+// the robot by `delta` (dx, dy in the frame at the start, dyaw): the SE(2) log map.
+Eigen::Vector3d twistForStep(const Eigen::Vector3d& delta, double dt);
+// The inverse: displacement in the start frame after holding `twist` for `dt`.
+Eigen::Vector3d stepForTwist(const Eigen::Vector3d& twist, double dt);
+
+class PrismPlant {
+ public:
+  PrismPlant(const PlantConfig& config, std::uint64_t seed, const Pose2D& start);
+
+  // The PWM pair the firmware now applies (already past any command latency).
+  void setMotors(const MotorPwm& pwm);
+  // Advances the body by one physics step.
+  void step();
+
+  double time() const { return time_; }
+  const Pose2D& pose() const { return pose_; }
+  // Effective PWM at the motors after spin-up and battery, as the table sees it.
+  Eigen::Vector2d effectivePwm() const;
+  double batteryFactor() const;
+  double batteryUsed() const { return battery_used_; }
+  double floorGrip(double x, double y) const;
+  double lurchFactor(double t) const;
+  const PlantConfig& config() const { return config_; }
+
+ private:
+  PlantConfig config_;
+  // The table's spreads less the lateral spread that yaw noise already makes by
+  // turning the forward motion within a step: what the disturbance must add.
+  MotionTable injected_noise_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  Pose2D pose_;
+  double time_ = 0.0;
+  Eigen::Vector2d target_pwm_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d motor_pwm_ = Eigen::Vector2d::Zero();  // after spin-up
+  Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();  // unit OU state per axis
+  double noise_gain_ = 0.0;  // turns a step's spread into the OU's velocity scale
+  double battery_used_ = 0.0;
+  double lurch_phase_ = 0.0;
+  double lurch_mean_ = 1.0;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> floor_waves_;  // kx, ky, phase per wave
+};
+
+}  // namespace sim
+}  // namespace prismbot

@@ -1,0 +1,25 @@
+<launch>
+  <!-- The path-following controller nodelet (leaf). Loads into `manager` in the
+       current namespace; takes pose, publishes cmd, tracking, reference_path, trail. -->
+  <arg name="manager" doc="nodelet manager to load into"/>
+  <arg name="controller" default="diff_drive" doc="strategy: diff_drive"/>
+  <arg name="params_file" default="$(find prismbot)/config/diff_drive.yaml" doc="strategy parameters"/>
+  <arg name="path_file" default="" doc="path CSV/YAML (x, y in m); empty: the figure-8"/>
+  <arg name="figure8_a" default="0.3" doc="figure-8 half-width, m"/>
+  <arg name="figure8_b" default="0.3" doc="figure-8 height, m"/>
+  <arg name="command_period" default="0.0" doc="s to hold each command; 0: a new one at every pose"/>
+  <arg name="stale_timeout" default="0.2" doc="s without a fresh pose before the motors stop"/>
+  <arg name="world_frame" default="world"/>
+
+  <node pkg="nodelet" type="nodelet" name="controller" args="load prismbot/Controller $(arg manager)"
+        output="screen" required="true">
+    <rosparam command="load" file="$(arg params_file)"/>
+    <param name="controller" value="$(arg controller)"/>
+    <param name="path_file" value="$(arg path_file)"/>
+    <param name="figure8_a" value="$(arg figure8_a)"/>
+    <param name="figure8_b" value="$(arg figure8_b)"/>
+    <param name="command_period" value="$(arg command_period)"/>
+    <param name="stale_timeout" value="$(arg stale_timeout)"/>
+    <param name="world_frame" value="$(arg world_frame)"/>
+  </node>
+</launch>

@@ -1,0 +1,32 @@
+<launch>
+  <!-- The simulated Prism bot following a path: sim + controller in one nodelet
+       manager in the robot's namespace, on sim time, and rviz. -->
+  <arg name="robot" default="prismbot" doc="robot name: its namespace and frame prefix"/>
+  <arg name="controller" default="diff_drive" doc="strategy: diff_drive"/>
+  <arg name="params_file" default="$(find prismbot)/config/diff_drive.yaml"/>
+  <arg name="path_file" default="" doc="path CSV/YAML; empty: the figure-8"/>
+  <arg name="plant_file" default="$(find prismbot)/config/plant_default.yaml"/>
+  <arg name="seed" default="1"/>
+  <arg name="speedup" default="10" doc="sim seconds per wall second"/>
+  <arg name="command_period" default="0.0"/>
+  <arg name="rviz" default="true"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <group ns="$(arg robot)">
+    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true"/>
+    <include file="$(find prismbot)/launch/include/sim_bot.launch">
+      <arg name="manager" value="manager"/>
+      <arg name="plant_file" value="$(arg plant_file)"/>
+      <arg name="seed" value="$(arg seed)"/>
+      <arg name="speedup" value="$(arg speedup)"/>
+    </include>
+    <include file="$(find prismbot)/launch/include/controller.launch">
+      <arg name="manager" value="manager"/>
+      <arg name="controller" value="$(arg controller)"/>
+      <arg name="params_file" value="$(arg params_file)"/>
+      <arg name="path_file" value="$(arg path_file)"/>
+      <arg name="command_period" value="$(arg command_period)"/>
+    </include>
+  </group>
+  <include if="$(arg rviz)" file="$(find prismbot)/launch/include/rviz.launch"/>
+</launch>

@@ -1,0 +1,5 @@
+# Lets catkin put src/prismbot (the Python package) on the workspace's path.
+from setuptools import setup
+from catkin_pkg.python_setup import generate_distutils_setup
+
+setup(**generate_distutils_setup(packages=["prismbot"], package_dir={"": "src"}))

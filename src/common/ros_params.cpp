@@ -1,0 +1,92 @@
+#include "prismbot/common/ros_params.h"
+
+#include <ros/console.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace prismbot {
+namespace ros_util {
+
+void ParamReader::fail(const std::string& name, const std::string& why) const {
+  throw ParameterError("parameter " + nh_.resolveName(name) + ": " + why);
+}
+
+double ParamReader::getDouble(const std::string& name, double fallback, double min,
+                              double max) const {
+  if (!nh_.hasParam(name)) return fallback;
+  double v = 0.0;
+  if (!nh_.getParam(name, v)) {
+    int i = 0;
+    if (!nh_.getParam(name, i)) fail(name, "expected a number");
+    v = i;
+  }
+  if (!std::isfinite(v) || v < min || v > max) {
+    std::ostringstream s;
+    s << "must be in [" << min << ", " << max << "], got " << v;
+    fail(name, s.str());
+  }
+  return v;
+}
+
+int ParamReader::getInt(const std::string& name, int fallback, int min, int max) const {
+  if (!nh_.hasParam(name)) return fallback;
+  int v = 0;
+  if (!nh_.getParam(name, v)) fail(name, "expected a whole number");
+  if (v < min || v > max) {
+    fail(name, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+                   std::to_string(v));
+  }
+  return v;
+}
+
+bool ParamReader::getBool(const std::string& name, bool fallback) const {
+  if (!nh_.hasParam(name)) return fallback;
+  bool v = false;
+  if (!nh_.getParam(name, v)) fail(name, "expected true or false");
+  return v;
+}
+
+std::string ParamReader::getString(const std::string& name, const std::string& fallback) const {
+  if (!nh_.hasParam(name)) return fallback;
+  std::string v;
+  if (!nh_.getParam(name, v)) fail(name, "expected a string");
+  return v;
+}
+
+std::string ParamReader::requireString(const std::string& name) const {
+  if (!nh_.hasParam(name)) fail(name, "is required and not set");
+  const std::string v = getString(name, "");
+  if (v.empty()) fail(name, "must not be empty");
+  return v;
+}
+
+std::string robotNameFromNamespace(const std::string& ns) {
+  std::string s = ns;
+  while (!s.empty() && s.back() == '/') s.pop_back();
+  const std::size_t slash = s.rfind('/');
+  s = slash == std::string::npos ? s : s.substr(slash + 1);
+  return s.empty() ? "prismbot" : s;
+}
+
+Logger rosLogger(const std::string& name) {
+  return [name](LogLevel level, const std::string& text) {
+    switch (level) {
+      case LogLevel::Debug:
+        ROS_DEBUG_STREAM_NAMED(name, text);
+        break;
+      case LogLevel::Info:
+        ROS_INFO_STREAM_NAMED(name, text);
+        break;
+      case LogLevel::Warn:
+        ROS_WARN_STREAM_NAMED(name, text);
+        break;
+      case LogLevel::Error:
+        ROS_ERROR_STREAM_NAMED(name, text);
+        break;
+    }
+  };
+}
+
+}  // namespace ros_util
+}  // namespace prismbot

@@ -1,0 +1,208 @@
+#include "prismbot/control/controller_nodelet.h"
+
+#include <pluginlib/class_list_macros.hpp>
+#include <visualization_msgs/Marker.h>
+
+#include "prismbot/MotorCommand.h"
+#include "prismbot/Tracking.h"
+#include "prismbot/common/ros_params.h"
+
+namespace prismbot {
+namespace control {
+namespace {
+
+ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+  const ros_util::ParamReader p(pnh);
+  ControllerParams c;
+  c.strategy.name = p.getString("controller", c.strategy.name);
+  DiffDriveParams& d = c.strategy.diff_drive;
+  d.pwm_nominal = p.getDouble("diff_drive/pwm_nominal", d.pwm_nominal, 0, 65535);
+  d.gain = p.getDouble("diff_drive/gain", d.gain, 0, 1e7);
+  d.scale_factor = p.getDouble("diff_drive/scale_factor", d.scale_factor, 0, 1e5);
+  d.pwm_min = p.getDouble("diff_drive/pwm_min", d.pwm_min, 0, 65535);
+  d.pwm_max = p.getDouble("diff_drive/pwm_max", d.pwm_max, 0, 65535);
+  c.follower.command_period = p.getDouble("command_period", c.follower.command_period, 0, 10);
+  c.follower.stale_timeout = p.getDouble("stale_timeout", c.follower.stale_timeout, 1e-3, 5);
+  c.follower.stop_at_end = p.getBool("stop_at_end", c.follower.stop_at_end);
+  c.path_file = p.getString("path_file", "");
+  c.figure8_a = p.getDouble("figure8_a", c.figure8_a, 1e-3, 100);
+  c.figure8_b = p.getDouble("figure8_b", c.figure8_b, 1e-3, 100);
+  c.path_spacing = p.getDouble("path_spacing", c.path_spacing, 1e-4, 1);
+  c.world_frame = p.getString("world_frame", c.world_frame);
+  c.base_frame = p.getString("base_frame",
+                             ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link");
+  c.tick_rate = p.getDouble("tick_rate", c.tick_rate, 5, 1000);
+  c.trail_length = p.getInt("trail_length", c.trail_length, 0, 1000000);
+  c.trail_decimation = p.getInt("trail_decimation", c.trail_decimation, 1, 1000);
+  if (1.0 / c.tick_rate > 0.5 * c.follower.stale_timeout) {
+    p.fail("tick_rate", "must check at least twice per stale_timeout");
+  }
+  // The cores' own validation, reported under the parameter's name.
+  try {
+    validate(c.strategy.diff_drive);
+    validate(c.follower);
+  } catch (const std::invalid_argument& e) {
+    throw ros_util::ParameterError(std::string("parameter ") + pnh.getNamespace() + "/" + e.what());
+  }
+  return c;
+}
+
+}  // namespace
+
+ControllerNodelet::~ControllerNodelet() {
+  // Leave the robot stopped when the controller goes away (the radio's own
+  // command timeout covers a controller that dies without getting here).
+  if (cmd_pub_ && ros::ok()) sendCommand(MotorPwm{0, 0}, ros::Time::now());
+}
+
+void ControllerNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  try {
+    params_ = readParams(nh, pnh);
+    path_ = std::make_unique<Path>(
+        params_.path_file.empty()
+            ? Path::figureEight(params_.figure8_a, params_.figure8_b, params_.path_spacing)
+            : Path::loadFile(params_.path_file, params_.path_spacing));
+    follower_ = std::make_unique<PathFollower>(*path_, makeStrategy(params_.strategy), params_.follower);
+  } catch (const std::exception& e) {
+    NODELET_FATAL_STREAM("controller not started: " << e.what());
+    throw;
+  }
+
+  cmd_pub_ = nh.advertise<MotorCommand>("cmd", 10);
+  tracking_pub_ = nh.advertise<Tracking>("tracking", 50);
+  path_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
+  trail_pub_ = nh.advertise<nav_msgs::Path>("trail", 1);
+  marker_pub_ = nh.advertise<visualization_msgs::Marker>("robot_marker", 1, true);
+  trail_.header.frame_id = params_.world_frame;
+  publishReferencePath();
+  publishRobotMarker();
+
+  pose_sub_ = nh.subscribe("pose", 10, &ControllerNodelet::onPose, this,
+                           ros::TransportHints().tcpNoDelay());
+  tick_timer_ = nh.createTimer(ros::Duration(1.0 / params_.tick_rate), &ControllerNodelet::onTick, this);
+  NODELET_INFO_STREAM("controller '" << params_.strategy.name << "' on a "
+                                     << path_->length() << " m path ("
+                                     << (params_.path_file.empty() ? "figure-8" : params_.path_file)
+                                     << "), command period " << params_.follower.command_period
+                                     << " s, stale after " << params_.follower.stale_timeout << " s");
+}
+
+void ControllerNodelet::sendCommand(const MotorPwm& pwm, const ros::Time& stamp) {
+  MotorCommand cmd;
+  cmd.header.stamp = stamp;
+  cmd.left = static_cast<std::uint16_t>(pwm.left);
+  cmd.right = static_cast<std::uint16_t>(pwm.right);
+  cmd_pub_.publish(cmd);
+}
+
+void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  const auto& q = msg->pose.orientation;
+  Pose2D pose;
+  pose.x = msg->pose.position.x;
+  pose.y = msg->pose.position.y;
+  pose.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  if (msg->header.frame_id != params_.world_frame) {
+    NODELET_WARN_STREAM_THROTTLE(5.0, "pose in frame '" << msg->header.frame_id << "', expected '"
+                                                        << params_.world_frame << "'");
+  }
+  const ros::Time now = ros::Time::now();
+  std::lock_guard<std::mutex> lock(mutex_);
+  const FollowerOutput out = follower_->onPose(msg->header.stamp.toSec(), now.toSec(), pose);
+  if (out.command) {
+    sendCommand(*out.command, now);
+    zero_sent_ = *out.command == MotorPwm{0, 0};
+  }
+  if (!out.accepted) {
+    if (!isFinite(pose)) NODELET_WARN_THROTTLE(1.0, "non-finite pose: motors stopped");
+    return;
+  }
+  Tracking t;
+  t.header = msg->header;
+  t.cross_track_error = out.tracking.cross_track;
+  t.heading_error = out.tracking.heading;
+  t.progress = out.tracking.progress;
+  t.path_position = out.tracking.path_position;
+  t.path_length = path_->length();
+  t.lap = out.tracking.lap;
+  t.finished = out.tracking.finished;
+  tracking_pub_.publish(t);
+
+  if (params_.trail_length > 0 && pose_count_++ % params_.trail_decimation == 0) {
+    geometry_msgs::PoseStamped p = *msg;
+    trail_.poses.push_back(p);
+    if (static_cast<int>(trail_.poses.size()) > params_.trail_length) {
+      trail_.poses.erase(trail_.poses.begin());
+    }
+    trail_.header.stamp = msg->header.stamp;
+    trail_pub_.publish(trail_);
+  }
+}
+
+void ControllerNodelet::onTick(const ros::TimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (const auto stop = follower_->onTick(ros::Time::now().toSec())) {
+    if (!zero_sent_) NODELET_WARN("no fresh pose for %.3f s: motors stopped", params_.follower.stale_timeout);
+    // Repeated while stale, so a radio that joins late still hears it.
+    sendCommand(*stop, ros::Time::now());
+    zero_sent_ = true;
+  }
+}
+
+void ControllerNodelet::publishReferencePath() {
+  nav_msgs::Path msg;
+  msg.header.frame_id = params_.world_frame;
+  msg.header.stamp = ros::Time::now();
+  const auto& pts = path_->points();
+  for (std::size_t i = 0; i <= pts.size(); ++i) {
+    if (i == pts.size() && !path_->closed()) break;
+    const Eigen::Vector2d& p = pts[i % pts.size()];
+    geometry_msgs::PoseStamped ps;
+    ps.header = msg.header;
+    ps.pose.position.x = p.x();
+    ps.pose.position.y = p.y();
+    const double segments = static_cast<double>(path_->closed() ? pts.size() : pts.size() - 1);
+    const double yaw = path_->headingAt(path_->length() * static_cast<double>(i) / segments);
+    ps.pose.orientation.z = std::sin(0.5 * yaw);
+    ps.pose.orientation.w = std::cos(0.5 * yaw);
+    msg.poses.push_back(ps);
+  }
+  path_pub_.publish(msg);
+}
+
+void ControllerNodelet::publishRobotMarker() {
+  // A small triangular prism in the robot's frame, its apex pointing forward (+x).
+  visualization_msgs::Marker m;
+  m.header.frame_id = params_.base_frame;
+  m.ns = "prismbot";
+  m.id = 0;
+  m.type = visualization_msgs::Marker::TRIANGLE_LIST;
+  m.action = visualization_msgs::Marker::ADD;
+  m.frame_locked = true;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = m.scale.z = 1.0;
+  m.color.r = 0.95f;
+  m.color.g = 0.45f;
+  m.color.b = 0.1f;
+  m.color.a = 1.0f;
+  const double L = 0.03, W = 0.025, H = 0.012;  // m, about the real robot's size
+  auto pt = [](double x, double y, double z) {
+    geometry_msgs::Point p;
+    p.x = x, p.y = y, p.z = z;
+    return p;
+  };
+  const geometry_msgs::Point a0 = pt(L * 0.6, 0, 0), b0 = pt(-L * 0.4, W / 2, 0), c0 = pt(-L * 0.4, -W / 2, 0);
+  const geometry_msgs::Point a1 = pt(L * 0.6, 0, H), b1 = pt(-L * 0.4, W / 2, H), c1 = pt(-L * 0.4, -W / 2, H);
+  const geometry_msgs::Point tris[][3] = {{a0, b0, c0}, {a1, c1, b1}, {a0, a1, b1}, {a0, b1, b0},
+                                          {a0, c0, c1}, {a0, c1, a1}, {b0, b1, c1}, {b0, c1, c0}};
+  for (const auto& t : tris) {
+    for (const auto& p : t) m.points.push_back(p);
+  }
+  marker_pub_.publish(m);
+}
+
+}  // namespace control
+}  // namespace prismbot
+
+PLUGINLIB_EXPORT_CLASS(prismbot::control::ControllerNodelet, nodelet::Nodelet)

@@ -1,0 +1,40 @@
+#include "prismbot/control/diff_drive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace prismbot {
+namespace control {
+
+void validate(const DiffDriveParams& p) {
+  auto check = [](bool ok, const char* name, const char* why) {
+    if (!ok) throw std::invalid_argument(std::string("diff_drive/") + name + ": " + why);
+  };
+  check(std::isfinite(p.pwm_min) && p.pwm_min >= 0 && p.pwm_min <= 65535, "pwm_min",
+        "must be in [0, 65535]");
+  check(std::isfinite(p.pwm_max) && p.pwm_max <= 65535 && p.pwm_max > p.pwm_min, "pwm_max",
+        "must be above pwm_min and at most 65535");
+  check(std::isfinite(p.pwm_nominal) && p.pwm_nominal >= p.pwm_min && p.pwm_nominal <= p.pwm_max,
+        "pwm_nominal", "must lie in [pwm_min, pwm_max]");
+  check(std::isfinite(p.gain) && p.gain >= 0, "gain", "must be a finite number >= 0");
+  check(std::isfinite(p.scale_factor) && p.scale_factor >= 0, "scale_factor",
+        "must be a finite number >= 0");
+}
+
+DiffDriveStrategy::DiffDriveStrategy(const DiffDriveParams& params) : params_(params) {
+  validate(params_);
+}
+
+MotorPwm DiffDriveStrategy::decide(double, const Pose2D&, const TrackingError& error,
+                                   const Path&) {
+  const double e = -params_.scale_factor * error.cross_track - error.heading;
+  auto clampPwm = [&](double v) {
+    return static_cast<unsigned>(std::lround(std::clamp(v, params_.pwm_min, params_.pwm_max)));
+  };
+  return MotorPwm{clampPwm(params_.pwm_nominal - params_.gain * e),
+                  clampPwm(params_.pwm_nominal + params_.gain * e)};
+}
+
+}  // namespace control
+}  // namespace prismbot

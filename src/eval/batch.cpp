@@ -1,0 +1,82 @@
+#include "prismbot/eval/batch.h"
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+
+namespace prismbot {
+namespace eval {
+
+BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
+                      const std::vector<std::uint64_t>& seeds, const std::string& label) {
+  BatchSummary s;
+  s.label = label;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::uint64_t seed : seeds) s.runs.push_back(runEpisode(spec, path, seed));
+  s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double n = static_cast<double>(s.runs.size());
+  for (const EpisodeResult& r : s.runs) {
+    s.mean_rms_cross_track += r.rms_cross_track / n;
+    s.mean_rms_heading += r.rms_heading / n;
+    s.mean_speed += r.mean_speed / n;
+    s.mean_laps += r.laps / n;
+    s.sim_time += r.sim_time;
+    s.completed += r.completed ? 1 : 0;
+  }
+  double var = 0.0;
+  for (const EpisodeResult& r : s.runs) {
+    var += std::pow(r.rms_cross_track - s.mean_rms_cross_track, 2) / std::max(1.0, n - 1.0);
+  }
+  s.sd_rms_cross_track = std::sqrt(var);
+  return s;
+}
+
+void printTableHeader(std::ostream& out) {
+  out << std::left << std::setw(28) << "run" << std::right << std::setw(8) << "seed"
+      << std::setw(14) << "rms_cte_mm" << std::setw(16) << "rms_heading_rad" << std::setw(15)
+      << "speed_mm_s" << std::setw(8) << "laps" << "\n";
+}
+
+void printSeedRows(std::ostream& out, const BatchSummary& s) {
+  for (const EpisodeResult& r : s.runs) {
+    out << std::left << std::setw(28) << s.label << std::right << std::setw(8) << r.seed
+        << std::fixed << std::setprecision(2) << std::setw(14) << r.rms_cross_track * 1e3
+        << std::setprecision(3) << std::setw(16) << r.rms_heading << std::setprecision(2)
+        << std::setw(15) << r.mean_speed * 1e3 << std::setw(8) << r.laps
+        << (r.completed ? "" : "  (not completed)") << "\n";
+  }
+}
+
+void printSummaryRow(std::ostream& out, const BatchSummary& s) {
+  out << std::left << std::setw(28) << s.label << std::right << std::setw(8) << "mean"
+      << std::fixed << std::setprecision(2) << std::setw(14) << s.mean_rms_cross_track * 1e3
+      << std::setprecision(3) << std::setw(16) << s.mean_rms_heading << std::setprecision(2)
+      << std::setw(15) << s.mean_speed * 1e3 << std::setw(8) << s.mean_laps << "   (sd "
+      << s.sd_rms_cross_track * 1e3 << " mm, " << s.completed << "/" << s.runs.size()
+      << " completed)\n";
+}
+
+void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
+  out << std::setprecision(9) << "{\"runs\": [";
+  for (std::size_t b = 0; b < batches.size(); ++b) {
+    const BatchSummary& s = batches[b];
+    out << (b ? ", " : "") << "{\"label\": \"" << s.label << "\", \"per_seed\": [";
+    for (std::size_t i = 0; i < s.runs.size(); ++i) {
+      const EpisodeResult& r = s.runs[i];
+      out << (i ? ", " : "") << "{\"seed\": " << r.seed
+          << ", \"rms_cross_track_m\": " << r.rms_cross_track
+          << ", \"rms_heading_rad\": " << r.rms_heading << ", \"mean_speed_mps\": " << r.mean_speed
+          << ", \"laps\": " << r.laps << ", \"completed\": " << (r.completed ? "true" : "false")
+          << ", \"sim_time_s\": " << r.sim_time << "}";
+    }
+    out << "], \"mean\": {\"rms_cross_track_m\": " << s.mean_rms_cross_track
+        << ", \"rms_heading_rad\": " << s.mean_rms_heading
+        << ", \"mean_speed_mps\": " << s.mean_speed << ", \"laps\": " << s.mean_laps
+        << ", \"sd_rms_cross_track_m\": " << s.sd_rms_cross_track << "}"
+        << ", \"sim_time_s\": " << s.sim_time << ", \"wall_time_s\": " << s.wall_time << "}";
+  }
+  out << "]}\n";
+}
+
+}  // namespace eval
+}  // namespace prismbot

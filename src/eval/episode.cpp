@@ -1,0 +1,62 @@
+#include "prismbot/eval/episode.h"
+
+#include <random>
+
+#include "prismbot/sim/sim_rig.h"
+
+namespace prismbot {
+namespace eval {
+
+Pose2D startPose(const control::Path& path, const EpisodeSpec& spec, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 7919 + 17);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const Eigen::Vector2d p0 = path.pointAt(0.0);
+  const double heading = path.headingAt(0.0);
+  const double lateral = spec.start_lateral_sd * normal(rng);
+  Pose2D start;
+  start.x = p0.x() - std::sin(heading) * lateral;
+  start.y = p0.y() + std::cos(heading) * lateral;
+  start.yaw = wrapAngle(heading + spec.start_heading_sd * normal(rng));
+  return start;
+}
+
+EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std::uint64_t seed) {
+  sim::SimRig rig(spec.plant, seed, startPose(path, spec, seed));
+  control::PathFollower follower(path, control::makeStrategy(spec.strategy), spec.follower);
+
+  const double goal = spec.laps * path.length();
+  const double max_time = spec.max_time_per_lap * spec.laps;
+  control::Rms cte, heading;
+  double progress = 0.0, next_tick = 0.0;
+  EpisodeResult r;
+  r.seed = seed;
+  while (rig.time() < max_time && !r.completed) {
+    const std::vector<sim::MocapSample> frames = rig.step();
+    const double now = rig.time();
+    for (const sim::MocapSample& f : frames) {
+      const control::FollowerOutput out = follower.onPose(f.stamp, now, f.pose);
+      if (out.command) rig.sendCommand(now, *out.command);
+      if (!out.accepted) continue;
+      cte.add(out.tracking.cross_track);
+      heading.add(out.tracking.heading);
+      progress = out.tracking.progress;
+      if (progress >= goal || out.tracking.finished) {
+        r.completed = true;
+        break;
+      }
+    }
+    if (now >= next_tick) {
+      if (const auto stop = follower.onTick(now)) rig.sendCommand(now, *stop);
+      next_tick += spec.tick_period;
+    }
+  }
+  r.sim_time = rig.time();
+  r.rms_cross_track = cte.value();
+  r.rms_heading = heading.value();
+  r.laps = progress / path.length();
+  r.mean_speed = r.sim_time > 0 ? progress / r.sim_time : 0.0;
+  return r;
+}
+
+}  // namespace eval
+}  // namespace prismbot

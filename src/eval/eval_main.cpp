@@ -1,0 +1,66 @@
+// prismbot_eval: runs a controller against the simulated Prism bot for several
+// seeds, from the same start poses for every controller, without a ROS master.
+#include <iostream>
+
+#include "prismbot/eval/batch.h"
+#include "prismbot/eval/eval_options.h"
+
+namespace {
+
+const char* const kUsage =
+    "usage: prismbot_eval [options]\n"
+    "Runs a controller against the simulated Prism bot and prints RMS cross-track error,\n"
+    "RMS heading error, mean speed along the path and laps per seed and on average.\n\n"
+    "  --controller NAME      strategy (diff_drive)                 [diff_drive]\n"
+    "  --params FILE          strategy parameters (YAML)            [config/diff_drive.yaml]\n"
+    "  --plant FILE           simulated robot (YAML)                [config/plant_default.yaml]\n"
+    "  --path FILE            path, CSV or YAML of x, y in metres   [figure-8]\n"
+    "  --figure8-size A B     figure-8 half-width and height, m     [0.3 0.3]\n"
+    "  --seeds N              number of seeds                       [10]\n"
+    "  --first-seed K         first seed                            [1]\n"
+    "  --laps L               path lengths to cover per run         [1]\n"
+    "  --command-period S     hold each command S seconds (0: a new one at every pose) [0]\n"
+    "  --disable EFFECT       switch a plant effect off (noise, spin_up, latency, battery,\n"
+    "                         floor, lurch); repeatable\n"
+    "  --ablation             also run with each effect switched off alone\n"
+    "  --json                 print JSON instead of a table\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace prismbot;
+  try {
+    const eval::EvalOptions o = eval::parseEvalOptions(argc, argv, kUsage, false);
+    const control::Path path = eval::loadPath(o);
+    const eval::EpisodeSpec spec = eval::makeSpec(o);
+    const std::vector<std::uint64_t> seeds = eval::seedList(o);
+
+    std::vector<eval::BatchSummary> batches;
+    batches.push_back(eval::runBatch(spec, path, seeds, o.controller));
+    if (o.ablation) {
+      for (const char* const* e = sim::effectNames(); *e; ++e) {
+        eval::EpisodeSpec off = spec;
+        sim::disableEffect(off.plant, *e);
+        batches.push_back(eval::runBatch(off, path, seeds, o.controller + " -" + *e));
+      }
+    }
+    if (o.json) {
+      eval::printJson(std::cout, batches);
+      return 0;
+    }
+    std::cout << "plant " << o.plant_file << ", path "
+              << (o.path_file.empty() ? "figure-8" : o.path_file) << " (" << path.length()
+              << " m), command period " << o.command_period << " s\n";
+    eval::printTableHeader(std::cout);
+    eval::printSeedRows(std::cout, batches.front());
+    for (const eval::BatchSummary& b : batches) eval::printSummaryRow(std::cout, b);
+    double sim = 0, wall = 0;
+    for (const eval::BatchSummary& b : batches) sim += b.sim_time, wall += b.wall_time;
+    std::cout << "simulated " << sim << " s in " << wall << " s: " << sim / std::max(wall, 1e-9)
+              << " x real time\n";
+  } catch (const std::exception& e) {
+    std::cerr << "prismbot_eval: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,97 @@
+#include "prismbot/eval/eval_options.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <stdexcept>
+
+namespace prismbot {
+namespace eval {
+
+std::string defaultConfigDir() {
+  const char* env = std::getenv("PRISMBOT_CONFIG_DIR");
+  return env ? env : PRISMBOT_CONFIG_DIR;
+}
+
+EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bool tuner) {
+  EvalOptions o;
+  o.params_file = defaultConfigDir() + "/diff_drive.yaml";
+  o.plant_file = defaultConfigDir() + "/plant_default.yaml";
+  if (tuner) o.seeds = 5, o.first_seed = 101;  // tuning seeds never overlap the evaluation's
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++i];
+    };
+    auto number = [&]() {
+      const std::string v = value();
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end) throw std::invalid_argument(a + ": '" + v + "' is not a number");
+      return d;
+    };
+    if (a == "-h" || a == "--help") {
+      std::cout << usage;
+      std::exit(0);
+    } else if (a == "--controller") {
+      o.controller = value();
+    } else if (a == "--params") {
+      o.params_file = value();
+    } else if (a == "--plant") {
+      o.plant_file = value();
+    } else if (a == "--path") {
+      o.path_file = value();
+    } else if (a == "--figure8-size") {
+      o.figure8_a = number();
+      o.figure8_b = number();
+    } else if (a == "--seeds") {
+      o.seeds = static_cast<int>(number());
+      if (o.seeds < 1) throw std::invalid_argument("--seeds must be at least 1");
+    } else if (a == "--first-seed") {
+      o.first_seed = static_cast<std::uint64_t>(number());
+    } else if (a == "--laps") {
+      o.laps = number();
+      if (!(o.laps > 0)) throw std::invalid_argument("--laps must be positive");
+    } else if (a == "--command-period") {
+      o.command_period = number();
+    } else if (a == "--disable") {
+      o.disabled.push_back(value());
+    } else if (a == "--ablation" && !tuner) {
+      o.ablation = true;
+    } else if (a == "--json" && !tuner) {
+      o.json = true;
+    } else if (a == "--write" && tuner) {
+      o.write_file = value();
+    } else {
+      throw std::invalid_argument("unknown option '" + a + "' (see --help)");
+    }
+  }
+  return o;
+}
+
+control::Path loadPath(const EvalOptions& o) {
+  if (o.path_file.empty()) return control::Path::figureEight(o.figure8_a, o.figure8_b);
+  return control::Path::loadFile(o.path_file);
+}
+
+EpisodeSpec makeSpec(const EvalOptions& o) {
+  EpisodeSpec spec;
+  spec.plant = sim::loadPlantConfig(o.plant_file);
+  for (const std::string& e : o.disabled) sim::disableEffect(spec.plant, e);
+  spec.strategy.name = o.controller;
+  control::loadStrategyParams(o.params_file, spec.strategy);
+  spec.follower.command_period = o.command_period;
+  control::validate(spec.follower);
+  spec.laps = o.laps;
+  control::makeStrategy(spec.strategy);  // fail here, with its message, on bad parameters
+  return spec;
+}
+
+std::vector<std::uint64_t> seedList(const EvalOptions& o) {
+  std::vector<std::uint64_t> seeds;
+  for (int i = 0; i < o.seeds; ++i) seeds.push_back(o.first_seed + static_cast<std::uint64_t>(i));
+  return seeds;
+}
+
+}  // namespace eval
+}  // namespace prismbot

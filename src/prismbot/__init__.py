@@ -1,0 +1,1 @@
+"""prismbot: bag reading, model fitting, evaluation and plots for the Prism bot."""

@@ -1,0 +1,146 @@
+#include "prismbot/sim/plant_config.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "prismbot/common/yaml_fields.h"
+
+namespace prismbot {
+namespace sim {
+namespace {
+
+Eigen::Vector3d vector3(const YamlField& f) {
+  const std::vector<double> v = f.asDoubles();
+  if (v.size() != 3) f.fail("expected 3 numbers [dx, dy, dyaw], got " + std::to_string(v.size()));
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+MotionTable loadTable(const YamlField& t) {
+  const double dt = t["dt"].asDouble(1e-3, 60.0);
+  const std::vector<double> levels = t["pwm_levels"].asDoubles();
+  const std::size_t n = levels.size();
+  if (n < 2) t["pwm_levels"].fail("needs at least two levels");
+  for (std::size_t i = 1; i < n; ++i) {
+    if (!(levels[i] > levels[i - 1])) t["pwm_levels"].fail("must be strictly ascending");
+  }
+  const YamlField cells = t["cells"];
+  std::vector<Eigen::Vector3d> mean(n * n), std(n * n);
+  std::vector<bool> seen(n * n, false);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const YamlField c = cells.at(k);
+    auto index = [&](const char* key) {
+      const double v = c[key].asDouble();
+      for (std::size_t i = 0; i < n; ++i) {
+        if (levels[i] == v) return i;
+      }
+      c[key].fail("is not one of pwm_levels");
+    };
+    const std::size_t idx = index("left") * n + index("right");
+    if (seen[idx]) c.fail("a second cell for the same (left, right) pair");
+    seen[idx] = true;
+    mean[idx] = vector3(c["mean"]);
+    std[idx] = vector3(c["std"]);
+    if ((std[idx].array() < 0).any()) c["std"].fail("spreads must not be negative");
+  }
+  for (std::size_t idx = 0; idx < n * n; ++idx) {
+    if (!seen[idx]) {
+      cells.fail("no cell for left " + std::to_string(levels[idx / n]) + ", right " +
+                 std::to_string(levels[idx % n]));
+    }
+  }
+  return MotionTable(levels, mean, std, dt);
+}
+
+}  // namespace
+
+PlantConfig loadPlantConfig(const std::string& file) {
+  const YamlField root = YamlField::loadFile(file);
+  PlantConfig c;
+  if (root.has("name")) c.name = root["name"].asString();
+  c.table = loadTable(root["table"]);
+  c.physics_dt = root.getDouble("physics_dt", c.physics_dt, 1e-5, 0.01);
+
+  if (root.has("noise")) {
+    const YamlField f = root["noise"];
+    c.noise.enabled = f.getBool("enabled", c.noise.enabled);
+    c.noise.tau = f.getDouble("tau", c.noise.tau, 1e-3, 10.0);
+    c.noise.scale = f.getDouble("scale", c.noise.scale, 0.0, 10.0);
+  }
+  if (root.has("spin_up")) {
+    const YamlField f = root["spin_up"];
+    c.spin_up.enabled = f.getBool("enabled", c.spin_up.enabled);
+    c.spin_up.tau = f.getDouble("tau", c.spin_up.tau, 1e-4, 1.0);
+  }
+  if (root.has("latency")) {
+    const YamlField f = root["latency"];
+    c.latency.enabled = f.getBool("enabled", c.latency.enabled);
+    c.latency.command = f.getDouble("command", c.latency.command, 0.0, 1.0);
+    c.latency.mocap = f.getDouble("mocap", c.latency.mocap, 0.0, 1.0);
+  }
+  if (root.has("battery")) {
+    const YamlField f = root["battery"];
+    c.battery.enabled = f.getBool("enabled", c.battery.enabled);
+    c.battery.capacity = f.getDouble("capacity", c.battery.capacity, 1.0, 1e6);
+    c.battery.initial_used = f.getDouble("initial_used", c.battery.initial_used, 0.0, 1.0);
+    c.battery.end_pwm_factor = f.getDouble("end_pwm_factor", c.battery.end_pwm_factor, 0.0, 1.0);
+    c.battery.full_duty_pwm = f.getDouble("full_duty_pwm", c.battery.full_duty_pwm, 1.0, 65535);
+  }
+  if (root.has("floor")) {
+    const YamlField f = root["floor"];
+    c.floor.enabled = f.getBool("enabled", c.floor.enabled);
+    c.floor.amplitude = f.getDouble("amplitude", c.floor.amplitude, 0.0, 0.8);
+    c.floor.wavelength = f.getDouble("wavelength", c.floor.wavelength, 1e-3, 100.0);
+    if (f.has("waves")) c.floor.waves = static_cast<int>(f["waves"].asInt(1, 64));
+    if (f.has("seed")) c.floor.seed = static_cast<unsigned>(f["seed"].asInt(0, 1L << 31));
+  }
+  if (root.has("lurch")) {
+    const YamlField f = root["lurch"];
+    c.lurch.enabled = f.getBool("enabled", c.lurch.enabled);
+    c.lurch.period = f.getDouble("period", c.lurch.period, 1e-3, 10.0);
+    c.lurch.depth = f.getDouble("depth", c.lurch.depth, 0.0, 1.0);
+    c.lurch.sharpness = f.getDouble("sharpness", c.lurch.sharpness, 0.0, 64.0);
+  }
+  if (root.has("mocap")) {
+    const YamlField f = root["mocap"];
+    c.mocap.rate = f.getDouble("rate", c.mocap.rate, 1.0, 2000.0);
+    c.mocap.position_noise = f.getDouble("position_noise", c.mocap.position_noise, 0.0, 0.1);
+    c.mocap.yaw_noise = f.getDouble("yaw_noise", c.mocap.yaw_noise, 0.0, 1.0);
+    c.mocap.drop_probability =
+        f.getDouble("drop_probability", c.mocap.drop_probability, 0.0, 0.99);
+  }
+  if (root.has("firmware")) {
+    const YamlField f = root["firmware"];
+    c.firmware.min_pwm = f.getDouble("min_pwm", c.firmware.min_pwm, 0.0, 65535);
+    c.firmware.max_pwm = f.getDouble("max_pwm", c.firmware.max_pwm, 0.0, 65535);
+    c.firmware.watchdog_stop = f.getDouble("watchdog_stop", c.firmware.watchdog_stop, 0.01, 60.0);
+  }
+  return c;
+}
+
+const char* const* effectNames() {
+  static const char* const names[] = {"noise", "spin_up", "latency", "battery",
+                                      "floor", "lurch",   nullptr};
+  return names;
+}
+
+void disableEffect(PlantConfig& c, const std::string& effect) {
+  if (effect == "noise") {
+    c.noise.enabled = false;
+  } else if (effect == "spin_up") {
+    c.spin_up.enabled = false;
+  } else if (effect == "latency") {
+    c.latency.enabled = false;
+  } else if (effect == "battery") {
+    c.battery.enabled = false;
+  } else if (effect == "floor") {
+    c.floor.enabled = false;
+  } else if (effect == "lurch") {
+    c.lurch.enabled = false;
+  } else {
+    throw std::invalid_argument("unknown plant effect '" + effect +
+                                "' (known: noise, spin_up, latency, battery, floor, lurch)");
+  }
+}
+
+}  // namespace sim
+}  // namespace prismbot

@@ -1,0 +1,177 @@
+#include "prismbot/sim/prism_plant.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace prismbot {
+namespace sim {
+namespace {
+
+// (sin t / t, (1 - cos t) / t), with series near zero.
+void arcFactors(double t, double& s, double& c) {
+  if (std::abs(t) < 1e-6) {
+    s = 1.0 - t * t / 6.0;
+    c = t / 2.0;
+  } else {
+    s = std::sin(t) / t;
+    c = (1.0 - std::cos(t)) / t;
+  }
+}
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// A table whose spreads, injected as the OU velocity disturbance, give each step
+// the measured spreads. Yaw noise turns the forward motion: a yaw-rate
+// disturbance g*sd_yaw*xi(u) at time u moves the robot sideways by
+// v*(T - u) * (its integral), so the lateral variance it adds is
+// v^2 sd_yaw^2 g^2 * integral of (T-u)(T-w) exp(-|u-w|/tau) over the step.
+MotionTable injectedNoise(const MotionTable& table, double gain, double tau) {
+  const double T = table.stepDt();
+  const int n = 200;
+  double j = 0.0;
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      const double u = (a + 0.5) * T / n, w = (b + 0.5) * T / n;
+      j += (T - u) * (T - w) * std::exp(-std::abs(u - w) / tau);
+    }
+  }
+  j *= (T / n) * (T / n);
+  std::vector<Eigen::Vector3d> mean, spread;
+  for (double l : table.levels()) {
+    for (double r : table.levels()) {
+      const Eigen::Vector3d m = table.mean(l, r);
+      Eigen::Vector3d sd = table.stddev(l, r);
+      const double v = m.x() / T;
+      const double coupled = v * v * sd.z() * sd.z() * gain * gain * j;
+      // Never below a tenth of the measured spread: the table stays the truth.
+      sd.y() = std::sqrt(std::max(sd.y() * sd.y() - coupled, 0.01 * sd.y() * sd.y()));
+      mean.push_back(m);
+      spread.push_back(sd);
+    }
+  }
+  return MotionTable(table.levels(), mean, spread, T);
+}
+
+}  // namespace
+
+Eigen::Vector3d stepForTwist(const Eigen::Vector3d& twist, double dt) {
+  const double th = twist.z() * dt;
+  double s = 0.0, c = 0.0;
+  arcFactors(th, s, c);
+  const double vx = twist.x() * dt, vy = twist.y() * dt;
+  return Eigen::Vector3d(s * vx - c * vy, c * vx + s * vy, th);
+}
+
+Eigen::Vector3d twistForStep(const Eigen::Vector3d& delta, double dt) {
+  double s = 0.0, c = 0.0;
+  arcFactors(delta.z(), s, c);
+  const double det = s * s + c * c;  // never 0 for |dyaw| < 2 pi
+  const double vx = (s * delta.x() + c * delta.y()) / det;
+  const double vy = (-c * delta.x() + s * delta.y()) / det;
+  return Eigen::Vector3d(vx, vy, delta.z()) / dt;
+}
+
+PrismPlant::PrismPlant(const PlantConfig& config, std::uint64_t seed, const Pose2D& start)
+    : config_(config), rng_(splitmix(seed)), pose_(start) {
+  // Unit OU per axis; its integral over one table step T has variance
+  // 2 tau^2 (T/tau - 1 + exp(-T/tau)), so this gain gives each step the table's spread.
+  const double T = config_.table.stepDt(), tau = config_.noise.tau;
+  const double unit_gain = 1.0 / std::sqrt(2.0 * tau * tau * (T / tau - 1.0 + std::exp(-T / tau)));
+  noise_gain_ = config_.noise.scale * unit_gain;
+  injected_noise_ = injectedNoise(config_.table, noise_gain_, tau);
+  for (int i = 0; i < 3; ++i) disturbance_[i] = normal_(rng_);
+
+  battery_used_ = config_.battery.initial_used;
+
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  lurch_phase_ = unit(rng_);
+  // Mean of the raised-cosine pulse, so the lurch keeps the table's mean step.
+  const int n = 1000;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    sum += std::pow(0.5 + 0.5 * std::cos(2.0 * M_PI * (i + 0.5) / n), config_.lurch.sharpness);
+  }
+  lurch_mean_ = sum / n;
+
+  std::mt19937_64 floor_rng(splitmix(config_.floor.seed));
+  floor_waves_.resize(config_.floor.waves, 3);
+  const double k = 2.0 * M_PI / config_.floor.wavelength;
+  for (int i = 0; i < config_.floor.waves; ++i) {
+    const double dir = 2.0 * M_PI * unit(floor_rng);
+    floor_waves_.row(i) << k * std::cos(dir), k * std::sin(dir), 2.0 * M_PI * unit(floor_rng);
+  }
+}
+
+void PrismPlant::setMotors(const MotorPwm& pwm) {
+  auto firmware = [&](double v) {
+    if (v < config_.firmware.min_pwm) return 0.0;
+    return std::min(v, config_.firmware.max_pwm);
+  };
+  target_pwm_ = Eigen::Vector2d(firmware(pwm.left), firmware(pwm.right));
+}
+
+double PrismPlant::batteryFactor() const {
+  if (!config_.battery.enabled) return 1.0;
+  return 1.0 - (1.0 - config_.battery.end_pwm_factor) * std::min(battery_used_, 1.0);
+}
+
+Eigen::Vector2d PrismPlant::effectivePwm() const { return motor_pwm_ * batteryFactor(); }
+
+double PrismPlant::floorGrip(double x, double y) const {
+  if (!config_.floor.enabled) return 1.0;
+  double sum = 0.0;
+  for (int i = 0; i < floor_waves_.rows(); ++i) {
+    sum += std::cos(floor_waves_(i, 0) * x + floor_waves_(i, 1) * y + floor_waves_(i, 2));
+  }
+  // Each cosine has variance 1/2: normalise so the grip's spread is `amplitude`.
+  const double g = 1.0 + config_.floor.amplitude * sum / std::sqrt(0.5 * floor_waves_.rows());
+  return std::clamp(g, 0.2, 1.8);
+}
+
+double PrismPlant::lurchFactor(double t) const {
+  if (!config_.lurch.enabled) return 1.0;
+  const double pulse = std::pow(
+      0.5 + 0.5 * std::cos(2.0 * M_PI * (t / config_.lurch.period + lurch_phase_)),
+      config_.lurch.sharpness);
+  return (1.0 - config_.lurch.depth) + config_.lurch.depth * pulse / lurch_mean_;
+}
+
+void PrismPlant::step() {
+  const double h = config_.physics_dt;
+  if (config_.spin_up.enabled) {
+    motor_pwm_ += (target_pwm_ - motor_pwm_) * (1.0 - std::exp(-h / config_.spin_up.tau));
+  } else {
+    motor_pwm_ = target_pwm_;
+  }
+  const Eigen::Vector2d pwm = effectivePwm();
+  const MotionTable& table = config_.table;
+
+  Eigen::Vector3d twist = twistForStep(table.mean(pwm.x(), pwm.y()), table.stepDt());
+  twist *= floorGrip(pose_.x, pose_.y) * lurchFactor(time_);
+  if (config_.noise.enabled) {
+    const double a = std::exp(-h / config_.noise.tau);
+    const double b = std::sqrt(1.0 - a * a);
+    for (int i = 0; i < 3; ++i) disturbance_[i] = a * disturbance_[i] + b * normal_(rng_);
+    twist += noise_gain_ * injected_noise_.stddev(pwm.x(), pwm.y()).cwiseProduct(disturbance_);
+  }
+
+  const Eigen::Vector3d d = stepForTwist(twist, h);
+  const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
+  pose_.x += c * d.x() - s * d.y();
+  pose_.y += s * d.x() + c * d.y();
+  pose_.yaw = wrapAngle(pose_.yaw + d.z());
+
+  if (config_.battery.enabled) {
+    const double duty = std::min(1.0, 0.5 * motor_pwm_.sum() / config_.battery.full_duty_pwm);
+    battery_used_ += h * duty / config_.battery.capacity;
+  }
+  time_ += h;
+}
+
+}  // namespace sim
+}  // namespace prismbot

@@ -1,0 +1,58 @@
+#include "prismbot/sim/sim_rig.h"
+
+namespace prismbot {
+namespace sim {
+
+SimRig::SimRig(const PlantConfig& config, std::uint64_t seed, const Pose2D& start)
+    : plant_(config, seed, start), rng_(seed ^ 0x6d6f636170ull) {}
+
+void SimRig::sendCommand(double t, const MotorPwm& pwm) {
+  const LatencyConfig& l = plant_.config().latency;
+  const double at = t + (l.enabled ? l.command : 0.0);
+  // Commands arrive in the order sent; a later one never overtakes.
+  while (!commands_.empty() && commands_.back().apply_at > at) commands_.pop_back();
+  commands_.push_back({at, pwm});
+}
+
+std::vector<MocapSample> SimRig::step() {
+  const double eps = 1e-9;
+  while (!commands_.empty() && commands_.front().apply_at <= plant_.time() + eps) {
+    plant_.setMotors(commands_.front().pwm);
+    last_setpoint_ = commands_.front().apply_at;
+    commands_.pop_front();
+  }
+  if (plant_.time() - last_setpoint_ > plant_.config().firmware.watchdog_stop) {
+    plant_.setMotors(MotorPwm{0, 0});
+  }
+  plant_.step();
+  const double now = plant_.time();
+  const PlantConfig& c = plant_.config();
+
+  // Frames are exposed on the mocap's own clock, at multiples of its period.
+  const double period = 1.0 / c.mocap.rate;
+  while (next_frame_ <= now + eps) {
+    const bool dropped = c.mocap.drop_probability > 0.0 && unit_(rng_) < c.mocap.drop_probability;
+    if (tracked_ && !dropped) {
+      MocapSample s;
+      s.stamp = next_frame_;
+      s.pose = plant_.pose();
+      s.pose.x += c.mocap.position_noise * normal_(rng_);
+      s.pose.y += c.mocap.position_noise * normal_(rng_);
+      s.pose.yaw = wrapAngle(s.pose.yaw + c.mocap.yaw_noise * normal_(rng_));
+      in_flight_.push_back(s);
+    }
+    ++frame_index_;
+    next_frame_ = frame_index_ * period;
+  }
+
+  std::vector<MocapSample> arrived;
+  const double latency = c.latency.enabled ? c.latency.mocap : 0.0;
+  while (!in_flight_.empty() && in_flight_.front().stamp + latency <= now + eps) {
+    arrived.push_back(in_flight_.front());
+    in_flight_.pop_front();
+  }
+  return arrived;
+}
+
+}  // namespace sim
+}  // namespace prismbot

@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "prismbot/common/yaml_fields.h"
+#include "prismbot/sim/plant_config.h"
+#include "thesis_table.h"
+
+using prismbot::YamlError;
+using prismbot::sim::loadPlantConfig;
+
+namespace {
+
+std::string readDefault() {
+  std::ifstream in(defaultPlantFile());
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Writes a variant of the default plant file and returns the error it raises.
+std::string errorOf(const std::string& text) {
+  const std::string file = ::testing::TempDir() + "plant_variant.yaml";
+  std::ofstream(file) << text;
+  try {
+    loadPlantConfig(file);
+  } catch (const YamlError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(PlantConfig, DefaultFileHasEveryEffectOn) {
+  const auto c = loadPlantConfig(defaultPlantFile());
+  EXPECT_TRUE(c.noise.enabled && c.spin_up.enabled && c.latency.enabled && c.battery.enabled &&
+              c.floor.enabled && c.lurch.enabled);
+  EXPECT_DOUBLE_EQ(c.mocap.rate, 120.0);
+  EXPECT_DOUBLE_EQ(c.mocap.position_noise, 0.0005);
+}
+
+TEST(PlantConfig, ErrorsNameTheFileAndField) {
+  const std::string text = readDefault();
+  std::string e = errorOf(std::regex_replace(text, std::regex("tau: 0\\.04"), "tau: -1"));
+  EXPECT_NE(e.find("plant_variant.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("spin_up.tau"), std::string::npos) << e;
+
+  e = errorOf(std::regex_replace(text, std::regex("\\s+- \\{left: 30000, right: 30000[^\\n]*"), ""));
+  EXPECT_NE(e.find("no cell for left 30000"), std::string::npos) << e;
+
+  e = errorOf(std::regex_replace(text, std::regex("dt: 0\\.5"), "dt: .nan"));
+  EXPECT_NE(e.find("table.dt"), std::string::npos) << e;
+
+  e = errorOf(std::regex_replace(text, std::regex("mean: \\[0\\.02155, -0\\.001207, 0\\.05\\]"), "mean: [1, 2]"));
+  EXPECT_NE(e.find("cells[15].mean"), std::string::npos) << e;
+
+  EXPECT_THROW(loadPlantConfig("/nonexistent/plant.yaml"), YamlError);
+}
+
+TEST(PlantConfig, DisableEffectKnowsItsNames) {
+  auto c = loadPlantConfig(defaultPlantFile());
+  for (const char* const* e = prismbot::sim::effectNames(); *e; ++e) prismbot::sim::disableEffect(c, *e);
+  EXPECT_FALSE(c.noise.enabled || c.spin_up.enabled || c.latency.enabled || c.battery.enabled ||
+               c.floor.enabled || c.lurch.enabled);
+  EXPECT_THROW(prismbot::sim::disableEffect(c, "gravity"), std::invalid_argument);
+}

@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""rostest node: starts controller_node and sim_bot_node with bad parameters and
+checks each exits non-zero with a message naming the parameter."""
+import os
+import subprocess
+import sys
+import unittest
+
+import rospy
+import rostest
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+CONFIG = os.path.join(HERE, "..", "..", "config")
+
+
+def run_node(node, *args):
+    proc = subprocess.run(["rosrun", "prismbot", node, "__ns:=/badparam"] + list(args),
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60,
+                          universal_newlines=True)
+    return proc.returncode, proc.stdout
+
+
+class BadParameter(unittest.TestCase):
+    def test_negative_gain(self):
+        code, out = run_node("controller_node", "_diff_drive/gain:=-5.0")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("diff_drive/gain", out)
+
+    def test_unknown_controller(self):
+        code, out = run_node("controller_node", "_controller:=pid")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("unknown strategy 'pid'", out)
+
+    def test_missing_path_file(self):
+        code, out = run_node("controller_node", "_path_file:=/nonexistent/path.csv")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("/nonexistent/path.csv", out)
+
+    def test_sim_without_plant_file(self):
+        code, out = run_node("sim_bot_node")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("plant_file", out)
+
+    def test_sim_bad_plant_field(self):
+        bad = "/tmp/prismbot_bad_plant_%d.yaml" % os.getpid()
+        with open(os.path.join(CONFIG, "plant_default.yaml")) as f:
+            text = f.read().replace("tau: 0.04", "tau: -1")
+        with open(bad, "w") as f:
+            f.write(text)
+        try:
+            code, out = run_node("sim_bot_node", "_plant_file:=" + bad)
+        finally:
+            os.unlink(bad)
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("spin_up.tau", out)
+
+
+if __name__ == "__main__":
+    rospy.init_node("bad_parameter_checker")
+    rostest.rosrun("prismbot", "bad_parameter_stops_node", BadParameter, sys.argv)
