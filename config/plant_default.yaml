@@ -38,17 +38,19 @@ noise:
   tau: 0.5    # s, how long a disturbance persists (about one step)
   scale: 1.0  # multiplies the table's spread
 
-# Eccentric-mass motors do not reach speed at once: first-order lag on PWM.
+# Eccentric-mass motors do not reach speed at once: first-order lag on PWM,
+# slower down than up since nothing brakes a coasting motor.
 spin_up:
   enabled: true
-  tau: 0.04  # s
+  tau: 0.05       # s, speeding up
+  tau_down: 0.12  # s, slowing down
 
 # Command latency (host -> radio -> firmware) and motion-capture latency
 # (exposure -> pose on the host; poses stay stamped with the exposure time).
 latency:
   enabled: true
-  command: 0.015  # s
-  mocap: 0.010    # s
+  command: 0.025  # s (ROS, radio at 100 Hz with acks, firmware loop)
+  mocap: 0.020    # s (Motive solve, VRPN streaming, ROS)
 
 # A 250 mAh cell runs the robot about 20 minutes. As it drains, the motors get
 # less voltage: the PWM the table sees is scaled down linearly with charge used.
@@ -60,11 +62,13 @@ battery:
   full_duty_pwm: 30000 # mean PWM counted as full duty for the drain
 
 # The floor's grip varies from place to place: the motion is scaled by a smooth
-# random field 1 + amplitude * (sum of plane waves), the same floor for every
-# run unless `seed` changes.
+# random field 1 + amplitude * (sum of plane waves), and uneven grip under the
+# two sides bends the path by a second such field (turn_bias, curvature). The
+# same floor for every run unless `seed` changes.
 floor:
   enabled: true
-  amplitude: 0.15   # relative spread of the grip
+  amplitude: 0.2    # relative spread of the grip
+  turn_bias: 1.0    # 1/m, spread of the added curvature (radius 1 m at one sigma)
   wavelength: 0.12  # m
   waves: 6
   seed: 7
@@ -74,14 +78,14 @@ floor:
 lurch:
   enabled: true
   period: 0.3     # s between lurches
-  depth: 0.6      # 0 = steady, 1 = all motion in the lurch
+  depth: 0.7      # 0 = steady, 1 = all motion in the lurch
   sharpness: 4    # exponent of the pulse (higher = shorter lurch)
 
 # Motion capture as the host sees it.
 mocap:
   rate: 120              # Hz
   position_noise: 0.0005 # m, per axis (OptiTrack: about 0.5 mm per marker)
-  yaw_noise: 0.005       # rad
+  yaw_noise: 0.01        # rad (4 markers within ~4 cm at 0.5 mm each)
   drop_probability: 0.0  # chance that a frame is lost
 
 # The Prism bot firmware: PWM below min_pwm is sent as 0, above max_pwm capped;

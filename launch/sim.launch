@@ -10,6 +10,7 @@
   <arg name="speedup" default="10" doc="sim seconds per wall second"/>
   <arg name="command_period" default="0.0"/>
   <arg name="rviz" default="true"/>
+  <arg name="laps" default="0" doc="stop everything after this many laps and print the result (0: run on)"/>
 
   <param name="/use_sim_time" value="true"/>
   <group ns="$(arg robot)">
@@ -27,6 +28,8 @@
       <arg name="path_file" value="$(arg path_file)"/>
       <arg name="command_period" value="$(arg command_period)"/>
     </include>
+    <node if="$(eval laps > 0)" pkg="prismbot" type="tracking_monitor" name="tracking_monitor"
+          args="--laps $(arg laps)" output="screen" required="true"/>
   </group>
   <include if="$(arg rviz)" file="$(find prismbot)/launch/include/rviz.launch"/>
 </launch>

@@ -62,6 +62,8 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       o.json = true;
     } else if (a == "--write" && tuner) {
       o.write_file = value();
+    } else if (a == "--min-speed" && tuner) {
+      o.min_speed = number();
     } else {
       throw std::invalid_argument("unknown option '" + a + "' (see --help)");
     }

@@ -70,6 +70,7 @@ PlantConfig loadPlantConfig(const std::string& file) {
     const YamlField f = root["spin_up"];
     c.spin_up.enabled = f.getBool("enabled", c.spin_up.enabled);
     c.spin_up.tau = f.getDouble("tau", c.spin_up.tau, 1e-4, 1.0);
+    c.spin_up.tau_down = f.getDouble("tau_down", c.spin_up.tau, 1e-4, 1.0);
   }
   if (root.has("latency")) {
     const YamlField f = root["latency"];
@@ -90,6 +91,7 @@ PlantConfig loadPlantConfig(const std::string& file) {
     c.floor.enabled = f.getBool("enabled", c.floor.enabled);
     c.floor.amplitude = f.getDouble("amplitude", c.floor.amplitude, 0.0, 0.8);
     c.floor.wavelength = f.getDouble("wavelength", c.floor.wavelength, 1e-3, 100.0);
+    c.floor.turn_bias = f.getDouble("turn_bias", c.floor.turn_bias, 0.0, 100.0);
     if (f.has("waves")) c.floor.waves = static_cast<int>(f["waves"].asInt(1, 64));
     if (f.has("seed")) c.floor.seed = static_cast<unsigned>(f["seed"].asInt(0, 1L << 31));
   }

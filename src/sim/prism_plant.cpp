@@ -99,9 +99,9 @@ PrismPlant::PrismPlant(const PlantConfig& config, std::uint64_t seed, const Pose
   lurch_mean_ = sum / n;
 
   std::mt19937_64 floor_rng(splitmix(config_.floor.seed));
-  floor_waves_.resize(config_.floor.waves, 3);
+  floor_waves_.resize(2 * config_.floor.waves, 3);
   const double k = 2.0 * M_PI / config_.floor.wavelength;
-  for (int i = 0; i < config_.floor.waves; ++i) {
+  for (int i = 0; i < floor_waves_.rows(); ++i) {
     const double dir = 2.0 * M_PI * unit(floor_rng);
     floor_waves_.row(i) << k * std::cos(dir), k * std::sin(dir), 2.0 * M_PI * unit(floor_rng);
   }
@@ -122,15 +122,24 @@ double PrismPlant::batteryFactor() const {
 
 Eigen::Vector2d PrismPlant::effectivePwm() const { return motor_pwm_ * batteryFactor(); }
 
-double PrismPlant::floorGrip(double x, double y) const {
-  if (!config_.floor.enabled) return 1.0;
+double PrismPlant::floorField(int first_wave, double x, double y) const {
+  const int n = config_.floor.waves;
   double sum = 0.0;
-  for (int i = 0; i < floor_waves_.rows(); ++i) {
+  for (int i = first_wave; i < first_wave + n; ++i) {
     sum += std::cos(floor_waves_(i, 0) * x + floor_waves_(i, 1) * y + floor_waves_(i, 2));
   }
-  // Each cosine has variance 1/2: normalise so the grip's spread is `amplitude`.
-  const double g = 1.0 + config_.floor.amplitude * sum / std::sqrt(0.5 * floor_waves_.rows());
-  return std::clamp(g, 0.2, 1.8);
+  // Each cosine has variance 1/2: normalised to unit spread.
+  return sum / std::sqrt(0.5 * n);
+}
+
+double PrismPlant::floorGrip(double x, double y) const {
+  if (!config_.floor.enabled) return 1.0;
+  return std::clamp(1.0 + config_.floor.amplitude * floorField(0, x, y), 0.2, 1.8);
+}
+
+double PrismPlant::floorTurnBias(double x, double y) const {
+  if (!config_.floor.enabled) return 0.0;
+  return config_.floor.turn_bias * floorField(config_.floor.waves, x, y);
 }
 
 double PrismPlant::lurchFactor(double t) const {
@@ -144,7 +153,10 @@ double PrismPlant::lurchFactor(double t) const {
 void PrismPlant::step() {
   const double h = config_.physics_dt;
   if (config_.spin_up.enabled) {
-    motor_pwm_ += (target_pwm_ - motor_pwm_) * (1.0 - std::exp(-h / config_.spin_up.tau));
+    for (int i = 0; i < 2; ++i) {
+      const double tau = target_pwm_[i] >= motor_pwm_[i] ? config_.spin_up.tau : config_.spin_up.tau_down;
+      motor_pwm_[i] += (target_pwm_[i] - motor_pwm_[i]) * (1.0 - std::exp(-h / tau));
+    }
   } else {
     motor_pwm_ = target_pwm_;
   }
@@ -153,6 +165,7 @@ void PrismPlant::step() {
 
   Eigen::Vector3d twist = twistForStep(table.mean(pwm.x(), pwm.y()), table.stepDt());
   twist *= floorGrip(pose_.x, pose_.y) * lurchFactor(time_);
+  twist.z() += floorTurnBias(pose_.x, pose_.y) * std::hypot(twist.x(), twist.y());
   if (config_.noise.enabled) {
     const double a = std::exp(-h / config_.noise.tau);
     const double b = std::sqrt(1.0 - a * a);

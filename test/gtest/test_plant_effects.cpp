@@ -49,6 +49,12 @@ TEST(PlantEffects, SpinUpIsAFirstOrderLagOfItsTimeConstant) {
   EXPECT_NEAR(plant.effectivePwm().y(), 20000 * (1 - std::exp(-1.0)), 30);
   for (int i = 0; i < 10 * n; ++i) plant.step();
   EXPECT_NEAR(plant.effectivePwm().x(), 30000, 30000 * 1e-4);
+  // Coasting down with its own time constant.
+  plant.setMotors(MotorPwm{0, 20000});
+  const int m = static_cast<int>(std::lround(c.spin_up.tau_down / c.physics_dt));
+  for (int i = 0; i < m; ++i) plant.step();
+  EXPECT_NEAR(plant.effectivePwm().x(), 30000 * std::exp(-1.0), 30);
+  EXPECT_NEAR(plant.effectivePwm().y(), 20000, 30);  // already there
 }
 
 TEST(PlantEffects, CommandLatencyDelaysTheMotorsAndMocapDeliversLateWithTheExposureStamp) {
@@ -113,6 +119,21 @@ TEST(PlantEffects, FloorGripVariesFromPlaceToPlaceWithItsAmplitude) {
   const double mean = sum / (n * n), sd = std::sqrt(sum_sq / (n * n) - mean * mean);
   EXPECT_NEAR(mean, 1.0, 0.05);
   EXPECT_NEAR(sd, c.floor.amplitude, 0.3 * c.floor.amplitude);
+  double bias_sq = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) bias_sq += std::pow(plant.floorTurnBias(i * 0.01, j * 0.01), 2);
+  }
+  EXPECT_NEAR(std::sqrt(bias_sq / (n * n)), c.floor.turn_bias, 0.3 * c.floor.turn_bias);
+  // Driving straight (a pair that goes straight on a flat floor) bends by the bias:
+  // the robot's yaw rate is the bias times its speed.
+  PrismPlant driving(c, 1, Pose2D{0.05, 0.07, 0.3});
+  driving.setMotors(MotorPwm{30000, 30000});
+  const Eigen::Vector3d step = tableMean(30000, 30000);
+  for (int i = 0; i < 10; ++i) driving.step();
+  const double expected_rate = step.z() / 0.5 * plant.floorGrip(0.05, 0.07) +
+                               plant.floorTurnBias(0.05, 0.07) * plant.floorGrip(0.05, 0.07) *
+                                   step.head<2>().norm() / 0.5;
+  EXPECT_NEAR((driving.pose().yaw - 0.3) / driving.time(), expected_rate, 0.05 * std::abs(expected_rate));
   // The same floor for every run seed.
   PrismPlant other(c, 99, Pose2D{});
   EXPECT_DOUBLE_EQ(plant.floorGrip(0.1, 0.2), other.floorGrip(0.1, 0.2));

@@ -18,7 +18,8 @@ struct NoiseConfig {
 
 struct SpinUpConfig {
   bool enabled = true;
-  double tau = 0.04;  // s, first-order lag of an eccentric-mass motor
+  double tau = 0.04;       // s, first-order lag of an eccentric-mass motor speeding up
+  double tau_down = 0.04;  // s, slowing down (it coasts: nothing brakes it)
 };
 
 struct LatencyConfig {
@@ -39,6 +40,7 @@ struct FloorConfig {
   bool enabled = true;
   double amplitude = 0.15;   // relative spread of the grip over the floor
   double wavelength = 0.12;  // m
+  double turn_bias = 0.5;    // 1/m, spread of the curvature uneven grip adds to the path
   int waves = 6;
   unsigned seed = 7;  // the floor is a place: the same for every run by default
 };

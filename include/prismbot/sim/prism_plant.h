@@ -34,6 +34,8 @@ class PrismPlant {
   double batteryFactor() const;
   double batteryUsed() const { return battery_used_; }
   double floorGrip(double x, double y) const;
+  // Curvature (1/m, + = left) that uneven grip under the two sides adds here.
+  double floorTurnBias(double x, double y) const;
   double lurchFactor(double t) const;
   const PlantConfig& config() const { return config_; }
 
@@ -53,7 +55,9 @@ class PrismPlant {
   double battery_used_ = 0.0;
   double lurch_phase_ = 0.0;
   double lurch_mean_ = 1.0;
-  Eigen::Matrix<double, Eigen::Dynamic, 3> floor_waves_;  // kx, ky, phase per wave
+  double floorField(int first_wave, double x, double y) const;
+  // kx, ky, phase per wave: the grip's waves, then the turn bias's.
+  Eigen::Matrix<double, Eigen::Dynamic, 3> floor_waves_;
 };
 
 }  // namespace sim

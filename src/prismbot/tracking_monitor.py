@@ -1,0 +1,93 @@
+"""Summarises a run from the controller's `tracking` messages: RMS cross-track
+and heading error, mean speed along the path, laps. The errors themselves are
+the controller's (one definition, in the C++ tracking core); this only adds up."""
+import math
+
+
+class TrackingSummary:
+    """Running RMS of the tracking errors and progress along the path."""
+
+    def __init__(self):
+        self.count = 0
+        self._cte_sq = 0.0
+        self._heading_sq = 0.0
+        self.first_stamp = None
+        self.last_stamp = None
+        self.first_progress = None
+        self.progress = 0.0
+        self.lap = 0
+
+    def add(self, stamp, cross_track, heading, progress, lap):
+        """stamp: s; cross_track: m; heading: rad; progress: m along the path."""
+        if not all(math.isfinite(v) for v in (stamp, cross_track, heading, progress)):
+            raise ValueError("non-finite tracking sample at t=%r" % (stamp,))
+        if self.first_stamp is None:
+            self.first_stamp = stamp
+            self.first_progress = progress
+        self.last_stamp = stamp
+        self.count += 1
+        self._cte_sq += cross_track * cross_track
+        self._heading_sq += heading * heading
+        self.progress = progress
+        self.lap = lap
+
+    def add_message(self, msg):
+        self.add(msg.header.stamp.to_sec(), msg.cross_track_error, msg.heading_error,
+                 msg.progress, msg.lap)
+
+    @property
+    def rms_cross_track(self):
+        return math.sqrt(self._cte_sq / self.count) if self.count else float("nan")
+
+    @property
+    def rms_heading(self):
+        return math.sqrt(self._heading_sq / self.count) if self.count else float("nan")
+
+    @property
+    def duration(self):
+        return (self.last_stamp - self.first_stamp) if self.count > 1 else 0.0
+
+    @property
+    def mean_speed(self):
+        d = self.duration
+        return (self.progress - self.first_progress) / d if d > 0 else float("nan")
+
+    def report(self):
+        return ("%d poses over %.1f s: RMS cross-track %.2f mm, RMS heading %.3f rad, "
+                "mean speed %.2f mm/s, %d laps"
+                % (self.count, self.duration, self.rms_cross_track * 1e3, self.rms_heading,
+                   self.mean_speed * 1e3, self.lap))
+
+
+def run_node(laps, timeout):
+    """Listens on `tracking` until `laps` laps are done (0: until shutdown), then reports.
+
+    Returns 0 when the laps were completed, 1 on timeout (wall-clock seconds)."""
+    import threading
+    import time
+
+    import rospy
+    from prismbot.msg import Tracking
+
+    summary = TrackingSummary()
+    done = threading.Event()
+    lock = threading.Lock()
+
+    def on_tracking(msg):
+        with lock:
+            summary.add_message(msg)
+            if laps and msg.lap >= laps:
+                done.set()
+
+    rospy.Subscriber("tracking", Tracking, on_tracking, queue_size=100)
+    rospy.loginfo("tracking monitor on %s, waiting for %s", rospy.resolve_name("tracking"),
+                  "%d laps" % laps if laps else "shutdown")
+    deadline = time.monotonic() + timeout if timeout else None
+    while not rospy.is_shutdown() and not done.is_set():
+        if deadline and time.monotonic() > deadline:
+            break
+        done.wait(0.2)
+    with lock:
+        text = summary.report()
+    print("prismbot run: " + text, flush=True)
+    return 0 if (not laps or done.is_set()) else 1
