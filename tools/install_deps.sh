@@ -13,7 +13,7 @@ PACKAGES=(
   pluginlib-dev libtf2-ros-dev libtf2-dev libtf2-msgs-dev python3-tf2-ros
   librosbag-dev python3-rosbag librostest-dev python3-rostest
   python3-roslaunch python3-rosmaster python3-rostopic python3-rosnode
-  python3-rosparam python3-rosgraph libros-rosgraph-msgs-dev
+  python3-rosparam python3-rosgraph libros-rosgraph-msgs-dev rosbash
   # messages
   ros-std-msgs ros-geometry-msgs ros-nav-msgs ros-visualization-msgs ros-diagnostic-msgs
   ros-rosgraph-msgs ros-tf2-msgs

@@ -11,7 +11,9 @@ export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 
 "$repo/tools/build.sh" >/dev/null
 # shellcheck disable=SC1091
+set +u  # catkin\'s setup scripts read unset variables
 source "$ws/devel/setup.bash"
+set -u
 
 echo "== batch evaluation: differential drive, default plant, 10 seeds, a new command at every pose"
 prismbot_eval=$ws/devel/lib/prismbot/prismbot_eval

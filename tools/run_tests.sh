@@ -10,7 +10,9 @@ export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 "$repo/tools/build.sh"
 cd "$ws"
 # shellcheck disable=SC1091
+set +u  # catkin\'s setup scripts read unset variables
 source devel/setup.bash
+set -u
 results=$ws/build/test_results
 rm -rf "$results"
 mkdir -p "$results/prismbot"

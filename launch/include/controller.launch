@@ -1,7 +1,7 @@
 <launch>
   <!-- The path-following controller nodelet (leaf). Loads into `manager` in the
        current namespace; takes pose, publishes cmd, tracking, reference_path, trail. -->
-  <arg name="manager" doc="nodelet manager to load into"/>
+  <arg name="manager" default="manager" doc="nodelet manager to load into (in this namespace)"/>
   <arg name="controller" default="diff_drive" doc="strategy: diff_drive"/>
   <arg name="params_file" default="$(find prismbot)/config/diff_drive.yaml" doc="strategy parameters"/>
   <arg name="path_file" default="" doc="path CSV/YAML (x, y in m); empty: the figure-8"/>

@@ -1,7 +1,7 @@
 <launch>
   <!-- The simulated Prism bot nodelet (leaf). Loads into `manager` in the
        current namespace; publishes pose, TF and /clock, takes cmd. -->
-  <arg name="manager" doc="nodelet manager to load into"/>
+  <arg name="manager" default="manager" doc="nodelet manager to load into (in this namespace)"/>
   <arg name="plant_file" default="$(find prismbot)/config/plant_default.yaml" doc="the simulated robot (YAML)"/>
   <arg name="seed" default="1" doc="random seed of the plant and motion capture"/>
   <arg name="speedup" default="10" doc="sim seconds per wall second (0: as fast as possible)"/>

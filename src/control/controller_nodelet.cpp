@@ -109,6 +109,7 @@ void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
   }
   const ros::Time now = ros::Time::now();
   std::lock_guard<std::mutex> lock(mutex_);
+  had_pose_ = true;
   const FollowerOutput out = follower_->onPose(msg->header.stamp.toSec(), now.toSec(), pose);
   if (out.command) {
     sendCommand(*out.command, now);
@@ -143,7 +144,11 @@ void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
 void ControllerNodelet::onTick(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (const auto stop = follower_->onTick(ros::Time::now().toSec())) {
-    if (!zero_sent_) NODELET_WARN("no fresh pose for %.3f s: motors stopped", params_.follower.stale_timeout);
+    if (!had_pose_) {
+      NODELET_INFO_THROTTLE(5.0, "waiting for the first pose on %s", pose_sub_.getTopic().c_str());
+    } else if (!zero_sent_) {
+      NODELET_WARN("no fresh pose for %.3f s: motors stopped", params_.follower.stale_timeout);
+    }
     // Repeated while stale, so a radio that joins late still hears it.
     sendCommand(*stop, ros::Time::now());
     zero_sent_ = true;
@@ -194,8 +199,9 @@ void ControllerNodelet::publishRobotMarker() {
   };
   const geometry_msgs::Point a0 = pt(L * 0.6, 0, 0), b0 = pt(-L * 0.4, W / 2, 0), c0 = pt(-L * 0.4, -W / 2, 0);
   const geometry_msgs::Point a1 = pt(L * 0.6, 0, H), b1 = pt(-L * 0.4, W / 2, H), c1 = pt(-L * 0.4, -W / 2, H);
-  const geometry_msgs::Point tris[][3] = {{a0, b0, c0}, {a1, c1, b1}, {a0, a1, b1}, {a0, b1, b0},
-                                          {a0, c0, c1}, {a0, c1, a1}, {b0, b1, c1}, {b0, c1, c0}};
+  // Counter-clockwise seen from outside, so rviz lights the faces we look at.
+  const geometry_msgs::Point tris[][3] = {{a0, c0, b0}, {a1, b1, c1}, {a0, b1, a1}, {a0, b0, b1},
+                                          {a0, c1, c0}, {a0, a1, c1}, {b0, c1, b1}, {b0, c0, c1}};
   for (const auto& t : tris) {
     for (const auto& p : t) m.points.push_back(p);
   }

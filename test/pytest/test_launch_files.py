@@ -8,8 +8,6 @@ import roslaunch.rlutil
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 LAUNCH_FILES = sorted(glob.glob(os.path.join(REPO, "launch", "**", "*.launch"), recursive=True))
-# Leaf files take the manager they load into from their parent.
-REQUIRED_ARGS = {"sim_bot.launch": ["manager:=manager"], "controller.launch": ["manager:=manager"]}
 
 
 def test_there_are_launch_files():
@@ -18,8 +16,7 @@ def test_there_are_launch_files():
 
 @pytest.mark.parametrize("launch_file", LAUNCH_FILES, ids=os.path.basename)
 def test_launch_file_resolves(launch_file):
-    args = REQUIRED_ARGS.get(os.path.basename(launch_file), [])
-    out = subprocess.run(["roslaunch", "--nodes", launch_file] + args, stdout=subprocess.PIPE,
+    out = subprocess.run(["roslaunch", "--nodes", launch_file], stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, universal_newlines=True, timeout=60)
     assert out.returncode == 0, out.stdout
     error = roslaunch.rlutil.check_roslaunch(launch_file)

@@ -6,6 +6,7 @@ import subprocess
 import sys
 import unittest
 
+import roslib.packages
 import rospy
 import rostest
 
@@ -14,7 +15,9 @@ CONFIG = os.path.join(HERE, "..", "..", "config")
 
 
 def run_node(node, *args):
-    proc = subprocess.run(["rosrun", "prismbot", node, "__ns:=/badparam"] + list(args),
+    found = roslib.packages.find_node("prismbot", node)
+    assert found, "no %s in the prismbot package" % node
+    proc = subprocess.run([found[0], "__ns:=/badparam"] + list(args),
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60,
                           universal_newlines=True)
     return proc.returncode, proc.stdout

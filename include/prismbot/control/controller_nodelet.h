@@ -52,6 +52,7 @@ class ControllerNodelet : public nodelet::Nodelet {
   nav_msgs::Path trail_;
   unsigned pose_count_ = 0;
   bool zero_sent_ = false;
+  bool had_pose_ = false;
 };
 
 }  // namespace control
