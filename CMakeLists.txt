@@ -79,9 +79,11 @@ target_link_libraries(prismbot_controller_nodelet prismbot_control_core prismbot
 add_dependencies(prismbot_controller_nodelet ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(sim_bot_node src/nodes/nodelet_shim.cpp)
-target_compile_definitions(sim_bot_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/SimBot")
+target_compile_definitions(sim_bot_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/SimBot"
+  PRISMBOT_NODE_NAME="sim_bot")
 add_executable(controller_node src/nodes/nodelet_shim.cpp)
-target_compile_definitions(controller_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Controller")
+target_compile_definitions(controller_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Controller"
+  PRISMBOT_NODE_NAME="controller")
 foreach(node sim_bot_node controller_node)
   target_include_directories(${node} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${node} ${catkin_LIBRARIES})

@@ -33,16 +33,7 @@ python3 -m pytest -q "$repo/test/pytest" --junit-xml="$results/prismbot/pytest-p
 echo
 echo "== test results"
 catkin_test_results --all "$results" | grep -v -E '^Skipping' || true
-summary=$(catkin_test_results "$results" | tail -n 1) || status=1
-echo "$summary"
-# One plain closing line: "N passed, N failed".
-if [[ $summary =~ ([0-9]+)\ tests,\ ([0-9]+)\ errors,\ ([0-9]+)\ failures,\ ([0-9]+)\ skipped ]]; then
-  tests=${BASH_REMATCH[1]} errors=${BASH_REMATCH[2]} failures=${BASH_REMATCH[3]} skipped=${BASH_REMATCH[4]}
-  failed=$((errors + failures))
-  echo "prismbot: $((tests - failed - skipped)) passed, $failed failed, $skipped skipped"
-  ((failed == 0)) || status=1
-else
-  echo "prismbot: could not read the test summary"
-  status=1
-fi
+catkin_test_results "$results" >/dev/null || status=1
+# The closing line, "N passed, N failed", counted per test case.
+python3 "$repo/tools/junit_summary.py" "$results" || status=1
 exit $status

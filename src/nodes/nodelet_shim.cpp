@@ -4,7 +4,7 @@
 #include <ros/ros.h>
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "prismbot_node");
+  ros::init(argc, argv, PRISMBOT_NODE_NAME);
   nodelet::Loader loader(false);
   nodelet::M_string remappings(ros::names::getRemappings());
   nodelet::V_string args(argv + 1, argv + argc);

@@ -15,12 +15,18 @@ CONFIG = os.path.join(HERE, "..", "..", "config")
 
 
 def run_node(node, *args):
+    """Runs a node with its own name, so private parameters of one run don't leak into the next."""
+    run_node.count += 1
     found = roslib.packages.find_node("prismbot", node)
     assert found, "no %s in the prismbot package" % node
-    proc = subprocess.run([found[0], "__ns:=/badparam"] + list(args),
+    name = "__name:=%s_%d" % (node, run_node.count)
+    proc = subprocess.run([found[0], "__ns:=/badparam", name] + list(args),
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60,
                           universal_newlines=True)
     return proc.returncode, proc.stdout
+
+
+run_node.count = 0
 
 
 class BadParameter(unittest.TestCase):
