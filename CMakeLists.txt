@@ -66,7 +66,6 @@ target_link_libraries(prismbot_tune_diff_drive prismbot_eval_core)
 
 # --- nodelets: the thin ROS wrappers, and a nodelet::Loader shim per node ---
 add_library(prismbot_ros_util src/common/ros_params.cpp)
-target_include_directories(prismbot_ros_util SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(prismbot_ros_util ${catkin_LIBRARIES})
 
 add_library(prismbot_sim_nodelet src/sim/sim_bot_nodelet.cpp)
@@ -85,8 +84,11 @@ add_executable(controller_node src/nodes/nodelet_shim.cpp)
 target_compile_definitions(controller_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Controller"
   PRISMBOT_NODE_NAME="controller")
 foreach(node sim_bot_node controller_node)
-  target_include_directories(${node} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${node} ${catkin_LIBRARIES})
+endforeach()
+foreach(target prismbot_ros_util prismbot_sim_nodelet prismbot_controller_nodelet sim_bot_node
+    controller_node)
+  target_include_directories(${target} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 endforeach()
 
 foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_eval_core
@@ -96,16 +98,18 @@ foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_
 endforeach()
 
 
-install(TARGETS prismbot_common prismbot_sim_core prismbot_control_core prismbot_sim_nodelet
-  prismbot_controller_nodelet
+install(TARGETS prismbot_common prismbot_control_core prismbot_controller_nodelet
+  prismbot_eval_core prismbot_ros_util prismbot_sim_core prismbot_sim_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS prismbot_eval prismbot_tune_diff_drive sim_bot_node controller_node
+install(TARGETS controller_node prismbot_eval prismbot_tune_diff_drive sim_bot_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/tracking_monitor
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests -------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -138,4 +142,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/stale_pose_stops.test)
   add_rostest(test/rostest/bad_parameter.test)
   add_rostest(test/rostest/rviz_loads.test)
+  add_rostest(test/rostest/shutdown_stops.test)
 endif()

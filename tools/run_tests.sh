@@ -7,7 +7,7 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 ws=${PRISMBOT_WS:-$repo/.ws}
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 
-"$repo/tools/build.sh"
+bash "$repo/tools/build.sh"
 cd "$ws"
 # shellcheck disable=SC1091
 set +u  # catkin\'s setup scripts read unset variables

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Starts the simulation with rviz on a virtual display, lets the robot drive for
-# SECONDS of wall time, and saves a screenshot: tools/rviz_screenshot.sh out.png [SECONDS] [launch args...]
+# SECONDS of wall time, and saves a screenshot:
+#   bash tools/rviz_screenshot.sh out.png [SECONDS] [launch args...]
 set -euo pipefail
 out=${1:?usage: rviz_screenshot.sh OUT.png [SECONDS] [launch args...]}
 seconds=${2:-20}

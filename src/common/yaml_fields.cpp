@@ -100,8 +100,7 @@ std::vector<double> YamlField::asDoubles() const {
   return out;
 }
 
-double YamlField::getDouble(const std::string& key, double fallback, double min,
-                            double max) const {
+double YamlField::getDouble(const std::string& key, double fallback, double min, double max) const {
   return has(key) ? (*this)[key].asDouble(min, max) : fallback;
 }
 

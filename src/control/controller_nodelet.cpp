@@ -1,7 +1,8 @@
 #include "prismbot/control/controller_nodelet.h"
 
-#include <pluginlib/class_list_macros.hpp>
 #include <visualization_msgs/Marker.h>
+
+#include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/MotorCommand.h"
 #include "prismbot/Tracking.h"
@@ -29,8 +30,8 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   c.figure8_b = p.getDouble("figure8_b", c.figure8_b, 1e-3, 100);
   c.path_spacing = p.getDouble("path_spacing", c.path_spacing, 1e-4, 1);
   c.world_frame = p.getString("world_frame", c.world_frame);
-  c.base_frame = p.getString("base_frame",
-                             ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link");
+  c.base_frame =
+      p.getString("base_frame", ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link");
   c.tick_rate = p.getDouble("tick_rate", c.tick_rate, 5, 1000);
   c.trail_length = p.getInt("trail_length", c.trail_length, 0, 1000000);
   c.trail_decimation = p.getInt("trail_decimation", c.trail_decimation, 1, 1000);
@@ -64,7 +65,8 @@ void ControllerNodelet::onInit() {
         params_.path_file.empty()
             ? Path::figureEight(params_.figure8_a, params_.figure8_b, params_.path_spacing)
             : Path::loadFile(params_.path_file, params_.path_spacing));
-    follower_ = std::make_unique<PathFollower>(*path_, makeStrategy(params_.strategy), params_.follower);
+    follower_ =
+        std::make_unique<PathFollower>(*path_, makeStrategy(params_.strategy), params_.follower);
   } catch (const std::exception& e) {
     NODELET_FATAL_STREAM("controller not started: " << e.what());
     throw;
@@ -81,12 +83,13 @@ void ControllerNodelet::onInit() {
 
   pose_sub_ = nh.subscribe("pose", 10, &ControllerNodelet::onPose, this,
                            ros::TransportHints().tcpNoDelay());
-  tick_timer_ = nh.createTimer(ros::Duration(1.0 / params_.tick_rate), &ControllerNodelet::onTick, this);
-  NODELET_INFO_STREAM("controller '" << params_.strategy.name << "' on a "
-                                     << path_->length() << " m path ("
-                                     << (params_.path_file.empty() ? "figure-8" : params_.path_file)
-                                     << "), command period " << params_.follower.command_period
-                                     << " s, stale after " << params_.follower.stale_timeout << " s");
+  tick_timer_ =
+      nh.createTimer(ros::Duration(1.0 / params_.tick_rate), &ControllerNodelet::onTick, this);
+  NODELET_INFO_STREAM("controller '"
+                      << params_.strategy.name << "' on a " << path_->length() << " m path ("
+                      << (params_.path_file.empty() ? "figure-8" : params_.path_file)
+                      << "), command period " << params_.follower.command_period
+                      << " s, stale after " << params_.follower.stale_timeout << " s");
 }
 
 void ControllerNodelet::sendCommand(const MotorPwm& pwm, const ros::Time& stamp) {
@@ -197,8 +200,10 @@ void ControllerNodelet::publishRobotMarker() {
     p.x = x, p.y = y, p.z = z;
     return p;
   };
-  const geometry_msgs::Point a0 = pt(L * 0.6, 0, 0), b0 = pt(-L * 0.4, W / 2, 0), c0 = pt(-L * 0.4, -W / 2, 0);
-  const geometry_msgs::Point a1 = pt(L * 0.6, 0, H), b1 = pt(-L * 0.4, W / 2, H), c1 = pt(-L * 0.4, -W / 2, H);
+  const geometry_msgs::Point a0 = pt(L * 0.6, 0, 0), b0 = pt(-L * 0.4, W / 2, 0),
+                             c0 = pt(-L * 0.4, -W / 2, 0);
+  const geometry_msgs::Point a1 = pt(L * 0.6, 0, H), b1 = pt(-L * 0.4, W / 2, H),
+                             c1 = pt(-L * 0.4, -W / 2, H);
   // Counter-clockwise seen from outside, so rviz lights the faces we look at.
   const geometry_msgs::Point tris[][3] = {{a0, c0, b0}, {a1, b1, c1}, {a0, b1, a1}, {a0, b0, b1},
                                           {a0, c1, c0}, {a0, a1, c1}, {b0, c1, b1}, {b0, c0, c1}};

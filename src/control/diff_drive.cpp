@@ -26,8 +26,7 @@ DiffDriveStrategy::DiffDriveStrategy(const DiffDriveParams& params) : params_(pa
   validate(params_);
 }
 
-MotorPwm DiffDriveStrategy::decide(double, const Pose2D&, const TrackingError& error,
-                                   const Path&) {
+MotorPwm DiffDriveStrategy::decide(double, const Pose2D&, const TrackingError& error, const Path&) {
   const double e = -params_.scale_factor * error.cross_track - error.heading;
   auto clampPwm = [&](double v) {
     return static_cast<unsigned>(std::lround(std::clamp(v, params_.pwm_min, params_.pwm_max)));

@@ -20,7 +20,8 @@ std::vector<Eigen::Vector2d> resample(const std::vector<Eigen::Vector2d>& in, bo
   for (std::size_t i = 1; i < pts.size(); ++i) s[i] = s[i - 1] + (pts[i] - pts[i - 1]).norm();
   const double total = s.back();
   if (!(total > 0.0)) throw std::invalid_argument("path has zero length");
-  const std::size_t n = std::max<std::size_t>(2, static_cast<std::size_t>(std::round(total / spacing)));
+  const std::size_t n =
+      std::max<std::size_t>(2, static_cast<std::size_t>(std::round(total / spacing)));
   std::vector<Eigen::Vector2d> out;
   // Closed: n points, the segment from the last back to the first closes it.
   const std::size_t count = closed ? n : n + 1;
@@ -167,7 +168,8 @@ PathProjection Path::nearest(const Eigen::Vector2d& p) const {
   best.distance = INFINITY;
   for (std::size_t i = 0; i < segmentCount(); ++i) {
     // Cheap reject: a segment whose start is farther than best + spacing cannot win.
-    if ((points_[i] - p).squaredNorm() > (best.distance + 2.0 * spacing_) * (best.distance + 2.0 * spacing_)) {
+    if ((points_[i] - p).squaredNorm() >
+        (best.distance + 2.0 * spacing_) * (best.distance + 2.0 * spacing_)) {
       continue;
     }
     const PathProjection r = projectOnSegment(p, i);

@@ -43,7 +43,8 @@ FollowerOutput PathFollower::onPose(double stamp, double now, const Pose2D& pose
     out.command = strategy_->decide(stamp, pose, out.tracking, path_);
     // Hold on a fixed grid so the period does not drift with pose arrival times.
     if (params_.command_period > 0.0) {
-      next_command_ = std::max(next_command_ + params_.command_period, now + 0.5 * params_.command_period);
+      next_command_ =
+          std::max(next_command_ + params_.command_period, now + 0.5 * params_.command_period);
       if (stopped_) next_command_ = now + params_.command_period;
     }
     stopped_ = false;

@@ -34,7 +34,8 @@ BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
 void printTableHeader(std::ostream& out) {
   out << std::left << std::setw(28) << "run" << std::right << std::setw(8) << "seed"
       << std::setw(14) << "rms_cte_mm" << std::setw(16) << "rms_heading_rad" << std::setw(15)
-      << "speed_mm_s" << std::setw(8) << "laps" << "\n";
+      << "speed_mm_s" << std::setw(8) << "laps"
+      << "\n";
 }
 
 void printSeedRows(std::ostream& out, const BatchSummary& s) {
@@ -48,8 +49,8 @@ void printSeedRows(std::ostream& out, const BatchSummary& s) {
 }
 
 void printSummaryRow(std::ostream& out, const BatchSummary& s) {
-  out << std::left << std::setw(28) << s.label << std::right << std::setw(8) << "mean"
-      << std::fixed << std::setprecision(2) << std::setw(14) << s.mean_rms_cross_track * 1e3
+  out << std::left << std::setw(28) << s.label << std::right << std::setw(8) << "mean" << std::fixed
+      << std::setprecision(2) << std::setw(14) << s.mean_rms_cross_track * 1e3
       << std::setprecision(3) << std::setw(16) << s.mean_rms_heading << std::setprecision(2)
       << std::setw(15) << s.mean_speed * 1e3 << std::setw(8) << s.mean_laps << "   (sd "
       << s.sd_rms_cross_track * 1e3 << " mm, " << s.completed << "/" << s.runs.size()

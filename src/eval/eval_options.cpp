@@ -16,7 +16,7 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
   EvalOptions o;
   o.params_file = defaultConfigDir() + "/diff_drive.yaml";
   o.plant_file = defaultConfigDir() + "/plant_default.yaml";
-  if (tuner) o.seeds = 5, o.first_seed = 101;  // tuning seeds never overlap the evaluation's
+  if (tuner) o.seeds = 10, o.first_seed = 101;  // tuning seeds never overlap the evaluation's
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -27,7 +27,8 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       const std::string v = value();
       char* end = nullptr;
       const double d = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end) throw std::invalid_argument(a + ": '" + v + "' is not a number");
+      if (end == v.c_str() || *end)
+        throw std::invalid_argument(a + ": '" + v + "' is not a number");
       return d;
     };
     if (a == "-h" || a == "--help") {

@@ -16,13 +16,19 @@ namespace {
 const char* const kUsage =
     "usage: prismbot_tune_diff_drive [options] [--write FILE]\n"
     "Grid search of the differential-drive gains on the simulated robot; takes the\n"
-    "options of prismbot_eval (seeds default to 5 tuning seeds from 101), and\n"
+    "options of prismbot_eval (seeds default to 10 tuning seeds from 101), and\n"
     "  --min-speed V   m/s the chosen gains must reach on average [0.02]\n";
 
 struct Candidate {
   prismbot::control::DiffDriveParams params;
   prismbot::eval::BatchSummary summary;
 };
+
+// config/... for the package's own files, so the written file does not name this checkout.
+std::string shortName(const std::string& file) {
+  const std::string dir = prismbot::eval::defaultConfigDir() + "/";
+  return file.rfind(dir, 0) == 0 ? "config/" + file.substr(dir.size()) : file;
+}
 
 }  // namespace
 
@@ -42,7 +48,8 @@ int main(int argc, char** argv) {
     std::vector<Candidate> front;
     Candidate best;
     best.summary.mean_rms_cross_track = std::numeric_limits<double>::infinity();
-    std::cout << "nominal  gain  scale  rms_cte_mm  rms_heading_rad  speed_mm_s  (best per nominal)\n";
+    std::cout
+        << "nominal  gain  scale  rms_cte_mm  rms_heading_rad  speed_mm_s  (best per nominal)\n";
     for (double nominal : nominals) {
       Candidate local;
       local.summary.mean_rms_cross_track = std::numeric_limits<double>::infinity();
@@ -74,8 +81,8 @@ int main(int argc, char** argv) {
         continue;
       }
       std::cout << nominal << "  " << local.params.gain << "  " << local.params.scale_factor << "  "
-                << local.summary.mean_rms_cross_track * 1e3 << "  " << local.summary.mean_rms_heading
-                << "  " << local.summary.mean_speed * 1e3 << "\n";
+                << local.summary.mean_rms_cross_track * 1e3 << "  "
+                << local.summary.mean_rms_heading << "  " << local.summary.mean_speed * 1e3 << "\n";
       front.push_back(local);
       if (local.summary.mean_speed >= o.min_speed &&
           local.summary.mean_rms_cross_track < best.summary.mean_rms_cross_track) {
@@ -93,8 +100,9 @@ int main(int argc, char** argv) {
       std::ofstream out(o.write_file);
       out << "# Differential-drive baseline (thesis Algorithm 1), tuned by\n"
           << "#   prismbot_tune_diff_drive --write " << o.write_file << "\n"
-          << "# on plant " << o.plant_file << ", " << seeds.size() << " tuning seeds from "
-          << o.first_seed << ", grid of nominal PWM x gain x scale factor;\n"
+          << "# on plant " << shortName(o.plant_file) << ", " << seeds.size()
+          << " tuning seeds from " << o.first_seed
+          << ", grid of nominal PWM x gain x scale factor;\n"
           << "# the lowest mean RMS cross-track error that completes every run at a mean\n"
           << "# speed of at least " << o.min_speed * 1e3 << " mm/s.\n"
           << "# steering error e = -scale_factor * cross_track - heading_error (rad, + = left)\n"
@@ -105,7 +113,8 @@ int main(int argc, char** argv) {
           << "  scale_factor: " << best.params.scale_factor
           << "  # rad of steering per m of cross-track error\n"
           << "  pwm_min: " << best.params.pwm_min << "  # clamp, PWM\n"
-          << "  pwm_max: " << best.params.pwm_max << "  # clamp, PWM (the learned range ends at 30000)\n"
+          << "  pwm_max: " << best.params.pwm_max
+          << "  # clamp, PWM (the learned range ends at 30000)\n"
           << "# best gains for each nominal PWM on the tuning seeds (the error-speed front):\n"
           << "# pwm_nominal, gain, scale_factor, rms_cross_track_mm, rms_heading_rad, speed_mm_s\n";
       for (const Candidate& c : front) {

@@ -1,17 +1,38 @@
 // A standalone node that is exactly the nodelet (image_pipeline style): it loads
 // PRISMBOT_NODELET_TYPE into this process, so node and nodelet cannot drift.
+// On SIGINT or SIGTERM it unloads the nodelet while ROS is still up, so the
+// nodelet's last words (a zero motor command) still reach the wire.
 #include <nodelet/loader.h>
 #include <ros/ros.h>
 
+#include <atomic>
+#include <csignal>
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+void requestStop(int) { stop_requested = true; }
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  ros::init(argc, argv, PRISMBOT_NODE_NAME);
+  ros::init(argc, argv, PRISMBOT_NODE_NAME, ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
   nodelet::Loader loader(false);
   nodelet::M_string remappings(ros::names::getRemappings());
   nodelet::V_string args(argv + 1, argv + argc);
-  if (!loader.load(ros::this_node::getName(), PRISMBOT_NODELET_TYPE, remappings, args)) {
+  const std::string name = ros::this_node::getName();
+  if (!loader.load(name, PRISMBOT_NODELET_TYPE, remappings, args)) {
     ROS_FATAL("could not start %s (see the error above)", PRISMBOT_NODELET_TYPE);
     return 1;
   }
-  ros::spin();
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  while (!stop_requested && ros::ok()) ros::WallDuration(0.02).sleep();
+  loader.unload(name);
+  ros::WallDuration(0.1).sleep();  // let the last messages leave the socket
+  ros::shutdown();
   return 0;
 }

@@ -144,9 +144,9 @@ double PrismPlant::floorTurnBias(double x, double y) const {
 
 double PrismPlant::lurchFactor(double t) const {
   if (!config_.lurch.enabled) return 1.0;
-  const double pulse = std::pow(
-      0.5 + 0.5 * std::cos(2.0 * M_PI * (t / config_.lurch.period + lurch_phase_)),
-      config_.lurch.sharpness);
+  const double pulse =
+      std::pow(0.5 + 0.5 * std::cos(2.0 * M_PI * (t / config_.lurch.period + lurch_phase_)),
+               config_.lurch.sharpness);
   return (1.0 - config_.lurch.depth) + config_.lurch.depth * pulse / lurch_mean_;
 }
 
@@ -154,7 +154,8 @@ void PrismPlant::step() {
   const double h = config_.physics_dt;
   if (config_.spin_up.enabled) {
     for (int i = 0; i < 2; ++i) {
-      const double tau = target_pwm_[i] >= motor_pwm_[i] ? config_.spin_up.tau : config_.spin_up.tau_down;
+      const double tau =
+          target_pwm_[i] >= motor_pwm_[i] ? config_.spin_up.tau : config_.spin_up.tau_down;
       motor_pwm_[i] += (target_pwm_[i] - motor_pwm_[i]) * (1.0 - std::exp(-h / tau));
     }
   } else {

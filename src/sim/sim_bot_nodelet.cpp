@@ -2,10 +2,10 @@
 
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <rosgraph_msgs/Clock.h>
 
 #include <chrono>
+#include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/common/ros_params.h"
 
@@ -50,14 +50,13 @@ void SimBotNodelet::onInit() {
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("pose", 10);
   if (params_.publish_clock) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   if (params_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
-  cmd_sub_ = nh.subscribe("cmd", 10, &SimBotNodelet::onCommand, this,
-                          ros::TransportHints().tcpNoDelay());
+  cmd_sub_ =
+      nh.subscribe("cmd", 10, &SimBotNodelet::onCommand, this, ros::TransportHints().tcpNoDelay());
   tracked_sub_ = pnh.subscribe("tracked", 1, &SimBotNodelet::onTracked, this);
 
   NODELET_INFO_STREAM("sim bot '" << plant.name << "' from " << params_.plant_file << ", seed "
                                   << params_.seed << ", speed-up " << params_.speedup << ", "
-                                  << plant.mocap.rate << " Hz mocap on "
-                                  << pose_pub_.getTopic());
+                                  << plant.mocap.rate << " Hz mocap on " << pose_pub_.getTopic());
   running_ = true;
   thread_ = std::thread(&SimBotNodelet::run, this);
 }

@@ -33,7 +33,8 @@ TEST(MotionTable, InterpolatesBilinearlyBetweenPairsAndClampsOutside) {
       (at(20000, 20000) + at(20000, 30000) + at(30000, 20000) + at(30000, 30000)) / 4.0;
   EXPECT_LT((table.mean(25000, 25000) - expect).norm(), 1e-12);
   // A quarter of the way along one edge.
-  EXPECT_LT((table.mean(20000, 12500) - (0.75 * at(20000, 10000) + 0.25 * at(20000, 20000))).norm(), 1e-12);
+  EXPECT_LT((table.mean(20000, 12500) - (0.75 * at(20000, 10000) + 0.25 * at(20000, 20000))).norm(),
+            1e-12);
   // Continuous across a measured level: no jump, only the slope times the step.
   EXPECT_LT((table.mean(20000 - 1e-3, 20000) - table.mean(20000 + 1e-3, 20000)).norm(), 1e-7);
   // Beyond the measured range: the last level's motion.

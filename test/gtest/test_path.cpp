@@ -78,7 +78,8 @@ TEST(Path, NearestAgreesWithBruteForceOverTheFigureEight) {
     double best = INFINITY;
     for (int i = 0; i < 200000; ++i) {  // dense samples of the true curve
       const double t = 2 * M_PI * i / 200000;
-      best = std::min(best, (q - Eigen::Vector2d(0.3 * std::cos(t), 0.3 * std::sin(t) * std::cos(t))).norm());
+      best = std::min(
+          best, (q - Eigen::Vector2d(0.3 * std::cos(t), 0.3 * std::sin(t) * std::cos(t))).norm());
     }
     // Within the polyline's chord error at 5 mm spacing (spacing^2 * curvature / 8).
     EXPECT_NEAR(p.nearest(q).distance, best, 5e-5) << q.transpose();

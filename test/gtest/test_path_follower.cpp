@@ -28,8 +28,8 @@ TEST(PathFollower, StopsWhenThePoseIsStaleOrMissing) {
   const FollowerOutput out = f.onPose(1.0, 1.0, Pose2D{0.1, 0, 0});
   ASSERT_TRUE(out.command);
   EXPECT_EQ(*out.command, (MotorPwm{20000, 20000}));
-  EXPECT_FALSE(f.onTick(1.19));                        // fresh
-  EXPECT_EQ(f.onTick(1.21), (MotorPwm{0, 0}));         // 0.2 s old
+  EXPECT_FALSE(f.onTick(1.19));                 // fresh
+  EXPECT_EQ(f.onTick(1.21), (MotorPwm{0, 0}));  // 0.2 s old
   EXPECT_TRUE(f.stopped());
 }
 

@@ -49,13 +49,15 @@ TEST(PlantConfig, ErrorsNameTheFileAndField) {
   EXPECT_NE(e.find("plant_variant.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("spin_up.tau"), std::string::npos) << e;
 
-  e = errorOf(std::regex_replace(text, std::regex("\\s+- \\{left: 30000, right: 30000[^\\n]*"), ""));
+  e = errorOf(
+      std::regex_replace(text, std::regex("\\s+- \\{left: 30000, right: 30000[^\\n]*"), ""));
   EXPECT_NE(e.find("no cell for left 30000"), std::string::npos) << e;
 
   e = errorOf(std::regex_replace(text, std::regex("dt: 0\\.5"), "dt: .nan"));
   EXPECT_NE(e.find("table.dt"), std::string::npos) << e;
 
-  e = errorOf(std::regex_replace(text, std::regex("mean: \\[0\\.02155, -0\\.001207, 0\\.05\\]"), "mean: [1, 2]"));
+  e = errorOf(std::regex_replace(text, std::regex("mean: \\[0\\.02155, -0\\.001207, 0\\.05\\]"),
+                                 "mean: [1, 2]"));
   EXPECT_NE(e.find("cells[15].mean"), std::string::npos) << e;
 
   EXPECT_THROW(loadPlantConfig("/nonexistent/plant.yaml"), YamlError);
@@ -63,7 +65,8 @@ TEST(PlantConfig, ErrorsNameTheFileAndField) {
 
 TEST(PlantConfig, DisableEffectKnowsItsNames) {
   auto c = loadPlantConfig(defaultPlantFile());
-  for (const char* const* e = prismbot::sim::effectNames(); *e; ++e) prismbot::sim::disableEffect(c, *e);
+  for (const char* const* e = prismbot::sim::effectNames(); *e; ++e)
+    prismbot::sim::disableEffect(c, *e);
   EXPECT_FALSE(c.noise.enabled || c.spin_up.enabled || c.latency.enabled || c.battery.enabled ||
                c.floor.enabled || c.lurch.enabled);
   EXPECT_THROW(prismbot::sim::disableEffect(c, "gravity"), std::invalid_argument);

@@ -130,10 +130,11 @@ TEST(PlantEffects, FloorGripVariesFromPlaceToPlaceWithItsAmplitude) {
   driving.setMotors(MotorPwm{30000, 30000});
   const Eigen::Vector3d step = tableMean(30000, 30000);
   for (int i = 0; i < 10; ++i) driving.step();
-  const double expected_rate = step.z() / 0.5 * plant.floorGrip(0.05, 0.07) +
-                               plant.floorTurnBias(0.05, 0.07) * plant.floorGrip(0.05, 0.07) *
-                                   step.head<2>().norm() / 0.5;
-  EXPECT_NEAR((driving.pose().yaw - 0.3) / driving.time(), expected_rate, 0.05 * std::abs(expected_rate));
+  const double expected_rate =
+      step.z() / 0.5 * plant.floorGrip(0.05, 0.07) +
+      plant.floorTurnBias(0.05, 0.07) * plant.floorGrip(0.05, 0.07) * step.head<2>().norm() / 0.5;
+  EXPECT_NEAR((driving.pose().yaw - 0.3) / driving.time(), expected_rate,
+              0.05 * std::abs(expected_rate));
   // The same floor for every run seed.
   PrismPlant other(c, 99, Pose2D{});
   EXPECT_DOUBLE_EQ(plant.floorGrip(0.1, 0.2), other.floorGrip(0.1, 0.2));

@@ -39,7 +39,8 @@ TEST(Tracking, WrapAngleRange) {
 TEST(Tracking, ProgressAndLapsAroundACircle) {
   std::vector<Eigen::Vector2d> pts;
   const double r = 0.2;
-  for (int i = 0; i < 720; ++i) pts.emplace_back(r * std::cos(i * M_PI / 360), r * std::sin(i * M_PI / 360));
+  for (int i = 0; i < 720; ++i)
+    pts.emplace_back(r * std::cos(i * M_PI / 360), r * std::sin(i * M_PI / 360));
   const Path p(pts, true);
   PathTracker t(p);
   TrackingError e;

@@ -16,7 +16,8 @@ struct ThesisCell {
 };
 
 inline std::vector<ThesisCell> loadThesisTable() {
-  const std::string file = std::string(PRISMBOT_SHARED_DIR) + "/data/prism_bot_gaussian_table_5_1.csv";
+  const std::string file =
+      std::string(PRISMBOT_SHARED_DIR) + "/data/prism_bot_gaussian_table_5_1.csv";
   std::ifstream in(file);
   EXPECT_TRUE(in.good()) << "cannot open " << file;
   std::vector<ThesisCell> cells;
@@ -37,4 +38,6 @@ inline std::vector<ThesisCell> loadThesisTable() {
   return cells;
 }
 
-inline std::string defaultPlantFile() { return std::string(PRISMBOT_CONFIG_DIR) + "/plant_default.yaml"; }
+inline std::string defaultPlantFile() {
+  return std::string(PRISMBOT_CONFIG_DIR) + "/plant_default.yaml";
+}

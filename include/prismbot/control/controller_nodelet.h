@@ -20,14 +20,14 @@ namespace control {
 struct ControllerParams {
   StrategyConfig strategy;
   FollowerParams follower;
-  std::string path_file;  // empty: the figure-8 below
+  std::string path_file;                    // empty: the figure-8 below
   double figure8_a = 0.3, figure8_b = 0.3;  // m
   double path_spacing = 0.005;              // m
   std::string world_frame = "world";
-  std::string base_frame;  // default <robot name>/base_link
-  double tick_rate = 50.0;      // Hz, staleness checks
-  int trail_length = 2000;      // poses kept in the trail
-  int trail_decimation = 6;     // every n-th pose goes into the trail
+  std::string base_frame;    // default <robot name>/base_link
+  double tick_rate = 50.0;   // Hz, staleness checks
+  int trail_length = 2000;   // poses kept in the trail
+  int trail_decimation = 6;  // every n-th pose goes into the trail
 };
 
 class ControllerNodelet : public nodelet::Nodelet {

@@ -10,11 +10,11 @@ namespace prismbot {
 namespace control {
 
 struct PathProjection {
-  double s = 0.0;         // arc length of the nearest point, m, in [0, length)
+  double s = 0.0;  // arc length of the nearest point, m, in [0, length)
   Eigen::Vector2d point = Eigen::Vector2d::Zero();  // the nearest point
-  double heading = 0.0;   // path tangent direction there, rad
-  double distance = 0.0;  // unsigned, m
-  double signed_distance = 0.0;  // positive left of the direction of travel
+  double heading = 0.0;                             // path tangent direction there, rad
+  double distance = 0.0;                            // unsigned, m
+  double signed_distance = 0.0;                     // positive left of the direction of travel
 };
 
 class Path {

@@ -12,9 +12,9 @@ namespace prismbot {
 namespace control {
 
 struct TrackingError {
-  double cross_track = 0.0;  // m, signed, positive left of the path
-  double heading = 0.0;      // rad, robot yaw minus path tangent, in [-pi, pi)
-  double progress = 0.0;     // m of arc length since the start (laps included)
+  double cross_track = 0.0;    // m, signed, positive left of the path
+  double heading = 0.0;        // rad, robot yaw minus path tangent, in [-pi, pi)
+  double progress = 0.0;       // m of arc length since the start (laps included)
   double path_position = 0.0;  // m, in [0, length)
   double path_heading = 0.0;   // rad, tangent at the nearest point
   unsigned lap = 0;

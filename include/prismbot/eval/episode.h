@@ -17,11 +17,11 @@ struct EpisodeSpec {
   sim::PlantConfig plant;
   control::StrategyConfig strategy;
   control::FollowerParams follower;
-  double laps = 1.0;               // run until this much of the path is covered
-  double max_time_per_lap = 300;   // s; a run that is slower counts as not completed
-  double start_lateral_sd = 0.005; // m, spread of the start pose across the path
-  double start_heading_sd = 0.1;   // rad
-  double tick_period = 0.02;       // s, the staleness check's period
+  double laps = 1.0;                // run until this much of the path is covered
+  double max_time_per_lap = 300;    // s; a run that is slower counts as not completed
+  double start_lateral_sd = 0.005;  // m, spread of the start pose across the path
+  double start_heading_sd = 0.1;    // rad
+  double tick_period = 0.02;        // s, the staleness check's period
 };
 
 struct EpisodeResult {

@@ -24,7 +24,7 @@ struct EvalOptions {
   std::vector<std::string> disabled;
   bool ablation = false;
   bool json = false;
-  std::string write_file;  // tuner: where to write the tuned parameters
+  std::string write_file;   // tuner: where to write the tuned parameters
   double min_speed = 0.02;  // tuner: m/s the chosen gains must reach on average
 };
 

@@ -53,15 +53,15 @@ struct LurchConfig {
 };
 
 struct MocapConfig {
-  double rate = 120.0;            // Hz
-  double position_noise = 0.0005; // m, standard deviation per axis
-  double yaw_noise = 0.005;       // rad
-  double drop_probability = 0.0;  // chance a frame is lost
+  double rate = 120.0;             // Hz
+  double position_noise = 0.0005;  // m, standard deviation per axis
+  double yaw_noise = 0.005;        // rad
+  double drop_probability = 0.0;   // chance a frame is lost
 };
 
 struct FirmwareConfig {
-  double min_pwm = 1000;   // below this the firmware sends 0
-  double max_pwm = 60000;  // firmware cap
+  double min_pwm = 1000;       // below this the firmware sends 0
+  double max_pwm = 60000;      // firmware cap
   double watchdog_stop = 2.0;  // s without a setpoint before the firmware stops the motors
 };
 

@@ -49,7 +49,7 @@ class PrismPlant {
   Pose2D pose_;
   double time_ = 0.0;
   Eigen::Vector2d target_pwm_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d motor_pwm_ = Eigen::Vector2d::Zero();  // after spin-up
+  Eigen::Vector2d motor_pwm_ = Eigen::Vector2d::Zero();    // after spin-up
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();  // unit OU state per axis
   double noise_gain_ = 0.0;  // turns a step's spread into the OU's velocity scale
   double battery_used_ = 0.0;
