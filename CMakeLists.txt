@@ -8,14 +8,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 set(PRISMBOT_ROS_DEPS roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs
-    visualization_msgs rosgraph_msgs tf2_ros)
+    visualization_msgs rosgraph_msgs tf2_ros tf2_msgs rosbag_storage)
 find_package(catkin REQUIRED COMPONENTS ${PRISMBOT_ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 # Before generate_messages: src/prismbot and the generated messages share one Python package.
 catkin_python_setup()
-add_message_files(FILES MotorCommand.msg Tracking.msg)
+add_message_files(FILES ExcitationStep.msg MotorCommand.msg Tracking.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -48,7 +48,8 @@ add_library(prismbot_control_core
   src/control/tracking.cpp
   src/control/diff_drive.cpp
   src/control/path_follower.cpp
-  src/control/strategy_factory.cpp)
+  src/control/strategy_factory.cpp
+  src/control/excitation_schedule.cpp)
 target_link_libraries(prismbot_control_core prismbot_common)
 
 add_library(prismbot_eval_core
@@ -63,6 +64,10 @@ add_executable(prismbot_eval src/eval/eval_main.cpp)
 target_link_libraries(prismbot_eval prismbot_eval_core)
 add_executable(prismbot_tune_diff_drive src/eval/tune_diff_drive_main.cpp)
 target_link_libraries(prismbot_tune_diff_drive prismbot_eval_core)
+add_executable(prismbot_sim_collect src/eval/sim_collect_main.cpp)
+target_include_directories(prismbot_sim_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(prismbot_sim_collect prismbot_eval_core ${catkin_LIBRARIES})
+add_dependencies(prismbot_sim_collect ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- nodelets: the thin ROS wrappers, and a nodelet::Loader shim per node ---
 add_library(prismbot_ros_util src/common/ros_params.cpp)
@@ -92,7 +97,7 @@ foreach(target prismbot_ros_util prismbot_sim_nodelet prismbot_controller_nodele
 endforeach()
 
 foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_eval_core
-    prismbot_eval prismbot_tune_diff_drive prismbot_ros_util prismbot_sim_nodelet
+    prismbot_eval prismbot_tune_diff_drive prismbot_sim_collect prismbot_ros_util prismbot_sim_nodelet
     prismbot_controller_nodelet sim_bot_node controller_node)
   target_compile_options(${target} PRIVATE ${PRISMBOT_WARNINGS})
 endforeach()
@@ -103,7 +108,8 @@ install(TARGETS prismbot_common prismbot_control_core prismbot_controller_nodele
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS controller_node prismbot_eval prismbot_tune_diff_drive sim_bot_node
+install(TARGETS controller_node prismbot_eval prismbot_sim_collect prismbot_tune_diff_drive
+  sim_bot_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -81,12 +81,18 @@ lurch:
   depth: 0.7      # 0 = steady, 1 = all motion in the lurch
   sharpness: 4    # exponent of the pulse (higher = shorter lurch)
 
-# Motion capture as the host sees it.
+# Motion capture as the host sees it. OptiTrack's "0.5 mm per marker" is its
+# accuracy: a smooth error over the volume (calibration), not frame-to-frame
+# jitter; Table 5.1's spread at 0/0 (0.042 mm, 0.002 rad per step) bounds the
+# jitter to a few hundredths of a mm (the plant injects the table's spread less
+# what this jitter adds back, so the measured spreads stay Table 5.1's).
 mocap:
-  rate: 120              # Hz
-  position_noise: 0.0005 # m, per axis (OptiTrack: about 0.5 mm per marker)
-  yaw_noise: 0.01        # rad (4 markers within ~4 cm at 0.5 mm each)
-  drop_probability: 0.0  # chance that a frame is lost
+  rate: 120                    # Hz
+  position_noise: 0.00002      # m, jitter per axis and frame
+  yaw_noise: 0.001             # rad, jitter per frame
+  calibration_error: 0.0005    # m, spread of the smooth error per axis
+  calibration_wavelength: 0.4  # m
+  drop_probability: 0.0        # chance that a frame is lost
 
 # The Prism bot firmware: PWM below min_pwm is sent as 0, above max_pwm capped;
 # with no setpoint for watchdog_stop seconds it stops the motors (before that it

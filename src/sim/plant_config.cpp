@@ -107,6 +107,10 @@ PlantConfig loadPlantConfig(const std::string& file) {
     c.mocap.rate = f.getDouble("rate", c.mocap.rate, 1.0, 2000.0);
     c.mocap.position_noise = f.getDouble("position_noise", c.mocap.position_noise, 0.0, 0.1);
     c.mocap.yaw_noise = f.getDouble("yaw_noise", c.mocap.yaw_noise, 0.0, 1.0);
+    c.mocap.calibration_error =
+        f.getDouble("calibration_error", c.mocap.calibration_error, 0.0, 0.1);
+    c.mocap.calibration_wavelength =
+        f.getDouble("calibration_wavelength", c.mocap.calibration_wavelength, 1e-3, 100.0);
     c.mocap.drop_probability = f.getDouble("drop_probability", c.mocap.drop_probability, 0.0, 0.99);
   }
   if (root.has("firmware")) {

@@ -26,11 +26,12 @@ std::uint64_t splitmix(std::uint64_t x) {
 }
 
 // A table whose spreads, injected as the OU velocity disturbance, give each step
-// the measured spreads. Yaw noise turns the forward motion: a yaw-rate
+// the measured spreads as motion capture sees them. Yaw noise turns the forward motion: a yaw-rate
 // disturbance g*sd_yaw*xi(u) at time u moves the robot sideways by
 // v*(T - u) * (its integral), so the lateral variance it adds is
 // v^2 sd_yaw^2 g^2 * integral of (T-u)(T-w) exp(-|u-w|/tau) over the step.
-MotionTable injectedNoise(const MotionTable& table, double gain, double tau) {
+MotionTable injectedNoise(const MotionTable& table, double gain, double tau,
+                          const MocapConfig& mocap) {
   const double T = table.stepDt();
   const int n = 200;
   double j = 0.0;
@@ -41,17 +42,23 @@ MotionTable injectedNoise(const MotionTable& table, double gain, double tau) {
     }
   }
   j *= (T / n) * (T / n);
+  // Table 5.1 was measured by motion capture: its spreads hold the jitter of
+  // the two frames that bound each step, which the rig adds back.
+  const Eigen::Vector3d jitter(2 * mocap.position_noise * mocap.position_noise,
+                               2 * mocap.position_noise * mocap.position_noise,
+                               2 * mocap.yaw_noise * mocap.yaw_noise);
   std::vector<Eigen::Vector3d> mean, spread;
   for (double l : table.levels()) {
     for (double r : table.levels()) {
       const Eigen::Vector3d m = table.mean(l, r);
-      Eigen::Vector3d sd = table.stddev(l, r);
+      const Eigen::Vector3d sd = table.stddev(l, r);
       const double v = m.x() / T;
-      const double coupled = v * v * sd.z() * sd.z() * gain * gain * j;
+      Eigen::Vector3d var = sd.cwiseProduct(sd) - jitter;
+      var.y() -= v * v * sd.z() * sd.z() * gain * gain * j;
       // Never below a tenth of the measured spread: the table stays the truth.
-      sd.y() = std::sqrt(std::max(sd.y() * sd.y() - coupled, 0.01 * sd.y() * sd.y()));
+      var = var.cwiseMax(0.01 * sd.cwiseProduct(sd));
       mean.push_back(m);
-      spread.push_back(sd);
+      spread.push_back(var.cwiseSqrt());
     }
   }
   return MotionTable(table.levels(), mean, spread, T);
@@ -83,7 +90,7 @@ PrismPlant::PrismPlant(const PlantConfig& config, std::uint64_t seed, const Pose
   const double T = config_.table.stepDt(), tau = config_.noise.tau;
   const double unit_gain = 1.0 / std::sqrt(2.0 * tau * tau * (T / tau - 1.0 + std::exp(-T / tau)));
   noise_gain_ = config_.noise.scale * unit_gain;
-  injected_noise_ = injectedNoise(config_.table, noise_gain_, tau);
+  injected_noise_ = injectedNoise(config_.table, noise_gain_, tau, config_.mocap);
   for (int i = 0; i < 3; ++i) disturbance_[i] = normal_(rng_);
 
   battery_used_ = config_.battery.initial_used;

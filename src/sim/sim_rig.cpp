@@ -4,7 +4,27 @@ namespace prismbot {
 namespace sim {
 
 SimRig::SimRig(const PlantConfig& config, std::uint64_t seed, const Pose2D& start)
-    : plant_(config, seed, start), rng_(seed ^ 0x6d6f636170ull) {}
+    : plant_(config, seed, start), rng_(seed ^ 0x6d6f636170ull) {
+  // The calibration is a property of the mocap system, not of the run: fixed waves.
+  std::mt19937_64 cal(0x63616c6962ull);
+  const double k = 2.0 * M_PI / config.mocap.calibration_wavelength;
+  for (int i = 0; i < calibration_waves_.rows(); ++i) {
+    const double dir = 2.0 * M_PI * unit_(cal);
+    calibration_waves_.row(i) << k * std::cos(dir), k * std::sin(dir), 2.0 * M_PI * unit_(cal),
+        2.0 * M_PI * unit_(cal);
+  }
+}
+
+Eigen::Vector2d SimRig::calibrationError(double x, double y) const {
+  Eigen::Vector2d e = Eigen::Vector2d::Zero();
+  for (int i = 0; i < calibration_waves_.rows(); ++i) {
+    const double a = calibration_waves_(i, 0) * x + calibration_waves_(i, 1) * y;
+    e += Eigen::Vector2d(std::cos(a + calibration_waves_(i, 2)),
+                         std::cos(a + calibration_waves_(i, 3)));
+  }
+  // Each cosine has variance 1/2: scaled to the configured spread per axis.
+  return e * plant_.config().mocap.calibration_error / std::sqrt(0.5 * calibration_waves_.rows());
+}
 
 void SimRig::sendCommand(double t, const MotorPwm& pwm) {
   const LatencyConfig& l = plant_.config().latency;
@@ -36,8 +56,9 @@ std::vector<MocapSample> SimRig::step() {
       MocapSample s;
       s.stamp = next_frame_;
       s.pose = plant_.pose();
-      s.pose.x += c.mocap.position_noise * normal_(rng_);
-      s.pose.y += c.mocap.position_noise * normal_(rng_);
+      const Eigen::Vector2d bias = calibrationError(s.pose.x, s.pose.y);
+      s.pose.x += bias.x() + c.mocap.position_noise * normal_(rng_);
+      s.pose.y += bias.y() + c.mocap.position_noise * normal_(rng_);
       s.pose.yaw = wrapAngle(s.pose.yaw + c.mocap.yaw_noise * normal_(rng_));
       in_flight_.push_back(s);
     }

@@ -40,7 +40,7 @@ TEST(PlantConfig, DefaultFileHasEveryEffectOn) {
   EXPECT_TRUE(c.noise.enabled && c.spin_up.enabled && c.latency.enabled && c.battery.enabled &&
               c.floor.enabled && c.lurch.enabled);
   EXPECT_DOUBLE_EQ(c.mocap.rate, 120.0);
-  EXPECT_DOUBLE_EQ(c.mocap.position_noise, 0.0005);
+  EXPECT_DOUBLE_EQ(c.mocap.calibration_error, 0.0005);
 }
 
 TEST(PlantConfig, ErrorsNameTheFileAndField) {

@@ -61,6 +61,7 @@ TEST(PlantEffects, CommandLatencyDelaysTheMotorsAndMocapDeliversLateWithTheExpos
   PlantConfig c = only("latency");
   c.mocap.position_noise = 0.0;
   c.mocap.yaw_noise = 0.0;
+  c.mocap.calibration_error = 0.0;
   SimRig rig(c, 1, Pose2D{});
   rig.sendCommand(0.0, MotorPwm{30000, 30000});
   std::vector<std::pair<double, Pose2D>> truth;  // (time, true pose) per physics step
@@ -169,16 +170,24 @@ TEST(PlantEffects, MocapRateNoiseAndDrops) {
   PlantConfig c = only("none");
   c.mocap.drop_probability = 0.2;
   SimRig rig(c, 5, Pose2D{});
+  const Eigen::Vector2d bias = rig.calibrationError(0.0, 0.0);
   int frames = 0;
   double sum_sq = 0;
   while (rig.time() < 100.0 - 1e-9) {
     for (const MocapSample& s : rig.step()) {
       ++frames;
-      sum_sq += s.pose.x * s.pose.x;  // the robot stands at the origin
+      sum_sq += std::pow(s.pose.x - bias.x(), 2);  // the robot stands at the origin
     }
   }
   EXPECT_NEAR(frames, 0.8 * 12000, 4 * std::sqrt(12000 * 0.2 * 0.8));
   EXPECT_NEAR(std::sqrt(sum_sq / frames), c.mocap.position_noise, 0.05 * c.mocap.position_noise);
+  // The calibration error is smooth over the volume with the configured spread.
+  double cal_sq = 0;
+  for (int i = 0; i < 100; ++i) {
+    for (int j = 0; j < 100; ++j) cal_sq += rig.calibrationError(i * 0.03, j * 0.03).squaredNorm();
+  }
+  EXPECT_NEAR(std::sqrt(cal_sq / 2e4), c.mocap.calibration_error, 0.3 * c.mocap.calibration_error);
+  EXPECT_LT((rig.calibrationError(0.1, 0.1) - rig.calibrationError(0.101, 0.1)).norm(), 2e-5);
 }
 
 TEST(PlantEffects, FirmwareWatchdogStopsTheMotorsAfterTwoSecondsWithoutASetpoint) {

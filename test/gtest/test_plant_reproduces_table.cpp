@@ -1,5 +1,6 @@
 // With only the table and its noise on, one control step of the simulated robot
-// has Table 5.1's mean and spread for every PWM pair, in the robot frame.
+// has Table 5.1's mean and spread for every PWM pair, in the robot frame, as
+// motion capture would measure it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,7 +45,11 @@ TEST(PlantReproducesTable, EveryPairsMeanAndSpreadInTheRobotFrame) {
       sum_sq += d.cwiseProduct(d);
     }
     const Eigen::Vector3d mean = sum / steps;
-    const Eigen::Vector3d sd = (sum_sq / steps - mean.cwiseProduct(mean)).cwiseSqrt();
+    // Table 5.1 is what motion capture measured: the true spread plus the
+    // jitter of the two frames that bound each step.
+    const double pj = config.mocap.position_noise, yj = config.mocap.yaw_noise;
+    const Eigen::Vector3d jitter(2 * pj * pj, 2 * pj * pj, 2 * yj * yj);
+    const Eigen::Vector3d sd = (sum_sq / steps - mean.cwiseProduct(mean) + jitter).cwiseSqrt();
     for (int a = 0; a < 3; ++a) {
       // The disturbance persists about a step, so neighbouring steps correlate:
       // the standard error uses a third of the samples as independent.

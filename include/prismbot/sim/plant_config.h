@@ -53,10 +53,12 @@ struct LurchConfig {
 };
 
 struct MocapConfig {
-  double rate = 120.0;             // Hz
-  double position_noise = 0.0005;  // m, standard deviation per axis
-  double yaw_noise = 0.005;        // rad
-  double drop_probability = 0.0;   // chance a frame is lost
+  double rate = 120.0;                  // Hz
+  double position_noise = 2e-5;         // m, frame-to-frame jitter per axis
+  double yaw_noise = 1e-3;              // rad, frame-to-frame jitter
+  double calibration_error = 5e-4;      // m, spread of the smooth error over the volume
+  double calibration_wavelength = 0.4;  // m
+  double drop_probability = 0.0;        // chance a frame is lost
 };
 
 struct FirmwareConfig {

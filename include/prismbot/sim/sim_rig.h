@@ -4,6 +4,7 @@
 // it was measured. The sim nodelet and the batch evaluator both drive this.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <deque>
 #include <random>
@@ -33,6 +34,8 @@ class SimRig {
   void setTracking(bool tracked) { tracked_ = tracked; }
 
   double time() const { return plant_.time(); }
+  // The motion capture's smooth position error at (x, y), m: its calibration.
+  Eigen::Vector2d calibrationError(double x, double y) const;
   double physicsDt() const { return plant_.config().physics_dt; }
   const PrismPlant& plant() const { return plant_; }
 
@@ -46,6 +49,7 @@ class SimRig {
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::uniform_real_distribution<double> unit_{0.0, 1.0};
   std::deque<PendingCommand> commands_;
+  Eigen::Matrix<double, 8, 4> calibration_waves_;  // kx, ky, phase x, phase y
   std::deque<MocapSample> in_flight_;
   double last_setpoint_ = 0.0;  // when the firmware last got a setpoint
   double next_frame_ = 0.0;

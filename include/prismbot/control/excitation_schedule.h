@@ -1,0 +1,72 @@
+// A system-identification run: every PWM pair of a grid, each held for one
+// control step, in a shuffled order, repeated. Near the edge of the tracked
+// area it steers the robot back to the centre instead, marking those steps as
+// not for fitting, and retries the pair it skipped later.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "prismbot/common/pose2d.h"
+
+namespace prismbot {
+namespace control {
+
+struct TrackedArea {
+  double x_min = -0.4, x_max = 0.4, y_min = -0.3, y_max = 0.3;  // m, world frame
+  double margin = 0.08;  // m: closer than this to an edge, the robot is steered back
+};
+
+struct ExcitationParams {
+  std::vector<double> levels = {0, 10000, 20000, 30000};  // PWM, on each motor
+  int repeats = 20;                                       // times each pair is sent (usable steps)
+  double step = 0.5;                                      // s each command is held
+  std::uint64_t seed = 1;
+  TrackedArea area;
+  double return_pwm = 22000;   // PWM of both motors while steering back
+  double return_gain = 12000;  // PWM per rad of heading error towards the centre
+};
+
+void validate(const ExcitationParams& p);  // throws std::invalid_argument naming the field
+
+struct ExcitationStep {
+  std::uint32_t index = 0;
+  MotorPwm pwm;
+  bool usable = true;
+};
+
+class ExcitationSchedule {
+ public:
+  explicit ExcitationSchedule(const ExcitationParams& params);
+
+  // The step to send now, given the robot's latest pose. Call once per step.
+  ExcitationStep next(const Pose2D& pose);
+  bool done() const { return cursor_ >= order_.size(); }
+
+  std::size_t pairs() const { return params_.levels.size() * params_.levels.size(); }
+  std::size_t usableSteps() const { return cursor_; }
+  std::size_t totalUsableSteps() const { return order_.size(); }
+  std::size_t returnSteps() const { return returns_; }
+  // Usable steps sent so far for pair (left level i, right level j), index i * n + j.
+  const std::vector<int>& usableCounts() const { return counts_; }
+  MotorPwm pairPwm(std::size_t pair) const;
+  const ExcitationParams& params() const { return params_; }
+  // Seconds of robot time the whole schedule takes without returns.
+  double plannedDuration() const { return static_cast<double>(order_.size()) * params_.step; }
+
+ private:
+  MotorPwm steerToCentre(const Pose2D& pose) const;
+
+  ExcitationParams params_;
+  std::vector<std::size_t> order_;  // pair per usable step
+  std::size_t cursor_ = 0;
+  std::vector<int> counts_;
+  std::size_t returns_ = 0;
+  std::uint32_t index_ = 0;
+  bool returning_ = false;
+};
+
+}  // namespace control
+}  // namespace prismbot

@@ -1,0 +1,80 @@
+#include "prismbot/control/excitation_schedule.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace prismbot {
+namespace control {
+
+void validate(const ExcitationParams& p) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (p.levels.empty()) fail("levels: needs at least one PWM level");
+  for (double l : p.levels) {
+    if (!std::isfinite(l) || l < 0 || l > 65535) fail("levels: each must be in [0, 65535]");
+  }
+  if (p.repeats < 1) fail("repeats: must be at least 1");
+  if (!std::isfinite(p.step) || p.step <= 0 || p.step > 10) fail("step: must be in (0, 10] s");
+  const TrackedArea& a = p.area;
+  if (!(a.x_max - a.x_min > 2 * a.margin) || !(a.y_max - a.y_min > 2 * a.margin) || a.margin < 0) {
+    fail("area: must be wider and longer than twice its margin");
+  }
+  if (!(p.return_pwm >= 0 && p.return_pwm <= 65535)) fail("return_pwm: must be in [0, 65535]");
+  if (!(p.return_gain >= 0 && std::isfinite(p.return_gain))) fail("return_gain: must be >= 0");
+}
+
+ExcitationSchedule::ExcitationSchedule(const ExcitationParams& params) : params_(params) {
+  validate(params_);
+  std::mt19937_64 rng(params_.seed);
+  const std::size_t n = pairs();
+  counts_.assign(n, 0);
+  std::vector<std::size_t> round(n);
+  for (int r = 0; r < params_.repeats; ++r) {
+    for (std::size_t i = 0; i < n; ++i) round[i] = i;
+    std::shuffle(round.begin(), round.end(), rng);
+    order_.insert(order_.end(), round.begin(), round.end());
+  }
+}
+
+MotorPwm ExcitationSchedule::pairPwm(std::size_t pair) const {
+  const std::size_t n = params_.levels.size();
+  return MotorPwm{static_cast<unsigned>(params_.levels[pair / n]),
+                  static_cast<unsigned>(params_.levels[pair % n])};
+}
+
+MotorPwm ExcitationSchedule::steerToCentre(const Pose2D& pose) const {
+  const TrackedArea& a = params_.area;
+  const double cx = 0.5 * (a.x_min + a.x_max), cy = 0.5 * (a.y_min + a.y_max);
+  const double e = wrapAngle(std::atan2(cy - pose.y, cx - pose.x) - pose.yaw);  // + = turn left
+  auto clampPwm = [](double v) {
+    return static_cast<unsigned>(std::lround(std::clamp(v, 0.0, 30000.0)));
+  };
+  return MotorPwm{clampPwm(params_.return_pwm - params_.return_gain * e),
+                  clampPwm(params_.return_pwm + params_.return_gain * e)};
+}
+
+ExcitationStep ExcitationSchedule::next(const Pose2D& pose) {
+  const TrackedArea& a = params_.area;
+  // Hysteresis: start returning at the margin, stop once twice as far inside.
+  const double inside =
+      std::min({pose.x - a.x_min, a.x_max - pose.x, pose.y - a.y_min, a.y_max - pose.y});
+  if (inside < a.margin) returning_ = true;
+  if (returning_ && inside > 2.0 * a.margin) returning_ = false;
+  ExcitationStep s;
+  s.index = index_++;
+  if (returning_ || done()) {
+    s.pwm = done() ? MotorPwm{0, 0} : steerToCentre(pose);
+    s.usable = false;
+    if (!done()) ++returns_;
+    return s;
+  }
+  const std::size_t pair = order_[cursor_++];
+  ++counts_[pair];
+  s.pwm = pairPwm(pair);
+  s.usable = true;
+  return s;
+}
+
+}  // namespace control
+}  // namespace prismbot

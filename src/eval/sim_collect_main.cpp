@@ -1,0 +1,176 @@
+// prismbot_sim_collect: a system-identification run against the simulated robot,
+// written straight to a bag with the topics a live `collect.launch` records
+// (cmd, pose, excitation, tf), on the same clock, without a ROS master. Fast
+// and deterministic for a seed: what the tests and the main job collect with.
+#include <geometry_msgs/PoseStamped.h>
+#include <rosbag/bag.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "prismbot/ExcitationStep.h"
+#include "prismbot/MotorCommand.h"
+#include "prismbot/control/excitation_schedule.h"
+#include "prismbot/eval/eval_options.h"
+#include "prismbot/sim/sim_rig.h"
+
+namespace {
+
+const char* const kUsage =
+    "usage: prismbot_sim_collect --out FILE.bag [options]\n"
+    "Runs the excitation schedule on the simulated Prism bot and records it to a bag.\n\n"
+    "  --out FILE          bag to write (required)\n"
+    "  --plant FILE        simulated robot (YAML)            [config/plant_default.yaml]\n"
+    "  --seed N            plant and schedule seed           [1]\n"
+    "  --repeats N         usable steps per PWM pair         [20]\n"
+    "  --levels A,B,...    PWM levels on each motor          [0,10000,20000,30000]\n"
+    "  --step S            seconds each command is held      [0.5]\n"
+    "  --robot NAME        namespace of the topics           [prismbot]\n"
+    "  --disable EFFECT    switch a plant effect off; repeatable\n"
+    "  --quiet             no progress bar\n";
+
+std::vector<double> parseList(const std::string& s, const std::string& what) {
+  std::vector<double> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end)
+      throw std::invalid_argument(what + ": '" + item + "' is not a number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+void progress(const prismbot::control::ExcitationSchedule& s, double t) {
+  const double f = static_cast<double>(s.usableSteps()) / static_cast<double>(s.totalUsableSteps());
+  const int width = 30, filled = static_cast<int>(f * width);
+  int least = 1 << 30;
+  for (int c : s.usableCounts()) least = std::min(least, c);
+  std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
+            << std::setw(5) << s.usableSteps() << "/" << s.totalUsableSteps() << " steps, "
+            << s.returnSteps() << " returns, fewest per pair " << least << ", " << std::fixed
+            << std::setprecision(0) << t << " s robot time" << std::flush;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace prismbot;
+  try {
+    std::string out, plant_file = eval::defaultConfigDir() + "/plant_default.yaml",
+                     robot = "prismbot";
+    control::ExcitationParams ex;
+    std::vector<std::string> disabled;
+    bool quiet = false;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "-h" || a == "--help") {
+        std::cout << kUsage;
+        return 0;
+      } else if (a == "--out") {
+        out = value();
+      } else if (a == "--plant") {
+        plant_file = value();
+      } else if (a == "--seed") {
+        ex.seed = static_cast<std::uint64_t>(parseList(value(), a).at(0));
+      } else if (a == "--repeats") {
+        ex.repeats = static_cast<int>(parseList(value(), a).at(0));
+      } else if (a == "--levels") {
+        ex.levels = parseList(value(), a);
+      } else if (a == "--step") {
+        ex.step = parseList(value(), a).at(0);
+      } else if (a == "--robot") {
+        robot = value();
+      } else if (a == "--disable") {
+        disabled.push_back(value());
+      } else if (a == "--quiet") {
+        quiet = true;
+      } else {
+        throw std::invalid_argument("unknown option '" + a + "' (see --help)");
+      }
+    }
+    if (out.empty()) throw std::invalid_argument("--out FILE.bag is required");
+    sim::PlantConfig plant = sim::loadPlantConfig(plant_file);
+    for (const std::string& e : disabled) sim::disableEffect(plant, e);
+    control::ExcitationSchedule schedule(ex);
+
+    const double base = 1.0;  // s: ROS time of the run's start (0 means unset to ROS)
+    const std::string ns = "/" + robot + "/";
+    const Pose2D start{0.5 * (ex.area.x_min + ex.area.x_max), 0.5 * (ex.area.y_min + ex.area.y_max),
+                       0.0};
+    sim::SimRig rig(plant, ex.seed, start);
+    rosbag::Bag bag;
+    bag.open(out, rosbag::bagmode::Write);
+
+    Pose2D latest = start;
+    double next_step = 0.0;
+    const double eps = 1e-9;
+    std::size_t steps_written = 0;
+    while (!schedule.done() || rig.time() < next_step - eps) {
+      if (rig.time() >= next_step - eps) {
+        const double now = rig.time();
+        const control::ExcitationStep s = schedule.next(latest);
+        rig.sendCommand(now, s.pwm);
+        const ros::Time stamp(base + now);
+        MotorCommand cmd;
+        cmd.header.stamp = stamp;
+        cmd.left = static_cast<std::uint16_t>(s.pwm.left);
+        cmd.right = static_cast<std::uint16_t>(s.pwm.right);
+        bag.write(ns + "cmd", stamp, cmd);
+        prismbot::ExcitationStep step;
+        step.header.stamp = stamp;
+        step.index = s.index;
+        step.left = cmd.left;
+        step.right = cmd.right;
+        step.duration = ex.step;
+        step.usable = s.usable;
+        bag.write(ns + "excitation", stamp, step);
+        next_step = now + ex.step;
+        if (!quiet && ++steps_written % 20 == 0) progress(schedule, now);
+      }
+      for (const sim::MocapSample& f : rig.step()) {
+        latest = f.pose;
+        geometry_msgs::PoseStamped pose;
+        pose.header.stamp = ros::Time(base + f.stamp);
+        pose.header.frame_id = "world";
+        pose.pose.position.x = f.pose.x;
+        pose.pose.position.y = f.pose.y;
+        pose.pose.orientation.z = std::sin(0.5 * f.pose.yaw);
+        pose.pose.orientation.w = std::cos(0.5 * f.pose.yaw);
+        const ros::Time arrival(base + rig.time());
+        bag.write(ns + "pose", arrival, pose);
+        tf2_msgs::TFMessage tf;
+        tf.transforms.resize(1);
+        tf.transforms[0].header = pose.header;
+        tf.transforms[0].child_frame_id = robot + "/base_link";
+        tf.transforms[0].transform.translation.x = f.pose.x;
+        tf.transforms[0].transform.translation.y = f.pose.y;
+        tf.transforms[0].transform.rotation = pose.pose.orientation;
+        bag.write("/tf", arrival, tf);
+      }
+    }
+    // Leave the robot stopped, as the live collector does.
+    MotorCommand stop;
+    stop.header.stamp = ros::Time(base + rig.time());
+    bag.write(ns + "cmd", stop.header.stamp, stop);
+    bag.close();
+    if (!quiet) progress(schedule, rig.time()), std::cerr << "\n";
+    std::cout << "wrote " << out << ": " << schedule.totalUsableSteps() << " usable steps ("
+              << schedule.pairs() << " pairs x " << ex.repeats << "), " << schedule.returnSteps()
+              << " return steps, " << rig.time() << " s (" << rig.time() / 60.0
+              << " min) of robot time\n";
+  } catch (const std::exception& e) {
+    std::cerr << "prismbot_sim_collect: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,210 @@
+"""Turning recorded runs into control steps: read bags offline (no ROS master),
+align the asynchronous command and pose streams on the ROS clock, and measure
+each step's (dx, dy, dyaw) in the robot frame at the step's start.
+
+Times are the messages' header stamps: a command's is when it was sent, a
+pose's is when motion capture exposed it. A step starts at its command's stamp
+and lasts `dt`; the pose is interpolated at both ends (yaw by the shortest
+angle). Steps are dropped, and counted by reason, when a pose is missing at an
+end or the stream has a gap inside the step (occlusion), when the command
+changes inside the step, when the clock jumps, or when the collector marked the
+step as not for fitting (steering back from the edge)."""
+import collections
+import math
+
+import numpy as np
+
+
+class BagError(Exception):
+    """A bag that cannot be used, with the reason in words."""
+
+
+def wrap_angle(a):
+    """Wraps angles (rad) to [-pi, pi)."""
+    return (np.asarray(a) + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def quaternion_to_yaw(x, y, z, w):
+    """Yaw (rad, counter-clockwise about z) of a quaternion; arrays or scalars."""
+    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+Stream = collections.namedtuple("Stream", "t values")
+
+
+class RecordedRun:
+    """The streams of one or more bags, as arrays."""
+
+    def __init__(self, commands, poses, excitation, sources):
+        self.commands = commands      # t, (left, right)
+        self.poses = poses            # t, (x, y, yaw)
+        self.excitation = excitation  # t, (left, right, duration, usable) or None
+        self.sources = sources        # dicts: bag, command_topic, pose_topic
+
+
+def _resolve_topic(available, wanted, bag):
+    """Exact name, or the one topic that ends with /wanted."""
+    if wanted in available:
+        return wanted
+    matches = sorted(t for t in available if t.endswith("/" + wanted.lstrip("/")))
+    if len(matches) == 1:
+        return matches[0]
+    if len(matches) > 1:
+        raise BagError("%s: topic '%s' is ambiguous: %s; name one" % (bag, wanted, ", ".join(matches)))
+    return None
+
+
+def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="excitation"):
+    """Reads commands, poses and (if recorded) excitation steps from bags."""
+    import rosbag
+
+    cmd_t, cmd_v, pose_t, pose_v, ex_t, ex_v, sources = [], [], [], [], [], [], []
+    for path in paths:
+        try:
+            bag = rosbag.Bag(path, "r")
+        except rosbag.ROSBagUnindexedException:
+            raise BagError("%s: the bag is not indexed (recording was cut off?); "
+                           "run 'rosbag reindex %s' first" % (path, path))
+        except (rosbag.ROSBagException, OSError, ValueError) as e:
+            raise BagError("%s: cannot read the bag (truncated or not a bag?): %s" % (path, e))
+        with bag:
+            info = bag.get_type_and_topic_info().topics
+            available = sorted(info)
+            cmd = _resolve_topic(available, command_topic, path)
+            pose = _resolve_topic(available, pose_topic, path)
+            if cmd is None or pose is None:
+                missing = [t for t, r in ((command_topic, cmd), (pose_topic, pose)) if r is None]
+                raise BagError("%s: no topic %s; the bag has: %s" % (
+                    path, " or ".join("'%s'" % m for m in missing),
+                    ", ".join("%s (%s)" % (t, info[t].msg_type) for t in available) or "no topics"))
+            ex = _resolve_topic(available, excitation_topic, path) if excitation_topic else None
+            topics = [cmd, pose] + ([ex] if ex else [])
+            try:
+                for topic, msg, t in bag.read_messages(topics=topics):
+                    stamp = msg.header.stamp.to_sec() or t.to_sec()
+                    if topic == cmd:
+                        cmd_t.append(stamp)
+                        cmd_v.append((msg.left, msg.right))
+                    elif topic == pose:
+                        q = msg.pose.orientation
+                        pose_t.append(stamp)
+                        pose_v.append((msg.pose.position.x, msg.pose.position.y,
+                                       float(quaternion_to_yaw(q.x, q.y, q.z, q.w))))
+                    else:
+                        ex_t.append(stamp)
+                        ex_v.append((msg.left, msg.right, msg.duration, msg.usable))
+            except rosbag.ROSBagException as e:
+                raise BagError("%s: the bag is damaged: %s" % (path, e))
+            sources.append({"bag": path, "command_topic": cmd, "pose_topic": pose,
+                            "excitation_topic": ex})
+    if not cmd_t or not pose_t:
+        raise BagError("%s: no %s messages" % (", ".join(paths), "command" if not cmd_t else "pose"))
+    excitation = Stream(np.array(ex_t), np.array(ex_v, dtype=float)) if ex_t else None
+    return RecordedRun(Stream(np.array(cmd_t), np.array(cmd_v, dtype=float)),
+                       Stream(np.array(pose_t), np.array(pose_v, dtype=float)), excitation, sources)
+
+
+Steps = collections.namedtuple("Steps", "t0 left right delta world_delta yaw0")
+
+
+class StepExtractor:
+    """Finds the control steps of a run and measures them.
+
+    dt: s per step; max_gap: s of pose stream that may be missing inside a step
+    or around its ends; jump: a pose stamp going back, or forward by more than
+    this many s, is a clock jump."""
+
+    REASONS = ("not for fitting", "command change inside the step", "missing pose at an end",
+               "occluded inside the step", "time jump")
+
+    def __init__(self, dt, max_gap=0.05, jump=1.0, tolerance=0.02):
+        if not dt > 0:
+            raise ValueError("dt must be positive, got %r" % (dt,))
+        self.dt = dt
+        self.max_gap = max_gap
+        self.jump = jump
+        self.tolerance = tolerance * dt  # slack on step boundaries for timer jitter
+        self.dropped = collections.Counter()
+
+    def candidate_steps(self, run):
+        """(start, left, right, usable) of each step the commands define."""
+        if run.excitation is not None:
+            ex = run.excitation
+            return [(t, v[0], v[1], bool(v[3])) for t, v in zip(ex.t, ex.values)]
+        # No collector: every run of a constant command is cut into steps of dt.
+        order = np.argsort(run.commands.t, kind="stable")
+        t, v = run.commands.t[order], run.commands.values[order]
+        steps = []
+        i = 0
+        while i < len(t):
+            j = i
+            while j + 1 < len(t) and (v[j + 1] == v[i]).all():
+                j += 1
+            end = t[j + 1] if j + 1 < len(t) else t[j]
+            k = 0
+            while t[i] + (k + 1) * self.dt <= end + self.tolerance:
+                steps.append((t[i] + k * self.dt, v[i][0], v[i][1], True))
+                k += 1
+            if k == 0 and j + 1 < len(t):
+                self.dropped["command change inside the step"] += 1
+            i = j + 1
+        return steps
+
+    def extract(self, run):
+        pt, pv = run.poses.t, run.poses.values
+        # Clock jumps, in recording order: split there and never interpolate across.
+        d = np.diff(pt)
+        jumps = np.concatenate(([0], np.nonzero((d < 0) | (d > self.jump))[0] + 1, [len(pt)]))
+        segments = [(pt[a:b], pv[a:b]) for a, b in zip(jumps[:-1], jumps[1:]) if b - a > 1]
+        ct = np.sort(run.commands.t)
+        cv = run.commands.values[np.argsort(run.commands.t, kind="stable")]
+        out = {k: [] for k in Steps._fields}
+        for t0, left, right, usable in self.candidate_steps(run):
+            t1 = t0 + self.dt
+            if not usable:
+                self.dropped["not for fitting"] += 1
+                continue
+            # Another command inside (t0, t1) that differs from this step's.
+            inside = (ct > t0 + self.tolerance) & (ct < t1 - self.tolerance)
+            if inside.any() and (cv[inside] != (left, right)).any():
+                self.dropped["command change inside the step"] += 1
+                continue
+            seg = next(((st, sv) for st, sv in segments if st[0] <= t0 and t1 <= st[-1]), None)
+            if seg is None:
+                inside_any = any(st[0] <= t0 <= st[-1] or st[0] <= t1 <= st[-1] for st, _ in segments)
+                self.dropped["time jump" if inside_any and len(segments) > 1
+                             else "missing pose at an end"] += 1
+                continue
+            st, sv = seg
+            a, b = np.searchsorted(st, t0), np.searchsorted(st, t1)
+            if (st[a] - t0 > self.max_gap or (a > 0 and t0 - st[a - 1] > self.max_gap) or
+                    (b < len(st) and st[b] - t1 > self.max_gap) or t1 - st[b - 1] > self.max_gap):
+                self.dropped["missing pose at an end"] += 1
+                continue
+            if b - a > 1 and np.diff(st[a:b]).max() > self.max_gap:
+                self.dropped["occluded inside the step"] += 1
+                continue
+            p0, p1 = self._interpolate(st, sv, t0), self._interpolate(st, sv, t1)
+            world = p1[:2] - p0[:2]
+            c, s = math.cos(p0[2]), math.sin(p0[2])
+            dyaw = float(wrap_angle(p1[2] - p0[2]))
+            out["t0"].append(t0)
+            out["left"].append(left)
+            out["right"].append(right)
+            out["delta"].append((c * world[0] + s * world[1], -s * world[0] + c * world[1], dyaw))
+            out["world_delta"].append((world[0], world[1], dyaw))
+            out["yaw0"].append(p0[2])
+        return Steps(*(np.array(out[k], dtype=float).reshape((-1, 3) if "delta" in k else (-1,))
+                       for k in Steps._fields))
+
+    @staticmethod
+    def _interpolate(t, v, at):
+        i = int(np.clip(np.searchsorted(t, at), 1, len(t) - 1))
+        f = (at - t[i - 1]) / (t[i] - t[i - 1]) if t[i] > t[i - 1] else 0.0
+        x = v[i - 1, 0] + f * (v[i, 0] - v[i - 1, 0])
+        y = v[i - 1, 1] + f * (v[i, 1] - v[i - 1, 1])
+        yaw = float(wrap_angle(v[i - 1, 2] + f * wrap_angle(v[i, 2] - v[i - 1, 2])))
+        return np.array([x, y, yaw])
+
+    def report(self):
+        return ", ".join("%d %s" % (self.dropped[r], r) for r in self.REASONS if self.dropped[r])

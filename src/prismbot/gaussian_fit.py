@@ -1,0 +1,70 @@
+"""The Gaussian table: per PWM pair, mean and standard deviation of one step's
+(dx, dy, dyaw) in the robot frame, by the method of moments (thesis 4.4.1)."""
+import collections
+import csv
+import os
+
+import numpy as np
+
+from prismbot.model_file import new_model
+
+Cell = collections.namedtuple("Cell", "left right n mean std")
+
+
+def fit_gaussian_table(steps, min_samples=5):
+    """Returns (cells, too_few): fitted cells, and the (left, right, n) pairs left out."""
+    cells, too_few = [], []
+    pairs = sorted(set(zip(steps.left.tolist(), steps.right.tolist())))
+    for left, right in pairs:
+        d = steps.delta[(steps.left == left) & (steps.right == right)]
+        if len(d) < min_samples:
+            too_few.append((left, right, len(d)))
+            continue
+        # dyaw is already wrapped per step; steps never turn near pi, so plain moments hold.
+        cells.append(Cell(left, right, len(d), d.mean(axis=0), d.std(axis=0)))
+    return cells, too_few
+
+
+def table_model(cells, dt, sources):
+    levels = sorted(set(c.left for c in cells) | set(c.right for c in cells))
+    model = new_model("gaussian_table", dt, sources, sum(c.n for c in cells))
+    model["pwm_levels"] = [int(v) for v in levels]
+    model["cells"] = [{"left": int(c.left), "right": int(c.right), "n": int(c.n),
+                       "mean": [float(v) for v in c.mean], "std": [float(v) for v in c.std]}
+                      for c in cells]
+    return model
+
+
+def read_thesis_table(path):
+    """Table 5.1 as {(left, right): (mean, std)} in SI units (the CSV is in mm)."""
+    table = {}
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            mm = np.array([1e-3, 1e-3, 1.0])
+            mean = np.array([float(row[k]) for k in ("dx_mean_mm", "dy_mean_mm", "dyaw_mean_rad")])
+            std = np.array([float(row[k]) for k in ("dx_std_mm", "dy_std_mm", "dyaw_std_rad")])
+            table[(int(row["left_pwm"]), int(row["right_pwm"]))] = (mean * mm, std * mm)
+    return table
+
+
+def default_thesis_table():
+    here = os.path.dirname(os.path.realpath(__file__))
+    path = os.path.join(here, "..", "..", "..", "shared", "data", "prism_bot_gaussian_table_5_1.csv")
+    return path if os.path.exists(path) else None
+
+
+def format_table(cells, reference=None):
+    """The fit in the thesis' units (mm, rad), beside Table 5.1 when given."""
+    lines = ["left   right    n |   dx mean    std |   dy mean    std | dyaw mean    std"
+             + ("  || Table 5.1: dx mean  std  dy mean  std  dyaw mean  std" if reference else "")]
+    for c in cells:
+        m, s = c.mean * [1e3, 1e3, 1], c.std * [1e3, 1e3, 1]
+        line = "%5d %6d %4d | %9.3f %6.3f | %9.3f %6.3f | %9.3f %6.3f" % (
+            c.left, c.right, c.n, m[0], s[0], m[1], s[1], m[2], s[2])
+        if reference and (int(c.left), int(c.right)) in reference:
+            rm, rs = reference[(int(c.left), int(c.right))]
+            rm, rs = rm * [1e3, 1e3, 1], rs * [1e3, 1e3, 1]
+            line += "  || %16.3f %5.3f %8.3f %5.3f %10.3f %5.3f" % (
+                rm[0], rs[0], rm[1], rs[1], rm[2], rs[2])
+        lines.append(line)
+    return "\n".join(lines)
