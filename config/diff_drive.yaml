@@ -6,18 +6,18 @@
 # steering error e = -scale_factor * cross_track - heading_error (rad, + = left)
 # left = pwm_nominal - gain * e, right = pwm_nominal + gain * e, clamped.
 diff_drive:
-  pwm_nominal: 20000  # PWM of both motors on the path
+  pwm_nominal: 22000  # PWM of both motors on the path
   gain: 224000  # PWM per rad of steering error
   scale_factor: 76.5  # rad of steering per m of cross-track error
   pwm_min: 0  # clamp, PWM
   pwm_max: 30000  # clamp, PWM (the learned range ends at 30000)
 # best gains for each nominal PWM on the tuning seeds (the error-speed front):
 # pwm_nominal, gain, scale_factor, rms_cross_track_mm, rms_heading_rad, speed_mm_s
-#   16000, 96000, 76.5, 1.34019, 0.083963, 12.1367
-#   18000, 224000, 76.5, 1.36106, 0.0859682, 18.5742
-#   20000, 224000, 76.5, 1.50517, 0.0896084, 20.9632
-#   22000, 192000, 60, 1.61992, 0.0841849, 23.4867
-#   24000, 160000, 84, 1.71567, 0.10171, 24.7497
-#   26000, 224000, 84, 1.68149, 0.100323, 25.1613
-#   28000, 192000, 72, 1.75807, 0.0939956, 27.1397
-#   30000, 224000, 72, 1.92818, 0.095814, 27.3947
+#   16000, 136000, 94.5, 1.09052, 0.0898818, 10.678
+#   18000, 224000, 76.5, 1.28298, 0.0849892, 16.0957
+#   20000, 192000, 63, 1.59597, 0.0859383, 19.5498
+#   22000, 224000, 76.5, 1.55339, 0.0916295, 22.2832
+#   24000, 192000, 60, 1.64187, 0.0860039, 25.0829
+#   26000, 192000, 60, 1.61457, 0.0855057, 26.9189
+#   28000, 224000, 72, 1.74467, 0.0936954, 27.4407
+#   30000, 224000, 84, 1.85894, 0.102494, 27.3684

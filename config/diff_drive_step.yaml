@@ -7,17 +7,17 @@
 # left = pwm_nominal - gain * e, right = pwm_nominal + gain * e, clamped.
 diff_drive:
   pwm_nominal: 22000  # PWM of both motors on the path
-  gain: 56000  # PWM per rad of steering error
-  scale_factor: 48  # rad of steering per m of cross-track error
+  gain: 112000  # PWM per rad of steering error
+  scale_factor: 40  # rad of steering per m of cross-track error
   pwm_min: 0  # clamp, PWM
   pwm_max: 30000  # clamp, PWM (the learned range ends at 30000)
 # best gains for each nominal PWM on the tuning seeds (the error-speed front):
 # pwm_nominal, gain, scale_factor, rms_cross_track_mm, rms_heading_rad, speed_mm_s
-#   16000, 56000, 51, 1.69824, 0.0812105, 9.64832
-#   18000, 68000, 48, 2.1865, 0.0972209, 14.512
-#   20000, 68000, 48, 2.71028, 0.112575, 18.7806
-#   22000, 56000, 48, 3.29095, 0.124419, 21.8162
-#   24000, 112000, 35, 3.29588, 0.110433, 23.265
-#   26000, 224000, 48, 3.33458, 0.156249, 21.1216
-#   28000, 224000, 30, 3.87368, 0.119551, 22.9408
-#   30000, 136000, 40, 3.90505, 0.124926, 25.7665
+#   16000, 56000, 63, 1.46808, 0.0856266, 9.55392
+#   18000, 56000, 56, 1.98968, 0.0959283, 14.0212
+#   20000, 80000, 40, 2.48383, 0.094666, 18.7168
+#   22000, 112000, 40, 2.86236, 0.109863, 21.578
+#   24000, 160000, 40, 3.19092, 0.12274, 22.1838
+#   26000, 136000, 30, 3.42156, 0.100024, 24.8761
+#   28000, 136000, 40, 3.15284, 0.113001, 25.6265
+#   30000, 192000, 40, 3.58796, 0.123013, 25.0364

@@ -126,8 +126,16 @@ class StepExtractor:
         self.tolerance = tolerance * dt  # slack on step boundaries for timer jitter
         self.dropped = collections.Counter()
 
-    def candidate_steps(self, run):
+    def _segments(self, run):
+        """The pose stream split at clock jumps, in recording order."""
+        pt, pv = run.poses.t, run.poses.values
+        d = np.diff(pt)
+        cuts = np.concatenate(([0], np.nonzero((d < 0) | (d > self.jump))[0] + 1, [len(pt)]))
+        return [(pt[a:b], pv[a:b]) for a, b in zip(cuts[:-1], cuts[1:]) if b - a > 1]
+
+    def candidate_steps(self, run, segments=None):
         """(start, left, right, usable) of each step the commands define."""
+        segments = segments if segments is not None else self._segments(run)
         if run.excitation is not None:
             ex = run.excitation
             return [(t, v[0], v[1], bool(v[3])) for t, v in zip(ex.t, ex.values)]
@@ -140,7 +148,12 @@ class StepExtractor:
             j = i
             while j + 1 < len(t) and (v[j + 1] == v[i]).all():
                 j += 1
-            end = t[j + 1] if j + 1 < len(t) else t[j]
+            # The last command holds until the recording ends; none holds across a clock jump.
+            end = t[j + 1] if j + 1 < len(t) else max(t[j], run.poses.t.max())
+            seg_end = next((st[-1] for st, _ in segments if st[0] <= t[i] <= st[-1]), None)
+            if seg_end is not None and seg_end + self.max_gap < end and len(segments) > 1:
+                end = seg_end
+                self.dropped["time jump"] += 1
             k = 0
             while t[i] + (k + 1) * self.dt <= end + self.tolerance:
                 steps.append((t[i] + k * self.dt, v[i][0], v[i][1], True))
@@ -151,15 +164,12 @@ class StepExtractor:
         return steps
 
     def extract(self, run):
-        pt, pv = run.poses.t, run.poses.values
-        # Clock jumps, in recording order: split there and never interpolate across.
-        d = np.diff(pt)
-        jumps = np.concatenate(([0], np.nonzero((d < 0) | (d > self.jump))[0] + 1, [len(pt)]))
-        segments = [(pt[a:b], pv[a:b]) for a, b in zip(jumps[:-1], jumps[1:]) if b - a > 1]
+        # Clock jumps: split the poses there and never interpolate across.
+        segments = self._segments(run)
         ct = np.sort(run.commands.t)
         cv = run.commands.values[np.argsort(run.commands.t, kind="stable")]
         out = {k: [] for k in Steps._fields}
-        for t0, left, right, usable in self.candidate_steps(run):
+        for t0, left, right, usable in self.candidate_steps(run, segments):
             t1 = t0 + self.dt
             if not usable:
                 self.dropped["not for fitting"] += 1

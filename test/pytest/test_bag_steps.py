@@ -1,0 +1,113 @@
+"""Bag processing: alignment, the robot frame, angle wrap, and what gets dropped."""
+import math
+import os
+
+import numpy as np
+import pytest
+import rosbag
+
+from bag_fixtures import write_bag
+from prismbot.bag_steps import BagError, StepExtractor, quaternion_to_yaw, read_bags, wrap_angle
+
+# A robot turning at a constant body twist: vx 20 mm/s, vy 4 mm/s, wz 0.5 rad/s, from yaw 3.0,
+# so its yaw crosses +-pi. Its exact pose at any time, by the SE(2) exponential:
+VX, VY, WZ, YAW0 = 0.02, 0.004, 0.5, 3.0
+
+
+def arc(t):
+    s = t - 1.0
+    th = WZ * s
+    # displacement in the start frame of holding (VX, VY, WZ) for s seconds
+    dx = (math.sin(th) * VX - (1 - math.cos(th)) * VY) / WZ
+    dy = ((1 - math.cos(th)) * VX + math.sin(th) * VY) / WZ
+    c, si = math.cos(YAW0), math.sin(YAW0)
+    return (0.1 + c * dx - si * dy, 0.2 + si * dx + c * dy, float(wrap_angle(YAW0 + th)))
+
+
+def expected_step(dt):
+    th = WZ * dt
+    return np.array([(math.sin(th) * VX - (1 - math.cos(th)) * VY) / WZ,
+                     ((1 - math.cos(th)) * VX + math.sin(th) * VY) / WZ, th])
+
+
+def test_wrap_and_quaternion():
+    assert wrap_angle(math.pi) == pytest.approx(-math.pi)
+    assert wrap_angle(-math.pi - 0.1) == pytest.approx(math.pi - 0.1)
+    yaw = 2.5
+    assert quaternion_to_yaw(0, 0, math.sin(yaw / 2), math.cos(yaw / 2)) == pytest.approx(yaw)
+
+
+def test_steps_in_the_robot_frame_across_the_yaw_wrap(tmp_path):
+    bag = str(tmp_path / "arc.bag")
+    write_bag(bag, [(1.0, 20000, 30000)], arc, 10.0)
+    steps = StepExtractor(0.5).extract(read_bags([bag]))
+    # One held command, cut into 0.5 s steps; each the same in the robot frame.
+    assert len(steps.t0) == 20
+    for d in steps.delta:
+        np.testing.assert_allclose(d, expected_step(0.5), atol=2e-6)
+    assert set(steps.left) == {20000} and set(steps.right) == {30000}
+
+
+def test_interpolates_between_poses(tmp_path):
+    bag = str(tmp_path / "coarse.bag")
+    # Commands off the pose grid: poses at 100 Hz from 1 s to 4 s, steps from 1.0037 s.
+    write_bag(bag, [(1.0037, 10000, 10000)], arc, 3.0)
+    steps = StepExtractor(0.5).extract(read_bags([bag]))
+    assert len(steps.t0) == 5
+    np.testing.assert_allclose(steps.delta[0], expected_step(0.5), atol=5e-6)
+
+
+def test_drops_are_counted_by_reason(tmp_path):
+    bag = str(tmp_path / "faults.bag")
+    commands = [(1.0, 20000, 20000), (3.0, 30000, 0), (3.7, 0, 30000), (6.0, 0, 0)]
+    # Poses 1.0-7.0 s. 1.0-3.0: 4 steps; an occlusion inside one (1.62-1.80 s), and a gap
+    # (2.44-2.56 s) at the end of one and the start of the next;
+    # 3.0-3.7: one step and a cut-off remainder;
+    # 3.7: 3 steps, then the clock jumps 100 s ahead at 5.45 s, cutting the run;
+    # 6.0 (106.0 on the new clock): 2 steps to the end of the recording.
+    write_bag(bag, commands, arc, 6.0, gaps=[(1.62, 1.80), (2.44, 2.56)], jump_at=5.45)
+    ex = StepExtractor(0.5)
+    steps = ex.extract(read_bags([bag]))
+    assert ex.dropped["occluded inside the step"] == 1
+    assert ex.dropped["missing pose at an end"] == 2
+    assert ex.dropped["time jump"] == 1
+    assert len(steps.t0) == 1 + 1 + 3 + 2
+    for d in steps.delta:  # every step kept is a true 0.5 s step
+        np.testing.assert_allclose(d, expected_step(0.5), atol=2e-6)
+
+
+def test_excitation_marks_steps_and_command_changes_inside(tmp_path):
+    bag = str(tmp_path / "excitation.bag")
+    excitation = [(1.0, 20000, 20000, True), (1.5, 0, 30000, False), (2.0, 30000, 30000, True)]
+    commands = [(1.0, 20000, 20000), (1.5, 0, 30000), (2.0, 30000, 30000), (2.2, 0, 0)]
+    write_bag(bag, commands, arc, 3.0, excitation=excitation)
+    ex = StepExtractor(0.5)
+    steps = ex.extract(read_bags([bag]))
+    assert ex.dropped["not for fitting"] == 1
+    assert ex.dropped["command change inside the step"] == 1  # 2.2 s inside the step from 2.0
+    assert steps.left.tolist() == [20000]
+
+
+def test_bag_without_the_topics_names_what_it_has(tmp_path):
+    bag = str(tmp_path / "other.bag")
+    write_bag(bag, [(1.0, 1, 1)], arc, 1.0, ns="/elsewhere/")
+    with pytest.raises(BagError) as e:
+        read_bags([bag], command_topic="/prismbot/cmd")
+    assert "/elsewhere/cmd" in str(e.value) and "/elsewhere/pose" in str(e.value)
+    assert "prismbot/MotorCommand" in str(e.value)
+
+
+def test_truncated_and_unindexed_bags_say_so(tmp_path):
+    good = str(tmp_path / "good.bag")
+    write_bag(good, [(1.0, 20000, 20000)], arc, 5.0)
+    data = open(good, "rb").read()
+    cut = str(tmp_path / "cut.bag")
+    with open(cut, "wb") as f:
+        f.write(data[:len(data) // 2])
+    with pytest.raises(BagError, match="cut.bag.*(not indexed|truncated|damaged)"):
+        read_bags([cut])
+    garbage = str(tmp_path / "garbage.bag")
+    with open(garbage, "wb") as f:
+        f.write(b"not a bag at all")
+    with pytest.raises(BagError, match="garbage.bag"):
+        read_bags([garbage])

@@ -1,0 +1,104 @@
+"""The Gaussian table and the network on steps of known distribution, and the
+model file (atomic, no NaN, pairs with too few samples left out)."""
+import collections
+import os
+
+import numpy as np
+import pytest
+import yaml
+
+from prismbot import model_file
+from prismbot.bag_steps import Steps
+from prismbot.gaussian_fit import fit_gaussian_table, table_model
+from prismbot.mlp_fit import MlpSettings, evaluate_layers, fit_mlp, mlp_model
+
+SOURCES = [{"bag": "test.bag", "command_topic": "/prismbot/cmd", "pose_topic": "/prismbot/pose"}]
+
+
+def synthetic_steps(truth, n, seed=1, noise=(3e-4, 2e-4, 0.01)):
+    """truth(left, right) -> mean (dx, dy, dyaw); n steps per pair of the 4 x 4 grid."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for left in (0, 10000, 20000, 30000):
+        for right in (0, 10000, 20000, 30000):
+            for _ in range(n):
+                rows.append((left, right, *(np.array(truth(left, right)) + rng.normal(0, noise))))
+    a = np.array(rows, dtype=float)
+    return Steps(np.arange(len(a)) * 0.5, a[:, 0], a[:, 1], a[:, 2:5], a[:, 2:5], np.zeros(len(a)))
+
+
+def smooth_truth(l, r):
+    l, r = l * 1e-4, r * 1e-4
+    return (0.004 * (l + r) + 0.0005 * l * r, 0.0008 * (r - l), 0.08 * (r - l))
+
+
+def test_gaussian_table_is_the_method_of_moments():
+    steps = synthetic_steps(smooth_truth, 40)
+    cells, too_few = fit_gaussian_table(steps)
+    assert too_few == [] and len(cells) == 16
+    for c in cells:
+        d = steps.delta[(steps.left == c.left) & (steps.right == c.right)]
+        np.testing.assert_allclose(c.mean, [np.mean(d[:, k]) for k in range(3)], rtol=1e-12)
+        np.testing.assert_allclose(c.std, [np.sqrt(np.mean((d[:, k] - d[:, k].mean()) ** 2))
+                                           for k in range(3)], rtol=1e-12)
+        assert c.n == 40
+
+
+def test_pairs_with_too_few_samples_are_left_out_not_nan(tmp_path):
+    steps = synthetic_steps(smooth_truth, 6)
+    keep = ~((steps.left == 30000) & (steps.right == 0) & (np.arange(len(steps.left)) % 6 > 1))
+    steps = Steps(*(f[keep] for f in steps))
+    cells, too_few = fit_gaussian_table(steps, min_samples=5)
+    assert too_few == [(30000, 0, 2)]
+    path = str(tmp_path / "table.yaml")
+    model_file.write_model(path, table_model(cells, 0.5, SOURCES))
+    text = open(path).read()
+    assert "nan" not in text.lower()
+    model = model_file.read_model(path)
+    assert len(model["cells"]) == 15
+    assert model["format"] == "prismbot-model/1" and model["kind"] == "gaussian_table"
+    assert model["pwm_levels"] == [0, 10000, 20000, 30000]
+
+
+def test_non_finite_values_are_refused(tmp_path):
+    model = table_model(fit_gaussian_table(synthetic_steps(smooth_truth, 5))[0], 0.5, SOURCES)
+    model["cells"][3]["std"][1] = float("nan")
+    with pytest.raises(ValueError, match=r"cells\[3\]\.std\[1\]"):
+        model_file.write_model(str(tmp_path / "bad.yaml"), model)
+
+
+def test_model_file_is_written_atomically(tmp_path, monkeypatch):
+    path = str(tmp_path / "model.yaml")
+    model = table_model(fit_gaussian_table(synthetic_steps(smooth_truth, 5))[0], 0.5, SOURCES)
+    model_file.write_model(path, model)
+    before = open(path).read()
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt  # Ctrl-C in the middle of writing
+    monkeypatch.setattr(os, "fsync", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        model_file.write_model(path, dict(model, dt=0.25))
+    assert open(path).read() == before
+    assert os.listdir(str(tmp_path)) == ["model.yaml"]
+
+
+def test_network_learns_the_function_and_its_file_evaluates(tmp_path):
+    steps = synthetic_steps(smooth_truth, 30)
+    settings = MlpSettings(hidden=(32, 32), epochs=5000, seed=3)
+    fit = fit_mlp(steps, settings, progress=False)
+    # As good as the table at the measured pairs (the table is the best per-pair mean).
+    assert (fit.validation_rms <= 1.05 * fit.table_validation_rms).all(), (
+        fit.validation_rms, fit.table_validation_rms)
+    path = str(tmp_path / "mlp.yaml")
+    model_file.write_model(path, mlp_model(fit, 0.5, SOURCES, len(steps.t0), settings))
+    model = model_file.read_model(path)
+    assert [l["activation"] for l in model["layers"]] == ["tanh", "tanh", "linear"]
+    assert np.array(model["layers"][0]["weights"]).shape == (32, 2)   # rows: output units
+    assert np.array(model["layers"][-1]["weights"]).shape == (3, 32)
+    # The file alone, evaluated by hand, reproduces the true function between the grid too.
+    x = np.array([[15000, 15000], [5000, 25000]], dtype=float)
+    pred = evaluate_layers(model["layers"], x * model["input_scale"])
+    truth = np.array([smooth_truth(*p) for p in x])
+    np.testing.assert_allclose(pred[:, :2], truth[:, :2], atol=1e-3)
+    np.testing.assert_allclose(pred[:, 2], truth[:, 2], atol=0.03)
+    assert len(model["residual_std"]) == 3 and min(model["residual_std"]) > 0
