@@ -82,39 +82,49 @@ target_link_libraries(prismbot_controller_nodelet prismbot_control_core prismbot
   ${catkin_LIBRARIES})
 add_dependencies(prismbot_controller_nodelet ${PROJECT_NAME}_generate_messages_cpp)
 
+add_library(prismbot_collector_nodelet src/control/collector_nodelet.cpp)
+target_link_libraries(prismbot_collector_nodelet prismbot_control_core prismbot_ros_util
+  ${catkin_LIBRARIES})
+add_dependencies(prismbot_collector_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(collector_node src/nodes/nodelet_shim.cpp)
+target_compile_definitions(collector_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Collector"
+  PRISMBOT_NODE_NAME="collector")
 add_executable(sim_bot_node src/nodes/nodelet_shim.cpp)
 target_compile_definitions(sim_bot_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/SimBot"
   PRISMBOT_NODE_NAME="sim_bot")
 add_executable(controller_node src/nodes/nodelet_shim.cpp)
 target_compile_definitions(controller_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Controller"
   PRISMBOT_NODE_NAME="controller")
-foreach(node sim_bot_node controller_node)
+foreach(node collector_node controller_node sim_bot_node)
   target_link_libraries(${node} ${catkin_LIBRARIES})
 endforeach()
 foreach(target prismbot_ros_util prismbot_sim_nodelet prismbot_controller_nodelet sim_bot_node
-    controller_node)
+    controller_node prismbot_collector_nodelet collector_node)
   target_include_directories(${target} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 endforeach()
 
 foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_eval_core
     prismbot_eval prismbot_tune_diff_drive prismbot_sim_collect prismbot_ros_util prismbot_sim_nodelet
-    prismbot_controller_nodelet sim_bot_node controller_node)
+    prismbot_controller_nodelet sim_bot_node controller_node prismbot_collector_nodelet
+    collector_node)
   target_compile_options(${target} PRIVATE ${PRISMBOT_WARNINGS})
 endforeach()
 
 
-install(TARGETS prismbot_common prismbot_control_core prismbot_controller_nodelet
+install(TARGETS prismbot_collector_nodelet prismbot_common prismbot_control_core
+  prismbot_controller_nodelet
   prismbot_eval_core prismbot_ros_util prismbot_sim_core prismbot_sim_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS controller_node prismbot_eval prismbot_sim_collect prismbot_tune_diff_drive
+install(TARGETS collector_node controller_node prismbot_eval prismbot_sim_collect prismbot_tune_diff_drive
   sim_bot_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/tracking_monitor
+catkin_install_python(PROGRAMS scripts/fit_models scripts/tracking_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests -------------------------------------------------------------------
@@ -149,4 +159,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/bad_parameter.test)
   add_rostest(test/rostest/rviz_loads.test)
   add_rostest(test/rostest/shutdown_stops.test)
+  add_rostest(test/rostest/collect_run.test)
 endif()

@@ -1,18 +1,29 @@
-<library path="lib/libprismbot_sim_nodelet">
-  <class name="prismbot/SimBot" type="prismbot::sim::SimBotNodelet"
-         base_class_type="nodelet::Nodelet">
-    <description>
-      Simulated Prism bot: takes cmd, publishes pose and TF like motion
-      capture would, and drives /clock (sim time).
-    </description>
-  </class>
-</library>
-<library path="lib/libprismbot_controller_nodelet">
-  <class name="prismbot/Controller" type="prismbot::control::ControllerNodelet"
-         base_class_type="nodelet::Nodelet">
-    <description>
-      Path-following controller: takes pose, publishes cmd, tracking,
-      reference_path and trail. Strategy chosen by parameter.
-    </description>
-  </class>
-</library>
+<class_libraries>
+  <library path="lib/libprismbot_sim_nodelet">
+    <class name="prismbot/SimBot" type="prismbot::sim::SimBotNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>
+        Simulated Prism bot: takes cmd, publishes pose and TF like motion
+        capture would, and drives /clock (sim time).
+      </description>
+    </class>
+  </library>
+  <library path="lib/libprismbot_controller_nodelet">
+    <class name="prismbot/Controller" type="prismbot::control::ControllerNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>
+        Path-following controller: takes pose, publishes cmd, tracking,
+        reference_path and trail. Strategy chosen by parameter.
+      </description>
+    </class>
+  </library>
+  <library path="lib/libprismbot_collector_nodelet">
+    <class name="prismbot/Collector" type="prismbot::control::CollectorNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>
+        System-identification collector: every PWM pair of a grid held for one
+        step in a shuffled order, keeping the robot inside the tracked area.
+      </description>
+    </class>
+  </library>
+</class_libraries>

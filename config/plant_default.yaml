@@ -43,7 +43,7 @@ noise:
 spin_up:
   enabled: true
   tau: 0.05       # s, speeding up
-  tau_down: 0.12  # s, slowing down
+  tau_down: 0.08  # s, slowing down
 
 # Command latency (host -> radio -> firmware) and motion-capture latency
 # (exposure -> pose on the host; poses stay stamped with the exposure time).

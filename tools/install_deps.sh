@@ -24,7 +24,7 @@ PACKAGES=(
   # C++ libraries
   libeigen3-dev libyaml-cpp-dev libgtest-dev libusb-1.0-0-dev
   # Python libraries (Debian's, so /usr/bin/python3 sees rospy and numpy alike)
-  python3-numpy python3-yaml python3-pytest python3-matplotlib python3-sklearn
+  python3-numpy python3-yaml python3-pytest python3-matplotlib python3-sklearn python3-tk
   # rviz and headless display for tests and screenshots
   rviz xvfb xauth imagemagick
   # USB emulation for the radio tests

@@ -117,7 +117,7 @@ class StepExtractor:
     REASONS = ("not for fitting", "command change inside the step", "missing pose at an end",
                "occluded inside the step", "time jump")
 
-    def __init__(self, dt, max_gap=0.05, jump=1.0, tolerance=0.02):
+    def __init__(self, dt, max_gap=0.05, jump=1.0, tolerance=0.05):
         if not dt > 0:
             raise ValueError("dt must be positive, got %r" % (dt,))
         self.dt = dt

@@ -6,8 +6,8 @@ import numpy as np
 
 from prismbot import fit_plots
 from prismbot.bag_steps import StepExtractor, read_bags
-from prismbot.gaussian_fit import (default_thesis_table, fit_gaussian_table, format_table,
-                                   read_thesis_table, table_model)
+from prismbot.gaussian_fit import (compare_to_reference, default_thesis_table, fit_gaussian_table,
+                                   format_table, read_thesis_table, table_model)
 from prismbot.mlp_fit import MlpSettings, fit_mlp, mlp_model
 from prismbot.model_file import write_model
 
@@ -64,6 +64,8 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
     ref = read_thesis_table(reference) if reference else None
     report += ["", "Gaussian table (mm, rad per step, robot frame)" +
                (" beside thesis Table 5.1" if ref else ""), format_table(cells, ref)]
+    if ref:
+        report.append(compare_to_reference(cells, ref))
 
     settings = mlp_settings or MlpSettings()
     fit = fit_mlp(steps, settings)

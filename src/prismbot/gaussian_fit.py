@@ -68,3 +68,22 @@ def format_table(cells, reference=None):
                 rm[0], rs[0], rm[1], rs[1], rm[2], rs[2])
         lines.append(line)
     return "\n".join(lines)
+
+
+def compare_to_reference(cells, reference):
+    """How far a fit is from a reference table: the largest mean difference per
+    axis (SI, and in standard errors of the fit) and the range of spread ratios."""
+    worst, worst_se, ratios = np.zeros(3), np.zeros(3), []
+    for c in cells:
+        key = (int(c.left), int(c.right))
+        if key not in reference:
+            continue
+        mean, std = reference[key]
+        diff = np.abs(c.mean - mean)
+        worst = np.maximum(worst, diff)
+        worst_se = np.maximum(worst_se, diff / np.maximum(std / np.sqrt(c.n), 1e-12))
+        ratios.append(c.std / np.maximum(std, 1e-12))
+    ratios = np.array(ratios)
+    return ("largest mean difference from the reference: dx %.3f mm, dy %.3f mm, dyaw %.3f rad "
+            "(%.1f, %.1f, %.1f standard errors); spread / reference spread from %.2f to %.2f"
+            % (worst[0] * 1e3, worst[1] * 1e3, worst[2], *worst_se, ratios.min(), ratios.max()))
