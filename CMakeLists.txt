@@ -124,7 +124,7 @@ install(TARGETS collector_node controller_node prismbot_eval prismbot_sim_collec
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/fit_models scripts/tracking_monitor
+catkin_install_python(PROGRAMS scripts/fit_models scripts/slider_sim scripts/tracking_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests -------------------------------------------------------------------
