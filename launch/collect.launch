@@ -12,6 +12,7 @@
   <arg name="levels" default="[0, 10000, 20000, 30000]"/>
   <arg name="seed" default="1"/>
   <arg name="plant_file" default="$(find prismbot)/config/plant_default.yaml"/>
+  <arg name="exit_when_done" default="true" doc="end the launch when the schedule is complete"/>
   <arg name="speedup" default="5" doc="sim only: sim seconds per wall second (more makes the step timing jitter)"/>
 
   <param if="$(arg sim)" name="/use_sim_time" value="true"/>
@@ -30,6 +31,8 @@
       <arg name="repeats" value="$(arg repeats)"/>
       <arg name="levels" value="$(arg levels)"/>
       <arg name="seed" value="$(arg seed)"/>
+      <arg name="exit_when_done" value="$(arg exit_when_done)"/>
+      <arg name="min_subscribers" value="$(eval 1 if record else 0)"/>
     </include>
     <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
           args="-O $(arg bag) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/excitation /tf"/>

@@ -12,6 +12,8 @@
   <arg name="y_max" default="0.3"/>
   <arg name="margin" default="0.08" doc="m from an edge where the robot is steered back"/>
   <arg name="stale_timeout" default="0.2" doc="s without a fresh pose before the motors stop"/>
+  <arg name="min_subscribers" default="1" doc="subscribers on excitation (the recorder) to wait for"/>
+  <arg name="exit_when_done" default="true" doc="exit (and so end the launch) when the schedule is complete"/>
 
   <node pkg="prismbot" type="collector_node" name="collector" output="screen" required="true">
     <rosparam param="levels" subst_value="true">$(arg levels)</rosparam>
@@ -24,5 +26,7 @@
     <param name="area/y_max" value="$(arg y_max)"/>
     <param name="area/margin" value="$(arg margin)"/>
     <param name="stale_timeout" value="$(arg stale_timeout)"/>
+    <param name="shutdown_when_done" value="$(arg exit_when_done)"/>
+    <param name="min_subscribers" value="$(arg min_subscribers)"/>
   </node>
 </launch>

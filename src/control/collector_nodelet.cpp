@@ -38,6 +38,7 @@ void CollectorNodelet::onInit() {
     ex.return_gain = p.getDouble("return_gain", ex.return_gain, 0, 1e7);
     stale_timeout_ = p.getDouble("stale_timeout", stale_timeout_, 0.01, 5);
     shutdown_when_done_ = p.getBool("shutdown_when_done", shutdown_when_done_);
+    min_subscribers_ = p.getInt("min_subscribers", min_subscribers_, 0, 100);
     try {
       schedule_ = std::make_unique<ExcitationSchedule>(ex);
     } catch (const std::invalid_argument& e) {
@@ -112,6 +113,14 @@ void CollectorNodelet::onStep(const ros::TimerEvent&) {
   }
   if (paused_) NODELET_INFO("collector: pose back, schedule resumed");
   paused_ = false;
+  // A step nobody records is a step lost: wait for the recorder before the first one.
+  if (schedule_->usableSteps() + schedule_->returnSteps() == 0 &&
+      static_cast<int>(step_pub_.getNumSubscribers()) < min_subscribers_) {
+    NODELET_INFO_THROTTLE(5.0, "collector: waiting for %d subscriber(s) on %s before starting",
+                          min_subscribers_, step_pub_.getTopic().c_str());
+    send(MotorPwm{0, 0}, false);
+    return;
+  }
   if (schedule_->done()) {
     send(MotorPwm{0, 0}, false);
     finished_ = true;

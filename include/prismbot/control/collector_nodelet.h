@@ -31,6 +31,7 @@ class CollectorNodelet : public nodelet::Nodelet {
   std::unique_ptr<ExcitationSchedule> schedule_;
   double stale_timeout_ = 0.2;
   bool shutdown_when_done_ = true;
+  int min_subscribers_ = 1;  // on `excitation` (the recorder) before the schedule starts
   std::mutex mutex_;
   std::optional<Pose2D> pose_;
   ros::Time pose_stamp_;
