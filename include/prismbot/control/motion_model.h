@@ -1,0 +1,85 @@
+// A learned motion model (a prismbot-model/1 file, written by fit_models): for
+// a PWM pair, the Gaussian of the next control step's (dx, dy, dyaw) in the
+// robot frame at the step's start, SI units. The table answers at its measured
+// pairs; the network at any pair, its spread taken from its held-out residuals.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "prismbot/common/pose2d.h"
+
+namespace prismbot {
+namespace control {
+
+struct StepGaussian {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();    // m, m, rad
+  Eigen::Vector3d stddev = Eigen::Vector3d::Zero();  // m, m, rad
+};
+
+class MotionModel {
+ public:
+  virtual ~MotionModel() = default;
+  // Throws std::out_of_range for a pair the model cannot answer (a table's unmeasured pair).
+  virtual StepGaussian predict(const MotorPwm& pwm) const = 0;
+  // The pairs the model was fitted on (a table's cells; a network's are not recorded).
+  virtual std::vector<MotorPwm> measuredPairs() const = 0;
+  virtual bool answersAnyPair() const = 0;
+  virtual std::string kind() const = 0;
+  double dt() const { return dt_; }
+  const std::string& file() const { return file_; }
+
+ protected:
+  MotionModel(double dt, std::string file) : dt_(dt), file_(std::move(file)) {}
+
+ private:
+  double dt_;
+  std::string file_;
+};
+
+class GaussianTableModel : public MotionModel {
+ public:
+  struct Cell {
+    MotorPwm pwm;
+    int n = 0;
+    StepGaussian step;
+  };
+  GaussianTableModel(double dt, std::string file, std::vector<Cell> cells);
+  StepGaussian predict(const MotorPwm& pwm) const override;
+  std::vector<MotorPwm> measuredPairs() const override;
+  bool answersAnyPair() const override { return false; }
+  std::string kind() const override { return "gaussian_table"; }
+
+ private:
+  std::vector<Cell> cells_;
+};
+
+class MlpModel : public MotionModel {
+ public:
+  struct Layer {
+    Eigen::MatrixXd weights;  // rows: output units
+    Eigen::VectorXd bias;
+    bool tanh = true;  // false: linear
+  };
+  MlpModel(double dt, std::string file, double input_scale, std::vector<Layer> layers,
+           const Eigen::Vector3d& residual_std);
+  StepGaussian predict(const MotorPwm& pwm) const override;
+  std::vector<MotorPwm> measuredPairs() const override { return {}; }
+  bool answersAnyPair() const override { return true; }
+  std::string kind() const override { return "mlp"; }
+
+ private:
+  double input_scale_;
+  std::vector<Layer> layers_;
+  Eigen::Vector3d residual_std_;
+};
+
+// Reads and validates a model file. Throws YamlError naming the file and the
+// field: a wrong format, kind or dt, a missing field, a shape that does not
+// fit, a non-finite number. expected_dt > 0 also checks the model's step.
+std::unique_ptr<MotionModel> loadMotionModel(const std::string& file, double expected_dt = 0.0);
+
+}  // namespace control
+}  // namespace prismbot

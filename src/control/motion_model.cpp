@@ -1,0 +1,148 @@
+#include "prismbot/control/motion_model.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "prismbot/common/yaml_fields.h"
+
+namespace prismbot {
+namespace control {
+namespace {
+
+Eigen::Vector3d vector3(const YamlField& f) {
+  const std::vector<double> v = f.asDoubles();
+  if (v.size() != 3) f.fail("expected 3 numbers (dx, dy, dyaw), got " + std::to_string(v.size()));
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+unsigned pwmValue(const YamlField& f) { return static_cast<unsigned>(f.asInt(0, 65535)); }
+
+std::unique_ptr<MotionModel> loadTable(const YamlField& root, double dt, const std::string& file) {
+  const YamlField cells = root["cells"];
+  if (cells.size() == 0) cells.fail("has no cells");
+  std::vector<GaussianTableModel::Cell> out;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const YamlField c = cells.at(i);
+    GaussianTableModel::Cell cell;
+    cell.pwm = MotorPwm{pwmValue(c["left"]), pwmValue(c["right"])};
+    cell.n = c.has("n") ? static_cast<int>(c["n"].asInt(1, 1L << 30)) : 1;
+    cell.step.mean = vector3(c["mean"]);
+    cell.step.stddev = vector3(c["std"]);
+    if ((cell.step.stddev.array() < 0).any()) c["std"].fail("spreads must not be negative");
+    for (const auto& other : out) {
+      if (other.pwm == cell.pwm) c.fail("a second cell for the same (left, right) pair");
+    }
+    out.push_back(cell);
+  }
+  return std::make_unique<GaussianTableModel>(dt, file, out);
+}
+
+std::unique_ptr<MotionModel> loadMlp(const YamlField& root, double dt, const std::string& file) {
+  const double input_scale = root["input_scale"].asDouble();
+  if (!(input_scale > 0)) root["input_scale"].fail("must be positive");
+  const YamlField layers = root["layers"];
+  if (layers.size() == 0) layers.fail("has no layers");
+  std::vector<MlpModel::Layer> out;
+  long inputs = 2;  // left, right
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const YamlField l = layers.at(i);
+    MlpModel::Layer layer;
+    const std::string activation = l["activation"].asString();
+    if (activation != "tanh" && activation != "linear") {
+      l["activation"].fail("must be tanh or linear, got '" + activation + "'");
+    }
+    layer.tanh = activation == "tanh";
+    const YamlField w = l["weights"];
+    const std::size_t rows = w.size();
+    if (rows == 0) w.fail("has no rows");
+    layer.weights.resize(static_cast<long>(rows), inputs);
+    for (std::size_t r = 0; r < rows; ++r) {
+      const std::vector<double> row = w.at(r).asDoubles();
+      if (static_cast<long>(row.size()) != inputs) {
+        w.at(r).fail("has " + std::to_string(row.size()) + " weights; the layer's input has " +
+                     std::to_string(inputs));
+      }
+      for (long c = 0; c < inputs; ++c) layer.weights(static_cast<long>(r), c) = row[c];
+    }
+    const std::vector<double> bias = l["bias"].asDoubles();
+    if (bias.size() != rows) {
+      l["bias"].fail("has " + std::to_string(bias.size()) + " values for " + std::to_string(rows) +
+                     " units");
+    }
+    layer.bias = Eigen::Map<const Eigen::VectorXd>(bias.data(), static_cast<long>(bias.size()));
+    inputs = static_cast<long>(rows);
+    out.push_back(layer);
+  }
+  if (inputs != 3)
+    layers.fail("the last layer must have 3 outputs (dx, dy, dyaw), has " + std::to_string(inputs));
+  if (out.back().tanh)
+    layers.at(out.size() - 1)["activation"].fail("the last layer must be linear");
+  const Eigen::Vector3d residual = vector3(root["residual_std"]);
+  if ((residual.array() < 0).any()) root["residual_std"].fail("spreads must not be negative");
+  return std::make_unique<MlpModel>(dt, file, input_scale, out, residual);
+}
+
+}  // namespace
+
+GaussianTableModel::GaussianTableModel(double dt, std::string file, std::vector<Cell> cells)
+    : MotionModel(dt, std::move(file)), cells_(std::move(cells)) {}
+
+StepGaussian GaussianTableModel::predict(const MotorPwm& pwm) const {
+  for (const Cell& c : cells_) {
+    if (c.pwm == pwm) return c.step;
+  }
+  throw std::out_of_range(this->file() + ": the table has no cell for left " +
+                          std::to_string(pwm.left) + ", right " + std::to_string(pwm.right));
+}
+
+std::vector<MotorPwm> GaussianTableModel::measuredPairs() const {
+  std::vector<MotorPwm> out;
+  for (const Cell& c : cells_) out.push_back(c.pwm);
+  return out;
+}
+
+MlpModel::MlpModel(double dt, std::string file, double input_scale, std::vector<Layer> layers,
+                   const Eigen::Vector3d& residual_std)
+    : MotionModel(dt, std::move(file)),
+      input_scale_(input_scale),
+      layers_(std::move(layers)),
+      residual_std_(residual_std) {}
+
+StepGaussian MlpModel::predict(const MotorPwm& pwm) const {
+  Eigen::VectorXd x(2);
+  x << pwm.left * input_scale_, pwm.right * input_scale_;
+  for (const Layer& l : layers_) {
+    x = l.weights * x + l.bias;
+    if (l.tanh) x = x.array().tanh();
+  }
+  StepGaussian g;
+  g.mean = x.head<3>();
+  g.stddev = residual_std_;
+  return g;
+}
+
+std::unique_ptr<MotionModel> loadMotionModel(const std::string& file, double expected_dt) {
+  const YamlField root = YamlField::loadFile(file);
+  const std::string format = root["format"].asString();
+  if (format != "prismbot-model/1")
+    root["format"].fail("must be prismbot-model/1, got '" + format + "'");
+  const double dt = root["dt"].asDouble(1e-3, 60.0);
+  if (expected_dt > 0 && std::abs(dt - expected_dt) > 1e-9) {
+    std::ostringstream s;
+    s << "is " << dt << " s but the controller steps every " << expected_dt << " s";
+    root["dt"].fail(s.str());
+  }
+  const YamlField outputs = root["outputs"];
+  if (outputs.size() != 3 || outputs.at(0).asString() != "dx" || outputs.at(1).asString() != "dy" ||
+      outputs.at(2).asString() != "dyaw") {
+    outputs.fail("must be [dx, dy, dyaw]");
+  }
+  const std::string kind = root["kind"].asString();
+  if (kind == "gaussian_table") return loadTable(root, dt, file);
+  if (kind == "mlp") return loadMlp(root, dt, file);
+  root["kind"].fail("must be gaussian_table or mlp, got '" + kind + "'");
+}
+
+}  // namespace control
+}  // namespace prismbot

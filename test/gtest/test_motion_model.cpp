@@ -1,0 +1,128 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "prismbot/common/yaml_fields.h"
+#include "prismbot/control/motion_model.h"
+
+using namespace prismbot;
+using namespace prismbot::control;
+
+namespace {
+
+std::string modelDir() { return std::string(PRISMBOT_CONFIG_DIR) + "/models/"; }
+
+// Thesis Table 5.1 from shared/data, SI: the independent expectation.
+std::map<std::pair<unsigned, unsigned>, std::pair<Eigen::Vector3d, Eigen::Vector3d>> thesisTable() {
+  std::ifstream in(std::string(PRISMBOT_SHARED_DIR) + "/data/prism_bot_gaussian_table_5_1.csv");
+  std::string line;
+  std::getline(in, line);
+  std::map<std::pair<unsigned, unsigned>, std::pair<Eigen::Vector3d, Eigen::Vector3d>> t;
+  while (std::getline(in, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream f(line);
+    double l, r, a, b, c, d, e, g;
+    f >> l >> r >> a >> b >> c >> d >> e >> g;
+    t[{static_cast<unsigned>(l), static_cast<unsigned>(r)}] = {
+        Eigen::Vector3d(a * 1e-3, c * 1e-3, e), Eigen::Vector3d(b * 1e-3, d * 1e-3, g)};
+  }
+  return t;
+}
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* const kTinyNetwork =
+    "format: prismbot-model/1\nkind: mlp\ndt: 0.5\noutputs: [dx, dy, dyaw]\n"
+    "input_scale: 1.0e-4\nlayers:\n"
+    "  - {activation: tanh, weights: [[1.0, -1.0]], bias: [0.0]}\n"
+    "  - {activation: linear, weights: [[2.0], [0.0], [1.0]], bias: [0.1, 0.0, 0.0]}\n"
+    "residual_std: [0.001, 0.002, 0.003]\n";
+
+std::string errorOf(const std::string& text, double expected_dt = 0.0) {
+  try {
+    loadMotionModel(writeFile("variant.yaml", text), expected_dt);
+  } catch (const YamlError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+}  // namespace
+
+TEST(MotionModel, ShippedTableIsTable51AtItsMeasuredPairs) {
+  const auto model = loadMotionModel(modelDir() + "recovered_table_5_1_gaussian_table.yaml", 0.5);
+  EXPECT_EQ(model->kind(), "gaussian_table");
+  EXPECT_FALSE(model->answersAnyPair());
+  const auto thesis = thesisTable();
+  ASSERT_EQ(model->measuredPairs().size(), thesis.size());
+  for (const MotorPwm& p : model->measuredPairs()) {
+    const auto& [mean, sd] = thesis.at({p.left, p.right});
+    const StepGaussian g = model->predict(p);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(g.mean[a], mean[a], std::max(a < 2 ? 3e-4 : 0.0, 4 * sd[a] / std::sqrt(200.0)));
+      EXPECT_NEAR(g.stddev[a], sd[a], 0.2 * sd[a]);
+    }
+  }
+  EXPECT_THROW(model->predict(MotorPwm{25000, 25000}), std::out_of_range);
+}
+
+TEST(MotionModel, ShippedNetworkAnswersEveryPair) {
+  const auto model = loadMotionModel(modelDir() + "recovered_table_5_1_mlp.yaml", 0.5);
+  EXPECT_TRUE(model->answersAnyPair());
+  const auto thesis = thesisTable();
+  for (const auto& [pair, ms] : thesis) {
+    const StepGaussian g = model->predict(MotorPwm{pair.first, pair.second});
+    EXPECT_NEAR(g.mean.x(), ms.first.x(), 3e-4) << pair.first << "," << pair.second;
+    EXPECT_NEAR(g.mean.y(), ms.first.y(), 3e-4) << pair.first << "," << pair.second;
+    EXPECT_NEAR(g.mean.z(), ms.first.z(), 0.01) << pair.first << "," << pair.second;
+    EXPECT_GT(g.stddev.minCoeff(), 0.0);
+  }
+  // Between measured pairs it is finite and between its neighbours' forward steps.
+  const double mid = model->predict(MotorPwm{25000, 25000}).mean.x();
+  EXPECT_GT(mid, thesis.at({20000, 20000}).first.x() - 1e-3);
+  EXPECT_LT(mid, thesis.at({30000, 30000}).first.x() + 1e-3);
+}
+
+TEST(MotionModel, NetworkEvaluatesAsComputedByHand) {
+  const auto model = loadMotionModel(writeFile("tiny.yaml", kTinyNetwork));
+  const StepGaussian g = model->predict(MotorPwm{10000, 0});  // input (1, 0): hidden tanh(1)
+  EXPECT_NEAR(g.mean.x(), 2 * std::tanh(1.0) + 0.1, 1e-12);
+  EXPECT_NEAR(g.mean.y(), 0.0, 1e-12);
+  EXPECT_NEAR(g.mean.z(), std::tanh(1.0), 1e-12);
+  EXPECT_NEAR(model->predict(MotorPwm{5000, 20000}).mean.z(), std::tanh(0.5 - 2.0), 1e-12);
+  EXPECT_EQ(g.stddev, Eigen::Vector3d(0.001, 0.002, 0.003));
+}
+
+TEST(MotionModel, BadFilesNameTheFileAndField) {
+  const std::string tiny = kTinyNetwork;
+  std::string e = errorOf(replaced(tiny, "prismbot-model/1", "prismbot-model/2"));
+  EXPECT_NE(e.find("variant.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("format"), std::string::npos) << e;
+  e = errorOf(tiny, 0.25);
+  EXPECT_NE(e.find("dt: is 0.5 s but the controller steps every 0.25 s"), std::string::npos) << e;
+  e = errorOf(replaced(tiny, "[[1.0, -1.0]]", "[[1.0, .nan]]"));
+  EXPECT_NE(e.find("layers[0].weights[0][1]"), std::string::npos) << e;
+  e = errorOf(replaced(tiny, "[[1.0, -1.0]]", "[[1.0, -1.0, 3.0]]"));
+  EXPECT_NE(e.find("layers[0].weights[0]: has 3 weights"), std::string::npos) << e;
+  e = errorOf(replaced(tiny, "bias: [0.1, 0.0, 0.0]", "bias: [0.1, 0.0]"));
+  EXPECT_NE(e.find("layers[1].bias"), std::string::npos) << e;
+  e = errorOf(replaced(tiny, "activation: linear", "activation: tanh"));
+  EXPECT_NE(e.find("the last layer must be linear"), std::string::npos) << e;
+  e = errorOf(replaced(tiny, "residual_std: [0.001, 0.002, 0.003]\n", ""));
+  EXPECT_NE(e.find("residual_std: missing"), std::string::npos) << e;
+  e = errorOf(replaced(tiny, "kind: mlp", "kind: gp"));
+  EXPECT_NE(e.find("kind: must be gaussian_table or mlp"), std::string::npos) << e;
+  EXPECT_THROW(loadMotionModel("/nonexistent/model.yaml"), YamlError);
+}
