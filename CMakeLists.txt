@@ -50,7 +50,8 @@ add_library(prismbot_control_core
   src/control/path_follower.cpp
   src/control/strategy_factory.cpp
   src/control/excitation_schedule.cpp
-  src/control/motion_model.cpp)
+  src/control/motion_model.cpp
+  src/control/mdp_solver.cpp)
 target_link_libraries(prismbot_control_core prismbot_common)
 
 add_library(prismbot_eval_core
@@ -147,7 +148,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_tracking.cpp
     test/gtest/test_diff_drive.cpp
     test/gtest/test_path_follower.cpp
-    test/gtest/test_motion_model.cpp)
+    test/gtest/test_motion_model.cpp
+    test/gtest/test_mdp_solver.cpp)
   target_link_libraries(test_control_core prismbot_control_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp)
   target_link_libraries(test_eval prismbot_eval_core)
