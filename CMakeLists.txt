@@ -51,7 +51,9 @@ add_library(prismbot_control_core
   src/control/strategy_factory.cpp
   src/control/excitation_schedule.cpp
   src/control/motion_model.cpp
-  src/control/mdp_solver.cpp)
+  src/control/mdp_solver.cpp
+  src/control/mdp_grid.cpp
+  src/control/grid_solver.cpp)
 target_link_libraries(prismbot_control_core prismbot_common)
 
 add_library(prismbot_eval_core
@@ -149,7 +151,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_diff_drive.cpp
     test/gtest/test_path_follower.cpp
     test/gtest/test_motion_model.cpp
-    test/gtest/test_mdp_solver.cpp)
+    test/gtest/test_mdp_solver.cpp
+    test/gtest/test_grid_solver.cpp)
   target_link_libraries(test_control_core prismbot_control_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp)
   target_link_libraries(test_eval prismbot_eval_core)
