@@ -53,7 +53,8 @@ add_library(prismbot_control_core
   src/control/motion_model.cpp
   src/control/mdp_solver.cpp
   src/control/mdp_grid.cpp
-  src/control/grid_solver.cpp)
+  src/control/grid_solver.cpp
+  src/control/mdp_strategy.cpp)
 target_link_libraries(prismbot_control_core prismbot_common)
 
 add_library(prismbot_eval_core

@@ -9,8 +9,13 @@ namespace control {
 
 std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config) {
   if (config.name == "diff_drive") return std::make_unique<DiffDriveStrategy>(config.diff_drive);
+  if (config.name == "mdp") {
+    if (config.mdp.model_file.empty()) throw std::invalid_argument("mdp/model_file: is required");
+    std::shared_ptr<const MotionModel> model = loadMotionModel(config.mdp.model_file);
+    return std::make_unique<MdpStrategy>(config.mdp, model);
+  }
   throw std::invalid_argument("controller: unknown strategy '" + config.name +
-                              "' (known: diff_drive)");
+                              "' (known: diff_drive, mdp)");
 }
 
 void loadStrategyParams(const std::string& file, StrategyConfig& config) {
@@ -23,6 +28,20 @@ void loadStrategyParams(const std::string& file, StrategyConfig& config) {
     p.scale_factor = d.getDouble("scale_factor", p.scale_factor, 0, 1e5);
     p.pwm_min = d.getDouble("pwm_min", p.pwm_min, 0, 65535);
     p.pwm_max = d.getDouble("pwm_max", p.pwm_max, 0, 65535);
+  }
+  if (root.has("mdp")) {
+    const YamlField m = root["mdp"];
+    MdpParams& p = config.mdp;
+    if (m.has("model_file")) p.model_file = m["model_file"].asString();
+    p.w1 = m.getDouble("w1", p.w1, 0, 1e9);
+    p.w2 = m.getDouble("w2", p.w2, 0, 1e9);
+    p.discount = m.getDouble("discount", p.discount, 0, 1);
+    if (m.has("horizon")) p.horizon = static_cast<int>(m["horizon"].asInt(1, 100));
+    if (m.has("nx")) p.grid.nx = static_cast<int>(m["nx"].asInt(3, 1001));
+    if (m.has("ny")) p.grid.ny = static_cast<int>(m["ny"].asInt(3, 1001));
+    if (m.has("nh")) p.grid.nh = static_cast<int>(m["nh"].asInt(4, 720));
+    p.grid.cell = m.getDouble("cell", p.grid.cell, 1e-4, 1.0);
+    p.lookahead = m.getDouble("lookahead", p.lookahead, 0, 1);
   }
 }
 

@@ -38,6 +38,8 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       o.controller = value();
     } else if (a == "--params") {
       o.params_file = value();
+    } else if (a == "--model") {
+      o.model_file = value();
     } else if (a == "--plant") {
       o.plant_file = value();
     } else if (a == "--path") {
@@ -83,6 +85,7 @@ EpisodeSpec makeSpec(const EvalOptions& o) {
   for (const std::string& e : o.disabled) sim::disableEffect(spec.plant, e);
   spec.strategy.name = o.controller;
   control::loadStrategyParams(o.params_file, spec.strategy);
+  if (!o.model_file.empty()) spec.strategy.mdp.model_file = o.model_file;
   spec.follower.command_period = o.command_period;
   control::validate(spec.follower);
   spec.laps = o.laps;

@@ -6,21 +6,24 @@
 #include <string>
 
 #include "prismbot/control/diff_drive.h"
+#include "prismbot/control/mdp_strategy.h"
 #include "prismbot/control/strategy.h"
 
 namespace prismbot {
 namespace control {
 
 struct StrategyConfig {
-  std::string name = "diff_drive";  // diff_drive
+  std::string name = "diff_drive";  // diff_drive | mdp
   DiffDriveParams diff_drive;
+  MdpParams mdp;
 };
 
 // Throws std::invalid_argument naming the unknown strategy or the bad parameter.
 std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config);
 
-// Reads the `diff_drive:` section of a parameter file (the one the launch files
-// load); keys absent keep their defaults. Throws YamlError naming file and field.
+// Reads the `diff_drive:` and `mdp:` sections of a parameter file (the ones the
+// launch files load); keys absent keep their defaults. Throws YamlError naming
+// file and field.
 void loadStrategyParams(const std::string& file, StrategyConfig& config);
 
 }  // namespace control

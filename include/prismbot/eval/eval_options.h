@@ -14,6 +14,7 @@ namespace eval {
 struct EvalOptions {
   std::string controller = "diff_drive";
   std::string params_file;  // default: config/diff_drive.yaml of this package
+  std::string model_file;   // --model: the mdp strategy's learned model
   std::string plant_file;   // default: config/plant_default.yaml
   std::string path_file;    // empty: the figure-8
   double figure8_a = 0.3, figure8_b = 0.3;

@@ -1,0 +1,52 @@
+// The thesis' MDP controller on a learned model: at every decision, a grid of
+// states is laid around where the robot will be, each (cell, heading) costs
+// w1 * |cross-track error| + |heading error| against the path, each action
+// exp(w2 / (PWM_left + PWM_right)); the 10-step discounted problem is solved by
+// backward induction over the model's Gaussian transitions and the first action
+// of the policy at the robot's state is sent.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "prismbot/control/grid_solver.h"
+#include "prismbot/control/motion_model.h"
+#include "prismbot/control/strategy.h"
+
+namespace prismbot {
+namespace control {
+
+struct MdpParams {
+  std::string model_file;
+  double w1 = 100.0;    // 1/m: weight of the cross-track error against the heading error (rad)
+  double w2 = 20000.0;  // PWM: the speed term exp(w2 / (left + right))
+  double discount = 0.9;
+  int horizon = 10;
+  GridSpec grid;                  // nx, ny, nh, cell; placed at each solve
+  double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
+  std::vector<MotorPwm> actions;  // empty: the model's measured pairs
+};
+
+void validate(const MdpParams& p);  // throws std::invalid_argument naming the parameter
+
+class MdpStrategy : public Strategy {
+ public:
+  MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionModel> model);
+  MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
+                  const Path& path) override;
+  std::string name() const override { return "mdp"; }
+  // The mean path predicted under the policy from the last decision (world frame).
+  const std::vector<Pose2D>& plan() const { return plan_; }
+
+ private:
+  MdpParams params_;
+  std::shared_ptr<const MotionModel> model_;
+  std::vector<StepGaussian> steps_;
+  GridProblem problem_;
+  std::unique_ptr<GridSolver> solver_;
+  double mean_travel_ = 0.0;  // m per step of the fastest action
+  std::vector<Pose2D> plan_;
+};
+
+}  // namespace control
+}  // namespace prismbot
