@@ -100,6 +100,12 @@ std::vector<double> YamlField::asDoubles() const {
   return out;
 }
 
+Eigen::Vector3d YamlField::asVector3() const {
+  const std::vector<double> v = asDoubles();
+  if (v.size() != 3) fail("expected 3 numbers [dx, dy, dyaw], got " + std::to_string(v.size()));
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
 double YamlField::getDouble(const std::string& key, double fallback, double min, double max) const {
   return has(key) ? (*this)[key].asDouble(min, max) : fallback;
 }

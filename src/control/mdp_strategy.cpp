@@ -19,6 +19,7 @@ void validate(const MdpParams& p) {
         "needs at least 3 x 3 cells and 4 headings");
   check(p.grid.cell > 0 && p.grid.cell < 1, "grid/cell", "must be in (0, 1) m");
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
+  for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
 }
 
 MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionModel> model)

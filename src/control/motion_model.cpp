@@ -10,12 +10,6 @@ namespace prismbot {
 namespace control {
 namespace {
 
-Eigen::Vector3d vector3(const YamlField& f) {
-  const std::vector<double> v = f.asDoubles();
-  if (v.size() != 3) f.fail("expected 3 numbers (dx, dy, dyaw), got " + std::to_string(v.size()));
-  return Eigen::Vector3d(v[0], v[1], v[2]);
-}
-
 unsigned pwmValue(const YamlField& f) { return static_cast<unsigned>(f.asInt(0, 65535)); }
 
 std::unique_ptr<MotionModel> loadTable(const YamlField& root, double dt, const std::string& file) {
@@ -27,8 +21,8 @@ std::unique_ptr<MotionModel> loadTable(const YamlField& root, double dt, const s
     GaussianTableModel::Cell cell;
     cell.pwm = MotorPwm{pwmValue(c["left"]), pwmValue(c["right"])};
     cell.n = c.has("n") ? static_cast<int>(c["n"].asInt(1, 1L << 30)) : 1;
-    cell.step.mean = vector3(c["mean"]);
-    cell.step.stddev = vector3(c["std"]);
+    cell.step.mean = c["mean"].asVector3();
+    cell.step.stddev = c["std"].asVector3();
     if ((cell.step.stddev.array() < 0).any()) c["std"].fail("spreads must not be negative");
     for (const auto& other : out) {
       if (other.pwm == cell.pwm) c.fail("a second cell for the same (left, right) pair");
@@ -78,7 +72,7 @@ std::unique_ptr<MotionModel> loadMlp(const YamlField& root, double dt, const std
     layers.fail("the last layer must have 3 outputs (dx, dy, dyaw), has " + std::to_string(inputs));
   if (out.back().tanh)
     layers.at(out.size() - 1)["activation"].fail("the last layer must be linear");
-  const Eigen::Vector3d residual = vector3(root["residual_std"]);
+  const Eigen::Vector3d residual = root["residual_std"].asVector3();
   if ((residual.array() < 0).any()) root["residual_std"].fail("spreads must not be negative");
   return std::make_unique<MlpModel>(dt, file, input_scale, out, residual);
 }

@@ -42,6 +42,7 @@ void loadStrategyParams(const std::string& file, StrategyConfig& config) {
     if (m.has("nh")) p.grid.nh = static_cast<int>(m["nh"].asInt(4, 720));
     p.grid.cell = m.getDouble("cell", p.grid.cell, 1e-4, 1.0);
     p.lookahead = m.getDouble("lookahead", p.lookahead, 0, 1);
+    if (m.has("levels")) p.levels = m["levels"].asDoubles();
   }
 }
 

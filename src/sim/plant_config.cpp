@@ -9,12 +9,6 @@ namespace prismbot {
 namespace sim {
 namespace {
 
-Eigen::Vector3d vector3(const YamlField& f) {
-  const std::vector<double> v = f.asDoubles();
-  if (v.size() != 3) f.fail("expected 3 numbers [dx, dy, dyaw], got " + std::to_string(v.size()));
-  return Eigen::Vector3d(v[0], v[1], v[2]);
-}
-
 MotionTable loadTable(const YamlField& t) {
   const double dt = t["dt"].asDouble(1e-3, 60.0);
   const std::vector<double> levels = t["pwm_levels"].asDoubles();
@@ -38,8 +32,8 @@ MotionTable loadTable(const YamlField& t) {
     const std::size_t idx = index("left") * n + index("right");
     if (seen[idx]) c.fail("a second cell for the same (left, right) pair");
     seen[idx] = true;
-    mean[idx] = vector3(c["mean"]);
-    std[idx] = vector3(c["std"]);
+    mean[idx] = c["mean"].asVector3();
+    std[idx] = c["std"].asVector3();
     if ((std[idx].array() < 0).any()) c["std"].fail("spreads must not be negative");
   }
   for (std::size_t idx = 0; idx < n * n; ++idx) {

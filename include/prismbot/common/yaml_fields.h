@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ class YamlField {
   long asInt(long min, long max) const;
   std::string asString() const;
   std::vector<double> asDoubles() const;
+  // Three finite numbers, such as a step's [dx, dy, dyaw].
+  Eigen::Vector3d asVector3() const;
 
   // Optional scalars: the default when the key is absent.
   double getDouble(const std::string& key, double fallback, double min, double max) const;

@@ -24,7 +24,8 @@ struct MdpParams {
   int horizon = 10;
   GridSpec grid;                  // nx, ny, nh, cell; placed at each solve
   double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
-  std::vector<MotorPwm> actions;  // empty: the model's measured pairs
+  std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
+  std::vector<double> levels = {0, 10000, 20000, 30000};  // every pair of these (a network)
 };
 
 void validate(const MdpParams& p);  // throws std::invalid_argument naming the parameter
