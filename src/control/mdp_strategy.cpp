@@ -27,10 +27,14 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionMo
   validate(params_);
   if (!model_) throw std::invalid_argument("mdp: no motion model");
   if (params_.actions.empty()) params_.actions = model_->measuredPairs();
-  if (params_.actions.empty()) {
-    throw std::invalid_argument(
-        "mdp/actions: empty (a network model needs an explicit action set)");
+  if (params_.actions.empty()) {  // a network answers any pair: plan over the levels' grid
+    for (double l : params_.levels) {
+      for (double r : params_.levels) {
+        params_.actions.push_back(MotorPwm{static_cast<unsigned>(l), static_cast<unsigned>(r)});
+      }
+    }
   }
+  if (params_.actions.empty()) throw std::invalid_argument("mdp/levels: the action set is empty");
   for (const MotorPwm& a : params_.actions) {
     steps_.push_back(model_->predict(a));  // throws for a pair a table does not hold
     mean_travel_ = std::max(mean_travel_, steps_.back().mean.head<2>().norm());
