@@ -61,8 +61,7 @@ void CollectorNodelet::onInit() {
 
 void CollectorNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   const auto& q = msg->pose.orientation;
-  Pose2D p{msg->pose.position.x, msg->pose.position.y,
-           std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))};
+  Pose2D p{msg->pose.position.x, msg->pose.position.y, yawFromQuaternion(q.x, q.y, q.z, q.w)};
   if (!isFinite(p)) return;
   std::lock_guard<std::mutex> lock(mutex_);
   pose_ = p;

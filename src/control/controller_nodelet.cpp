@@ -105,7 +105,7 @@ void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
   Pose2D pose;
   pose.x = msg->pose.position.x;
   pose.y = msg->pose.position.y;
-  pose.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  pose.yaw = yawFromQuaternion(q.x, q.y, q.z, q.w);
   if (msg->header.frame_id != params_.world_frame) {
     NODELET_WARN_STREAM_THROTTLE(5.0, "pose in frame '" << msg->header.frame_id << "', expected '"
                                                         << params_.world_frame << "'");

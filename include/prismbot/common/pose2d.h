@@ -20,6 +20,11 @@ inline double wrapAngle(double a) {
   return w - M_PI;
 }
 
+// Yaw (rad, counter-clockwise about z) of a unit quaternion (x, y, z, w).
+inline double yawFromQuaternion(double x, double y, double z, double w) {
+  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+}
+
 inline bool isFinite(const Pose2D& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
 }
