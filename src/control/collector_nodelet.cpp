@@ -112,11 +112,13 @@ void CollectorNodelet::onStep(const ros::TimerEvent&) {
   }
   if (paused_) NODELET_INFO("collector: pose back, schedule resumed");
   paused_ = false;
-  // A step nobody records is a step lost: wait for the recorder before the first one.
+  // A step nobody records, or no robot hears, is a step lost: wait for both first.
   if (schedule_->usableSteps() + schedule_->returnSteps() == 0 &&
-      static_cast<int>(step_pub_.getNumSubscribers()) < min_subscribers_) {
-    NODELET_INFO_THROTTLE(5.0, "collector: waiting for %d subscriber(s) on %s before starting",
-                          min_subscribers_, step_pub_.getTopic().c_str());
+      (static_cast<int>(step_pub_.getNumSubscribers()) < min_subscribers_ ||
+       cmd_pub_.getNumSubscribers() == 0)) {
+    NODELET_INFO_THROTTLE(5.0, "collector: waiting for the robot on %s and %d recorder(s) on %s",
+                          cmd_pub_.getTopic().c_str(), min_subscribers_,
+                          step_pub_.getTopic().c_str());
     send(MotorPwm{0, 0}, false);
     return;
   }

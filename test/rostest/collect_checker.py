@@ -36,9 +36,14 @@ class CollectChecker(unittest.TestCase):
             time.sleep(0.1)
         for pair in grid:
             self.assertEqual(usable.count(pair), repeats, pair)
+        # Each announced step was sent as a command. The two subscriptions may join at
+        # slightly different moments, so compare the streams from their common end.
         with lock:
             announced = [(s.left, s.right) for s in steps]
-        self.assertEqual(announced, commands[:len(announced)])
+            sent = list(commands)
+        n = min(len(announced), len(sent))
+        self.assertGreaterEqual(n, repeats * len(grid))
+        self.assertEqual(announced[-n:], sent[-n:])
 
 
 if __name__ == "__main__":
