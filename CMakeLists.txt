@@ -69,6 +69,8 @@ add_executable(prismbot_eval src/eval/eval_main.cpp)
 target_link_libraries(prismbot_eval prismbot_eval_core)
 add_executable(prismbot_tune_diff_drive src/eval/tune_diff_drive_main.cpp)
 target_link_libraries(prismbot_tune_diff_drive prismbot_eval_core)
+add_executable(prismbot_bench_mdp src/eval/bench_mdp_main.cpp)
+target_link_libraries(prismbot_bench_mdp prismbot_eval_core)
 add_executable(prismbot_sim_collect src/eval/sim_collect_main.cpp)
 target_include_directories(prismbot_sim_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(prismbot_sim_collect prismbot_eval_core ${catkin_LIBRARIES})
@@ -110,7 +112,7 @@ foreach(target prismbot_ros_util prismbot_sim_nodelet prismbot_controller_nodele
 endforeach()
 
 foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_eval_core
-    prismbot_eval prismbot_tune_diff_drive prismbot_sim_collect prismbot_ros_util prismbot_sim_nodelet
+    prismbot_eval prismbot_tune_diff_drive prismbot_sim_collect prismbot_bench_mdp prismbot_ros_util prismbot_sim_nodelet
     prismbot_controller_nodelet sim_bot_node controller_node prismbot_collector_nodelet
     collector_node)
   target_compile_options(${target} PRIVATE ${PRISMBOT_WARNINGS})
@@ -123,7 +125,7 @@ install(TARGETS prismbot_collector_nodelet prismbot_common prismbot_control_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS collector_node controller_node prismbot_eval prismbot_sim_collect prismbot_tune_diff_drive
+install(TARGETS collector_node controller_node prismbot_bench_mdp prismbot_eval prismbot_sim_collect prismbot_tune_diff_drive
   sim_bot_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
