@@ -7,30 +7,24 @@ import numpy as np
 from prismbot import fit_plots
 from prismbot.bag_steps import StepExtractor, read_bags
 from prismbot.gaussian_fit import (compare_to_reference, default_thesis_table, fit_gaussian_table,
-                                   format_table, read_thesis_table, table_model)
+                                   format_table, interpolate_table, read_thesis_table,
+                                   table_model)
 from prismbot.mlp_fit import MlpSettings, fit_mlp, mlp_model
 from prismbot.model_file import write_model
 
 
 def table_predictor(cells):
-    """Bilinear interpolation of the fitted cells over the PWM plane, for plots."""
+    """Bilinear interpolation of the fitted cells over the PWM plane, for plots
+    (NaN where a corner has no cell)."""
     levels = sorted(set(c.left for c in cells) | set(c.right for c in cells))
-    index = {(c.left, c.right): c.mean for c in cells}
+    means = {(float(c.left), float(c.right)): c.mean for c in cells}
 
     def predict(left, right):
         out = np.full((len(left), 3), np.nan)
-        lv = np.array(levels, dtype=float)
         for k, (l, r) in enumerate(zip(left, right)):
-            i = int(np.clip(np.searchsorted(lv, l) - 1, 0, len(lv) - 2))
-            j = int(np.clip(np.searchsorted(lv, r) - 1, 0, len(lv) - 2))
-            fl = np.clip((l - lv[i]) / (lv[i + 1] - lv[i]), 0, 1)
-            fr = np.clip((r - lv[j]) / (lv[j + 1] - lv[j]), 0, 1)
-            corners = [index.get((lv[a], lv[b])) for a, b in
-                       ((i, j), (i, j + 1), (i + 1, j), (i + 1, j + 1))]
-            if any(c is None for c in corners):
-                continue
-            out[k] = ((1 - fl) * ((1 - fr) * corners[0] + fr * corners[1]) +
-                      fl * ((1 - fr) * corners[2] + fr * corners[3]))
+            m = interpolate_table(levels, means, l, r)
+            if m is not None:
+                out[k] = m
         return out
     return predict
 

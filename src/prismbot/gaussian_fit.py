@@ -25,6 +25,23 @@ def fit_gaussian_table(steps, min_samples=5):
     return cells, too_few
 
 
+def interpolate_table(levels, means, left, right, missing=None):
+    """Bilinear interpolation of a table's cell means at (left, right) PWM, clamped to
+    the levels' range. means: {(left, right): mean} keyed by floats. A corner without
+    a cell counts as `missing`; with missing None such a pair gives None."""
+    lv = np.asarray(levels, dtype=float)
+    left, right = np.clip(left, lv[0], lv[-1]), np.clip(right, lv[0], lv[-1])
+    i = int(np.clip(np.searchsorted(lv, left) - 1, 0, len(lv) - 2))
+    j = int(np.clip(np.searchsorted(lv, right) - 1, 0, len(lv) - 2))
+    fl = (left - lv[i]) / (lv[i + 1] - lv[i])
+    fr = (right - lv[j]) / (lv[j + 1] - lv[j])
+    corners = [means.get((lv[a], lv[b]), missing)
+               for a, b in ((i, j), (i, j + 1), (i + 1, j), (i + 1, j + 1))]
+    if any(c is None for c in corners):
+        return None
+    return (1 - fl) * ((1 - fr) * corners[0] + fr * corners[1]) + fl * ((1 - fr) * corners[2] + fr * corners[3])
+
+
 def table_model(cells, dt, sources):
     levels = sorted(set(c.left for c in cells) | set(c.right for c in cells))
     model = new_model("gaussian_table", dt, sources, sum(c.n for c in cells))

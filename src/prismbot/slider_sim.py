@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 
+from prismbot.gaussian_fit import interpolate_table
 from prismbot.mlp_fit import evaluate_layers
 from prismbot.model_file import read_model
 
@@ -18,7 +19,8 @@ class ModelStep:
         self.kind = self.model["kind"]
         if self.kind == "gaussian_table":
             self.levels = np.array(self.model["pwm_levels"], dtype=float)
-            self.cells = {(c["left"], c["right"]): np.array(c["mean"]) for c in self.model["cells"]}
+            self.cells = {(float(c["left"]), float(c["right"])): np.array(c["mean"])
+                          for c in self.model["cells"]}
         elif self.kind != "mlp":
             raise ValueError("%s: unknown model kind %r" % (path, self.kind))
 
@@ -26,14 +28,8 @@ class ModelStep:
         if self.kind == "mlp":
             x = np.array([[left, right]], dtype=float) * self.model["input_scale"]
             return evaluate_layers(self.model["layers"], x)[0]
-        lv = self.levels
-        left, right = np.clip(left, lv[0], lv[-1]), np.clip(right, lv[0], lv[-1])
-        i = int(np.clip(np.searchsorted(lv, left) - 1, 0, len(lv) - 2))
-        j = int(np.clip(np.searchsorted(lv, right) - 1, 0, len(lv) - 2))
-        fl, fr = (left - lv[i]) / (lv[i + 1] - lv[i]), (right - lv[j]) / (lv[j + 1] - lv[j])
-        corner = [self.cells.get((int(lv[a]), int(lv[b])), np.zeros(3))
-                  for a, b in ((i, j), (i, j + 1), (i + 1, j), (i + 1, j + 1))]
-        return (1 - fl) * ((1 - fr) * corner[0] + fr * corner[1]) + fl * ((1 - fr) * corner[2] + fr * corner[3])
+        # A pair the table left out (too few samples) moves the robot nowhere.
+        return interpolate_table(self.levels, self.cells, left, right, missing=np.zeros(3))
 
 
 def advance(pose, delta):
