@@ -30,7 +30,18 @@ get_filename_component(PRISMBOT_REAL_SOURCE_DIR "${PROJECT_SOURCE_DIR}" REALPATH
 set(PRISMBOT_SHARED_DIR "${PRISMBOT_REAL_SOURCE_DIR}/../shared" CACHE PATH "the project's shared/ folder")
 
 set(PRISMBOT_WARNINGS -Wall -Wextra -Werror)
-include_directories(include ${EIGEN3_INCLUDE_DIR})
+# The planner's inner loops (src/control/grid_kernels.cpp: plain loops on
+# floats, no Eigen, no templates shared with other files) are compiled for this
+# machine's vector units: a catkin workspace is built where it runs.
+option(PRISMBOT_NATIVE_ARCH "compile the planner's kernels for this CPU (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native PRISMBOT_HAS_MARCH_NATIVE)
+if(PRISMBOT_NATIVE_ARCH AND PRISMBOT_HAS_MARCH_NATIVE)
+  set_source_files_properties(src/control/grid_kernels.cpp PROPERTIES COMPILE_OPTIONS
+    "-march=native;-O3;-DPRISMBOT_KERNEL_BLOCK=6")
+endif()
+include_directories(include)
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 
 # --- ROS-free cores: Eigen, yaml-cpp and the standard library only ----------
 add_library(prismbot_common src/common/yaml_fields.cpp)
@@ -53,6 +64,7 @@ add_library(prismbot_control_core
   src/control/motion_model.cpp
   src/control/mdp_solver.cpp
   src/control/mdp_grid.cpp
+  src/control/grid_kernels.cpp
   src/control/grid_solver.cpp
   src/control/mdp_strategy.cpp)
 target_link_libraries(prismbot_control_core prismbot_common)

@@ -5,88 +5,151 @@
 #include <limits>
 #include <stdexcept>
 
+#include "prismbot/control/grid_kernels.h"
+
 namespace prismbot {
 namespace control {
 
 GridSolver::GridSolver(const GridProblem& p) : p_(p) {
   const GridSpec& g = p.grid;
   if (p.actions < 1) throw std::invalid_argument("planner: the action set is empty");
-  if (p.stencils.size() != static_cast<std::size_t>(g.nh * p.actions) ||
+  if (p.actions > 255) throw std::invalid_argument("planner: more than 255 actions");
+  if (p.stencils.plane.size() != static_cast<std::size_t>(g.nh * p.actions) ||
+      p.stencils.heading.size() != static_cast<std::size_t>(p.actions) ||
       p.state_cost.size() != static_cast<std::size_t>(g.states()) ||
-      p.action_cost.size() != static_cast<std::size_t>(p.actions)) {
+      p.action_cost.size() != static_cast<std::size_t>(p.actions) ||
+      (!p.terminal.empty() && p.terminal.size() != static_cast<std::size_t>(g.states()))) {
     throw std::invalid_argument("planner: problem sizes do not fit the grid");
   }
-  for (const auto& s : p.stencils) {
-    for (const StencilEntry& e : s) {
-      margin_xy_ = std::max({margin_xy_, std::abs(e.dx), std::abs(e.dy)});
-      margin_h_ = std::max(margin_h_, std::abs(e.dh));
+  if (p.horizon < 1) throw std::invalid_argument("planner: the horizon must be at least 1 step");
+  for (const auto& s : p.stencils.plane) {
+    for (const PlaneEntry& e : s) m_ = std::max({m_, std::abs(e.dx), std::abs(e.dy)});
+  }
+  turn_lo_ = std::numeric_limits<int>::max(), turn_hi_ = std::numeric_limits<int>::min();
+  for (const auto& s : p.stencils.heading) {
+    for (const HeadingEntry& e : s) {
+      mh_ = std::max(mh_, std::abs(e.dh));
+      turn_lo_ = std::min(turn_lo_, e.dh), turn_hi_ = std::max(turn_hi_, e.dh);
     }
   }
-  if (margin_h_ >= g.nh) throw std::invalid_argument("planner: a step turns more than a full turn");
-  px_ = g.nx + 2 * margin_xy_;
-  py_ = g.ny + 2 * margin_xy_;
-  ph_ = g.nh + 2 * margin_h_;
-  for (const auto& s : p.stencils) {
-    std::vector<std::pair<long, double>> o;
-    for (const StencilEntry& e : s) {
-      o.emplace_back((static_cast<long>(e.dh) * py_ + e.dy) * px_ + e.dx, e.p);
+  if (mh_ >= g.nh) throw std::invalid_argument("planner: a step turns more than a full turn");
+  reach_xy_ = m_;
+  px_ = g.nx + 2 * m_;
+  py_ = g.ny + 2 * m_;
+  ph_ = g.nh + 2 * mh_;
+  const long plane_size = static_cast<long>(px_) * py_;
+  for (const auto& s : p.stencils.plane) {
+    Kernel k;
+    for (const PlaneEntry& e : s) {
+      k.offset.push_back(static_cast<long>(e.dy) * px_ + e.dx);
+      k.weight.push_back(static_cast<float>(e.p));
+      k.row_lo = std::min(k.row_lo, e.dy), k.row_hi = std::max(k.row_hi, e.dy);
     }
-    offsets_.push_back(o);
+    plane_.push_back(k);
   }
-  padded_.assign(static_cast<std::size_t>(px_) * py_ * ph_, 0.0);
-  value_.assign(static_cast<std::size_t>(g.states()), 0.0);
+  for (const auto& s : p.stencils.heading) {
+    Kernel k;
+    for (const HeadingEntry& e : s) {
+      k.offset.push_back(e.dh * plane_size);
+      k.weight.push_back(static_cast<float>(e.p));
+    }
+    turn_.push_back(k);
+  }
+  states_ = static_cast<std::size_t>(g.states());
+  const std::size_t plane = static_cast<std::size_t>(px_) * py_;
+  padded_.assign(plane * static_cast<std::size_t>(ph_) + kernels::slack(), 0.0f);
+  value_.assign(states_, 0.0f);
   next_ = value_;
-  q_.assign(static_cast<std::size_t>(g.nx), 0.0);
-  policy_.assign(static_cast<std::size_t>(g.states()), 0);
+  mixed_.assign(plane + kernels::slack(), 0.0f);
+  best_.assign(plane + kernels::slack(), 0.0f);
+  arg_.assign(plane + kernels::slack(), 0);
+  policy_.assign(states_ * static_cast<std::size_t>(p.horizon), 0);
+  costsChanged();
 }
 
-void GridSolver::pad(const std::vector<double>& v) {
+void GridSolver::costsChanged() {
+  state_cost_.assign(p_.state_cost.begin(), p_.state_cost.end());
+  action_cost_.assign(p_.action_cost.begin(), p_.action_cost.end());
+  terminal_.assign(p_.terminal.begin(), p_.terminal.end());
+  if (terminal_.empty()) terminal_.assign(states_, 0.0f);
+}
+
+void GridSolver::pad(const std::vector<float>& v) {
   const GridSpec& g = p_.grid;
   for (int h = 0; h < ph_; ++h) {
-    const int ih = ((h - margin_h_) % g.nh + g.nh) % g.nh;  // heading wraps
+    const int ih = ((h - mh_) % g.nh + g.nh) % g.nh;  // heading wraps
     for (int y = 0; y < py_; ++y) {
-      const int iy = std::clamp(y - margin_xy_, 0, g.ny - 1);  // edges clamp
-      const double* src = &v[static_cast<std::size_t>(g.index(0, iy, ih))];
-      double* dst = &padded_[(static_cast<std::size_t>(h) * py_ + y) * px_];
-      std::fill(dst, dst + margin_xy_, src[0]);
-      std::copy(src, src + g.nx, dst + margin_xy_);
-      std::fill(dst + margin_xy_ + g.nx, dst + px_, src[g.nx - 1]);
+      const int iy = std::clamp(y - m_, 0, g.ny - 1);  // edges clamp
+      const float* src = &v[static_cast<std::size_t>(g.index(0, iy, ih))];
+      float* dst = &padded_[(static_cast<std::size_t>(h) * py_ + y) * px_];
+      std::fill(dst, dst + m_, src[0]);
+      std::copy(src, src + g.nx, dst + m_);
+      std::fill(dst + m_ + g.nx, dst + px_, src[g.nx - 1]);
     }
   }
 }
 
 void GridSolver::solve() {
   const GridSpec& g = p_.grid;
-  std::fill(value_.begin(), value_.end(), 0.0);
-  for (int stage = 0; stage < p_.horizon; ++stage) {
+  std::vector<StageRange> all(static_cast<std::size_t>(p_.horizon), {0, g.ny - 1, 0, g.nh});
+  run(all);
+}
+
+void GridSolver::solveFrom(int start) {
+  const GridSpec& g = p_.grid;
+  const int ih0 = start / (g.nx * g.ny), iy0 = (start / g.nx) % g.ny;
+  std::vector<StageRange> ranges;
+  for (int k = 0; k < p_.horizon; ++k) {
+    StageRange r;
+    r.y_lo = std::max(0, iy0 - k * reach_xy_);
+    r.y_hi = std::min(g.ny - 1, iy0 + k * reach_xy_);
+    r.h_count = std::min(g.nh, k * (turn_hi_ - turn_lo_) + 1);
+    r.h_first = r.h_count == g.nh ? 0 : ((ih0 + k * turn_lo_) % g.nh + g.nh) % g.nh;
+    ranges.push_back(r);
+  }
+  run(ranges);
+}
+
+void GridSolver::run(const std::vector<StageRange>& ranges) {
+  const GridSpec& g = p_.grid;
+  const std::size_t plane = static_cast<std::size_t>(px_) * py_;
+  const float discount = static_cast<float>(p_.discount);
+  value_ = terminal_;
+  backups_ = 0;
+  for (int stage = p_.horizon - 1; stage >= 0; --stage) {
+    const StageRange& r = ranges[static_cast<std::size_t>(stage)];
     pad(value_);
-    for (int ih = 0; ih < g.nh; ++ih) {
-      for (int iy = 0; iy < g.ny; ++iy) {
-        const std::size_t row = static_cast<std::size_t>(g.index(0, iy, ih));
-        double* best = &next_[row];
-        int* arg = &policy_[row];
-        std::fill(best, best + g.nx, std::numeric_limits<double>::infinity());
-        const double* base =
-            &padded_[((static_cast<std::size_t>(ih + margin_h_)) * py_ + iy + margin_xy_) * px_ +
-                     margin_xy_];
-        for (int a = 0; a < p_.actions; ++a) {
-          std::fill(q_.begin(), q_.end(), 0.0);
-          for (const auto& [offset, prob] :
-               offsets_[static_cast<std::size_t>(ih * p_.actions + a)]) {
-            const double* v = base + offset;
-            for (int ix = 0; ix < g.nx; ++ix) q_[ix] += prob * v[ix];
-          }
-          const double ca = p_.action_cost[static_cast<std::size_t>(a)];
-          for (int ix = 0; ix < g.nx; ++ix) {
-            const double q = ca + p_.discount * q_[ix];
-            if (q < best[ix]) {
-              best[ix] = q;
-              arg[ix] = a;
-            }
-          }
-        }
-        const double* cs = &p_.state_cost[row];
-        for (int ix = 0; ix < g.nx; ++ix) best[ix] += cs[ix];
+    // The rows of this stage as one flat span of the padded plane; the pad
+    // columns inside it are computed too and thrown away.
+    const std::size_t j0 = static_cast<std::size_t>(r.y_lo + m_) * px_ + m_;
+    const std::size_t j1 = static_cast<std::size_t>(r.y_hi + m_) * px_ + m_ + g.nx;
+    std::uint8_t* policy = &policy_[static_cast<std::size_t>(stage) * states_];
+    for (int n = 0; n < r.h_count; ++n) {
+      const int ih = (r.h_first + n) % g.nh;
+      float* best = best_.data();
+      std::int32_t* arg = arg_.data();
+      std::fill(best + j0, best + j1 + kernels::slack(), std::numeric_limits<float>::infinity());
+      for (int a = 0; a < p_.actions; ++a) {
+        // Mix the next value over this action's turn (the same for every
+        // heading), on the rows the plane kernel will read.
+        const Kernel& turn = turn_[static_cast<std::size_t>(a)];
+        const Kernel& kernel = plane_[static_cast<std::size_t>(ih * p_.actions + a)];
+        const std::size_t m0 = static_cast<std::size_t>(r.y_lo + m_ + kernel.row_lo) * px_;
+        const std::size_t m1 = static_cast<std::size_t>(r.y_hi + m_ + kernel.row_hi + 1) * px_;
+        kernels::weightedSum(mixed_.data() + m0,
+                             &padded_[static_cast<std::size_t>(ih + mh_) * plane + m0],
+                             turn.offset.data(), turn.weight.data(), turn.entries(), m1 - m0);
+        // Then over the plane kernel of this heading and action, keeping the best action.
+        kernels::backup(best + j0, arg + j0, mixed_.data() + j0, kernel.offset.data(),
+                        kernel.weight.data(), kernel.entries(),
+                        action_cost_[static_cast<std::size_t>(a)], discount, a, j1 - j0);
+      }
+      backups_ += static_cast<std::size_t>(p_.actions) * (r.y_hi - r.y_lo + 1) * g.nx;
+      for (int iy = r.y_lo; iy <= r.y_hi; ++iy) {
+        const std::size_t s = static_cast<std::size_t>(g.index(0, iy, ih));
+        const std::size_t j = static_cast<std::size_t>(iy + m_) * px_ + m_;
+        kernels::finish(&next_[s], &policy[s], &state_cost_[s], best + j, arg + j,
+                        static_cast<std::size_t>(g.nx));
       }
     }
     value_.swap(next_);

@@ -41,7 +41,7 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionMo
   }
   problem_.grid = params_.grid;
   problem_.actions = static_cast<int>(steps_.size());
-  problem_.stencils = buildStencils(problem_.grid, steps_);
+  problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
   problem_.state_cost.assign(static_cast<std::size_t>(problem_.grid.states()), 0.0);
   for (const MotorPwm& a : params_.actions) {
     const double sum = static_cast<double>(a.left) + static_cast<double>(a.right);
@@ -74,7 +74,6 @@ MotorPwm MdpStrategy::decide(double, const Pose2D& pose, const TrackingError& er
       }
     }
   }
-  solver_->solve();
   auto stateOf = [&](const Pose2D& q) {
     const int ix =
         std::clamp(static_cast<int>(std::lround((q.x - g.origin_x) / g.cell)), 0, g.nx - 1);
@@ -84,13 +83,16 @@ MotorPwm MdpStrategy::decide(double, const Pose2D& pose, const TrackingError& er
     ih = std::clamp(ih, 0, g.nh - 1);
     return g.index(ix, iy, ih);
   };
-  const int action = solver_->firstAction(stateOf(pose));
+  const int start = stateOf(pose);
+  solver_->costsChanged();
+  solver_->solveFrom(start);
+  const int action = solver_->firstAction(start);
   // The predicted mean path, for rviz.
   plan_.assign(1, pose);
   for (int k = 0; k < params_.horizon; ++k) {
     const Pose2D& q = plan_.back();
     const Eigen::Vector3d& d =
-        steps_[static_cast<std::size_t>(k == 0 ? action : solver_->firstAction(stateOf(q)))].mean;
+        steps_[static_cast<std::size_t>(solver_->action(k, stateOf(q)))].mean;
     const double c = std::cos(q.yaw), s = std::sin(q.yaw);
     plan_.push_back(
         Pose2D{q.x + c * d.x() - s * d.y(), q.y + s * d.x() + c * d.y(), wrapAngle(q.yaw + d.z())});

@@ -1,6 +1,6 @@
 """The baseline for prismbot_bench_mdp: the same finite-horizon backup in plain
 numpy, on a problem the C++ benchmark exported. Prints JSON with its timings and
-the largest difference from the C++ values."""
+the largest difference from the C++ values (relative, for values above 1)."""
 import json
 import os
 import sys
@@ -40,7 +40,7 @@ def main():
     times.sort()
     print(json.dumps({"median_s": times[len(times) // 2],
                       "p95_s": times[min(len(times) - 1, int(0.95 * len(times)))],
-                      "max_abs_diff": float(np.abs(value - expected).max())}))
+                      "max_rel_diff": float((np.abs(value - expected) / np.maximum(1.0, np.abs(value))).max())}))
 
 
 if __name__ == "__main__":

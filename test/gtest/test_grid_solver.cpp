@@ -83,46 +83,117 @@ TEST(MdpGrid, EdgeSuccessorsAreClampedIntoTheGrid) {
   }
 }
 
-TEST(GridSolver, EqualsTheGenericSolverOnTheSameMdp) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> unit(0, 1);
-  for (int trial = 0; trial < 5; ++trial) {
-    GridProblem p;
-    p.grid.nx = 9, p.grid.ny = 7, p.grid.nh = 8, p.grid.cell = 0.004 + 0.004 * unit(rng);
-    const auto actions = someActions();
-    p.actions = static_cast<int>(actions.size());
-    p.stencils = buildStencils(p.grid, actions);
-    for (int s = 0; s < p.grid.states(); ++s) p.state_cost.push_back(unit(rng));
-    for (int a = 0; a < p.actions; ++a) p.action_cost.push_back(0.5 * unit(rng));
-    p.horizon = 4;
-    GridSolver fast(p);
-    fast.solve();
+namespace {
 
-    SparseMdp m;  // the same MDP, spelled out state by state with the edge clamp
-    m.states = p.grid.states();
-    m.actions = p.actions;
-    m.offset.push_back(0);
-    for (int ih = 0; ih < p.grid.nh; ++ih) {
-      for (int iy = 0; iy < p.grid.ny; ++iy) {
-        for (int ix = 0; ix < p.grid.nx; ++ix) {
-          ASSERT_EQ(static_cast<int>(m.offset.size() - 1), p.grid.index(ix, iy, ih) * m.actions);
-          for (int a = 0; a < m.actions; ++a) {
-            for (const StencilEntry& e : p.stencils[ih * m.actions + a]) {
-              m.next.push_back(successor(p.grid, ix, iy, ih, e));
-              m.prob.push_back(e.p);
-            }
-            m.offset.push_back(static_cast<int>(m.next.size()));
-            m.cost.push_back(p.state_cost[p.grid.index(ix, iy, ih)] + p.action_cost[a]);
+// The grid problem spelled out state by state with the edge clamp, for the generic solver.
+SparseMdp spellOut(const GridProblem& p) {
+  const Stencils merged = combine(p.stencils, p.grid.nh);
+  SparseMdp m;
+  m.states = p.grid.states();
+  m.actions = p.actions;
+  m.offset.push_back(0);
+  for (int ih = 0; ih < p.grid.nh; ++ih) {
+    for (int iy = 0; iy < p.grid.ny; ++iy) {
+      for (int ix = 0; ix < p.grid.nx; ++ix) {
+        EXPECT_EQ(static_cast<int>(m.offset.size() - 1), p.grid.index(ix, iy, ih) * m.actions);
+        for (int a = 0; a < m.actions; ++a) {
+          for (const StencilEntry& e : merged[ih * m.actions + a]) {
+            m.next.push_back(successor(p.grid, ix, iy, ih, e));
+            m.prob.push_back(e.p);
           }
+          m.offset.push_back(static_cast<int>(m.next.size()));
+          m.cost.push_back(p.state_cost[p.grid.index(ix, iy, ih)] + p.action_cost[a]);
         }
       }
     }
-    validate(m);
+  }
+  validate(m);
+  return m;
+}
+
+GridProblem randomProblem(std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  GridProblem p;
+  p.grid.nx = 9, p.grid.ny = 7, p.grid.nh = 8, p.grid.cell = 0.004 + 0.004 * unit(rng);
+  const auto actions = someActions();
+  p.actions = static_cast<int>(actions.size());
+  p.stencils = buildSeparableStencils(p.grid, actions);
+  for (int s = 0; s < p.grid.states(); ++s) p.state_cost.push_back(unit(rng));
+  for (int a = 0; a < p.actions; ++a) p.action_cost.push_back(0.5 * unit(rng));
+  p.horizon = 4;
+  return p;
+}
+
+// The expected cost of taking `a` in `s` first and acting optimally after, in double precision.
+double firstActionCost(const SparseMdp& m, const Eigen::VectorXd& after, double discount, int s,
+                       int a) {
+  const int sa = s * m.actions + a;
+  double q = m.cost[sa];
+  for (int e = m.offset[sa]; e < m.offset[sa + 1]; ++e) q += discount * m.prob[e] * after[m.next[e]];
+  return q;
+}
+
+}  // namespace
+
+TEST(MdpGrid, SeparableKernelsMultiplyToTheMergedStencil) {
+  GridSpec g;
+  const auto actions = someActions();
+  const SeparableStencils sep = buildSeparableStencils(g, actions);
+  const Stencils merged = combine(sep, g.nh);
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    double plane = 0, turn = 0;
+    for (const PlaneEntry& e : sep.plane[i]) plane += e.p;
+    for (const HeadingEntry& e : sep.heading[i % actions.size()]) turn += e.p;
+    EXPECT_NEAR(plane, 1.0, 1e-12);
+    EXPECT_NEAR(turn, 1.0, 1e-12);
+    EXPECT_EQ(merged[i].size(), sep.plane[i].size() * sep.heading[i % actions.size()].size());
+  }
+}
+
+TEST(GridSolver, EqualsTheGenericSolverOnTheSameMdp) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 5; ++trial) {
+    const GridProblem p = randomProblem(rng);
+    GridSolver fast(p);
+    fast.solve();
+    const SparseMdp m = spellOut(p);
     const MdpSolution ref =
         backwardInduction(m, p.horizon, p.discount, Eigen::VectorXd::Zero(m.states));
+    const MdpSolution after =
+        backwardInduction(m, p.horizon - 1, p.discount, Eigen::VectorXd::Zero(m.states));
     for (int s = 0; s < m.states; ++s) {
-      EXPECT_NEAR(fast.value()[s], ref.value[s], 1e-9) << "state " << s;
-      EXPECT_EQ(fast.firstAction(s), ref.policy[s]) << "state " << s;
+      // Single precision: relative 1e-6.
+      EXPECT_NEAR(fast.value()[s], ref.value[s], 1e-6 * std::abs(ref.value[s])) << "state " << s;
+      // The action taken is optimal (a near-tie may go either way in single precision).
+      EXPECT_NEAR(firstActionCost(m, after.value, p.discount, s, fast.firstAction(s)),
+                  ref.value[s], 1e-6 * std::abs(ref.value[s]))
+          << "state " << s;
+    }
+  }
+}
+
+TEST(GridSolver, ReachableSetSolveEqualsTheFullSolveWhereTheRobotCanBe) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 5; ++trial) {
+    GridProblem p = randomProblem(rng);
+    p.grid.nx = 25, p.grid.ny = 23, p.grid.nh = 16, p.grid.cell = 0.003;
+    p.stencils = buildSeparableStencils(p.grid, someActions());
+    p.state_cost.clear();
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int s = 0; s < p.grid.states(); ++s) p.state_cost.push_back(unit(rng));
+    GridSolver full(p), from(p);
+    full.solve();
+    const int start = p.grid.index(12, 3 + trial, 2 * trial);
+    from.solveFrom(start);
+    EXPECT_LT(from.backups(), full.backups());
+    EXPECT_NEAR(from.value()[start], full.value()[start], 1e-6 * full.value()[start]);
+    EXPECT_EQ(from.firstAction(start), full.firstAction(start));
+    // Along every successor of the start, the second step's action agrees too.
+    const Stencils merged = combine(p.stencils, p.grid.nh);
+    const int ih = start / (p.grid.nx * p.grid.ny);
+    for (const StencilEntry& e : merged[ih * p.actions + full.firstAction(start)]) {
+      const int next = successor(p.grid, 12, 3 + trial, ih, e);
+      EXPECT_EQ(from.action(1, next), full.action(1, next));
     }
   }
 }

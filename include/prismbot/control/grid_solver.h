@@ -1,10 +1,13 @@
 // Finite-horizon backward induction on the planner's grid, using the
-// per-(heading, action) stencils: the value is padded with the edge clamp and
-// the heading wrap, so each stencil entry is one fixed offset in memory and
-// the inner loop runs over contiguous cells.
+// separable stencils: per stage, per heading and action, the next value is
+// first mixed over the heading kernel, then the plane kernel runs over the
+// padded plane (edge clamp and heading wrap in the padding), so every kernel
+// entry is one fixed offset in memory and the inner loops run over contiguous
+// cells. Values are single precision (relative error ~1e-7 a backup, far below
+// anything a learned model resolves), which halves the memory traffic.
 #pragma once
 
-#include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "prismbot/control/mdp_grid.h"
@@ -15,30 +18,59 @@ namespace control {
 // Stage cost g(s, a) = state_cost[s] + action_cost[a] (the thesis' cost is of this form).
 struct GridProblem {
   GridSpec grid;
-  Stencils stencils;  // grid.nh * actions
+  SeparableStencils stencils;  // plane: grid.nh * actions; heading: actions
   int actions = 0;
   std::vector<double> state_cost;   // grid.states()
   std::vector<double> action_cost;  // actions
+  std::vector<double> terminal;     // cost after the last step per state; empty: zero
   double discount = 0.9;
   int horizon = 10;
 };
 
 class GridSolver {
  public:
+  // Throws std::invalid_argument for an empty action set or sizes that do not fit.
   explicit GridSolver(const GridProblem& problem);
-  // Solves from a zero terminal value; value() and firstAction() hold the result.
+  // Every state at every stage (the benchmark's full solve).
   void solve();
-  const std::vector<double>& value() const { return value_; }
-  int firstAction(int state) const { return policy_[static_cast<std::size_t>(state)]; }
+  // Only the states `start` can reach at each stage (a box of rows and a range
+  // of headings that grows by the kernels' reach per step): the same values and
+  // actions there, fewer backups. Other states hold stale numbers.
+  void solveFrom(int start);
+  // Call after the problem's state or terminal costs changed.
+  void costsChanged();
+
+  const std::vector<float>& value() const { return value_; }  // stage 0, grid.index order
+  int action(int stage, int state) const {
+    return policy_[static_cast<std::size_t>(stage) * states_ + static_cast<std::size_t>(state)];
+  }
+  int firstAction(int state) const { return action(0, state); }
+  std::size_t backups() const { return backups_; }  // state-action backups in the last solve
 
  private:
-  void pad(const std::vector<double>& v);
+  struct StageRange {
+    int y_lo, y_hi;            // rows, inclusive
+    int h_first, h_count;      // headings h_first, h_first + 1, ... (wrapping)
+  };
+  void run(const std::vector<StageRange>& ranges);
+  void pad(const std::vector<float>& v);
 
   const GridProblem& p_;
-  int margin_xy_ = 0, margin_h_ = 0, px_ = 0, py_ = 0, ph_ = 0;
-  std::vector<std::vector<std::pair<long, double>>> offsets_;  // per stencil: (offset, p)
-  std::vector<double> padded_, value_, next_, q_;
-  std::vector<int> policy_;
+  std::size_t states_ = 0, backups_ = 0;
+  int m_ = 0, mh_ = 0, px_ = 0, py_ = 0, ph_ = 0;
+  int reach_xy_ = 0, turn_lo_ = 0, turn_hi_ = 0;  // per-step kernel reach, cells and bins
+  struct Kernel {
+    std::vector<long> offset;  // flat, in the padded plane (plane kernels) or volume (turns)
+    std::vector<float> weight;
+    int row_lo = 0, row_hi = 0;  // the rows it reaches (plane kernels)
+    int entries() const { return static_cast<int>(offset.size()); }
+  };
+  std::vector<Kernel> plane_;  // per (ih, a)
+  std::vector<Kernel> turn_;   // per a
+  std::vector<float> state_cost_, action_cost_, terminal_;
+  std::vector<float> padded_, value_, next_, mixed_, best_;
+  std::vector<std::int32_t> arg_;
+  std::vector<std::uint8_t> policy_;  // horizon x states
 };
 
 }  // namespace control

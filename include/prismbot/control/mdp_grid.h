@@ -6,13 +6,19 @@
 // distribution of the successor's offset in cells depends only on the heading
 // bin and the action: one stencil per (heading, action) serves every position.
 //
-// A stencil comes from the model's Gaussian: the step's (dx, dy, dyaw) is
-// sampled at the 3-point Gauss-Hermite nodes of each axis (27 points, weights
-// from the normal distribution), each point's displacement is taken from the
-// bin's centre heading into the world frame, and its mass is split bilinearly
-// over the four neighbouring cells and linearly over the two neighbouring
-// heading bins. Entries that land on the same offset are merged. So each
-// stencil's mass is exactly 1, and its mean is the step's mean.
+// A stencil comes from the model's Gaussian. The step's world-frame mean and
+// the marginal variances of its world x, y and its turn (from the bin's centre
+// heading, in cells and bins) are each put on the fewest neighbouring integer
+// offsets that hold the exact mean: two (linear splitting) when the Gaussian
+// is narrower than the splitting's own spread t(1 - t), else three that hold
+// the exact variance as well; a Gaussian wider than a cell is sampled at its
+// 3-point Gauss-Hermite nodes, each split linearly. The stencil is the product
+// of the three axes: a plane kernel (x, y; per heading bin and action) and a
+// turn kernel (per action, the same for every bin). So each stencil's mass is
+// exactly 1, its mean is the step's mean, and its spread is the step's
+// wherever the grid can hold it (the x-y correlation of a rotated step is
+// dropped; it is far below a cell for the learned steps). The fast solver
+// uses the two factors; the merged 3-D stencil is their product.
 //
 // Edges: a successor beyond the grid is clamped to the nearest edge cell (the
 // mass stays in the grid; the planner keeps the robot well inside the window,
@@ -21,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "prismbot/control/motion_model.h"
@@ -47,7 +54,30 @@ struct StencilEntry {
 // stencils[ih * actions + a]
 using Stencils = std::vector<std::vector<StencilEntry>>;
 
-Stencils buildStencils(const GridSpec& grid, const std::vector<StepGaussian>& actions);
+struct PlaneEntry {
+  int dx, dy;  // cell offsets
+  double p;
+};
+struct HeadingEntry {
+  int dh;  // heading-bin offset
+  double p;
+};
+struct SeparableStencils {
+  std::vector<std::vector<PlaneEntry>> plane;      // [ih * actions + a]
+  std::vector<std::vector<HeadingEntry>> heading;  // [a]
+  int actions() const { return static_cast<int>(heading.size()); }
+};
+
+// A 1-D Gaussian N(mean, variance), in cells, as mass on integer offsets (see above).
+std::vector<std::pair<int, double>> discretiseGaussian(double mean, double variance);
+
+SeparableStencils buildSeparableStencils(const GridSpec& grid,
+                                         const std::vector<StepGaussian>& actions);
+// The merged 3-D stencils: the product of the plane and heading kernels.
+Stencils combine(const SeparableStencils& separable, int headings);
+inline Stencils buildStencils(const GridSpec& grid, const std::vector<StepGaussian>& actions) {
+  return combine(buildSeparableStencils(grid, actions), grid.nh);
+}
 
 // The successor of (ix, iy, ih) under a stencil entry, with the edge clamp;
 // heading wraps around.

@@ -1,0 +1,31 @@
+// The planner's inner loops over contiguous cells, in their own file so that
+// only they are compiled for this machine's vector units (see CMakeLists.txt).
+// A kernel is `entries` (offset, weight) pairs: out[j] = sum_e w[e] * in[j + off[e]].
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace prismbot {
+namespace control {
+namespace kernels {
+
+// The kernels work in whole vectors: they read and write up to slack() floats
+// past n (of out, best, arg, and in + off), which the caller allocates.
+std::size_t slack();
+
+// out[j] = sum_e w[e] * in[j + off[e]], j in [0, n)
+void weightedSum(float* out, const float* in, const long* off, const float* w, int entries,
+                 std::size_t n);
+// q = cost + discount * sum_e w[e] * in[j + off[e]]; where q < best[j]: best[j] = q and
+// arg[j] = action.
+void backup(float* best, std::int32_t* arg, const float* in, const long* off, const float* w,
+            int entries, float cost, float discount, std::int32_t action, std::size_t n);
+
+// value[j] = cost[j] + best[j]; policy[j] = arg[j] (an action index < 256).
+void finish(float* value, std::uint8_t* policy, const float* cost, const float* best,
+            const std::int32_t* arg, std::size_t n);
+
+}  // namespace kernels
+}  // namespace control
+}  // namespace prismbot
