@@ -8,10 +8,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 set(PRISMBOT_ROS_DEPS roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs
-    visualization_msgs rosgraph_msgs tf2_ros tf2_msgs rosbag_storage)
+    visualization_msgs diagnostic_msgs rosgraph_msgs tf2_ros tf2_msgs rosbag_storage)
 find_package(catkin REQUIRED COMPONENTS ${PRISMBOT_ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 
 # Before generate_messages: src/prismbot and the generated messages share one Python package.
 catkin_python_setup()
@@ -66,14 +67,15 @@ add_library(prismbot_control_core
   src/control/mdp_grid.cpp
   src/control/grid_kernels.cpp
   src/control/grid_solver.cpp
-  src/control/mdp_strategy.cpp)
-target_link_libraries(prismbot_control_core prismbot_common)
+  src/control/mdp_strategy.cpp
+  src/control/async_strategy.cpp)
+target_link_libraries(prismbot_control_core prismbot_common Threads::Threads)
 
 add_library(prismbot_eval_core
   src/eval/episode.cpp
   src/eval/batch.cpp
   src/eval/eval_options.cpp)
-target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core)
+target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core Threads::Threads)
 target_compile_definitions(prismbot_eval_core PRIVATE
   PRISMBOT_CONFIG_DIR="${PRISMBOT_REAL_SOURCE_DIR}/config")
 
@@ -182,4 +184,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/rviz_loads.test)
   add_rostest(test/rostest/shutdown_stops.test)
   add_rostest(test/rostest/collect_run.test)
+  add_rostest(test/rostest/mdp_lap.test)
 endif()

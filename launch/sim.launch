@@ -2,8 +2,10 @@
   <!-- The simulated Prism bot following a path: sim + controller in one nodelet
        manager in the robot's namespace, on sim time, and rviz. -->
   <arg name="robot" default="prismbot" doc="robot name: its namespace and frame prefix"/>
-  <arg name="controller" default="diff_drive" doc="strategy: diff_drive"/>
-  <arg name="params_file" default="$(find prismbot)/config/diff_drive.yaml"/>
+  <arg name="controller" default="diff_drive" doc="strategy: diff_drive or mdp"/>
+  <arg name="params_file" default="$(find prismbot)/config/$(arg controller).yaml"/>
+  <arg name="model_file" default="$(find prismbot)/config/models/recovered_table_5_1_gaussian_table.yaml"
+       doc="learned model for mdp (prismbot-model/1)"/>
   <arg name="path_file" default="" doc="path CSV/YAML; empty: the figure-8"/>
   <arg name="plant_file" default="$(find prismbot)/config/plant_default.yaml"/>
   <arg name="seed" default="1"/>
@@ -25,6 +27,7 @@
       <arg name="manager" value="manager"/>
       <arg name="controller" value="$(arg controller)"/>
       <arg name="params_file" value="$(arg params_file)"/>
+      <arg name="model_file" value="$(arg model_file)"/>
       <arg name="path_file" value="$(arg path_file)"/>
       <arg name="command_period" value="$(arg command_period)"/>
     </include>

@@ -47,6 +47,33 @@ bool ParamReader::getBool(const std::string& name, bool fallback) const {
   return v;
 }
 
+std::vector<double> ParamReader::getDoubles(const std::string& name,
+                                            const std::vector<double>& fallback, double min,
+                                            double max) const {
+  if (!nh_.hasParam(name)) return fallback;
+  XmlRpc::XmlRpcValue v;
+  nh_.getParam(name, v);
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) fail(name, "expected a list of numbers");
+  std::vector<double> out;
+  for (int i = 0; i < v.size(); ++i) {
+    double x = 0.0;
+    if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+      x = static_cast<double>(v[i]);
+    } else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      x = static_cast<int>(v[i]);
+    } else {
+      fail(name, "element " + std::to_string(i) + " is not a number");
+    }
+    if (!std::isfinite(x) || x < min || x > max) {
+      std::ostringstream s;
+      s << "element " << i << " must be in [" << min << ", " << max << "], got " << x;
+      fail(name, s.str());
+    }
+    out.push_back(x);
+  }
+  return out;
+}
+
 std::string ParamReader::getString(const std::string& name, const std::string& fallback) const {
   if (!nh_.hasParam(name)) return fallback;
   std::string v;

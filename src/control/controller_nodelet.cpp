@@ -1,6 +1,9 @@
 #include "prismbot/control/controller_nodelet.h"
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <visualization_msgs/Marker.h>
+
+#include <cstdio>
 
 #include <pluginlib/class_list_macros.hpp>
 
@@ -22,6 +25,21 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   d.scale_factor = p.getDouble("diff_drive/scale_factor", d.scale_factor, 0, 1e5);
   d.pwm_min = p.getDouble("diff_drive/pwm_min", d.pwm_min, 0, 65535);
   d.pwm_max = p.getDouble("diff_drive/pwm_max", d.pwm_max, 0, 65535);
+  MdpParams& m = c.strategy.mdp;
+  m.model_file = p.getString("mdp/model_file", m.model_file);
+  m.step = p.getDouble("mdp/step", m.step, 1e-3, 10);
+  m.w1 = p.getDouble("mdp/w1", m.w1, 0, 1e9);
+  m.w2 = p.getDouble("mdp/w2", m.w2, 0, 1e9);
+  m.w_progress = p.getDouble("mdp/w_progress", m.w_progress, 0, 1e9);
+  m.w_terminal = p.getDouble("mdp/w_terminal", m.w_terminal, 0, 1e9);
+  m.discount = p.getDouble("mdp/discount", m.discount, 1e-6, 1);
+  m.horizon = p.getInt("mdp/horizon", m.horizon, 1, 100);
+  m.grid.nx = p.getInt("mdp/nx", m.grid.nx, 3, 1001);
+  m.grid.ny = p.getInt("mdp/ny", m.grid.ny, 3, 1001);
+  m.grid.nh = p.getInt("mdp/nh", m.grid.nh, 4, 720);
+  m.grid.cell = p.getDouble("mdp/cell", m.grid.cell, 1e-4, 1.0);
+  m.lookahead = p.getDouble("mdp/lookahead", m.lookahead, 0, 1);
+  m.levels = p.getDoubles("mdp/levels", m.levels, 0, 65535);
   c.follower.command_period = p.getDouble("command_period", c.follower.command_period, 0, 10);
   c.follower.stale_timeout = p.getDouble("stale_timeout", c.follower.stale_timeout, 1e-3, 5);
   c.follower.stop_at_end = p.getBool("stop_at_end", c.follower.stop_at_end);
@@ -35,12 +53,20 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   c.tick_rate = p.getDouble("tick_rate", c.tick_rate, 5, 1000);
   c.trail_length = p.getInt("trail_length", c.trail_length, 0, 1000000);
   c.trail_decimation = p.getInt("trail_decimation", c.trail_decimation, 1, 1000);
+  c.diagnostics_period = p.getDouble("diagnostics_period", c.diagnostics_period, 0.1, 60);
+  if (c.strategy.name == "mdp" && c.follower.command_period > 0 &&
+      std::abs(c.follower.command_period - m.step) > 1e-9) {
+    p.fail("command_period", "the MDP plans steps of mdp/step = " + std::to_string(m.step) +
+                                 " s; the command period must be 0 (a new command at every "
+                                 "pose) or that step");
+  }
   if (1.0 / c.tick_rate > 0.5 * c.follower.stale_timeout) {
     p.fail("tick_rate", "must check at least twice per stale_timeout");
   }
   // The cores' own validation, reported under the parameter's name.
   try {
     validate(c.strategy.diff_drive);
+    if (c.strategy.name == "mdp") validate(c.strategy.mdp);
     validate(c.follower);
   } catch (const std::invalid_argument& e) {
     throw ros_util::ParameterError(std::string("parameter ") + pnh.getNamespace() + "/" + e.what());
@@ -51,6 +77,11 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
 }  // namespace
 
 ControllerNodelet::~ControllerNodelet() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    shutting_down_ = true;
+  }
+  follower_.reset();  // stops the planner's worker first
   // Leave the robot stopped when the controller goes away (the radio's own
   // command timeout covers a controller that dies without getting here).
   if (cmd_pub_ && ros::ok()) sendCommand(MotorPwm{0, 0}, ros::Time::now());
@@ -65,8 +96,17 @@ void ControllerNodelet::onInit() {
         params_.path_file.empty()
             ? Path::figureEight(params_.figure8_a, params_.figure8_b, params_.path_spacing)
             : Path::loadFile(params_.path_file, params_.path_spacing));
-    follower_ =
-        std::make_unique<PathFollower>(*path_, makeStrategy(params_.strategy), params_.follower);
+    std::unique_ptr<Strategy> strategy = makeStrategy(params_.strategy);
+    if (params_.strategy.name == "mdp") {
+      auto async = std::make_unique<AsyncStrategy>(
+          std::move(strategy),
+          [this](const MotorPwm& a, const std::vector<Pose2D>& plan, double seconds) {
+            onPlan(a, plan, seconds);
+          });
+      planner_ = async.get();
+      strategy = std::move(async);
+    }
+    follower_ = std::make_unique<PathFollower>(*path_, std::move(strategy), params_.follower);
   } catch (const std::exception& e) {
     NODELET_FATAL_STREAM("controller not started: " << e.what());
     throw;
@@ -77,6 +117,10 @@ void ControllerNodelet::onInit() {
   path_pub_ = nh.advertise<nav_msgs::Path>("reference_path", 1, true);
   trail_pub_ = nh.advertise<nav_msgs::Path>("trail", 1);
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("robot_marker", 1, true);
+  plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1);
+  diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  diag_timer_ = nh.createTimer(ros::Duration(params_.diagnostics_period),
+                               &ControllerNodelet::publishDiagnostics, this);
   trail_.header.frame_id = params_.world_frame;
   publishReferencePath();
   publishRobotMarker();
@@ -156,6 +200,81 @@ void ControllerNodelet::onTick(const ros::TimerEvent&) {
     sendCommand(*stop, ros::Time::now());
     zero_sent_ = true;
   }
+}
+
+void ControllerNodelet::onPlan(const MotorPwm& action, const std::vector<Pose2D>& plan,
+                               double solve_seconds) {
+  const ros::Time now = ros::Time::now();
+  std::lock_guard<std::mutex> lock(mutex_);
+  // A solve that finishes after the pose went stale must not restart the motors.
+  if (shutting_down_ || follower_->stopped()) return;
+  sendCommand(action, now);
+  zero_sent_ = action == MotorPwm{0, 0};
+  if (solve_seconds > 0.5 * params_.follower.stale_timeout) {
+    NODELET_WARN_THROTTLE(5.0, "planner solve took %.1f ms", 1e3 * solve_seconds);
+  }
+  if (plan_pub_.getNumSubscribers() == 0) return;
+  nav_msgs::Path msg;
+  msg.header.frame_id = params_.world_frame;
+  msg.header.stamp = now;
+  for (const Pose2D& q : plan) {
+    geometry_msgs::PoseStamped ps;
+    ps.header = msg.header;
+    ps.pose.position.x = q.x;
+    ps.pose.position.y = q.y;
+    ps.pose.orientation.z = std::sin(0.5 * q.yaw);
+    ps.pose.orientation.w = std::cos(0.5 * q.yaw);
+    msg.poses.push_back(ps);
+  }
+  plan_pub_.publish(msg);
+}
+
+void ControllerNodelet::publishDiagnostics(const ros::TimerEvent&) {
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = getName() + ": controller";
+  st.hardware_id = ros_util::robotNameFromNamespace(getNodeHandle().getNamespace());
+  auto add = [&st](const std::string& key, const std::string& value) {
+    diagnostic_msgs::KeyValue kv;
+    kv.key = key;
+    kv.value = value;
+    st.values.push_back(kv);
+  };
+  auto number = [](double v, const char* format) {
+    char b[64];
+    std::snprintf(b, sizeof b, format, v);
+    return std::string(b);
+  };
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!follower_) return;
+    add("strategy", params_.strategy.name);
+    add("stopped", follower_->stopped() ? "true" : "false");
+    add("rejected poses", std::to_string(follower_->rejectedPoses()));
+  }
+  st.level = diagnostic_msgs::DiagnosticStatus::OK;
+  st.message = "running";
+  if (planner_) {
+    const PlannerStats now = planner_->stats();
+    const unsigned long solves = now.solves - last_stats_.solves;
+    const unsigned long overruns = now.overruns - last_stats_.overruns;
+    add("planner solves", std::to_string(now.solves));
+    add("planner overruns", std::to_string(now.overruns));
+    add("planner overruns since last report", std::to_string(overruns));
+    add("planner last solve ms", number(1e3 * now.last_solve_s, "%.3f"));
+    add("planner max solve ms", number(1e3 * now.max_solve_s, "%.3f"));
+    add("planner mean solve ms",
+        number(solves > 0 ? 1e3 * (now.total_solve_s - last_stats_.total_solve_s) / solves : 0.0,
+               "%.3f"));
+    if (overruns > 0) {
+      st.level = diagnostic_msgs::DiagnosticStatus::WARN;
+      st.message = std::to_string(overruns) + " poses came while the planner was still solving";
+    }
+    last_stats_ = now;
+  }
+  array.status.push_back(st);
+  diag_pub_.publish(array);
 }
 
 void ControllerNodelet::publishReferencePath() {

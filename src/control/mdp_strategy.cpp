@@ -6,6 +6,14 @@
 
 namespace prismbot {
 namespace control {
+namespace {
+
+// A difference of two angles in [-pi, pi) each, wrapped to [-pi, pi).
+inline double wrapNear(double d) {
+  return d >= M_PI ? d - 2.0 * M_PI : (d < -M_PI ? d + 2.0 * M_PI : d);
+}
+
+}  // namespace
 
 void validate(const MdpParams& p) {
   auto check = [](bool ok, const char* name, const char* why) {
@@ -13,11 +21,16 @@ void validate(const MdpParams& p) {
   };
   check(std::isfinite(p.w1) && p.w1 >= 0, "w1", "must be a finite number >= 0");
   check(std::isfinite(p.w2) && p.w2 >= 0, "w2", "must be a finite number >= 0");
+  check(std::isfinite(p.w_progress) && p.w_progress >= 0, "w_progress",
+        "must be a finite number >= 0");
+  check(std::isfinite(p.w_terminal) && p.w_terminal >= 0, "w_terminal",
+        "must be a finite number >= 0");
   check(p.discount > 0 && p.discount <= 1, "discount", "must be in (0, 1]");
   check(p.horizon >= 1 && p.horizon <= 100, "horizon", "must be in [1, 100] steps");
   check(p.grid.nx >= 3 && p.grid.ny >= 3 && p.grid.nh >= 4, "grid",
         "needs at least 3 x 3 cells and 4 headings");
   check(p.grid.cell > 0 && p.grid.cell < 1, "grid/cell", "must be in (0, 1) m");
+  check(p.step > 0 && p.step <= 10, "step", "must be in (0, 10] s");
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
   for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
 }
@@ -26,6 +39,11 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionMo
     : params_(params), model_(std::move(model)) {
   validate(params_);
   if (!model_) throw std::invalid_argument("mdp: no motion model");
+  if (std::abs(model_->dt() - params_.step) > 1e-9) {
+    throw std::invalid_argument("mdp/step: the planner plans steps of " +
+                                std::to_string(params_.step) + " s but " + model_->file() +
+                                " describes steps of dt " + std::to_string(model_->dt()) + " s");
+  }
   if (params_.actions.empty()) params_.actions = model_->measuredPairs();
   if (params_.actions.empty()) {  // a network answers any pair: plan over the levels' grid
     for (double l : params_.levels) {
@@ -34,7 +52,9 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionMo
       }
     }
   }
-  if (params_.actions.empty()) throw std::invalid_argument("mdp/levels: the action set is empty");
+  if (params_.actions.empty()) {
+    throw std::invalid_argument("mdp/levels: the action set is empty (no PWM levels to plan over)");
+  }
   for (const MotorPwm& a : params_.actions) {
     steps_.push_back(model_->predict(a));  // throws for a pair a table does not hold
     mean_travel_ = std::max(mean_travel_, steps_.back().mean.head<2>().norm());
@@ -49,6 +69,9 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionMo
     problem_.action_cost.push_back(sum > 0 ? std::exp(std::min(params_.w2 / sum, 50.0))
                                            : std::exp(50.0));
   }
+  if (params_.w_progress > 0 || params_.w_terminal > 0) {
+    problem_.terminal.assign(problem_.state_cost.size(), 0.0);
+  }
   problem_.discount = params_.discount;
   problem_.horizon = params_.horizon;
   solver_ = std::make_unique<GridSolver>(problem_);
@@ -56,46 +79,70 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionMo
 
 MotorPwm MdpStrategy::decide(double, const Pose2D& pose, const TrackingError& error,
                              const Path& path) {
-  GridSpec& g = problem_.grid;
-  // Centre the window where the robot will be halfway through the horizon.
-  const double ahead = params_.lookahead * params_.horizon * mean_travel_ * 0.5;
-  const double cx = pose.x + ahead * std::cos(pose.yaw), cy = pose.y + ahead * std::sin(pose.yaw);
-  g.origin_x = cx - 0.5 * (g.nx - 1) * g.cell;
-  g.origin_y = cy - 0.5 * (g.ny - 1) * g.cell;
+  const GridSpec& g = problem_.grid;
+  // The planning frame: rotated and shifted so that the robot sits exactly on
+  // a cell centre with its heading exactly a bin centre (the stencils are the
+  // same in any such frame), so the decision sees the robot's pose without
+  // rounding; the window is centred where the robot will be partway into the
+  // horizon.
+  const int robot_h = std::clamp(
+      static_cast<int>(std::floor((wrapAngle(pose.yaw) + M_PI) / g.headingBin())), 0, g.nh - 1);
+  const double rot = pose.yaw - g.headingOf(robot_h);
+  const double c = std::cos(rot), s = std::sin(rot);
+  const double ahead = params_.lookahead * params_.horizon * mean_travel_ * 0.5;  // m
+  const double ahead_u = ahead * std::cos(g.headingOf(robot_h)) / g.cell;        // cells
+  const double ahead_v = ahead * std::sin(g.headingOf(robot_h)) / g.cell;
+  const int robot_x = std::clamp(static_cast<int>(std::lround(0.5 * (g.nx - 1) - ahead_u)), 0,
+                                 g.nx - 1);
+  const int robot_y = std::clamp(static_cast<int>(std::lround(0.5 * (g.ny - 1) - ahead_v)), 0,
+                                 g.ny - 1);
+  // World position of cell (ix, iy): origin + R(rot) (ix, iy) cell.
+  const double ox = pose.x - g.cell * (c * robot_x - s * robot_y);
+  const double oy = pose.y - g.cell * (s * robot_x + c * robot_y);
   const double reach = std::hypot(g.nx * g.cell, g.ny * g.cell);
   for (int iy = 0; iy < g.ny; ++iy) {
     for (int ix = 0; ix < g.nx; ++ix) {
-      const Eigen::Vector2d p(g.origin_x + ix * g.cell, g.origin_y + iy * g.cell);
-      const PathProjection proj =
-          path.nearestInRange(p, error.path_position - reach, error.path_position + reach);
+      const Eigen::Vector2d p(ox + g.cell * (c * ix - s * iy), oy + g.cell * (s * ix + c * iy));
+      double distance = 0, heading = 0, along = 0;
+      path.distanceAndHeadingInRange(p, error.path_position - reach, error.path_position + reach,
+                                     distance, heading, along);
+      const double local = wrapAngle(heading - rot);  // the path's heading in the planning frame
+      // Progress from the robot's path position, m (wrapped on a closed path).
+      double progress = along - error.path_position;
+      if (path.closed()) progress -= path.length() * std::round(progress / path.length());
       for (int ih = 0; ih < g.nh; ++ih) {
-        problem_.state_cost[static_cast<std::size_t>(g.index(ix, iy, ih))] =
-            params_.w1 * proj.distance + std::abs(wrapAngle(g.headingOf(ih) - proj.heading));
+        const std::size_t k = static_cast<std::size_t>(g.index(ix, iy, ih));
+        const double stage = params_.w1 * distance + std::abs(wrapNear(g.headingOf(ih) - local));
+        problem_.state_cost[k] = stage;
+        if (!problem_.terminal.empty()) {
+          problem_.terminal[k] = params_.w_terminal * stage - params_.w_progress * progress;
+        }
       }
     }
   }
-  auto stateOf = [&](const Pose2D& q) {
-    const int ix =
-        std::clamp(static_cast<int>(std::lround((q.x - g.origin_x) / g.cell)), 0, g.nx - 1);
-    const int iy =
-        std::clamp(static_cast<int>(std::lround((q.y - g.origin_y) / g.cell)), 0, g.ny - 1);
-    int ih = static_cast<int>(std::floor((wrapAngle(q.yaw) + M_PI) / g.headingBin()));
-    ih = std::clamp(ih, 0, g.nh - 1);
-    return g.index(ix, iy, ih);
-  };
-  const int start = stateOf(pose);
+  const int start = g.index(robot_x, robot_y, robot_h);
   solver_->costsChanged();
   solver_->solveFrom(start);
   const int action = solver_->firstAction(start);
-  // The predicted mean path, for rviz.
+
+  // The predicted mean path, for rviz: the stage policies along the mean steps.
+  auto stateOf = [&](const Pose2D& q) {
+    const double dx = q.x - ox, dy = q.y - oy;
+    const int ix = std::clamp(static_cast<int>(std::lround((c * dx + s * dy) / g.cell)), 0, g.nx - 1);
+    const int iy = std::clamp(static_cast<int>(std::lround((-s * dx + c * dy) / g.cell)), 0, g.ny - 1);
+    const int ih = std::clamp(
+        static_cast<int>(std::floor((wrapAngle(q.yaw - rot) + M_PI) / g.headingBin())), 0,
+        g.nh - 1);
+    return g.index(ix, iy, ih);
+  };
   plan_.assign(1, pose);
   for (int k = 0; k < params_.horizon; ++k) {
     const Pose2D& q = plan_.back();
-    const Eigen::Vector3d& d =
-        steps_[static_cast<std::size_t>(solver_->action(k, stateOf(q)))].mean;
-    const double c = std::cos(q.yaw), s = std::sin(q.yaw);
-    plan_.push_back(
-        Pose2D{q.x + c * d.x() - s * d.y(), q.y + s * d.x() + c * d.y(), wrapAngle(q.yaw + d.z())});
+    const int a = k == 0 ? action : solver_->action(k, stateOf(q));
+    const Eigen::Vector3d& d = steps_[static_cast<std::size_t>(a)].mean;
+    const double cq = std::cos(q.yaw), sq = std::sin(q.yaw);
+    plan_.push_back(Pose2D{q.x + cq * d.x() - sq * d.y(), q.y + sq * d.x() + cq * d.y(),
+                           wrapAngle(q.yaw + d.z())});
   }
   return params_.actions[static_cast<std::size_t>(action)];
 }

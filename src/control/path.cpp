@@ -58,6 +58,11 @@ Path::Path(const std::vector<Eigen::Vector2d>& points, bool closed, double spaci
     s_[i] = s_[i - 1] + (points_[i] - points_[i - 1]).norm();
   }
   length_ = closed_ ? s_.back() + (points_.front() - points_.back()).norm() : s_.back();
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const std::size_t a = closed_ || i + 1 < points_.size() ? i : i - 1;
+    const Eigen::Vector2d d = points_[(a + 1) % points_.size()] - points_[a];
+    segment_heading_.push_back(std::atan2(d.y(), d.x()));
+  }
 }
 
 Path Path::figureEight(double a, double b, double spacing) {
@@ -91,14 +96,17 @@ Path Path::loadFile(const std::string& file, double spacing) {
     if (!in) throw std::runtime_error(file + ": cannot open the path file");
     std::string line;
     int number = 0;
+    bool first = true;  // the first line that is not a comment may be a header
     while (std::getline(in, line)) {
       ++number;
       if (line.empty() || line[0] == '#') continue;
+      const bool header_allowed = first;
+      first = false;
       std::replace(line.begin(), line.end(), ',', ' ');
       std::istringstream fields(line);
       double x = 0.0, y = 0.0;
       if (!(fields >> x >> y) || !std::isfinite(x) || !std::isfinite(y)) {
-        if (number == 1) continue;  // a header such as "x,y"
+        if (header_allowed) continue;  // a header such as "x,y"
         throw std::runtime_error(file + ":" + std::to_string(number) +
                                  ": expected two numbers x, y in metres");
       }
@@ -176,6 +184,38 @@ PathProjection Path::nearest(const Eigen::Vector2d& p) const {
     if (r.distance < best.distance) best = r;
   }
   return best;
+}
+
+void Path::distanceAndHeadingInRange(const Eigen::Vector2d& p, double s_from, double s_to,
+                                     double& distance, double& heading, double& s) const {
+  const long n = static_cast<long>(segmentCount());
+  long first = static_cast<long>(std::floor(s_from / spacing_)) - 1;
+  long last = static_cast<long>(std::ceil(s_to / spacing_)) + 1;
+  if (s_to - s_from >= length_) first = 0, last = n - 1;
+  double best = INFINITY, best_f = 0.0;
+  long best_i = 0;
+  for (long k = first; k <= last; ++k) {
+    long i = k;
+    if (closed_) {
+      i = ((k % n) + n) % n;
+    } else if (k < 0 || k >= n) {
+      continue;
+    }
+    const std::size_t a = static_cast<std::size_t>(i);
+    const std::size_t b = (a + 1) % points_.size();
+    const double ax = points_[a].x(), ay = points_[a].y();
+    const double dx = points_[b].x() - ax, dy = points_[b].y() - ay;
+    const double len2 = dx * dx + dy * dy;
+    const double ex = p.x() - ax, ey = p.y() - ay;
+    const double f = len2 > 0.0 ? std::clamp((ex * dx + ey * dy) / len2, 0.0, 1.0) : 0.0;
+    const double rx = ex - f * dx, ry = ey - f * dy;
+    const double d2 = rx * rx + ry * ry;
+    if (d2 < best) best = d2, best_i = i, best_f = f;
+  }
+  distance = std::sqrt(best);
+  heading = segment_heading_[static_cast<std::size_t>(best_i)];
+  const std::size_t a = static_cast<std::size_t>(best_i);
+  s = wrapS(s_[a] + best_f * (points_[(a + 1) % points_.size()] - points_[a]).norm());
 }
 
 PathProjection Path::nearestInRange(const Eigen::Vector2d& p, double s_from, double s_to) const {

@@ -11,7 +11,8 @@ std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config) {
   if (config.name == "diff_drive") return std::make_unique<DiffDriveStrategy>(config.diff_drive);
   if (config.name == "mdp") {
     if (config.mdp.model_file.empty()) throw std::invalid_argument("mdp/model_file: is required");
-    std::shared_ptr<const MotionModel> model = loadMotionModel(config.mdp.model_file);
+    std::shared_ptr<const MotionModel> model =
+        loadMotionModel(config.mdp.model_file, config.mdp.step);
     return std::make_unique<MdpStrategy>(config.mdp, model);
   }
   throw std::invalid_argument("controller: unknown strategy '" + config.name +
@@ -35,6 +36,8 @@ void loadStrategyParams(const std::string& file, StrategyConfig& config) {
     if (m.has("model_file")) p.model_file = m["model_file"].asString();
     p.w1 = m.getDouble("w1", p.w1, 0, 1e9);
     p.w2 = m.getDouble("w2", p.w2, 0, 1e9);
+    p.w_progress = m.getDouble("w_progress", p.w_progress, 0, 1e9);
+    p.w_terminal = m.getDouble("w_terminal", p.w_terminal, 0, 1e9);
     p.discount = m.getDouble("discount", p.discount, 0, 1);
     if (m.has("horizon")) p.horizon = static_cast<int>(m["horizon"].asInt(1, 100));
     if (m.has("nx")) p.grid.nx = static_cast<int>(m["nx"].asInt(3, 1001));
@@ -42,6 +45,7 @@ void loadStrategyParams(const std::string& file, StrategyConfig& config) {
     if (m.has("nh")) p.grid.nh = static_cast<int>(m["nh"].asInt(4, 720));
     p.grid.cell = m.getDouble("cell", p.grid.cell, 1e-4, 1.0);
     p.lookahead = m.getDouble("lookahead", p.lookahead, 0, 1);
+    p.step = m.getDouble("step", p.step, 1e-3, 10);
     if (m.has("levels")) p.levels = m["levels"].asDoubles();
   }
 }

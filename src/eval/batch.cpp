@@ -2,7 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <iomanip>
+#include <thread>
 
 namespace prismbot {
 namespace eval {
@@ -12,7 +16,24 @@ BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
   BatchSummary s;
   s.label = label;
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::uint64_t seed : seeds) s.runs.push_back(runEpisode(spec, path, seed));
+  // Seeds are independent and each is deterministic: run them on every core
+  // (PRISMBOT_EVAL_THREADS caps it), results in seed order.
+  s.runs.resize(seeds.size());
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  if (const char* cap = std::getenv("PRISMBOT_EVAL_THREADS")) {
+    threads = static_cast<unsigned>(std::max(1, std::atoi(cap)));
+  }
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(seeds.size()));
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < seeds.size(); i = next++) {
+      s.runs[i] = runEpisode(spec, path, seeds[i]);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
   s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double n = static_cast<double>(s.runs.size());
   for (const EpisodeResult& r : s.runs) {

@@ -1,6 +1,7 @@
 #include "prismbot/eval/eval_options.h"
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
@@ -14,7 +15,6 @@ std::string defaultConfigDir() {
 
 EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bool tuner) {
   EvalOptions o;
-  o.params_file = defaultConfigDir() + "/diff_drive.yaml";
   o.plant_file = defaultConfigDir() + "/plant_default.yaml";
   if (tuner) o.seeds = 10, o.first_seed = 101;  // tuning seeds never overlap the evaluation's
   for (int i = 1; i < argc; ++i) {
@@ -71,6 +71,13 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       throw std::invalid_argument("unknown option '" + a + "' (see --help)");
     }
   }
+  if (o.params_file.empty()) {
+    // The controller's own tuned file for the command regime: <controller>_step.yaml
+    // when each command is held, else <controller>.yaml.
+    const std::string base = defaultConfigDir() + "/" + o.controller;
+    o.params_file = base + ".yaml";
+    if (o.command_period > 0 && std::ifstream(base + "_step.yaml")) o.params_file = base + "_step.yaml";
+  }
   return o;
 }
 
@@ -88,6 +95,12 @@ EpisodeSpec makeSpec(const EvalOptions& o) {
   if (!o.model_file.empty()) spec.strategy.mdp.model_file = o.model_file;
   spec.follower.command_period = o.command_period;
   control::validate(spec.follower);
+  if (o.controller == "mdp" && o.command_period > 0 &&
+      std::abs(o.command_period - spec.strategy.mdp.step) > 1e-9) {
+    throw std::invalid_argument("--command-period: the MDP plans steps of mdp/step = " +
+                                std::to_string(spec.strategy.mdp.step) +
+                                " s; hold commands for that step or use 0");
+  }
   spec.laps = o.laps;
   control::makeStrategy(spec.strategy);  // fail here, with its message, on bad parameters
   return spec;

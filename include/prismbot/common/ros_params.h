@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "prismbot/common/logging.h"
 
@@ -24,6 +25,9 @@ class ParamReader {
   double getDouble(const std::string& name, double fallback, double min, double max) const;
   int getInt(const std::string& name, int fallback, int min, int max) const;
   bool getBool(const std::string& name, bool fallback) const;
+  // A list of numbers, each in [min, max].
+  std::vector<double> getDoubles(const std::string& name, const std::vector<double>& fallback,
+                                 double min, double max) const;
   std::string getString(const std::string& name, const std::string& fallback) const;
   std::string requireString(const std::string& name) const;
 

@@ -1,6 +1,9 @@
 // The path-following controller as a nodelet: pose in; cmd, tracking,
-// reference_path (latched), trail and the robot's marker out. The strategy
-// (diff_drive; the MDP later) is chosen by the `controller` parameter.
+// reference_path (latched), trail, the robot's marker, the planner's `plan`
+// and /diagnostics out. The strategy (diff_drive or mdp) is chosen by the
+// `controller` parameter; the MDP solves on a worker thread (AsyncStrategy),
+// so the pose callback never waits for it, and its action is sent the moment
+// its solve finishes.
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
@@ -8,8 +11,12 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 
+#include <atomic>
 #include <memory>
 #include <mutex>
+#include <vector>
+
+#include "prismbot/control/async_strategy.h"
 
 #include "prismbot/control/path_follower.h"
 #include "prismbot/control/strategy_factory.h"
@@ -28,6 +35,7 @@ struct ControllerParams {
   double tick_rate = 50.0;   // Hz, staleness checks
   int trail_length = 2000;   // poses kept in the trail
   int trail_decimation = 6;  // every n-th pose goes into the trail
+  double diagnostics_period = 1.0;  // s between /diagnostics reports
 };
 
 class ControllerNodelet : public nodelet::Nodelet {
@@ -38,6 +46,8 @@ class ControllerNodelet : public nodelet::Nodelet {
   void onInit() override;
   void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void onTick(const ros::TimerEvent&);
+  void onPlan(const MotorPwm& action, const std::vector<Pose2D>& plan, double solve_seconds);
+  void publishDiagnostics(const ros::TimerEvent&);
   void sendCommand(const MotorPwm& pwm, const ros::Time& stamp);
   void publishReferencePath();
   void publishRobotMarker();
@@ -46,9 +56,12 @@ class ControllerNodelet : public nodelet::Nodelet {
   std::unique_ptr<Path> path_;
   std::unique_ptr<PathFollower> follower_;
   std::mutex mutex_;
-  ros::Publisher cmd_pub_, tracking_pub_, path_pub_, trail_pub_, marker_pub_;
+  AsyncStrategy* planner_ = nullptr;  // owned by follower_; set for the MDP
+  ros::Publisher cmd_pub_, tracking_pub_, path_pub_, trail_pub_, marker_pub_, plan_pub_, diag_pub_;
   ros::Subscriber pose_sub_;
-  ros::Timer tick_timer_;
+  ros::Timer tick_timer_, diag_timer_;
+  bool shutting_down_ = false;  // under mutex_: late plans are dropped
+  PlannerStats last_stats_;      // at the previous diagnostics report
   nav_msgs::Path trail_;
   unsigned pose_count_ = 0;
   bool zero_sent_ = false;

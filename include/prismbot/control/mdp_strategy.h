@@ -18,8 +18,16 @@ namespace control {
 
 struct MdpParams {
   std::string model_file;
+  double step = 0.5;    // s: the planner's step; the model's dt must equal it
   double w1 = 100.0;    // 1/m: weight of the cross-track error against the heading error (rad)
   double w2 = 20000.0;  // PWM: the speed term exp(w2 / (left + right))
+  // Beyond the thesis' cost (0 keeps it exact): a reward per metre of progress
+  // along the path over the horizon, as a terminal cost -w_progress * (s_end -
+  // s_now) (the telescoped sum of per-step progress), and a terminal weight
+  // that charges the end state's path cost that many times more (a stand-in
+  // for the steps beyond the horizon).
+  double w_progress = 0.0;  // 1/m
+  double w_terminal = 0.0;  // multiples of the end state's stage cost
   double discount = 0.9;
   int horizon = 10;
   GridSpec grid;                  // nx, ny, nh, cell; placed at each solve
@@ -37,7 +45,7 @@ class MdpStrategy : public Strategy {
                   const Path& path) override;
   std::string name() const override { return "mdp"; }
   // The mean path predicted under the policy from the last decision (world frame).
-  const std::vector<Pose2D>& plan() const { return plan_; }
+  std::vector<Pose2D> plan() const override { return plan_; }
 
  private:
   MdpParams params_;

@@ -41,6 +41,11 @@ class Path {
   PathProjection nearest(const Eigen::Vector2d& p) const;
   // The nearest point within [s_from, s_to] of arc length (wrapping on a closed path).
   PathProjection nearestInRange(const Eigen::Vector2d& p, double s_from, double s_to) const;
+  // The same search, giving only the distance (m), the path's heading (rad) and
+  // the arc length (m) there: what a planner's cost map needs, many thousand
+  // times per solve.
+  void distanceAndHeadingInRange(const Eigen::Vector2d& p, double s_from, double s_to,
+                                 double& distance, double& heading, double& s) const;
 
  private:
   PathProjection projectOnSegment(const Eigen::Vector2d& p, std::size_t i) const;
@@ -49,6 +54,7 @@ class Path {
 
   std::vector<Eigen::Vector2d> points_;
   std::vector<double> s_;  // arc length at each point
+  std::vector<double> segment_heading_;  // rad, of the segment from each point
   double length_ = 0.0;
   double spacing_ = 0.005;
   bool closed_ = false;

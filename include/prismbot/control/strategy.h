@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "prismbot/common/pose2d.h"
 #include "prismbot/control/path.h"
@@ -19,6 +20,8 @@ class Strategy {
   virtual MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                           const Path& path) = 0;
   virtual void reset() {}
+  // The path the strategy predicts from its last decision (world frame); empty if none.
+  virtual std::vector<Pose2D> plan() const { return {}; }
   virtual std::string name() const = 0;
 };
 

@@ -13,7 +13,7 @@ namespace eval {
 
 struct EvalOptions {
   std::string controller = "diff_drive";
-  std::string params_file;  // default: config/diff_drive.yaml of this package
+  std::string params_file;  // default: config/<controller>[_step].yaml of this package
   std::string model_file;   // --model: the mdp strategy's learned model
   std::string plant_file;   // default: config/plant_default.yaml
   std::string path_file;    // empty: the figure-8

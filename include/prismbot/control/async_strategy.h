@@ -1,0 +1,65 @@
+// Runs a slow strategy (the MDP planner) on a worker thread, so that the pose
+// callback never waits for a solve. decide() hands the newest request to the
+// worker and returns at once with the last finished plan's action (held until
+// the next solve finishes; zero before the first). When a solve finishes, the
+// result callback gets its action and plan, on the worker thread, so the
+// caller can send it without waiting for the next pose. A request that arrives
+// while a solve is still running is an overrun: it replaces any request still
+// waiting (only the newest pose is worth solving) and is counted.
+#pragma once
+
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "prismbot/control/strategy.h"
+
+namespace prismbot {
+namespace control {
+
+struct PlannerStats {
+  unsigned long requests = 0, solves = 0, overruns = 0;
+  double last_solve_s = 0.0, max_solve_s = 0.0, total_solve_s = 0.0;
+};
+
+class AsyncStrategy : public Strategy {
+ public:
+  // solve_seconds: wall time of the solve.
+  using ResultCallback =
+      std::function<void(const MotorPwm& action, const std::vector<Pose2D>& plan,
+                         double solve_seconds)>;
+  AsyncStrategy(std::unique_ptr<Strategy> inner, ResultCallback on_result);
+  ~AsyncStrategy() override;  // finishes the running solve and stops the worker
+
+  MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
+                  const Path& path) override;
+  void reset() override;  // forget the held action and any waiting request
+  std::string name() const override { return inner_->name(); }
+  PlannerStats stats() const;
+
+ private:
+  struct Request {
+    double t;
+    Pose2D pose;
+    TrackingError error;
+    const Path* path;
+  };
+  void work();
+
+  std::unique_ptr<Strategy> inner_;
+  ResultCallback on_result_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<Request> waiting_;
+  bool busy_ = false, quit_ = false;
+  MotorPwm held_{0, 0};
+  PlannerStats stats_;
+  std::thread worker_;  // last: starts after everything it uses
+};
+
+}  // namespace control
+}  // namespace prismbot

@@ -1,0 +1,72 @@
+#include "prismbot/control/async_strategy.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace prismbot {
+namespace control {
+
+AsyncStrategy::AsyncStrategy(std::unique_ptr<Strategy> inner, ResultCallback on_result)
+    : inner_(std::move(inner)), on_result_(std::move(on_result)), worker_([this] { work(); }) {}
+
+AsyncStrategy::~AsyncStrategy() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+MotorPwm AsyncStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
+                               const Path& path) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++stats_.requests;
+  if (busy_ || waiting_) ++stats_.overruns;
+  waiting_ = Request{t, pose, error, &path};
+  wake_.notify_one();
+  return held_;
+}
+
+void AsyncStrategy::reset() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  waiting_.reset();
+  held_ = MotorPwm{0, 0};
+}
+
+PlannerStats AsyncStrategy::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+void AsyncStrategy::work() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return quit_ || waiting_; });
+    if (quit_) return;
+    const Request r = *waiting_;
+    waiting_.reset();
+    busy_ = true;
+    lock.unlock();
+    const auto t0 = std::chrono::steady_clock::now();
+    const MotorPwm action = inner_->decide(r.t, r.pose, r.error, *r.path);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::vector<Pose2D> plan = inner_->plan();
+    lock.lock();
+    busy_ = false;
+    ++stats_.solves;
+    stats_.last_solve_s = seconds;
+    stats_.max_solve_s = std::max(stats_.max_solve_s, seconds);
+    stats_.total_solve_s += seconds;
+    held_ = action;
+    if (on_result_) {
+      lock.unlock();  // the callback may take the caller's locks
+      on_result_(action, plan, seconds);
+      lock.lock();
+    }
+  }
+}
+
+}  // namespace control
+}  // namespace prismbot
