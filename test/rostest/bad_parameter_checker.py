@@ -14,11 +14,15 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 CONFIG = os.path.join(HERE, "..", "..", "config")
 
 
-def run_node(node, *args):
-    """Runs a node with its own name, so private parameters of one run don't leak into the next."""
+def run_node(node, *args, **private):
+    """Runs a node with its own name, so private parameters of one run don't leak into the
+    next; `private` are set on the parameter server first (for lists, which the command
+    line cannot give)."""
     run_node.count += 1
     found = roslib.packages.find_node("prismbot", node)
     assert found, "no %s in the prismbot package" % node
+    for key, value in private.items():
+        rospy.set_param("/badparam/%s_%d/%s" % (node, run_node.count, key), value)
     name = "__name:=%s_%d" % (node, run_node.count)
     proc = subprocess.run([found[0], "__ns:=/badparam", name] + list(args),
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60,
@@ -62,6 +66,51 @@ class BadParameter(unittest.TestCase):
             os.unlink(bad)
         self.assertNotEqual(code, 0, out)
         self.assertIn("spin_up.tau", out)
+
+    def mdp_with_model(self, edit, *args, **private):
+        """Runs the MDP controller on a copy of the shipped network model changed by `edit`."""
+        with open(os.path.join(CONFIG, "models", "recovered_table_5_1_mlp.yaml")) as f:
+            text = edit(f.read())
+        bad = "/tmp/prismbot_bad_model_%d.yaml" % os.getpid()
+        with open(bad, "w") as f:
+            f.write(text)
+        try:
+            return run_node("controller_node", "_controller:=mdp", "_mdp/model_file:=" + bad,
+                            *args, **private) + (bad,)
+        finally:
+            os.unlink(bad)
+
+    def test_mdp_model_of_wrong_format(self):
+        code, out, bad = self.mdp_with_model(
+            lambda t: t.replace("format: prismbot-model/1", "format: prismbot-model/9"))
+        self.assertNotEqual(code, 0, out)
+        self.assertIn(bad, out)
+        self.assertIn("format", out)
+
+    def test_mdp_model_of_wrong_dt(self):
+        code, out, bad = self.mdp_with_model(lambda t: t.replace("dt: 0.5", "dt: 0.25"))
+        self.assertNotEqual(code, 0, out)
+        self.assertIn(bad, out)
+        self.assertIn("dt", out)
+
+    def test_mdp_model_with_non_finite_weight(self):
+        def poison(text):
+            head, tail = text.split("weights:\n  - [", 1)
+            return head + "weights:\n  - [.nan, " + tail.split(", ", 1)[1]
+        code, out, bad = self.mdp_with_model(poison)
+        self.assertNotEqual(code, 0, out)
+        self.assertIn(bad, out)
+        self.assertIn("layers", out)
+
+    def test_mdp_empty_action_set(self):
+        code, out, _ = self.mdp_with_model(lambda t: t, **{"mdp/levels": []})
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("action set is empty", out)
+
+    def test_mdp_command_period_not_the_model_step(self):
+        code, out, _ = self.mdp_with_model(lambda t: t, "_command_period:=0.3")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("command_period", out)
 
 
 if __name__ == "__main__":
