@@ -12,6 +12,7 @@ mdp:
   w_terminal: 0  # the end state's path cost counted this many extra times (0: the thesis' cost)
   discount: 0.9  # per step
   horizon: 10  # steps solved by backward induction at every decision
+  solver: backward_induction  # or policy_iteration (the thesis' infinite-horizon solve; slow, for command_period = step)
   nx: 41  # planning grid cells along the planning frame's x
   ny: 41  # ... and y
   nh: 36  # heading bins over a full turn

@@ -28,6 +28,7 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   MdpParams& m = c.strategy.mdp;
   m.model_file = p.getString("mdp/model_file", m.model_file);
   m.step = p.getDouble("mdp/step", m.step, 1e-3, 10);
+  m.solver = p.getString("mdp/solver", m.solver);
   m.w1 = p.getDouble("mdp/w1", m.w1, 0, 1e9);
   m.w2 = p.getDouble("mdp/w2", m.w2, 0, 1e9);
   m.w_progress = p.getDouble("mdp/w_progress", m.w_progress, 0, 1e9);

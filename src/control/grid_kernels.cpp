@@ -92,6 +92,18 @@ void backup(float* best, std::int32_t* arg, const float* in, const long* off, co
   }
 }
 
+void policyBackup(float* out, const std::int32_t* policy, const float* in, const long* off,
+                  const float* w, int entries, float cost, float discount, std::int32_t action,
+                  std::size_t n) {
+  for (std::size_t j = 0; j < n; j += kLanes) {  // the last part vector runs into the slack
+    Vec acc[1];
+    blockSum<1>(acc, in + j, off, w, entries);
+    const Vec q = cost + discount * acc[0];
+    const IVec mine = loadInt(policy + j) == (IVec{} + action);
+    store(out + j, mine ? q : load(out + j));
+  }
+}
+
 void finish(float* __restrict value, std::uint8_t* __restrict policy, const float* __restrict cost,
             const float* __restrict best, const std::int32_t* __restrict arg, std::size_t n) {
   for (std::size_t j = 0; j < n; ++j) {

@@ -110,6 +110,71 @@ void GridSolver::solveFrom(int start) {
   run(ranges);
 }
 
+void GridSolver::sweep(const std::vector<float>& v, bool greedy, std::vector<float>& out) {
+  const GridSpec& g = p_.grid;
+  const std::size_t plane = static_cast<std::size_t>(px_) * py_;
+  const float discount = static_cast<float>(p_.discount);
+  pad(v);
+  const std::size_t j0 = static_cast<std::size_t>(m_) * px_ + m_;
+  const std::size_t j1 = static_cast<std::size_t>(g.ny - 1 + m_) * px_ + m_ + g.nx;
+  for (int ih = 0; ih < g.nh; ++ih) {
+    std::int32_t* pol = &pi_policy_[static_cast<std::size_t>(ih) * (plane + kernels::slack())];
+    float* best = best_.data();
+    if (greedy) std::fill(best + j0, best + j1 + kernels::slack(), INFINITY);
+    for (int a = 0; a < p_.actions; ++a) {
+      const Kernel& turn = turn_[static_cast<std::size_t>(a)];
+      const Kernel& kernel = plane_[static_cast<std::size_t>(ih * p_.actions + a)];
+      kernels::weightedSum(mixed_.data(), &padded_[static_cast<std::size_t>(ih + mh_) * plane],
+                           turn.offset.data(), turn.weight.data(), turn.entries(), plane);
+      const float cost = action_cost_[static_cast<std::size_t>(a)];
+      if (greedy) {
+        kernels::backup(best + j0, pol + j0, mixed_.data() + j0, kernel.offset.data(),
+                        kernel.weight.data(), kernel.entries(), cost, discount, a, j1 - j0);
+      } else {
+        kernels::policyBackup(best + j0, pol + j0, mixed_.data() + j0, kernel.offset.data(),
+                              kernel.weight.data(), kernel.entries(), cost, discount, a, j1 - j0);
+      }
+    }
+    for (int iy = 0; iy < g.ny; ++iy) {
+      const std::size_t s = static_cast<std::size_t>(g.index(0, iy, ih));
+      const std::size_t j = static_cast<std::size_t>(iy + m_) * px_ + m_;
+      kernels::finish(&out[s], &policy_[s], &state_cost_[s], best + j, pol + j,
+                      static_cast<std::size_t>(g.nx));
+    }
+  }
+}
+
+int GridSolver::solvePolicyIteration(double tolerance, int max_rounds, int max_sweeps) {
+  if (!(p_.discount < 1.0)) {
+    throw std::invalid_argument("planner: policy iteration needs a discount below 1");
+  }
+  const std::size_t plane = static_cast<std::size_t>(px_) * py_ + kernels::slack();
+  if (pi_policy_.empty()) {
+    pi_policy_.assign(plane * static_cast<std::size_t>(p_.grid.nh), 0);
+    std::fill(value_.begin(), value_.end(), 0.0f);
+    sweep(value_, true, next_);  // greedy on zero
+    value_.swap(next_);
+  }
+  int round = 0;
+  for (round = 1; round <= max_rounds; ++round) {
+    // Evaluate the policy: backups under it until the value settles.
+    for (int k = 0; k < max_sweeps; ++k) {
+      sweep(value_, false, next_);
+      float moved = 0.0f;
+      for (std::size_t s = 0; s < states_; ++s) moved = std::max(moved, std::abs(next_[s] - value_[s]));
+      value_.swap(next_);
+      if (moved < tolerance) break;
+    }
+    // Improve it: greedy on the evaluated value; done when no action changes.
+    const std::vector<std::uint8_t> before(policy_.begin(), policy_.begin() + states_);
+    sweep(value_, true, next_);
+    const bool stable = std::equal(before.begin(), before.end(), policy_.begin());
+    value_.swap(next_);
+    if (stable) break;
+  }
+  return std::min(round, max_rounds);
+}
+
 void GridSolver::run(const std::vector<StageRange>& ranges) {
   const GridSpec& g = p_.grid;
   const std::size_t plane = static_cast<std::size_t>(px_) * py_;

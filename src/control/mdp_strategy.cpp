@@ -30,6 +30,10 @@ void validate(const MdpParams& p) {
   check(p.grid.nx >= 3 && p.grid.ny >= 3 && p.grid.nh >= 4, "grid",
         "needs at least 3 x 3 cells and 4 headings");
   check(p.grid.cell > 0 && p.grid.cell < 1, "grid/cell", "must be in (0, 1) m");
+  check(p.solver == "backward_induction" || p.solver == "policy_iteration", "solver",
+        "must be backward_induction or policy_iteration");
+  check(p.solver != "policy_iteration" || p.discount < 1, "discount",
+        "must be below 1 for policy_iteration");
   check(p.step > 0 && p.step <= 10, "step", "must be in (0, 10] s");
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
   for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
@@ -122,7 +126,12 @@ MotorPwm MdpStrategy::decide(double, const Pose2D& pose, const TrackingError& er
   }
   const int start = g.index(robot_x, robot_y, robot_h);
   solver_->costsChanged();
-  solver_->solveFrom(start);
+  const bool stationary = params_.solver == "policy_iteration";
+  if (stationary) {
+    solver_->solvePolicyIteration();
+  } else {
+    solver_->solveFrom(start);
+  }
   const int action = solver_->firstAction(start);
 
   // The predicted mean path, for rviz: the stage policies along the mean steps.
@@ -138,7 +147,7 @@ MotorPwm MdpStrategy::decide(double, const Pose2D& pose, const TrackingError& er
   plan_.assign(1, pose);
   for (int k = 0; k < params_.horizon; ++k) {
     const Pose2D& q = plan_.back();
-    const int a = k == 0 ? action : solver_->action(k, stateOf(q));
+    const int a = k == 0 ? action : solver_->action(stationary ? 0 : k, stateOf(q));
     const Eigen::Vector3d& d = steps_[static_cast<std::size_t>(a)].mean;
     const double cq = std::cos(q.yaw), sq = std::sin(q.yaw);
     plan_.push_back(Pose2D{q.x + cq * d.x() - sq * d.y(), q.y + sq * d.x() + cq * d.y(),

@@ -46,6 +46,7 @@ void loadStrategyParams(const std::string& file, StrategyConfig& config) {
     p.grid.cell = m.getDouble("cell", p.grid.cell, 1e-4, 1.0);
     p.lookahead = m.getDouble("lookahead", p.lookahead, 0, 1);
     p.step = m.getDouble("step", p.step, 1e-3, 10);
+    if (m.has("solver")) p.solver = m["solver"].asString();
     if (m.has("levels")) p.levels = m["levels"].asDoubles();
   }
 }

@@ -198,6 +198,32 @@ TEST(GridSolver, ReachableSetSolveEqualsTheFullSolveWhereTheRobotCanBe) {
   }
 }
 
+TEST(GridSolver, PolicyIterationEqualsTheGenericPolicyIteration) {
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 3; ++trial) {
+    const GridProblem p = randomProblem(rng);
+    GridSolver fast(p);
+    const int rounds = fast.solvePolicyIteration(1e-6, 100, 2000);
+    EXPECT_LT(rounds, 100) << "policy iteration did not settle";
+    const SparseMdp m = spellOut(p);
+    const MdpSolution ref = policyIteration(m, p.discount);
+    for (int s = 0; s < m.states; ++s) {
+      EXPECT_NEAR(fast.value()[s], ref.value[s], 1e-5 * std::abs(ref.value[s])) << "state " << s;
+      EXPECT_NEAR(firstActionCost(m, ref.value, p.discount, s, fast.firstAction(s)), ref.value[s],
+                  1e-5 * std::abs(ref.value[s]))
+          << "state " << s;
+    }
+    // A long horizon of backward induction converges to the same values.
+    GridProblem longer = p;
+    longer.horizon = 300;
+    GridSolver bi(longer);
+    bi.solve();
+    for (int s = 0; s < m.states; ++s) {
+      EXPECT_NEAR(bi.value()[s], ref.value[s], 1e-5 * std::abs(ref.value[s])) << "state " << s;
+    }
+  }
+}
+
 TEST(GridSolver, EmptyActionSetIsRefused) {
   GridProblem p;
   p.actions = 0;

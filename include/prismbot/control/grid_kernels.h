@@ -22,6 +22,11 @@ void weightedSum(float* out, const float* in, const long* off, const float* w, i
 void backup(float* best, std::int32_t* arg, const float* in, const long* off, const float* w,
             int entries, float cost, float discount, std::int32_t action, std::size_t n);
 
+// Where policy[j] == action: out[j] = cost + discount * sum_e w[e] * in[j + off[e]].
+void policyBackup(float* out, const std::int32_t* policy, const float* in, const long* off,
+                  const float* w, int entries, float cost, float discount, std::int32_t action,
+                  std::size_t n);
+
 // value[j] = cost[j] + best[j]; policy[j] = arg[j] (an action index < 256).
 void finish(float* value, std::uint8_t* policy, const float* cost, const float* best,
             const std::int32_t* arg, std::size_t n);

@@ -37,6 +37,15 @@ class GridSolver {
   // of headings that grows by the kernels' reach per step): the same values and
   // actions there, fewer backups. Other states hold stale numbers.
   void solveFrom(int start);
+  // Policy iteration, the thesis' solver, on the infinite-horizon discounted
+  // problem (discount < 1; horizon and terminal cost unused): from the last
+  // policy iteration's policy (greedy on zero at first), evaluate the policy by
+  // repeated backups until the value moves less than `tolerance`, improve it
+  // greedily, and stop when no state changes its action (or after
+  // max_rounds). Returns the rounds taken; value() and firstAction() hold the
+  // result. Slow next to solveFrom (every state, dozens of sweeps): for the
+  // one-command-per-step regime.
+  int solvePolicyIteration(double tolerance = 1e-4, int max_rounds = 50, int max_sweeps = 500);
   // Call after the problem's state or terminal costs changed.
   void costsChanged();
 
@@ -53,6 +62,9 @@ class GridSolver {
     int h_first, h_count;      // headings h_first, h_first + 1, ... (wrapping)
   };
   void run(const std::vector<StageRange>& ranges);
+  // One backup of every state from v into out: greedy (min over actions, the
+  // policy stored) or under the stored policy.
+  void sweep(const std::vector<float>& v, bool greedy, std::vector<float>& out);
   void pad(const std::vector<float>& v);
 
   const GridProblem& p_;
@@ -71,6 +83,7 @@ class GridSolver {
   std::vector<float> padded_, value_, next_, mixed_, best_;
   std::vector<std::int32_t> arg_;
   std::vector<std::uint8_t> policy_;  // horizon x states
+  std::vector<std::int32_t> pi_policy_;  // policy iteration's, nh padded planes
 };
 
 }  // namespace control

@@ -30,6 +30,10 @@ struct MdpParams {
   double w_terminal = 0.0;  // multiples of the end state's stage cost
   double discount = 0.9;
   int horizon = 10;
+  // backward_induction: the finite horizon above, only the states the robot can
+  // reach (fast: every pose); policy_iteration: the thesis' infinite-horizon
+  // solve of every state (slow: for one command per step).
+  std::string solver = "backward_induction";
   GridSpec grid;                  // nx, ny, nh, cell; placed at each solve
   double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
