@@ -192,24 +192,34 @@ void Path::distanceAndHeadingInRange(const Eigen::Vector2d& p, double s_from, do
   long first = static_cast<long>(std::floor(s_from / spacing_)) - 1;
   long last = static_cast<long>(std::ceil(s_to / spacing_)) + 1;
   if (s_to - s_from >= length_) first = 0, last = n - 1;
-  double best = INFINITY, best_f = 0.0;
-  long best_i = 0;
-  for (long k = first; k <= last; ++k) {
-    long i = k;
-    if (closed_) {
-      i = ((k % n) + n) % n;
-    } else if (k < 0 || k >= n) {
-      continue;
-    }
+  auto index = [&](long k) { return closed_ ? ((k % n) + n) % n : std::clamp(k, 0L, n - 1); };
+  auto squaredDistance = [&](long i, double& f) {
     const std::size_t a = static_cast<std::size_t>(i);
     const std::size_t b = (a + 1) % points_.size();
     const double ax = points_[a].x(), ay = points_[a].y();
     const double dx = points_[b].x() - ax, dy = points_[b].y() - ay;
     const double len2 = dx * dx + dy * dy;
     const double ex = p.x() - ax, ey = p.y() - ay;
-    const double f = len2 > 0.0 ? std::clamp((ex * dx + ey * dy) / len2, 0.0, 1.0) : 0.0;
+    f = len2 > 0.0 ? std::clamp((ex * dx + ey * dy) / len2, 0.0, 1.0) : 0.0;
     const double rx = ex - f * dx, ry = ey - f * dy;
-    const double d2 = rx * rx + ry * ry;
+    return rx * rx + ry * ry;
+  };
+  // Coarse to fine: the nearest of every kStride-th point, then every segment
+  // around it. Where two far-apart parts of the path are nearly equidistant
+  // the coarse pass may pick the other one; the distance is then off by at
+  // most the chord's sagitta (stride^2 / (8 radius): 0.1 mm at 2 cm, 0.5 m).
+  constexpr long kStride = 4;
+  double best = INFINITY, f = 0.0, best_f = 0.0;
+  long best_k = first;
+  for (long k = first; k <= last; k += kStride) {
+    const double d2 = (points_[static_cast<std::size_t>(index(k))] - p).squaredNorm();
+    if (d2 < best) best = d2, best_k = k;
+  }
+  best = INFINITY;
+  long best_i = index(best_k);
+  for (long k = std::max(first, best_k - kStride); k <= std::min(last, best_k + kStride); ++k) {
+    const long i = index(k);
+    const double d2 = squaredDistance(i, f);
     if (d2 < best) best = d2, best_i = i, best_f = f;
   }
   distance = std::sqrt(best);

@@ -87,7 +87,9 @@ void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
       const EpisodeResult& r = s.runs[i];
       out << (i ? ", " : "") << "{\"seed\": " << r.seed
           << ", \"rms_cross_track_m\": " << r.rms_cross_track
-          << ", \"rms_heading_rad\": " << r.rms_heading << ", \"mean_speed_mps\": " << r.mean_speed
+          << ", \"rms_heading_rad\": " << r.rms_heading
+          << ", \"mean_cross_track_m\": " << r.mean_cross_track
+          << ", \"mean_speed_mps\": " << r.mean_speed
           << ", \"laps\": " << r.laps << ", \"completed\": " << (r.completed ? "true" : "false")
           << ", \"sim_time_s\": " << r.sim_time << "}";
     }

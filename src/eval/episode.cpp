@@ -27,7 +27,8 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
   const double goal = spec.laps * path.length();
   const double max_time = spec.max_time_per_lap * spec.laps;
   control::Rms cte, heading;
-  double progress = 0.0, next_tick = 0.0;
+  double progress = 0.0, next_tick = 0.0, signed_sum = 0.0;
+  long samples = 0;
   EpisodeResult r;
   r.seed = seed;
   while (rig.time() < max_time && !r.completed) {
@@ -38,6 +39,8 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
       if (out.command) rig.sendCommand(now, *out.command);
       if (!out.accepted) continue;
       cte.add(out.tracking.cross_track);
+      signed_sum += out.tracking.cross_track;
+      ++samples;
       heading.add(out.tracking.heading);
       progress = out.tracking.progress;
       if (progress >= goal || out.tracking.finished) {
@@ -51,6 +54,7 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
     }
   }
   r.sim_time = rig.time();
+  r.mean_cross_track = samples > 0 ? signed_sum / static_cast<double>(samples) : 0.0;
   r.rms_cross_track = cte.value();
   r.rms_heading = heading.value();
   r.laps = progress / path.length();
