@@ -4,7 +4,6 @@
 #include <visualization_msgs/Marker.h>
 
 #include <cstdio>
-
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/MotorCommand.h"
@@ -31,6 +30,8 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   m.solver = p.getString("mdp/solver", m.solver);
   m.w1 = p.getDouble("mdp/w1", m.w1, 0, 1e9);
   m.w2 = p.getDouble("mdp/w2", m.w2, 0, 1e9);
+  m.bias_tau = p.getDouble("mdp/bias_tau", m.bias_tau, 0, 1e4);
+  m.bias_limit = p.getDouble("mdp/bias_limit", m.bias_limit, 0, 0.1);
   m.w_progress = p.getDouble("mdp/w_progress", m.w_progress, 0, 1e9);
   m.w_terminal = p.getDouble("mdp/w_terminal", m.w_terminal, 0, 1e9);
   m.discount = p.getDouble("mdp/discount", m.discount, 1e-6, 1);
@@ -100,10 +101,8 @@ void ControllerNodelet::onInit() {
     std::unique_ptr<Strategy> strategy = makeStrategy(params_.strategy);
     if (params_.strategy.name == "mdp") {
       auto async = std::make_unique<AsyncStrategy>(
-          std::move(strategy),
-          [this](const MotorPwm& a, const std::vector<Pose2D>& plan, double seconds) {
-            onPlan(a, plan, seconds);
-          });
+          std::move(strategy), [this](const MotorPwm& a, const std::vector<Pose2D>& plan,
+                                      double seconds) { onPlan(a, plan, seconds); });
       planner_ = async.get();
       strategy = std::move(async);
     }

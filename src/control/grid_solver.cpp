@@ -161,7 +161,8 @@ int GridSolver::solvePolicyIteration(double tolerance, int max_rounds, int max_s
     for (int k = 0; k < max_sweeps; ++k) {
       sweep(value_, false, next_);
       float moved = 0.0f;
-      for (std::size_t s = 0; s < states_; ++s) moved = std::max(moved, std::abs(next_[s] - value_[s]));
+      for (std::size_t s = 0; s < states_; ++s)
+        moved = std::max(moved, std::abs(next_[s] - value_[s]));
       value_.swap(next_);
       if (moved < tolerance) break;
     }

@@ -47,8 +47,8 @@ SeparableStencils buildSeparableStencils(const GridSpec& g,
   for (std::size_t a = 0; a < actions.size(); ++a) {
     const StepGaussian& step = actions[a];
     const double bin = g.headingBin();
-    for (const auto& [dh, p] : discretiseGaussian(step.mean.z() / bin,
-                                                  std::pow(step.stddev.z() / bin, 2))) {
+    for (const auto& [dh, p] :
+         discretiseGaussian(step.mean.z() / bin, std::pow(step.stddev.z() / bin, 2))) {
       out.heading[a].push_back({dh, p});
     }
     const double vx = std::pow(step.stddev.x(), 2), vy = std::pow(step.stddev.y(), 2);

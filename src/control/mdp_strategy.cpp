@@ -21,6 +21,8 @@ void validate(const MdpParams& p) {
   };
   check(std::isfinite(p.w1) && p.w1 >= 0, "w1", "must be a finite number >= 0");
   check(std::isfinite(p.w2) && p.w2 >= 0, "w2", "must be a finite number >= 0");
+  check(p.bias_tau >= 0 && p.bias_tau <= 1e4, "bias_tau", "must be in [0, 1e4] s");
+  check(p.bias_limit >= 0 && p.bias_limit <= 0.1, "bias_limit", "must be in [0, 0.1] m");
   check(std::isfinite(p.w_progress) && p.w_progress >= 0, "w_progress",
         "must be a finite number >= 0");
   check(std::isfinite(p.w_terminal) && p.w_terminal >= 0, "w_terminal",
@@ -81,9 +83,15 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionMo
   solver_ = std::make_unique<GridSolver>(problem_);
 }
 
-MotorPwm MdpStrategy::decide(double, const Pose2D& pose, const TrackingError& error,
+MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
                              const Path& path) {
   const GridSpec& g = problem_.grid;
+  if (params_.bias_tau > 0) {
+    const double dt = std::isfinite(last_t_) ? std::clamp(t - last_t_, 0.0, params_.bias_tau) : 0.0;
+    bias_ += (error.cross_track - bias_) * dt / params_.bias_tau;
+    bias_ = std::clamp(bias_, -params_.bias_limit, params_.bias_limit);
+    last_t_ = t;
+  }
   // The planning frame: rotated and shifted so that the robot sits exactly on
   // a cell centre with its heading exactly a bin centre (the stencils are the
   // same in any such frame), so the decision sees the robot's pose without
@@ -94,12 +102,12 @@ MotorPwm MdpStrategy::decide(double, const Pose2D& pose, const TrackingError& er
   const double rot = pose.yaw - g.headingOf(robot_h);
   const double c = std::cos(rot), s = std::sin(rot);
   const double ahead = params_.lookahead * params_.horizon * mean_travel_ * 0.5;  // m
-  const double ahead_u = ahead * std::cos(g.headingOf(robot_h)) / g.cell;        // cells
+  const double ahead_u = ahead * std::cos(g.headingOf(robot_h)) / g.cell;         // cells
   const double ahead_v = ahead * std::sin(g.headingOf(robot_h)) / g.cell;
-  const int robot_x = std::clamp(static_cast<int>(std::lround(0.5 * (g.nx - 1) - ahead_u)), 0,
-                                 g.nx - 1);
-  const int robot_y = std::clamp(static_cast<int>(std::lround(0.5 * (g.ny - 1) - ahead_v)), 0,
-                                 g.ny - 1);
+  const int robot_x =
+      std::clamp(static_cast<int>(std::lround(0.5 * (g.nx - 1) - ahead_u)), 0, g.nx - 1);
+  const int robot_y =
+      std::clamp(static_cast<int>(std::lround(0.5 * (g.ny - 1) - ahead_v)), 0, g.ny - 1);
   // World position of cell (ix, iy): origin + R(rot) (ix, iy) cell.
   const double ox = pose.x - g.cell * (c * robot_x - s * robot_y);
   const double oy = pose.y - g.cell * (s * robot_x + c * robot_y);
@@ -116,7 +124,8 @@ MotorPwm MdpStrategy::decide(double, const Pose2D& pose, const TrackingError& er
       if (path.closed()) progress -= path.length() * std::round(progress / path.length());
       for (int ih = 0; ih < g.nh; ++ih) {
         const std::size_t k = static_cast<std::size_t>(g.index(ix, iy, ih));
-        const double stage = params_.w1 * distance + std::abs(wrapNear(g.headingOf(ih) - local));
+        const double stage =
+            params_.w1 * std::abs(distance + bias_) + std::abs(wrapNear(g.headingOf(ih) - local));
         problem_.state_cost[k] = stage;
         if (!problem_.terminal.empty()) {
           problem_.terminal[k] = params_.w_terminal * stage - params_.w_progress * progress;
@@ -137,11 +146,13 @@ MotorPwm MdpStrategy::decide(double, const Pose2D& pose, const TrackingError& er
   // The predicted mean path, for rviz: the stage policies along the mean steps.
   auto stateOf = [&](const Pose2D& q) {
     const double dx = q.x - ox, dy = q.y - oy;
-    const int ix = std::clamp(static_cast<int>(std::lround((c * dx + s * dy) / g.cell)), 0, g.nx - 1);
-    const int iy = std::clamp(static_cast<int>(std::lround((-s * dx + c * dy) / g.cell)), 0, g.ny - 1);
-    const int ih = std::clamp(
-        static_cast<int>(std::floor((wrapAngle(q.yaw - rot) + M_PI) / g.headingBin())), 0,
-        g.nh - 1);
+    const int ix =
+        std::clamp(static_cast<int>(std::lround((c * dx + s * dy) / g.cell)), 0, g.nx - 1);
+    const int iy =
+        std::clamp(static_cast<int>(std::lround((-s * dx + c * dy) / g.cell)), 0, g.ny - 1);
+    const int ih =
+        std::clamp(static_cast<int>(std::floor((wrapAngle(q.yaw - rot) + M_PI) / g.headingBin())),
+                   0, g.nh - 1);
     return g.index(ix, iy, ih);
   };
   plan_.assign(1, pose);

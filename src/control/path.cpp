@@ -205,9 +205,10 @@ void Path::distanceAndHeadingInRange(const Eigen::Vector2d& p, double s_from, do
     return rx * rx + ry * ry;
   };
   // Coarse to fine: the nearest of every kStride-th point, then every segment
-  // around it. Where two far-apart parts of the path are nearly equidistant
-  // the coarse pass may pick the other one; the distance is then off by at
-  // most the chord's sagitta (stride^2 / (8 radius): 0.1 mm at 2 cm, 0.5 m).
+  // around it. Far from a curve, where many of its parts are nearly
+  // equidistant, the coarse pass may settle on a neighbour of the true nearest
+  // part (test_path: exact within 3 cm of the figure-8, within 2 % at 12 cm);
+  // the planner's decisions are made near the path.
   constexpr long kStride = 4;
   double best = INFINITY, f = 0.0, best_f = 0.0;
   long best_k = first;
@@ -222,10 +223,12 @@ void Path::distanceAndHeadingInRange(const Eigen::Vector2d& p, double s_from, do
     const double d2 = squaredDistance(i, f);
     if (d2 < best) best = d2, best_i = i, best_f = f;
   }
-  distance = std::sqrt(best);
   heading = segment_heading_[static_cast<std::size_t>(best_i)];
   const std::size_t a = static_cast<std::size_t>(best_i);
-  s = wrapS(s_[a] + best_f * (points_[(a + 1) % points_.size()] - points_[a]).norm());
+  const Eigen::Vector2d d = points_[(a + 1) % points_.size()] - points_[a];
+  const Eigen::Vector2d e = p - points_[a];
+  distance = d.x() * e.y() - d.y() * e.x() >= 0.0 ? std::sqrt(best) : -std::sqrt(best);
+  s = wrapS(s_[a] + best_f * d.norm());
 }
 
 PathProjection Path::nearestInRange(const Eigen::Vector2d& p, double s_from, double s_to) const {

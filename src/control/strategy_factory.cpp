@@ -36,6 +36,8 @@ void loadStrategyParams(const std::string& file, StrategyConfig& config) {
     if (m.has("model_file")) p.model_file = m["model_file"].asString();
     p.w1 = m.getDouble("w1", p.w1, 0, 1e9);
     p.w2 = m.getDouble("w2", p.w2, 0, 1e9);
+    p.bias_tau = m.getDouble("bias_tau", p.bias_tau, 0, 1e4);
+    p.bias_limit = m.getDouble("bias_limit", p.bias_limit, 0, 0.1);
     p.w_progress = m.getDouble("w_progress", p.w_progress, 0, 1e9);
     p.w_terminal = m.getDouble("w_terminal", p.w_terminal, 0, 1e9);
     p.discount = m.getDouble("discount", p.discount, 0, 1);

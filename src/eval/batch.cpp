@@ -1,9 +1,9 @@
 #include "prismbot/eval/batch.h"
 
-#include <chrono>
-#include <cmath>
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <thread>
@@ -89,8 +89,8 @@ void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
           << ", \"rms_cross_track_m\": " << r.rms_cross_track
           << ", \"rms_heading_rad\": " << r.rms_heading
           << ", \"mean_cross_track_m\": " << r.mean_cross_track
-          << ", \"mean_speed_mps\": " << r.mean_speed
-          << ", \"laps\": " << r.laps << ", \"completed\": " << (r.completed ? "true" : "false")
+          << ", \"mean_speed_mps\": " << r.mean_speed << ", \"laps\": " << r.laps
+          << ", \"completed\": " << (r.completed ? "true" : "false")
           << ", \"sim_time_s\": " << r.sim_time << "}";
     }
     out << "], \"mean\": {\"rms_cross_track_m\": " << s.mean_rms_cross_track

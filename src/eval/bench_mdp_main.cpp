@@ -171,7 +171,8 @@ int main(int argc, char** argv) {
     std::printf(
         "reference problem: %d x %d positions x %d headings, %zu actions, %d steps, discount %.1f, "
         "%.1f successors per state-action on average (%.1f + %.1f in the separable kernels)\n",
-        p.grid.nx, p.grid.ny, p.grid.nh, A, p.horizon, p.discount, [&] {
+        p.grid.nx, p.grid.ny, p.grid.nh, A, p.horizon, p.discount,
+        [&] {
           double k = 0;
           for (const auto& s : merged) k += static_cast<double>(s.size());
           return k / static_cast<double>(merged.size());
@@ -197,8 +198,9 @@ int main(int argc, char** argv) {
     std::printf(
         "numpy baseline:                 median %.1f ms, p95 %.1f ms (%d solves, one core)\n",
         np_median * 1e3, np_p95 * 1e3, numpy_repeats);
-    std::printf("ratio numpy / C++ full solve (median): %.1f x; largest relative value difference %.2e\n",
-                np_median / median, diff);
+    std::printf(
+        "ratio numpy / C++ full solve (median): %.1f x; largest relative value difference %.2e\n",
+        np_median / median, diff);
     std::printf("target: median <= 2.78 ms (one 360 Hz frame) and >= 50 x numpy: %s\n",
                 median <= 2.78e-3 && np_median / median >= 50 ? "met" : "not met");
     if (!(diff < 1e-5))

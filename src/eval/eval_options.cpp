@@ -76,7 +76,8 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
     // when each command is held, else <controller>.yaml.
     const std::string base = defaultConfigDir() + "/" + o.controller;
     o.params_file = base + ".yaml";
-    if (o.command_period > 0 && std::ifstream(base + "_step.yaml")) o.params_file = base + "_step.yaml";
+    if (o.command_period > 0 && std::ifstream(base + "_step.yaml"))
+      o.params_file = base + "_step.yaml";
   }
   return o;
 }

@@ -129,7 +129,8 @@ double firstActionCost(const SparseMdp& m, const Eigen::VectorXd& after, double 
                        int a) {
   const int sa = s * m.actions + a;
   double q = m.cost[sa];
-  for (int e = m.offset[sa]; e < m.offset[sa + 1]; ++e) q += discount * m.prob[e] * after[m.next[e]];
+  for (int e = m.offset[sa]; e < m.offset[sa + 1]; ++e)
+    q += discount * m.prob[e] * after[m.next[e]];
   return q;
 }
 
@@ -165,8 +166,8 @@ TEST(GridSolver, EqualsTheGenericSolverOnTheSameMdp) {
       // Single precision: relative 1e-6.
       EXPECT_NEAR(fast.value()[s], ref.value[s], 1e-6 * std::abs(ref.value[s])) << "state " << s;
       // The action taken is optimal (a near-tie may go either way in single precision).
-      EXPECT_NEAR(firstActionCost(m, after.value, p.discount, s, fast.firstAction(s)),
-                  ref.value[s], 1e-6 * std::abs(ref.value[s]))
+      EXPECT_NEAR(firstActionCost(m, after.value, p.discount, s, fast.firstAction(s)), ref.value[s],
+                  1e-6 * std::abs(ref.value[s]))
           << "state " << s;
     }
   }

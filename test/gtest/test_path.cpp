@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 
 #include "prismbot/control/path.h"
 
@@ -113,4 +114,26 @@ TEST(Path, LoadsCsvAndYamlAndNamesBadLines) {
     EXPECT_NE(std::string(e.what()).find("points[1]"), std::string::npos) << e.what();
   }
   EXPECT_THROW(Path::loadFile(dir + "missing.csv"), std::runtime_error);
+}
+
+TEST(Path, FastCostMapSearchAgreesWithTheExactProjection) {
+  // The planner's coarse-to-fine search against the exact nearest point, at
+  // random points around the figure-8 (up to 12 cm off, as a planning window).
+  const Path path = Path::figureEight(0.3, 0.3);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> s_of(0.0, path.length()), off(-0.12, 0.12);
+  for (int i = 0; i < 2000; ++i) {
+    const double s0 = s_of(rng);
+    const Eigen::Vector2d p = path.pointAt(s0) + Eigen::Vector2d(off(rng), off(rng));
+    const prismbot::control::PathProjection exact = path.nearestInRange(p, s0 - 0.35, s0 + 0.35);
+    double distance = 0, heading = 0, s = 0;
+    path.distanceAndHeadingInRange(p, s0 - 0.35, s0 + 0.35, distance, heading, s);
+    // Exact near the path, where the planner's costs decide; farther out,
+    // where many parts of a curve are nearly equidistant, within 2 %.
+    const double tolerance = exact.distance < 0.03 ? 1e-9 : 0.02 * exact.distance;
+    EXPECT_NEAR(std::abs(distance), exact.distance, tolerance) << "point " << i;
+    if (std::abs(std::abs(distance) - exact.distance) < 1e-9) {
+      EXPECT_EQ(distance >= 0, exact.signed_distance >= 0) << "point " << i;
+    }
+  }
 }

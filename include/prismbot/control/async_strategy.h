@@ -29,9 +29,8 @@ struct PlannerStats {
 class AsyncStrategy : public Strategy {
  public:
   // solve_seconds: wall time of the solve.
-  using ResultCallback =
-      std::function<void(const MotorPwm& action, const std::vector<Pose2D>& plan,
-                         double solve_seconds)>;
+  using ResultCallback = std::function<void(const MotorPwm& action, const std::vector<Pose2D>& plan,
+                                            double solve_seconds)>;
   AsyncStrategy(std::unique_ptr<Strategy> inner, ResultCallback on_result);
   ~AsyncStrategy() override;  // finishes the running solve and stops the worker
 

@@ -17,7 +17,6 @@
 #include <vector>
 
 #include "prismbot/control/async_strategy.h"
-
 #include "prismbot/control/path_follower.h"
 #include "prismbot/control/strategy_factory.h"
 
@@ -31,10 +30,10 @@ struct ControllerParams {
   double figure8_a = 0.3, figure8_b = 0.3;  // m
   double path_spacing = 0.005;              // m
   std::string world_frame = "world";
-  std::string base_frame;    // default <robot name>/base_link
-  double tick_rate = 50.0;   // Hz, staleness checks
-  int trail_length = 2000;   // poses kept in the trail
-  int trail_decimation = 6;  // every n-th pose goes into the trail
+  std::string base_frame;           // default <robot name>/base_link
+  double tick_rate = 50.0;          // Hz, staleness checks
+  int trail_length = 2000;          // poses kept in the trail
+  int trail_decimation = 6;         // every n-th pose goes into the trail
   double diagnostics_period = 1.0;  // s between /diagnostics reports
 };
 
@@ -61,7 +60,7 @@ class ControllerNodelet : public nodelet::Nodelet {
   ros::Subscriber pose_sub_;
   ros::Timer tick_timer_, diag_timer_;
   bool shutting_down_ = false;  // under mutex_: late plans are dropped
-  PlannerStats last_stats_;      // at the previous diagnostics report
+  PlannerStats last_stats_;     // at the previous diagnostics report
   nav_msgs::Path trail_;
   unsigned pose_count_ = 0;
   bool zero_sent_ = false;

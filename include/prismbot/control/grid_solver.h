@@ -58,8 +58,8 @@ class GridSolver {
 
  private:
   struct StageRange {
-    int y_lo, y_hi;            // rows, inclusive
-    int h_first, h_count;      // headings h_first, h_first + 1, ... (wrapping)
+    int y_lo, y_hi;        // rows, inclusive
+    int h_first, h_count;  // headings h_first, h_first + 1, ... (wrapping)
   };
   void run(const std::vector<StageRange>& ranges);
   // One backup of every state from v into out: greedy (min over actions, the
@@ -82,7 +82,7 @@ class GridSolver {
   std::vector<float> state_cost_, action_cost_, terminal_;
   std::vector<float> padded_, value_, next_, mixed_, best_;
   std::vector<std::int32_t> arg_;
-  std::vector<std::uint8_t> policy_;  // horizon x states
+  std::vector<std::uint8_t> policy_;     // horizon x states
   std::vector<std::int32_t> pi_policy_;  // policy iteration's, nh padded planes
 };
 

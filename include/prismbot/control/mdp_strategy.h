@@ -6,6 +6,7 @@
 // of the policy at the robot's state is sent.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,12 @@ struct MdpParams {
   // s_now) (the telescoped sum of per-step progress), and a terminal weight
   // that charges the end state's path cost that many times more (a stand-in
   // for the steps beyond the horizon).
+  // Integral action (0: off, the thesis): the planner aims at the path shifted
+  // against the robot's running mean cross-track error (time constant
+  // bias_tau, s), which removes a steady offset that the learned model's
+  // errors leave; the shift is bounded by bias_limit (m).
+  double bias_tau = 0.0;
+  double bias_limit = 0.003;
   double w_progress = 0.0;  // 1/m
   double w_terminal = 0.0;  // multiples of the end state's stage cost
   double discount = 0.9;
@@ -48,6 +55,7 @@ class MdpStrategy : public Strategy {
   MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                   const Path& path) override;
   std::string name() const override { return "mdp"; }
+  void reset() override { bias_ = 0.0, last_t_ = NAN; }
   // The mean path predicted under the policy from the last decision (world frame).
   std::vector<Pose2D> plan() const override { return plan_; }
 
@@ -59,6 +67,8 @@ class MdpStrategy : public Strategy {
   std::unique_ptr<GridSolver> solver_;
   double mean_travel_ = 0.0;  // m per step of the fastest action
   std::vector<Pose2D> plan_;
+  double bias_ = 0.0;  // m, running mean cross-track error
+  double last_t_ = NAN;
 };
 
 }  // namespace control

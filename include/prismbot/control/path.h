@@ -41,9 +41,9 @@ class Path {
   PathProjection nearest(const Eigen::Vector2d& p) const;
   // The nearest point within [s_from, s_to] of arc length (wrapping on a closed path).
   PathProjection nearestInRange(const Eigen::Vector2d& p, double s_from, double s_to) const;
-  // The same search, giving only the distance (m), the path's heading (rad) and
-  // the arc length (m) there: what a planner's cost map needs, many thousand
-  // times per solve.
+  // The same search, giving only the signed distance (m, positive left of the
+  // path), the path's heading (rad) and the arc length (m) there: what a
+  // planner's cost map needs, many thousand times per solve.
   void distanceAndHeadingInRange(const Eigen::Vector2d& p, double s_from, double s_to,
                                  double& distance, double& heading, double& s) const;
 
@@ -53,7 +53,7 @@ class Path {
   double wrapS(double s) const;
 
   std::vector<Eigen::Vector2d> points_;
-  std::vector<double> s_;  // arc length at each point
+  std::vector<double> s_;                // arc length at each point
   std::vector<double> segment_heading_;  // rad, of the segment from each point
   double length_ = 0.0;
   double spacing_ = 0.005;

@@ -26,12 +26,12 @@ struct EpisodeSpec {
 
 struct EpisodeResult {
   std::uint64_t seed = 0;
-  double rms_cross_track = 0.0;  // m
-  double rms_heading = 0.0;      // rad
+  double rms_cross_track = 0.0;   // m
+  double rms_heading = 0.0;       // rad
   double mean_cross_track = 0.0;  // m, signed (left +): the run's bias
-  double mean_speed = 0.0;       // m/s along the path
-  double laps = 0.0;             // path lengths covered
-  double sim_time = 0.0;         // s
+  double mean_speed = 0.0;        // m/s along the path
+  double laps = 0.0;              // path lengths covered
+  double sim_time = 0.0;          // s
   bool completed = false;
 };
 
