@@ -170,7 +170,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_path_follower.cpp
     test/gtest/test_motion_model.cpp
     test/gtest/test_mdp_solver.cpp
-    test/gtest/test_grid_solver.cpp)
+    test/gtest/test_grid_solver.cpp
+    test/gtest/test_async_strategy.cpp)
   target_link_libraries(test_control_core prismbot_control_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp)
   target_link_libraries(test_eval prismbot_eval_core)

@@ -1,13 +1,20 @@
 # The MDP controller on a learned model (the thesis' section 4.3), for
-# `controller: mdp`. Stage cost g = w1 * |cross-track error| + |heading error|
-# + exp(w2 / (PWM_left + PWM_right)); discount and horizon as the thesis.
-# Weights tuned by tools/tune_mdp.sh on the tuning path
-# config/paths/tuning_ellipse.csv (never the figure-8), tuning seeds 101-103.
+# `controller: mdp` with a new command at every pose. Stage cost
+# g = w1 * |cross-track error| + |heading error| + exp(w2 / (PWM_left + PWM_right));
+# discount and horizon as the thesis. Tuned by
+#   scripts/tune_mdp output/models/gaussian_table.yaml --path config/paths/tuning_peanut.csv \
+#       --seeds 2 --w1 300,500 --w2 20000,25000 --cell 0.003 --n 41 --nh 72 --bias-tau 2
+# (after a wider search without integral action) on the tuning peanut, tuning
+# seeds 101-102, never the figure-8 or the evaluation seeds: 0.99 mm at
+# 27.4 mm/s against the tuned diff drive's 0.92 mm at 22.6 mm/s there.
+# config/mdp_step.yaml holds the parameters for one command per model step.
 mdp:
   model_file: ""  # prismbot-model/1 file from fit_models (a Gaussian table or a network); required
   step: 0.5  # s per planning step; the model's dt must equal it
   w1: 300  # 1/m: cross-track weight against the heading error (rad)
   w2: 20000  # PWM: the speed term exp(w2 / (left + right)); larger favours faster pairs
+  bias_tau: 2  # s: integral action, the aim shifted by the integrated cross-track error over this (0: off, the thesis)
+  bias_limit: 0.003  # m: bound on that shift
   w_progress: 0  # 1/m: reward for progress along the path over the horizon (0: the thesis' cost)
   w_terminal: 0  # the end state's path cost counted this many extra times (0: the thesis' cost)
   discount: 0.9  # per step
@@ -15,7 +22,7 @@ mdp:
   solver: backward_induction  # or policy_iteration (the thesis' infinite-horizon solve; slow, for command_period = step)
   nx: 41  # planning grid cells along the planning frame's x
   ny: 41  # ... and y
-  nh: 36  # heading bins over a full turn
-  cell: 0.006  # m per grid cell
+  nh: 72  # heading bins over a full turn
+  cell: 0.003  # m per grid cell
   lookahead: 0.5  # centre the grid this fraction of half the horizon's travel ahead of the robot
   levels: [0, 10000, 20000, 30000]  # PWM levels whose pairs a network plans over (a table: its measured pairs)

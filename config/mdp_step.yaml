@@ -14,6 +14,8 @@ mdp:
   step: 0.5
   w1: 100
   w2: 20000
+  bias_tau: 0
+  bias_limit: 0.003
   w_progress: 0
   w_terminal: 0
   discount: 0.9

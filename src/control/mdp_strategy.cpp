@@ -88,7 +88,7 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
   const GridSpec& g = problem_.grid;
   if (params_.bias_tau > 0) {
     const double dt = std::isfinite(last_t_) ? std::clamp(t - last_t_, 0.0, params_.bias_tau) : 0.0;
-    bias_ += (error.cross_track - bias_) * dt / params_.bias_tau;
+    bias_ += error.cross_track * dt / params_.bias_tau;  // integral: settles at a zero mean
     bias_ = std::clamp(bias_, -params_.bias_limit, params_.bias_limit);
     last_t_ = t;
   }

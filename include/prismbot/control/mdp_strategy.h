@@ -28,9 +28,9 @@ struct MdpParams {
   // that charges the end state's path cost that many times more (a stand-in
   // for the steps beyond the horizon).
   // Integral action (0: off, the thesis): the planner aims at the path shifted
-  // against the robot's running mean cross-track error (time constant
-  // bias_tau, s), which removes a steady offset that the learned model's
-  // errors leave; the shift is bounded by bias_limit (m).
+  // by the integral of the robot's cross-track error over bias_tau (s), which
+  // drives a steady offset that the learned model's errors leave to zero; the
+  // shift is bounded by bias_limit (m), so a bad stretch cannot wind it up.
   double bias_tau = 0.0;
   double bias_limit = 0.003;
   double w_progress = 0.0;  // 1/m
@@ -67,7 +67,7 @@ class MdpStrategy : public Strategy {
   std::unique_ptr<GridSolver> solver_;
   double mean_travel_ = 0.0;  // m per step of the fastest action
   std::vector<Pose2D> plan_;
-  double bias_ = 0.0;  // m, running mean cross-track error
+  double bias_ = 0.0;  // m, the integrated cross-track error: the aim's shift
   double last_t_ = NAN;
 };
 

@@ -1,0 +1,112 @@
+// The planner's worker thread: decide() never waits for a solve, holds the
+// last finished action, counts overruns, and reports each result.
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <mutex>
+
+#include "prismbot/control/async_strategy.h"
+
+using namespace prismbot;
+using namespace prismbot::control;
+
+namespace {
+
+// A strategy whose solve waits until the test releases it, returning the
+// pose's x as the left PWM, so each result says which request it answered.
+class GatedStrategy : public Strategy {
+ public:
+  MotorPwm decide(double, const Pose2D& pose, const TrackingError&, const Path&) override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ++started_;
+    changed_.notify_all();
+    changed_.wait(lock, [this] { return released_ > 0; });
+    --released_;
+    return MotorPwm{static_cast<unsigned>(pose.x), 0};
+  }
+  std::string name() const override { return "gated"; }
+  void release() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++released_;
+    changed_.notify_all();
+  }
+  void waitStarted(int n) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return started_ >= n; });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  int started_ = 0, released_ = 0;
+};
+
+struct Results {
+  std::mutex mutex;
+  std::condition_variable arrived;
+  std::vector<unsigned> actions;
+  void add(const MotorPwm& a) {
+    std::lock_guard<std::mutex> lock(mutex);
+    actions.push_back(a.left);
+    arrived.notify_all();
+  }
+  void waitFor(std::size_t n) {
+    std::unique_lock<std::mutex> lock(mutex);
+    arrived.wait(lock, [&] { return actions.size() >= n; });
+  }
+};
+
+}  // namespace
+
+TEST(AsyncStrategy, NeverWaitsHoldsTheLastResultAndCountsOverruns) {
+  auto gated = std::make_unique<GatedStrategy>();
+  GatedStrategy* inner = gated.get();
+  Results results;
+  AsyncStrategy async(std::move(gated), [&](const MotorPwm& a, const std::vector<Pose2D>&, double) {
+    results.add(a);
+  });
+  const Path path = Path::figureEight(0.3, 0.3);
+  const TrackingError e;
+
+  // While the first solve is held up, decide() still returns at once: zero
+  // before any result, and the later requests are overruns.
+  EXPECT_EQ(async.decide(0.0, Pose2D{100, 0, 0}, e, path), (MotorPwm{0, 0}));
+  inner->waitStarted(1);
+  EXPECT_EQ(async.decide(0.1, Pose2D{200, 0, 0}, e, path), (MotorPwm{0, 0}));
+  EXPECT_EQ(async.decide(0.2, Pose2D{300, 0, 0}, e, path), (MotorPwm{0, 0}));
+  EXPECT_EQ(async.stats().overruns, 2u);
+
+  // The first solve finishes; the next one takes only the newest request (300).
+  inner->release();
+  results.waitFor(1);
+  inner->waitStarted(2);
+  inner->release();
+  results.waitFor(2);
+  EXPECT_EQ(results.actions, (std::vector<unsigned>{100, 300}));
+  EXPECT_EQ(async.decide(0.3, Pose2D{400, 0, 0}, e, path), (MotorPwm{300, 0}));  // held
+  inner->waitStarted(3);
+  inner->release();
+  results.waitFor(3);
+  const PlannerStats s = async.stats();
+  EXPECT_EQ(s.requests, 4u);
+  EXPECT_EQ(s.solves, 3u);
+  EXPECT_EQ(s.overruns, 2u);
+}
+
+TEST(AsyncStrategy, ResetForgetsTheHeldAction) {
+  auto gated = std::make_unique<GatedStrategy>();
+  GatedStrategy* inner = gated.get();
+  Results results;
+  AsyncStrategy async(std::move(gated), [&](const MotorPwm& a, const std::vector<Pose2D>&, double) {
+    results.add(a);
+  });
+  const Path path = Path::figureEight(0.3, 0.3);
+  async.decide(0.0, Pose2D{100, 0, 0}, TrackingError{}, path);
+  inner->waitStarted(1);
+  inner->release();
+  results.waitFor(1);
+  async.reset();
+  inner->release();  // lets the next solve finish, so the destructor can join
+  EXPECT_EQ(async.decide(0.1, Pose2D{200, 0, 0}, TrackingError{}, path), (MotorPwm{0, 0}));
+  results.waitFor(2);
+}
