@@ -16,7 +16,7 @@ for period in "${regimes[@]}"; do
     echo "== $(basename "$path"), command period $period s (0: a new command at every pose)"
     "$eval" "${args[@]}" | grep " mean "
     for model in gaussian_table mlp; do
-      printf '%-12s' "$model"
+      printf '%-16s' "$model:"
       "$eval" --controller mdp --model "$models/$model.yaml" "${args[@]}" | grep " mean "
     done
   done

@@ -201,8 +201,15 @@ int main(int argc, char** argv) {
     std::printf(
         "ratio numpy / C++ full solve (median): %.1f x; largest relative value difference %.2e\n",
         np_median / median, diff);
-    std::printf("target: median <= 2.78 ms (one 360 Hz frame) and >= 50 x numpy: %s\n",
-                median <= 2.78e-3 && np_median / median >= 50 ? "met" : "not met");
+    const double from_median = percentile(from_times, 0.5);
+    auto verdict = [&](double t) {
+      return t <= 2.78e-3 && np_median / t >= 50 ? "met" : "not met";
+    };
+    std::printf(
+        "target median <= 2.78 ms (one 360 Hz frame) and >= 50 x numpy: every state %s "
+        "(%.2f ms, %.0f x); from the robot's state %s (%.2f ms, %.0f x)\n",
+        verdict(median), median * 1e3, np_median / median, verdict(from_median), from_median * 1e3,
+        np_median / from_median);
     if (!(diff < 1e-5))
       throw std::runtime_error("C++ and numpy values differ: not the same problem");
   } catch (const std::exception& e) {
