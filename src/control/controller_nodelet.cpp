@@ -9,39 +9,38 @@
 #include "prismbot/MotorCommand.h"
 #include "prismbot/Tracking.h"
 #include "prismbot/common/ros_params.h"
+#include "prismbot/control/strategy_params.h"
 
 namespace prismbot {
 namespace control {
 namespace {
 
+// The private parameters below a prefix as a parameter source (see strategy_params.h).
+struct Prefixed {
+  const ros_util::ParamReader& r;
+  std::string prefix;
+  double getDouble(const std::string& k, double fallback, double min, double max) const {
+    return r.getDouble(prefix + k, fallback, min, max);
+  }
+  int getInt(const std::string& k, int fallback, int min, int max) const {
+    return r.getInt(prefix + k, fallback, min, max);
+  }
+  std::string getString(const std::string& k, const std::string& fallback) const {
+    return r.getString(prefix + k, fallback);
+  }
+  std::vector<double> getDoubles(const std::string& k, const std::vector<double>& fallback,
+                                 double min, double max) const {
+    return r.getDoubles(prefix + k, fallback, min, max);
+  }
+};
+
 ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
   const ros_util::ParamReader p(pnh);
   ControllerParams c;
   c.strategy.name = p.getString("controller", c.strategy.name);
-  DiffDriveParams& d = c.strategy.diff_drive;
-  d.pwm_nominal = p.getDouble("diff_drive/pwm_nominal", d.pwm_nominal, 0, 65535);
-  d.gain = p.getDouble("diff_drive/gain", d.gain, 0, 1e7);
-  d.scale_factor = p.getDouble("diff_drive/scale_factor", d.scale_factor, 0, 1e5);
-  d.pwm_min = p.getDouble("diff_drive/pwm_min", d.pwm_min, 0, 65535);
-  d.pwm_max = p.getDouble("diff_drive/pwm_max", d.pwm_max, 0, 65535);
-  MdpParams& m = c.strategy.mdp;
-  m.model_file = p.getString("mdp/model_file", m.model_file);
-  m.step = p.getDouble("mdp/step", m.step, 1e-3, 10);
-  m.solver = p.getString("mdp/solver", m.solver);
-  m.w1 = p.getDouble("mdp/w1", m.w1, 0, 1e9);
-  m.w2 = p.getDouble("mdp/w2", m.w2, 0, 1e9);
-  m.bias_tau = p.getDouble("mdp/bias_tau", m.bias_tau, 0, 1e4);
-  m.bias_limit = p.getDouble("mdp/bias_limit", m.bias_limit, 0, 0.1);
-  m.w_progress = p.getDouble("mdp/w_progress", m.w_progress, 0, 1e9);
-  m.w_terminal = p.getDouble("mdp/w_terminal", m.w_terminal, 0, 1e9);
-  m.discount = p.getDouble("mdp/discount", m.discount, 1e-6, 1);
-  m.horizon = p.getInt("mdp/horizon", m.horizon, 1, 100);
-  m.grid.nx = p.getInt("mdp/nx", m.grid.nx, 3, 1001);
-  m.grid.ny = p.getInt("mdp/ny", m.grid.ny, 3, 1001);
-  m.grid.nh = p.getInt("mdp/nh", m.grid.nh, 4, 720);
-  m.grid.cell = p.getDouble("mdp/cell", m.grid.cell, 1e-4, 1.0);
-  m.lookahead = p.getDouble("mdp/lookahead", m.lookahead, 0, 1);
-  m.levels = p.getDoubles("mdp/levels", m.levels, 0, 65535);
+  readDiffDriveParams(Prefixed{p, "diff_drive/"}, c.strategy.diff_drive);
+  readMdpParams(Prefixed{p, "mdp/"}, c.strategy.mdp);
+  const MdpParams& m = c.strategy.mdp;
   c.follower.command_period = p.getDouble("command_period", c.follower.command_period, 0, 10);
   c.follower.stale_timeout = p.getDouble("stale_timeout", c.follower.stale_timeout, 1e-3, 5);
   c.follower.stop_at_end = p.getBool("stop_at_end", c.follower.stop_at_end);

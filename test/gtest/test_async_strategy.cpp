@@ -56,16 +56,26 @@ struct Results {
   }
 };
 
+// A gated strategy behind the worker, its results collected.
+struct GatedPlanner {
+  GatedStrategy* inner;
+  Results results;
+  AsyncStrategy async;
+  const Path path = Path::figureEight(0.3, 0.3);
+  explicit GatedPlanner(std::unique_ptr<GatedStrategy> gated = std::make_unique<GatedStrategy>())
+      : inner(gated.get()),
+        async(std::move(gated),
+              [this](const MotorPwm& a, const std::vector<Pose2D>&, double) { results.add(a); }) {}
+};
+
 }  // namespace
 
 TEST(AsyncStrategy, NeverWaitsHoldsTheLastResultAndCountsOverruns) {
-  auto gated = std::make_unique<GatedStrategy>();
-  GatedStrategy* inner = gated.get();
-  Results results;
-  AsyncStrategy async(std::move(gated), [&](const MotorPwm& a, const std::vector<Pose2D>&, double) {
-    results.add(a);
-  });
-  const Path path = Path::figureEight(0.3, 0.3);
+  GatedPlanner planner;
+  GatedStrategy* inner = planner.inner;
+  Results& results = planner.results;
+  AsyncStrategy& async = planner.async;
+  const Path& path = planner.path;
   const TrackingError e;
 
   // While the first solve is held up, decide() still returns at once: zero
@@ -94,13 +104,11 @@ TEST(AsyncStrategy, NeverWaitsHoldsTheLastResultAndCountsOverruns) {
 }
 
 TEST(AsyncStrategy, ResetForgetsTheHeldAction) {
-  auto gated = std::make_unique<GatedStrategy>();
-  GatedStrategy* inner = gated.get();
-  Results results;
-  AsyncStrategy async(std::move(gated), [&](const MotorPwm& a, const std::vector<Pose2D>&, double) {
-    results.add(a);
-  });
-  const Path path = Path::figureEight(0.3, 0.3);
+  GatedPlanner planner;
+  GatedStrategy* inner = planner.inner;
+  Results& results = planner.results;
+  AsyncStrategy& async = planner.async;
+  const Path& path = planner.path;
   async.decide(0.0, Pose2D{100, 0, 0}, TrackingError{}, path);
   inner->waitStarted(1);
   inner->release();

@@ -1,0 +1,46 @@
+// The strategies' parameters, read one way from any source: a YAML section
+// (the evaluator's parameter file) or rosparam (the nodelet). A Source answers
+//   double getDouble(key, fallback, min, max), int getInt(key, fallback, min, max),
+//   std::string getString(key, fallback), std::vector<double> getDoubles(key, fallback, min, max)
+// and reports a value out of range under the key's full name; absent keys keep
+// their defaults.
+#pragma once
+
+#include "prismbot/control/diff_drive.h"
+#include "prismbot/control/mdp_strategy.h"
+
+namespace prismbot {
+namespace control {
+
+template <class Source>
+void readDiffDriveParams(const Source& s, DiffDriveParams& p) {
+  p.pwm_nominal = s.getDouble("pwm_nominal", p.pwm_nominal, 0, 65535);
+  p.gain = s.getDouble("gain", p.gain, 0, 1e7);
+  p.scale_factor = s.getDouble("scale_factor", p.scale_factor, 0, 1e5);
+  p.pwm_min = s.getDouble("pwm_min", p.pwm_min, 0, 65535);
+  p.pwm_max = s.getDouble("pwm_max", p.pwm_max, 0, 65535);
+}
+
+template <class Source>
+void readMdpParams(const Source& s, MdpParams& p) {
+  p.model_file = s.getString("model_file", p.model_file);
+  p.step = s.getDouble("step", p.step, 1e-3, 10);
+  p.solver = s.getString("solver", p.solver);
+  p.w1 = s.getDouble("w1", p.w1, 0, 1e9);
+  p.w2 = s.getDouble("w2", p.w2, 0, 1e9);
+  p.bias_tau = s.getDouble("bias_tau", p.bias_tau, 0, 1e4);
+  p.bias_limit = s.getDouble("bias_limit", p.bias_limit, 0, 0.1);
+  p.w_progress = s.getDouble("w_progress", p.w_progress, 0, 1e9);
+  p.w_terminal = s.getDouble("w_terminal", p.w_terminal, 0, 1e9);
+  p.discount = s.getDouble("discount", p.discount, 1e-6, 1);
+  p.horizon = s.getInt("horizon", p.horizon, 1, 100);
+  p.grid.nx = s.getInt("nx", p.grid.nx, 3, 1001);
+  p.grid.ny = s.getInt("ny", p.grid.ny, 3, 1001);
+  p.grid.nh = s.getInt("nh", p.grid.nh, 4, 720);
+  p.grid.cell = s.getDouble("cell", p.grid.cell, 1e-4, 1.0);
+  p.lookahead = s.getDouble("lookahead", p.lookahead, 0, 1);
+  p.levels = s.getDoubles("levels", p.levels, 0, 65535);
+}
+
+}  // namespace control
+}  // namespace prismbot
