@@ -9,6 +9,7 @@
 #include "prismbot/MotorCommand.h"
 #include "prismbot/Tracking.h"
 #include "prismbot/common/ros_params.h"
+#include "prismbot/common/ros_pose.h"
 #include "prismbot/control/strategy_params.h"
 
 namespace prismbot {
@@ -219,10 +220,7 @@ void ControllerNodelet::onPlan(const MotorPwm& action, const std::vector<Pose2D>
   for (const Pose2D& q : plan) {
     geometry_msgs::PoseStamped ps;
     ps.header = msg.header;
-    ps.pose.position.x = q.x;
-    ps.pose.position.y = q.y;
-    ps.pose.orientation.z = std::sin(0.5 * q.yaw);
-    ps.pose.orientation.w = std::cos(0.5 * q.yaw);
+    ros_util::setPlanarPose(ps.pose, q.x, q.y, q.yaw);
     msg.poses.push_back(ps);
   }
   plan_pub_.publish(msg);
@@ -286,12 +284,9 @@ void ControllerNodelet::publishReferencePath() {
     const Eigen::Vector2d& p = pts[i % pts.size()];
     geometry_msgs::PoseStamped ps;
     ps.header = msg.header;
-    ps.pose.position.x = p.x();
-    ps.pose.position.y = p.y();
     const double segments = static_cast<double>(path_->closed() ? pts.size() : pts.size() - 1);
     const double yaw = path_->headingAt(path_->length() * static_cast<double>(i) / segments);
-    ps.pose.orientation.z = std::sin(0.5 * yaw);
-    ps.pose.orientation.w = std::cos(0.5 * yaw);
+    ros_util::setPlanarPose(ps.pose, p.x(), p.y(), yaw);
     msg.poses.push_back(ps);
   }
   path_pub_.publish(msg);

@@ -112,36 +112,9 @@ void GridSolver::solveFrom(int start) {
 
 void GridSolver::sweep(const std::vector<float>& v, bool greedy, std::vector<float>& out) {
   const GridSpec& g = p_.grid;
-  const std::size_t plane = static_cast<std::size_t>(px_) * py_;
-  const float discount = static_cast<float>(p_.discount);
-  pad(v);
-  const std::size_t j0 = static_cast<std::size_t>(m_) * px_ + m_;
-  const std::size_t j1 = static_cast<std::size_t>(g.ny - 1 + m_) * px_ + m_ + g.nx;
-  for (int ih = 0; ih < g.nh; ++ih) {
-    std::int32_t* pol = &pi_policy_[static_cast<std::size_t>(ih) * (plane + kernels::slack())];
-    float* best = best_.data();
-    if (greedy) std::fill(best + j0, best + j1 + kernels::slack(), INFINITY);
-    for (int a = 0; a < p_.actions; ++a) {
-      const Kernel& turn = turn_[static_cast<std::size_t>(a)];
-      const Kernel& kernel = plane_[static_cast<std::size_t>(ih * p_.actions + a)];
-      kernels::weightedSum(mixed_.data(), &padded_[static_cast<std::size_t>(ih + mh_) * plane],
-                           turn.offset.data(), turn.weight.data(), turn.entries(), plane);
-      const float cost = action_cost_[static_cast<std::size_t>(a)];
-      if (greedy) {
-        kernels::backup(best + j0, pol + j0, mixed_.data() + j0, kernel.offset.data(),
-                        kernel.weight.data(), kernel.entries(), cost, discount, a, j1 - j0);
-      } else {
-        kernels::policyBackup(best + j0, pol + j0, mixed_.data() + j0, kernel.offset.data(),
-                              kernel.weight.data(), kernel.entries(), cost, discount, a, j1 - j0);
-      }
-    }
-    for (int iy = 0; iy < g.ny; ++iy) {
-      const std::size_t s = static_cast<std::size_t>(g.index(0, iy, ih));
-      const std::size_t j = static_cast<std::size_t>(iy + m_) * px_ + m_;
-      kernels::finish(&out[s], &policy_[s], &state_cost_[s], best + j, pol + j,
-                      static_cast<std::size_t>(g.nx));
-    }
-  }
+  const std::size_t arg_stride = static_cast<std::size_t>(px_) * py_ + kernels::slack();
+  backupStage(v, {0, g.ny - 1, 0, g.nh}, greedy, pi_policy_.data(), arg_stride, policy_.data(),
+              out);
 }
 
 int GridSolver::solvePolicyIteration(double tolerance, int max_rounds, int max_sweeps) {
@@ -149,6 +122,7 @@ int GridSolver::solvePolicyIteration(double tolerance, int max_rounds, int max_s
     throw std::invalid_argument("planner: policy iteration needs a discount below 1");
   }
   const std::size_t plane = static_cast<std::size_t>(px_) * py_ + kernels::slack();
+  backups_ = 0;
   if (pi_policy_.empty()) {
     pi_policy_.assign(plane * static_cast<std::size_t>(p_.grid.nh), 0);
     std::fill(value_.begin(), value_.end(), 0.0f);
@@ -177,48 +151,61 @@ int GridSolver::solvePolicyIteration(double tolerance, int max_rounds, int max_s
 }
 
 void GridSolver::run(const std::vector<StageRange>& ranges) {
-  const GridSpec& g = p_.grid;
-  const std::size_t plane = static_cast<std::size_t>(px_) * py_;
-  const float discount = static_cast<float>(p_.discount);
   value_ = terminal_;
   backups_ = 0;
   for (int stage = p_.horizon - 1; stage >= 0; --stage) {
-    const StageRange& r = ranges[static_cast<std::size_t>(stage)];
-    pad(value_);
-    // The rows of this stage as one flat span of the padded plane; the pad
-    // columns inside it are computed too and thrown away.
-    const std::size_t j0 = static_cast<std::size_t>(r.y_lo + m_) * px_ + m_;
-    const std::size_t j1 = static_cast<std::size_t>(r.y_hi + m_) * px_ + m_ + g.nx;
-    std::uint8_t* policy = &policy_[static_cast<std::size_t>(stage) * states_];
-    for (int n = 0; n < r.h_count; ++n) {
-      const int ih = (r.h_first + n) % g.nh;
-      float* best = best_.data();
-      std::int32_t* arg = arg_.data();
+    backupStage(value_, ranges[static_cast<std::size_t>(stage)], true, arg_.data(), 0,
+                &policy_[static_cast<std::size_t>(stage) * states_], next_);
+    value_.swap(next_);
+  }
+}
+
+void GridSolver::backupStage(const std::vector<float>& v, const StageRange& r, bool greedy,
+                             std::int32_t* args, std::size_t arg_stride, std::uint8_t* policy,
+                             std::vector<float>& out) {
+  const GridSpec& g = p_.grid;
+  const std::size_t plane = static_cast<std::size_t>(px_) * py_;
+  const float discount = static_cast<float>(p_.discount);
+  pad(v);
+  // The rows of the range as one flat span of the padded plane; the pad
+  // columns inside it are computed too and thrown away.
+  const std::size_t j0 = static_cast<std::size_t>(r.y_lo + m_) * px_ + m_;
+  const std::size_t j1 = static_cast<std::size_t>(r.y_hi + m_) * px_ + m_ + g.nx;
+  for (int n = 0; n < r.h_count; ++n) {
+    const int ih = (r.h_first + n) % g.nh;
+    float* best = best_.data();
+    std::int32_t* arg = args + static_cast<std::size_t>(ih) * arg_stride;
+    if (greedy) {
       std::fill(best + j0, best + j1 + kernels::slack(), std::numeric_limits<float>::infinity());
-      for (int a = 0; a < p_.actions; ++a) {
-        // Mix the next value over this action's turn (the same for every
-        // heading), on the rows the plane kernel will read.
-        const Kernel& turn = turn_[static_cast<std::size_t>(a)];
-        const Kernel& kernel = plane_[static_cast<std::size_t>(ih * p_.actions + a)];
-        const std::size_t m0 = static_cast<std::size_t>(r.y_lo + m_ + kernel.row_lo) * px_;
-        const std::size_t m1 = static_cast<std::size_t>(r.y_hi + m_ + kernel.row_hi + 1) * px_;
-        kernels::weightedSum(mixed_.data() + m0,
-                             &padded_[static_cast<std::size_t>(ih + mh_) * plane + m0],
-                             turn.offset.data(), turn.weight.data(), turn.entries(), m1 - m0);
-        // Then over the plane kernel of this heading and action, keeping the best action.
+    }
+    for (int a = 0; a < p_.actions; ++a) {
+      // Mix the next value over this action's turn (the same for every
+      // heading), on the rows the plane kernel will read.
+      const Kernel& turn = turn_[static_cast<std::size_t>(a)];
+      const Kernel& kernel = plane_[static_cast<std::size_t>(ih * p_.actions + a)];
+      const std::size_t m0 = static_cast<std::size_t>(r.y_lo + m_ + kernel.row_lo) * px_;
+      const std::size_t m1 = static_cast<std::size_t>(r.y_hi + m_ + kernel.row_hi + 1) * px_;
+      kernels::weightedSum(mixed_.data() + m0,
+                           &padded_[static_cast<std::size_t>(ih + mh_) * plane + m0],
+                           turn.offset.data(), turn.weight.data(), turn.entries(), m1 - m0);
+      // Then over the plane kernel of this heading and action: keeping the
+      // best action, or where the held policy takes this one.
+      const float cost = action_cost_[static_cast<std::size_t>(a)];
+      if (greedy) {
         kernels::backup(best + j0, arg + j0, mixed_.data() + j0, kernel.offset.data(),
-                        kernel.weight.data(), kernel.entries(),
-                        action_cost_[static_cast<std::size_t>(a)], discount, a, j1 - j0);
-      }
-      backups_ += static_cast<std::size_t>(p_.actions) * (r.y_hi - r.y_lo + 1) * g.nx;
-      for (int iy = r.y_lo; iy <= r.y_hi; ++iy) {
-        const std::size_t s = static_cast<std::size_t>(g.index(0, iy, ih));
-        const std::size_t j = static_cast<std::size_t>(iy + m_) * px_ + m_;
-        kernels::finish(&next_[s], &policy[s], &state_cost_[s], best + j, arg + j,
-                        static_cast<std::size_t>(g.nx));
+                        kernel.weight.data(), kernel.entries(), cost, discount, a, j1 - j0);
+      } else {
+        kernels::policyBackup(best + j0, arg + j0, mixed_.data() + j0, kernel.offset.data(),
+                              kernel.weight.data(), kernel.entries(), cost, discount, a, j1 - j0);
       }
     }
-    value_.swap(next_);
+    backups_ += static_cast<std::size_t>(p_.actions) * (r.y_hi - r.y_lo + 1) * g.nx;
+    for (int iy = r.y_lo; iy <= r.y_hi; ++iy) {
+      const std::size_t s = static_cast<std::size_t>(g.index(0, iy, ih));
+      const std::size_t j = static_cast<std::size_t>(iy + m_) * px_ + m_;
+      kernels::finish(&out[s], &policy[s], &state_cost_[s], best + j, arg + j,
+                      static_cast<std::size_t>(g.nx));
+    }
   }
 }
 

@@ -97,8 +97,7 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
   // same in any such frame), so the decision sees the robot's pose without
   // rounding; the window is centred where the robot will be partway into the
   // horizon.
-  const int robot_h = std::clamp(
-      static_cast<int>(std::floor((wrapAngle(pose.yaw) + M_PI) / g.headingBin())), 0, g.nh - 1);
+  const int robot_h = g.binOf(pose.yaw);
   const double rot = pose.yaw - g.headingOf(robot_h);
   const double c = std::cos(rot), s = std::sin(rot);
   const double ahead = params_.lookahead * params_.horizon * mean_travel_ * 0.5;  // m
@@ -122,10 +121,10 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
       // Progress from the robot's path position, m (wrapped on a closed path).
       double progress = along - error.path_position;
       if (path.closed()) progress -= path.length() * std::round(progress / path.length());
+      const double off_path = params_.w1 * std::abs(distance + bias_);
       for (int ih = 0; ih < g.nh; ++ih) {
         const std::size_t k = static_cast<std::size_t>(g.index(ix, iy, ih));
-        const double stage =
-            params_.w1 * std::abs(distance + bias_) + std::abs(wrapNear(g.headingOf(ih) - local));
+        const double stage = off_path + std::abs(wrapNear(g.headingOf(ih) - local));
         problem_.state_cost[k] = stage;
         if (!problem_.terminal.empty()) {
           problem_.terminal[k] = params_.w_terminal * stage - params_.w_progress * progress;
@@ -150,19 +149,14 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
         std::clamp(static_cast<int>(std::lround((c * dx + s * dy) / g.cell)), 0, g.nx - 1);
     const int iy =
         std::clamp(static_cast<int>(std::lround((-s * dx + c * dy) / g.cell)), 0, g.ny - 1);
-    const int ih =
-        std::clamp(static_cast<int>(std::floor((wrapAngle(q.yaw - rot) + M_PI) / g.headingBin())),
-                   0, g.nh - 1);
-    return g.index(ix, iy, ih);
+    return g.index(ix, iy, g.binOf(q.yaw - rot));
   };
   plan_.assign(1, pose);
   for (int k = 0; k < params_.horizon; ++k) {
     const Pose2D& q = plan_.back();
     const int a = k == 0 ? action : solver_->action(stationary ? 0 : k, stateOf(q));
     const Eigen::Vector3d& d = steps_[static_cast<std::size_t>(a)].mean;
-    const double cq = std::cos(q.yaw), sq = std::sin(q.yaw);
-    plan_.push_back(Pose2D{q.x + cq * d.x() - sq * d.y(), q.y + sq * d.x() + cq * d.y(),
-                           wrapAngle(q.yaw + d.z())});
+    plan_.push_back(afterStep(q, d.x(), d.y(), d.z()));
   }
   return params_.actions[static_cast<std::size_t>(action)];
 }

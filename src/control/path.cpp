@@ -163,7 +163,7 @@ PathProjection Path::projectOnSegment(const Eigen::Vector2d& p, std::size_t i) c
   r.point = a + f * d;
   const double seg = std::sqrt(len2);
   r.s = wrapS(s_[i] + f * seg);
-  r.heading = std::atan2(d.y(), d.x());
+  r.heading = segment_heading_[i];
   const Eigen::Vector2d e = p - r.point;
   r.distance = e.norm();
   const double cross = d.x() * e.y() - d.y() * e.x();

@@ -13,6 +13,7 @@
 
 #include "prismbot/ExcitationStep.h"
 #include "prismbot/MotorCommand.h"
+#include "prismbot/common/ros_pose.h"
 #include "prismbot/control/excitation_schedule.h"
 #include "prismbot/eval/eval_options.h"
 #include "prismbot/sim/sim_rig.h"
@@ -142,10 +143,7 @@ int main(int argc, char** argv) {
         geometry_msgs::PoseStamped pose;
         pose.header.stamp = ros::Time(base + f.stamp);
         pose.header.frame_id = "world";
-        pose.pose.position.x = f.pose.x;
-        pose.pose.position.y = f.pose.y;
-        pose.pose.orientation.z = std::sin(0.5 * f.pose.yaw);
-        pose.pose.orientation.w = std::cos(0.5 * f.pose.yaw);
+        ros_util::setPlanarPose(pose.pose, f.pose.x, f.pose.y, f.pose.yaw);
         const ros::Time arrival(base + rig.time());
         bag.write(ns + "pose", arrival, pose);
         tf2_msgs::TFMessage tf;

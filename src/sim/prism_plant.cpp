@@ -182,10 +182,7 @@ void PrismPlant::step() {
   }
 
   const Eigen::Vector3d d = stepForTwist(twist, h);
-  const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
-  pose_.x += c * d.x() - s * d.y();
-  pose_.y += s * d.x() + c * d.y();
-  pose_.yaw = wrapAngle(pose_.yaw + d.z());
+  pose_ = afterStep(pose_, d.x(), d.y(), d.z());
 
   if (config_.battery.enabled) {
     const double duty = std::min(1.0, 0.5 * motor_pwm_.sum() / config_.battery.full_duty_pwm);

@@ -8,6 +8,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/common/ros_params.h"
+#include "prismbot/common/ros_pose.h"
 
 namespace prismbot {
 namespace sim {
@@ -77,10 +78,7 @@ void SimBotNodelet::publish(const MocapSample& s) {
   geometry_msgs::PoseStamped pose;
   pose.header.stamp = toRos(s.stamp);
   pose.header.frame_id = params_.world_frame;
-  pose.pose.position.x = s.pose.x;
-  pose.pose.position.y = s.pose.y;
-  pose.pose.orientation.z = std::sin(0.5 * s.pose.yaw);
-  pose.pose.orientation.w = std::cos(0.5 * s.pose.yaw);
+  ros_util::setPlanarPose(pose.pose, s.pose.x, s.pose.y, s.pose.yaw);
   pose_pub_.publish(pose);
   if (tf_) {
     geometry_msgs::TransformStamped t;

@@ -25,6 +25,13 @@ inline double yawFromQuaternion(double x, double y, double z, double w) {
   return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
 }
 
+// The pose after a step given in the robot's frame at the step's start: dx
+// forward and dy left (m), dyaw counter-clockwise (rad).
+inline Pose2D afterStep(const Pose2D& p, double dx, double dy, double dyaw) {
+  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+  return Pose2D{p.x + c * dx - s * dy, p.y + s * dx + c * dy, wrapAngle(p.yaw + dyaw)};
+}
+
 inline bool isFinite(const Pose2D& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
 }

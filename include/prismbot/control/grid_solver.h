@@ -62,9 +62,16 @@ class GridSolver {
     int h_first, h_count;  // headings h_first, h_first + 1, ... (wrapping)
   };
   void run(const std::vector<StageRange>& ranges);
-  // One backup of every state from v into out: greedy (min over actions, the
-  // policy stored) or under the stored policy.
+  // Policy iteration's backup of every state from v into out: greedy (min over
+  // actions, its policy stored) or under its stored policy.
   void sweep(const std::vector<float>& v, bool greedy, std::vector<float>& out);
+  // One backup of the states in r from v into out and policy (grid.index
+  // order). Greedy: the best action of each cell goes to args; else each cell
+  // takes the action args holds. args has one padded plane per heading,
+  // arg_stride apart (0: one scratch plane shared by all).
+  void backupStage(const std::vector<float>& v, const StageRange& r, bool greedy,
+                   std::int32_t* args, std::size_t arg_stride, std::uint8_t* policy,
+                   std::vector<float>& out);
   void pad(const std::vector<float>& v);
 
   const GridProblem& p_;

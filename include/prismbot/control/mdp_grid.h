@@ -26,6 +26,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -44,6 +46,11 @@ struct GridSpec {
   int index(int ix, int iy, int ih) const { return (ih * ny + iy) * nx + ix; }
   double headingOf(int ih) const { return -M_PI + (ih + 0.5) * 2.0 * M_PI / nh; }
   double headingBin() const { return 2.0 * M_PI / nh; }
+  // The bin a heading (rad, any turn) falls in.
+  int binOf(double yaw) const {
+    return std::clamp(static_cast<int>(std::floor((wrapAngle(yaw) + M_PI) / headingBin())), 0,
+                      nh - 1);
+  }
 };
 
 struct StencilEntry {

@@ -22,17 +22,17 @@ struct MdpParams {
   double step = 0.5;    // s: the planner's step; the model's dt must equal it
   double w1 = 100.0;    // 1/m: weight of the cross-track error against the heading error (rad)
   double w2 = 20000.0;  // PWM: the speed term exp(w2 / (left + right))
-  // Beyond the thesis' cost (0 keeps it exact): a reward per metre of progress
-  // along the path over the horizon, as a terminal cost -w_progress * (s_end -
-  // s_now) (the telescoped sum of per-step progress), and a terminal weight
-  // that charges the end state's path cost that many times more (a stand-in
-  // for the steps beyond the horizon).
   // Integral action (0: off, the thesis): the planner aims at the path shifted
   // by the integral of the robot's cross-track error over bias_tau (s), which
   // drives a steady offset that the learned model's errors leave to zero; the
   // shift is bounded by bias_limit (m), so a bad stretch cannot wind it up.
   double bias_tau = 0.0;
   double bias_limit = 0.003;
+  // Beyond the thesis' cost (0 keeps it exact): a reward per metre of progress
+  // along the path over the horizon, as a terminal cost -w_progress * (s_end -
+  // s_now) (the telescoped sum of per-step progress), and a terminal weight
+  // that charges the end state's path cost that many times more (a stand-in
+  // for the steps beyond the horizon).
   double w_progress = 0.0;  // 1/m
   double w_terminal = 0.0;  // multiples of the end state's stage cost
   double discount = 0.9;
