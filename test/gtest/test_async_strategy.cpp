@@ -56,8 +56,8 @@ struct Results {
   }
 };
 
-// A gated strategy behind the worker, its results collected.
-struct GatedPlanner {
+// The fixture: a gated strategy behind the worker, its results collected.
+struct GatedPlanner : public ::testing::Test {
   GatedStrategy* inner;
   Results results;
   AsyncStrategy async;
@@ -70,12 +70,7 @@ struct GatedPlanner {
 
 }  // namespace
 
-TEST(AsyncStrategy, NeverWaitsHoldsTheLastResultAndCountsOverruns) {
-  GatedPlanner planner;
-  GatedStrategy* inner = planner.inner;
-  Results& results = planner.results;
-  AsyncStrategy& async = planner.async;
-  const Path& path = planner.path;
+TEST_F(GatedPlanner, NeverWaitsHoldsTheLastResultAndCountsOverruns) {
   const TrackingError e;
 
   // While the first solve is held up, decide() still returns at once: zero
@@ -103,12 +98,7 @@ TEST(AsyncStrategy, NeverWaitsHoldsTheLastResultAndCountsOverruns) {
   EXPECT_EQ(s.overruns, 2u);
 }
 
-TEST(AsyncStrategy, ResetForgetsTheHeldAction) {
-  GatedPlanner planner;
-  GatedStrategy* inner = planner.inner;
-  Results& results = planner.results;
-  AsyncStrategy& async = planner.async;
-  const Path& path = planner.path;
+TEST_F(GatedPlanner, ResetForgetsTheHeldAction) {
   async.decide(0.0, Pose2D{100, 0, 0}, TrackingError{}, path);
   inner->waitStarted(1);
   inner->release();
