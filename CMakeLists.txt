@@ -13,15 +13,17 @@ find_package(catkin REQUIRED COMPONENTS ${PRISMBOT_ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBUSB REQUIRED libusb-1.0)
 
 # Before generate_messages: src/prismbot and the generated messages share one Python package.
 catkin_python_setup()
-add_message_files(FILES ExcitationStep.msg MotorCommand.msg Tracking.msg)
+add_message_files(FILES ExcitationStep.msg MotorCommand.msg RadioLink.msg Tracking.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES prismbot_common prismbot_sim_core prismbot_control_core
+  LIBRARIES prismbot_common prismbot_sim_core prismbot_control_core prismbot_radio_core
   CATKIN_DEPENDS ${PRISMBOT_ROS_DEPS} message_runtime
   DEPENDS EIGEN3
 )
@@ -71,6 +73,19 @@ add_library(prismbot_control_core
   src/control/async_strategy.cpp)
 target_link_libraries(prismbot_control_core prismbot_common Threads::Threads)
 
+# The radio: protocol, dongle and link logic without libusb; libusb lives in
+# prismbot_radio_usb alone, and its headers stay private to that library.
+add_library(prismbot_radio_core
+  src/radio/crtp.cpp
+  src/radio/radio_config.cpp
+  src/radio/crazyradio.cpp
+  src/radio/shared_dongle.cpp
+  src/radio/robot_link.cpp)
+target_link_libraries(prismbot_radio_core Threads::Threads)
+add_library(prismbot_radio_usb src/radio/libusb_transport.cpp)
+target_include_directories(prismbot_radio_usb SYSTEM PRIVATE ${LIBUSB_INCLUDE_DIRS})
+target_link_libraries(prismbot_radio_usb prismbot_radio_core ${LIBUSB_LIBRARIES})
+
 add_library(prismbot_eval_core
   src/eval/episode.cpp
   src/eval/batch.cpp
@@ -108,6 +123,11 @@ target_link_libraries(prismbot_collector_nodelet prismbot_control_core prismbot_
   ${catkin_LIBRARIES})
 add_dependencies(prismbot_collector_nodelet ${PROJECT_NAME}_generate_messages_cpp)
 
+add_library(prismbot_radio_nodelet src/radio/radio_nodelet.cpp)
+target_link_libraries(prismbot_radio_nodelet prismbot_radio_usb prismbot_radio_core
+  prismbot_ros_util ${catkin_LIBRARIES})
+add_dependencies(prismbot_radio_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+
 add_executable(collector_node src/nodes/nodelet_shim.cpp)
 target_compile_definitions(collector_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Collector"
   PRISMBOT_NODE_NAME="collector")
@@ -117,18 +137,21 @@ target_compile_definitions(sim_bot_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/
 add_executable(controller_node src/nodes/nodelet_shim.cpp)
 target_compile_definitions(controller_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Controller"
   PRISMBOT_NODE_NAME="controller")
-foreach(node collector_node controller_node sim_bot_node)
+add_executable(radio_node src/nodes/nodelet_shim.cpp)
+target_compile_definitions(radio_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Radio"
+  PRISMBOT_NODE_NAME="radio")
+foreach(node collector_node controller_node sim_bot_node radio_node)
   target_link_libraries(${node} ${catkin_LIBRARIES})
 endforeach()
 foreach(target prismbot_ros_util prismbot_sim_nodelet prismbot_controller_nodelet sim_bot_node
-    controller_node prismbot_collector_nodelet collector_node)
+    controller_node prismbot_collector_nodelet collector_node prismbot_radio_nodelet radio_node)
   target_include_directories(${target} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 endforeach()
 
 foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_eval_core
     prismbot_eval prismbot_tune_diff_drive prismbot_sim_collect prismbot_bench_mdp prismbot_ros_util prismbot_sim_nodelet
     prismbot_controller_nodelet sim_bot_node controller_node prismbot_collector_nodelet
-    collector_node)
+    collector_node prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet radio_node)
   target_compile_options(${target} PRIVATE ${PRISMBOT_WARNINGS})
 endforeach()
 
@@ -136,14 +159,15 @@ endforeach()
 install(TARGETS prismbot_collector_nodelet prismbot_common prismbot_control_core
   prismbot_controller_nodelet
   prismbot_eval_core prismbot_ros_util prismbot_sim_core prismbot_sim_nodelet
+  prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS collector_node controller_node prismbot_bench_mdp prismbot_eval prismbot_sim_collect prismbot_tune_diff_drive
-  sim_bot_node
+  sim_bot_node radio_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch udev DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/fit_models scripts/slider_sim scripts/tracking_monitor
   scripts/tune_mdp

@@ -26,4 +26,14 @@
       </description>
     </class>
   </library>
+  <library path="lib/libprismbot_radio_nodelet">
+    <class name="prismbot/Radio" type="prismbot::radio::RadioNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>
+        Crazyradio PA driver: takes cmd, sends the Prism bot motor packet at a
+        steady rate, zeros when cmd stops and on every way out; link quality
+        on /diagnostics and radio_link.
+      </description>
+    </class>
+  </library>
 </class_libraries>

@@ -15,6 +15,8 @@
   <build_depend>message_generation</build_depend>
   <build_depend>eigen</build_depend>
   <build_depend>yaml-cpp</build_depend>
+  <build_depend>pkg-config</build_depend>
+  <depend>libusb-1.0-dev</depend>
 
   <depend>roscpp</depend>
   <depend>nodelet</depend>
@@ -39,6 +41,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>umockdev</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

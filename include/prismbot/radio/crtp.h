@@ -1,0 +1,52 @@
+// CRTP, the Crazyflie's packet protocol, and the packets the Prism bot needs
+// (shared/PROTOCOLS.md sections 1 and 2). Pure functions on bytes, no I/O.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace prismbot {
+namespace radio {
+
+using Bytes = std::vector<std::uint8_t>;
+
+namespace crtp {
+
+constexpr int kMaxPayload = 30;  // bytes after the header
+constexpr int kPortParam = 2;
+constexpr int kPortCommander = 3;
+constexpr int kPortLink = 15;
+constexpr int kParamChannelMisc = 3;  // set-by-name lives here
+
+// port << 4 | link bits 11 | channel, as the reference client sends it.
+std::uint8_t header(int port, int channel);
+// A null packet: any header with (h & 0xF3) == 0xF3.
+bool isNull(std::uint8_t header);
+
+// The one-byte ping (0xFF) that polls an idle link.
+Bytes ping();
+
+}  // namespace crtp
+
+// The Prism bot firmware's motor packet: the legacy commander setpoint
+// (float roll, pitch, yaw; uint16 thrust, little-endian) with left PWM in
+// thrust and right PWM in yaw as a float holding the integer.
+Bytes motorPacket(std::uint16_t left, std::uint16_t right);
+
+// Stock Crazyflie firmware: one parameter set by name (port 2, channel 3):
+// 0x00, "group\0name\0", type, value (little-endian). Throws
+// std::invalid_argument when it would not fit in one packet.
+enum class ParamType : std::uint8_t { UInt8 = 0x08, UInt16 = 0x09 };
+Bytes paramSetByName(const std::string& group, const std::string& name, ParamType type,
+                     std::uint32_t value);
+
+// motorPowerSet packets for stock firmware: M4 is the left motor, M1 the right.
+Bytes stockMotorsEnable(bool enable);
+Bytes stockMotorPower(int motor, std::uint16_t pwm);
+
+// Hex for logs and error messages: "3c 00 ...".
+std::string toHex(const Bytes& bytes);
+
+}  // namespace radio
+}  // namespace prismbot

@@ -1,0 +1,56 @@
+// The radio driver: cmd in, motor packets out through a Crazyradio at a steady
+// rate, zeros whenever the command is missing, stale, from before a reconnect,
+// and on every way out. The logic is in RobotLink (ROS-free); this nodelet
+// reads parameters, runs the send thread and publishes diagnostics.
+#pragma once
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "prismbot/MotorCommand.h"
+#include "prismbot/radio/robot_link.h"
+
+namespace prismbot {
+namespace radio {
+
+struct RadioNodeletParams {
+  std::string uri = "radio://0/80/2M/E7E7E7E7E7";
+  DongleSelector dongle;
+  RobotLinkConfig link;
+  double send_rate = 100;  // Hz
+  int stop_tries = 5;      // zero packets on the way out until one is acked
+  bool wait_for_dongle = true;
+  bool publish_link = true;
+  double diagnostics_period = 1.0;  // s
+};
+
+class RadioNodelet : public nodelet::Nodelet {
+ public:
+  ~RadioNodelet() override;
+
+ private:
+  void onInit() override;
+  void onCommand(const MotorCommand::ConstPtr& msg);
+  void sendLoop();
+  void publishDiagnostics(const ros::WallTimerEvent&);
+
+  RadioNodeletParams params_;
+  std::shared_ptr<SharedDongle> dongle_;
+  std::unique_ptr<RobotLink> link_;
+  ros::Subscriber cmd_sub_;
+  ros::Publisher link_pub_, diag_pub_;
+  ros::WallTimer diag_timer_;
+  std::thread sender_;
+  std::atomic<bool> running_{false};
+  std::atomic<unsigned long> ticks_{0}, late_ticks_{0};
+  unsigned long last_ticks_ = 0;
+  SteadyClock::time_point last_report_{};
+};
+
+}  // namespace radio
+}  // namespace prismbot

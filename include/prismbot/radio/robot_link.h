@@ -1,0 +1,105 @@
+// One robot on the radio, the safety core of the radio nodelet (no ROS).
+// Every tick sends the latest motor command, or zeros when there is none,
+// when it is older than command_timeout, or when the dongle has been
+// reopened since it arrived (a robot never resumes on a command from before
+// a reconnect). It keeps the link-quality figures that go to diagnostics.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "prismbot/radio/shared_dongle.h"
+
+namespace prismbot {
+namespace radio {
+
+enum class Firmware {
+  Prism,  // the Prism bot fork: legacy commander packet, firmware watchdog
+  Stock,  // stock Crazyflie firmware: motorPowerSet parameters, NO watchdog
+};
+
+struct RobotLinkConfig {
+  RadioSettings radio;
+  Firmware firmware = Firmware::Prism;
+  double command_timeout_s = 0.2;  // older commands are replaced by zeros
+  std::uint16_t max_pwm = 60000;   // the firmware's own cap
+  int window = 100;                // exchanges the link quality is computed over
+  double warn_ack_ratio = 0.9;     // below: WARN
+  double error_ack_ratio = 0.5;    // below: ERROR (robot out of range or off)
+  double no_ack_error_s = 0.5;     // no ack for this long: ERROR
+};
+// Throws std::invalid_argument naming the field.
+void validate(const RobotLinkConfig& c);
+
+enum class ZeroReason { None, NoCommand, Stale, AfterReconnect, Stopping };
+const char* toString(ZeroReason r);
+
+struct LinkTick {
+  std::uint16_t left = 0, right = 0;  // what this tick put on the wire
+  ZeroReason zero_reason = ZeroReason::None;
+  ExchangeResult last;  // the tick's last packet
+  int packets = 0;      // packets sent this tick
+};
+
+enum class LinkLevel { Ok, Warn, Error };
+
+struct LinkSummary {
+  LinkLevel level = LinkLevel::Error;
+  std::string message;
+  bool connected = false;
+  unsigned long sent = 0, acked = 0, failed = 0, not_connected = 0, reconnects = 0;
+  unsigned long clamped_commands = 0;
+  double ack_ratio = 0;     // over the window
+  double mean_retries = 0;  // over the acked packets of the window
+  double mean_rtt_ms = 0, max_rtt_ms = 0;
+  double command_age_s = -1;  // -1: no command yet
+  ZeroReason zero_reason = ZeroReason::NoCommand;
+  std::string dongle;
+  double firmware = 0;
+  std::string last_error;
+};
+
+class RobotLink {
+ public:
+  RobotLink(RobotLinkConfig config, std::shared_ptr<SharedDongle> dongle, Logger log);
+
+  void setCommand(std::uint16_t left, std::uint16_t right, SteadyClock::time_point now);
+  LinkTick tick(SteadyClock::time_point now);
+  // The way out: zeros (and, on stock firmware, the motors disabled), sent up
+  // to `tries` times until the robot acknowledges. True when acknowledged.
+  bool stopMotors(SteadyClock::time_point now, int tries);
+  LinkSummary summary(SteadyClock::time_point now) const;
+  const RobotLinkConfig& config() const { return config_; }
+
+ private:
+  struct Sample {
+    bool acked;
+    int retries;
+    double rtt_s;
+  };
+  ExchangeResult exchange(const SharedDongle::PacketMaker& make, SteadyClock::time_point now);
+  // What to send on a dongle opened `generation` times.
+  ZeroReason choose(SteadyClock::time_point now, unsigned long generation, LinkTick& t) const;
+
+  const RobotLinkConfig config_;
+  const std::shared_ptr<SharedDongle> dongle_;
+  const Logger log_;
+  mutable std::mutex mutex_;
+  bool have_command_ = false;
+  std::uint16_t left_ = 0, right_ = 0;
+  SteadyClock::time_point command_time_{};
+  unsigned long command_generation_ = 0;
+  unsigned long stock_enabled_generation_ = 0;
+  unsigned long seen_generation_ = 0;
+  ZeroReason zero_reason_ = ZeroReason::NoCommand;
+  std::deque<Sample> window_;
+  SteadyClock::time_point started_{};
+  SteadyClock::time_point last_ack_{};
+  bool ever_acked_ = false;
+  LinkSummary totals_;
+};
+
+}  // namespace radio
+}  // namespace prismbot

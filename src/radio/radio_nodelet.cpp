@@ -1,0 +1,231 @@
+#include "prismbot/radio/radio_nodelet.h"
+
+#include <cmath>
+#include <cstdio>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "prismbot/RadioLink.h"
+#include "prismbot/common/ros_params.h"
+
+namespace prismbot {
+namespace radio {
+namespace {
+
+RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
+  const ros_util::ParamReader p(pnh);
+  RadioNodeletParams c;
+  c.uri = p.getString("uri", c.uri);
+  RadioUri uri;
+  try {
+    uri = parseRadioUri(c.uri);
+  } catch (const std::invalid_argument& e) {
+    p.fail("uri", e.what());
+  }
+  c.dongle.index = uri.dongle_index;
+  c.dongle.serial = p.getString("dongle_serial", "");
+  RobotLinkConfig& l = c.link;
+  l.radio = uri.settings;
+  const std::string firmware = p.getString("firmware", "prism");
+  if (firmware == "prism") {
+    l.firmware = Firmware::Prism;
+  } else if (firmware == "stock") {
+    l.firmware = Firmware::Stock;
+  } else {
+    p.fail("firmware", "'" + firmware + "' is not 'prism' or 'stock'");
+  }
+  const int dbm = p.getInt("power_dbm", 0, -18, 0);
+  if (dbm != -18 && dbm != -12 && dbm != -6 && dbm != 0) {
+    p.fail("power_dbm",
+           "the Crazyradio PA sends at -18, -12, -6 or 0 dBm, not " + std::to_string(dbm));
+  }
+  l.radio.power = (dbm + 18) / 6;
+  l.radio.retries = p.getInt("retries", l.radio.retries, 0, 15);
+  l.radio.ack_payload_bytes = p.getInt("ack_payload_bytes", l.radio.ack_payload_bytes, 0, 32);
+  l.command_timeout_s = p.getDouble("command_timeout", l.command_timeout_s, 0.01, 1.0);
+  l.max_pwm = static_cast<std::uint16_t>(p.getInt("max_pwm", l.max_pwm, 1000, 60000));
+  l.window = p.getInt("link_window", l.window, 1, 100000);
+  l.warn_ack_ratio = p.getDouble("warn_ack_ratio", l.warn_ack_ratio, 0, 1);
+  l.error_ack_ratio = p.getDouble("error_ack_ratio", l.error_ack_ratio, 0, 1);
+  l.no_ack_error_s = p.getDouble("no_ack_error", l.no_ack_error_s, 0.01, 60);
+  c.send_rate = p.getDouble("send_rate", c.send_rate, 10, 1000);
+  c.stop_tries = p.getInt("stop_tries", c.stop_tries, 1, 100);
+  c.wait_for_dongle = p.getBool("wait_for_dongle", c.wait_for_dongle);
+  c.publish_link = p.getBool("publish_link", c.publish_link);
+  c.diagnostics_period = p.getDouble("diagnostics_period", c.diagnostics_period, 0.1, 60);
+  if (1.0 / c.send_rate > 0.5 * l.command_timeout_s) {
+    p.fail("send_rate", "must send at least twice per command_timeout");
+  }
+  try {
+    validate(l);
+  } catch (const std::invalid_argument& e) {
+    throw ros_util::ParameterError("parameter " + pnh.getNamespace() + ": " + e.what());
+  }
+  return c;
+}
+
+std::uint8_t diagnosticLevel(LinkLevel l) {
+  switch (l) {
+    case LinkLevel::Ok:
+      return diagnostic_msgs::DiagnosticStatus::OK;
+    case LinkLevel::Warn:
+      return diagnostic_msgs::DiagnosticStatus::WARN;
+    case LinkLevel::Error:
+      return diagnostic_msgs::DiagnosticStatus::ERROR;
+  }
+  return diagnostic_msgs::DiagnosticStatus::ERROR;
+}
+
+}  // namespace
+
+RadioNodelet::~RadioNodelet() {
+  running_ = false;
+  if (sender_.joinable()) sender_.join();
+  if (!link_) return;
+  // The way out (unload, SIGINT and SIGTERM through the node shim): zeros
+  // until the robot acknowledges them.
+  const bool acked = link_->stopMotors(SteadyClock::now(), params_.stop_tries);
+  if (acked) {
+    NODELET_INFO("motors stopped: the robot acknowledged zeros");
+  } else {
+    NODELET_ERROR(
+        "could not confirm the motors stopped (no ack to %d zero packets); the "
+        "Prism firmware's own watchdog stops them 2 s after the last packet%s",
+        params_.stop_tries,
+        params_.link.firmware == Firmware::Stock
+            ? ", BUT STOCK FIRMWARE HAS NO WATCHDOG: power the robot off"
+            : "");
+  }
+}
+
+void RadioNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  try {
+    params_ = readParams(pnh);
+    const Logger log = ros_util::rosLogger(getName());
+    dongle_ = DongleHub::get(params_.dongle, libusbOpener(log), log);
+    link_ = std::make_unique<RobotLink>(params_.link, dongle_, log);
+    try {
+      dongle_->openNow(SteadyClock::now());
+    } catch (const UsbError& e) {
+      if (e.kind() == UsbErrorKind::AccessDenied || e.kind() == UsbErrorKind::Busy ||
+          !params_.wait_for_dongle) {
+        throw;
+      }
+      NODELET_ERROR_STREAM(e.what() << "; retrying until it appears (wait_for_dongle)");
+    }
+  } catch (const std::exception& e) {
+    NODELET_FATAL_STREAM("radio not started: " << e.what());
+    link_.reset();
+    throw;
+  }
+  if (params_.link.firmware == Firmware::Stock) {
+    NODELET_WARN(
+        "firmware: stock. Stock Crazyflie firmware has NO motor watchdog: if this "
+        "driver, the radio or the dongle dies, the motors keep the last PWM until the "
+        "robot is powered off. Flash the Prism bot firmware for anything unattended.");
+  }
+  link_pub_ = nh.advertise<RadioLink>("radio_link", 100);
+  diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  cmd_sub_ =
+      nh.subscribe("cmd", 10, &RadioNodelet::onCommand, this, ros::TransportHints().tcpNoDelay());
+  diag_timer_ = nh.createWallTimer(ros::WallDuration(params_.diagnostics_period),
+                                   &RadioNodelet::publishDiagnostics, this);
+  running_ = true;
+  sender_ = std::thread(&RadioNodelet::sendLoop, this);
+  NODELET_INFO_STREAM("radio " << params_.uri << " on " << dongle_->describe() << ", "
+                               << params_.send_rate << " Hz, zeros after "
+                               << params_.link.command_timeout_s << " s without cmd");
+}
+
+void RadioNodelet::onCommand(const MotorCommand::ConstPtr& msg) {
+  link_->setCommand(msg->left, msg->right, SteadyClock::now());
+}
+
+void RadioNodelet::sendLoop() {
+  const auto period = std::chrono::duration_cast<SteadyClock::duration>(
+      std::chrono::duration<double>(1.0 / params_.send_rate));
+  auto next = SteadyClock::now();
+  while (running_) {
+    const auto now = SteadyClock::now();
+    const LinkTick t = link_->tick(now);
+    ++ticks_;
+    if (params_.publish_link) {
+      RadioLink m;
+      m.header.stamp = ros::Time::now();
+      m.left = t.left;
+      m.right = t.right;
+      m.sent = t.last.outcome == ExchangeResult::Outcome::Sent;
+      m.acked = m.sent && t.last.reply.ack.acked;
+      m.retries = static_cast<std::uint8_t>(t.last.reply.ack.retransmits);
+      m.status = t.last.reply.status;
+      m.round_trip_ms = static_cast<float>(1e3 * t.last.round_trip_s);
+      if (t.zero_reason != ZeroReason::None) m.zero_reason = toString(t.zero_reason);
+      link_pub_.publish(m);
+    }
+    // A steady grid: a late tick is counted and the grid restarts from now
+    // rather than bursting to catch up.
+    next += period;
+    const auto after = SteadyClock::now();
+    if (after > next) {
+      ++late_ticks_;
+      next = after;
+    }
+    std::this_thread::sleep_until(next);
+  }
+}
+
+void RadioNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
+  const auto now = SteadyClock::now();
+  const LinkSummary s = link_->summary(now);
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = getName() + ": radio link";
+  st.hardware_id = params_.uri;
+  st.level = diagnosticLevel(s.level);
+  st.message = s.message;
+  auto add = [&st](const std::string& key, const std::string& value) {
+    diagnostic_msgs::KeyValue kv;
+    kv.key = key;
+    kv.value = value;
+    st.values.push_back(kv);
+  };
+  auto number = [](double v, const char* format) {
+    char b[64];
+    std::snprintf(b, sizeof b, format, v);
+    return std::string(b);
+  };
+  const unsigned long ticks = ticks_;
+  const double elapsed = last_report_ == SteadyClock::time_point{}
+                             ? 0
+                             : std::chrono::duration<double>(now - last_report_).count();
+  add("dongle", s.dongle);
+  add("dongle firmware", number(s.firmware, "%.2f"));
+  add("connected", s.connected ? "true" : "false");
+  add("send rate Hz", number(elapsed > 0 ? (ticks - last_ticks_) / elapsed : 0, "%.1f"));
+  add("late ticks", std::to_string(late_ticks_.load()));
+  add("packets sent", std::to_string(s.sent));
+  add("packets acked", std::to_string(s.acked));
+  add("ack ratio", number(s.ack_ratio, "%.3f"));
+  add("mean retries", number(s.mean_retries, "%.2f"));
+  add("mean round trip ms", number(s.mean_rtt_ms, "%.3f"));
+  add("max round trip ms", number(s.max_rtt_ms, "%.3f"));
+  add("usb errors", std::to_string(s.failed));
+  add("ticks without dongle", std::to_string(s.not_connected));
+  add("reconnects", std::to_string(s.reconnects));
+  add("clamped commands", std::to_string(s.clamped_commands));
+  add("command age s", s.command_age_s < 0 ? "none" : number(s.command_age_s, "%.3f"));
+  add("zeros because", toString(s.zero_reason));
+  add("last usb error", s.last_error);
+  add("firmware mode", params_.link.firmware == Firmware::Prism ? "prism" : "stock (NO watchdog)");
+  array.status.push_back(st);
+  diag_pub_.publish(array);
+  last_ticks_ = ticks;
+  last_report_ = now;
+}
+
+}  // namespace radio
+}  // namespace prismbot
+
+PLUGINLIB_EXPORT_CLASS(prismbot::radio::RadioNodelet, nodelet::Nodelet)

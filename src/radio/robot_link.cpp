@@ -1,0 +1,239 @@
+#include "prismbot/radio/robot_link.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace prismbot {
+namespace radio {
+
+void validate(const RobotLinkConfig& c) {
+  auto check = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  check(c.radio.channel >= 0 && c.radio.channel <= 125, "channel must be 0..125");
+  check(c.radio.power >= 0 && c.radio.power <= 3, "power must be 0..3 (-18, -12, -6, 0 dBm)");
+  check(c.radio.retries >= 0 && c.radio.retries <= 15, "retries must be 0..15");
+  check(c.radio.ack_payload_bytes >= 0 && c.radio.ack_payload_bytes <= 32,
+        "ack_payload_bytes must be 0..32");
+  check(c.command_timeout_s > 0 && c.command_timeout_s <= 1.0,
+        "command_timeout must be in (0, 1] s: the firmware keeps driving for 2 s on its own");
+  check(c.max_pwm >= 1000 && c.max_pwm <= 60000, "max_pwm must be 1000..60000");
+  check(c.window >= 1, "window must be at least 1");
+  check(c.error_ack_ratio >= 0 && c.error_ack_ratio <= c.warn_ack_ratio && c.warn_ack_ratio <= 1,
+        "need 0 <= error_ack_ratio <= warn_ack_ratio <= 1");
+  check(c.no_ack_error_s > 0, "no_ack_error must be positive");
+}
+
+const char* toString(ZeroReason r) {
+  switch (r) {
+    case ZeroReason::None:
+      return "none";
+    case ZeroReason::NoCommand:
+      return "no command yet";
+    case ZeroReason::Stale:
+      return "command timed out";
+    case ZeroReason::AfterReconnect:
+      return "waiting for a command newer than the reconnect";
+    case ZeroReason::Stopping:
+      return "stopping";
+  }
+  return "?";
+}
+
+RobotLink::RobotLink(RobotLinkConfig config, std::shared_ptr<SharedDongle> dongle, Logger log)
+    : config_(std::move(config)), dongle_(std::move(dongle)), log_(std::move(log)) {
+  validate(config_);
+}
+
+void RobotLink::setCommand(std::uint16_t left, std::uint16_t right, SteadyClock::time_point now) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (left > config_.max_pwm || right > config_.max_pwm) ++totals_.clamped_commands;
+  left_ = std::min(left, config_.max_pwm);
+  right_ = std::min(right, config_.max_pwm);
+  command_time_ = now;
+  command_generation_ = dongle_->generation();
+  have_command_ = true;
+}
+
+ExchangeResult RobotLink::exchange(const SharedDongle::PacketMaker& make,
+                                   SteadyClock::time_point now) {
+  ExchangeResult r = dongle_->exchange(config_.radio, make, now);
+  if (r.generation > seen_generation_) {
+    if (seen_generation_ > 0) ++totals_.reconnects;
+    seen_generation_ = r.generation;
+  }
+  if (r.outcome == ExchangeResult::Outcome::NotConnected) {
+    ++totals_.not_connected;
+    return r;
+  }
+  if (r.outcome == ExchangeResult::Outcome::Failed) {
+    ++totals_.failed;
+    window_.push_back({false, 0, 0});
+  } else {
+    ++totals_.sent;
+    if (r.reply.ack.acked) {
+      ++totals_.acked;
+      last_ack_ = now;
+      ever_acked_ = true;
+    }
+    window_.push_back({r.reply.ack.acked, r.reply.ack.retransmits, r.round_trip_s});
+    totals_.max_rtt_ms = std::max(totals_.max_rtt_ms, 1e3 * r.round_trip_s);
+  }
+  while (static_cast<int>(window_.size()) > config_.window) window_.pop_front();
+  return r;
+}
+
+ZeroReason RobotLink::choose(SteadyClock::time_point now, unsigned long generation,
+                             LinkTick& t) const {
+  ZeroReason reason = ZeroReason::None;
+  if (!have_command_) {
+    reason = ZeroReason::NoCommand;
+  } else if (std::chrono::duration<double>(now - command_time_).count() >
+             config_.command_timeout_s) {
+    reason = ZeroReason::Stale;
+  } else if (command_generation_ != generation) {
+    reason = ZeroReason::AfterReconnect;
+  }
+  t.left = reason == ZeroReason::None ? left_ : 0;
+  t.right = reason == ZeroReason::None ? right_ : 0;
+  t.zero_reason = reason;
+  return reason;
+}
+
+LinkTick RobotLink::tick(SteadyClock::time_point now) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (started_ == SteadyClock::time_point{}) started_ = now;
+  LinkTick t;
+  unsigned long chosen_on = 0;
+  // Chosen once the dongle is open, so the first packet after a reconnect is
+  // zeros; a later packet of the same tick on a newer connection is zeros too.
+  auto motors = [&](unsigned long g, int motor) {
+    if (chosen_on == 0) {
+      chosen_on = g;
+      choose(now, g, t);
+    } else if (g != chosen_on) {
+      t.left = t.right = 0;
+      t.zero_reason = ZeroReason::AfterReconnect;
+    }
+    if (motor == 0) return motorPacket(t.left, t.right);
+    return stockMotorPower(motor, motor == 4 ? t.left : t.right);
+  };
+  if (config_.firmware == Firmware::Prism) {
+    t.packets = 1;
+    t.last = exchange([&](unsigned long g) { return motors(g, 0); }, now);
+  } else {
+    // motorPowerSet.enable once per connection, then M4 (left) and M1 (right).
+    bool enabling = false;
+    t.last = exchange(
+        [&](unsigned long g) {
+          enabling = stock_enabled_generation_ != g;
+          if (!enabling) return motors(g, 4);
+          chosen_on = g;
+          choose(now, g, t);
+          return stockMotorsEnable(true);
+        },
+        now);
+    t.packets = 1;
+    if (t.last.outcome == ExchangeResult::Outcome::Sent && enabling) {
+      stock_enabled_generation_ = t.last.generation;
+      t.last = exchange([&](unsigned long g) { return motors(g, 4); }, now);
+      ++t.packets;
+    }
+    if (t.last.outcome == ExchangeResult::Outcome::Sent) {
+      t.last = exchange([&](unsigned long g) { return motors(g, 1); }, now);
+      ++t.packets;
+    }
+  }
+  if (t.last.outcome == ExchangeResult::Outcome::NotConnected) {
+    t.zero_reason = ZeroReason::AfterReconnect;  // nothing went out; resume only when fresh
+    t.left = t.right = 0;
+    t.packets = 0;
+  }
+  if (t.zero_reason != zero_reason_ && t.zero_reason != ZeroReason::None) {
+    logTo(log_, LogLevel::Warn, std::string("sending zeros: ") + toString(t.zero_reason));
+  }
+  zero_reason_ = t.zero_reason;
+  return t;
+}
+
+bool RobotLink::stopMotors(SteadyClock::time_point now, int tries) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  zero_reason_ = ZeroReason::Stopping;
+  have_command_ = false;
+  const Bytes zero = config_.firmware == Firmware::Prism ? motorPacket(0, 0) : Bytes{};
+  auto acked = [this, now](const Bytes& packet) {
+    const ExchangeResult r = exchange([&packet](unsigned long) { return packet; }, now);
+    return r.outcome == ExchangeResult::Outcome::Sent && r.reply.ack.acked;
+  };
+  for (int i = 0; i < tries; ++i) {
+    if (config_.firmware == Firmware::Prism) {
+      if (acked(zero)) return true;
+    } else if (acked(stockMotorPower(4, 0)) && acked(stockMotorPower(1, 0)) &&
+               acked(stockMotorsEnable(false))) {
+      return true;
+    }
+  }
+  return false;
+}
+
+LinkSummary RobotLink::summary(SteadyClock::time_point now) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  LinkSummary s = totals_;
+  s.connected = dongle_->connected();
+  s.dongle = dongle_->describe();
+  s.firmware = dongle_->firmware();
+  s.last_error = dongle_->lastError();
+  s.zero_reason = zero_reason_;
+  s.command_age_s =
+      have_command_ ? std::chrono::duration<double>(now - command_time_).count() : -1.0;
+  int acked = 0, retries = 0, timed = 0;
+  double rtt = 0;
+  for (const Sample& x : window_) {
+    if (x.acked) {
+      ++acked;
+      retries += x.retries;
+    }
+    if (x.rtt_s > 0) {
+      rtt += x.rtt_s;
+      ++timed;
+    }
+  }
+  s.ack_ratio = window_.empty() ? 0 : static_cast<double>(acked) / window_.size();
+  s.mean_retries = acked > 0 ? static_cast<double>(retries) / acked : 0;
+  s.mean_rtt_ms = timed > 0 ? 1e3 * rtt / timed : 0;
+  const double since_ack =
+      std::chrono::duration<double>(now - (ever_acked_ ? last_ack_ : started_)).count();
+  const bool running = started_ != SteadyClock::time_point{};
+  char b[200];
+  if (!s.connected) {
+    s.level = LinkLevel::Error;
+    s.message =
+        "no dongle: " + (s.last_error.empty() ? std::string("not opened yet") : s.last_error);
+  } else if (window_.size() >= 10 && s.ack_ratio < config_.error_ack_ratio) {
+    s.level = LinkLevel::Error;
+    std::snprintf(b, sizeof b,
+                  "robot not answering: %.0f%% of packets acked (out of range, off, or on "
+                  "another channel/address?)",
+                  100 * s.ack_ratio);
+    s.message = b;
+  } else if (running && since_ack > config_.no_ack_error_s) {
+    s.level = LinkLevel::Error;
+    std::snprintf(b, sizeof b, "no ack from the robot for %.2f s", since_ack);
+    s.message = b;
+  } else if (s.ack_ratio < config_.warn_ack_ratio || s.mean_retries > 2) {
+    s.level = LinkLevel::Warn;
+    std::snprintf(b, sizeof b, "weak link: %.0f%% acked, %.1f retries per packet",
+                  100 * s.ack_ratio, s.mean_retries);
+    s.message = b;
+  } else {
+    s.level = LinkLevel::Ok;
+    s.message = zero_reason_ == ZeroReason::None
+                    ? "driving"
+                    : std::string("sending zeros: ") + toString(zero_reason_);
+  }
+  return s;
+}
+
+}  // namespace radio
+}  // namespace prismbot
