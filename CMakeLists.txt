@@ -80,7 +80,8 @@ add_library(prismbot_radio_core
   src/radio/radio_config.cpp
   src/radio/crazyradio.cpp
   src/radio/shared_dongle.cpp
-  src/radio/robot_link.cpp)
+  src/radio/robot_link.cpp
+  src/radio/usb_transport.cpp)
 target_link_libraries(prismbot_radio_core Threads::Threads)
 add_library(prismbot_radio_usb src/radio/libusb_transport.cpp)
 target_include_directories(prismbot_radio_usb SYSTEM PRIVATE ${LIBUSB_INCLUDE_DIRS})
@@ -199,7 +200,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_control_core prismbot_control_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp)
   target_link_libraries(test_eval prismbot_eval_core)
-  foreach(t test_sim_core test_control_core test_eval)
+  catkin_add_gtest(test_radio test/gtest/gtest_main.cpp test/gtest/test_radio.cpp)
+  target_link_libraries(test_radio prismbot_radio_core)
+  foreach(t test_sim_core test_control_core test_eval test_radio)
     target_compile_definitions(${t} PRIVATE ${PRISMBOT_TEST_DEFS})
     target_compile_options(${t} PRIVATE ${PRISMBOT_WARNINGS})
   endforeach()

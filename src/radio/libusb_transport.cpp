@@ -15,37 +15,6 @@ const char* const kUdevRuleHint =
     "99-crazyradio.rules /etc/udev/rules.d/ && sudo udevadm control --reload-rules && "
     "sudo udevadm trigger, add yourself to the plugdev group, then replug the dongle";
 
-const char* toString(UsbErrorKind kind) {
-  switch (kind) {
-    case UsbErrorKind::NotFound:
-      return "not found";
-    case UsbErrorKind::AccessDenied:
-      return "access denied";
-    case UsbErrorKind::Busy:
-      return "busy";
-    case UsbErrorKind::Disconnected:
-      return "disconnected";
-    case UsbErrorKind::Timeout:
-      return "timeout";
-    case UsbErrorKind::Io:
-      return "I/O error";
-  }
-  return "?";
-}
-
-std::string DongleInfo::describe() const {
-  char b[128];
-  std::snprintf(b, sizeof b, "Crazyradio on bus %d device %d (firmware %x.%x)", bus, device,
-                bcd_device >> 8, bcd_device & 0xFF);
-  std::string s = b;
-  if (!serial.empty()) s += ", serial " + serial;
-  return s;
-}
-
-std::string DongleSelector::describe() const {
-  return serial.empty() ? "Crazyradio #" + std::to_string(index) : "Crazyradio serial " + serial;
-}
-
 namespace {
 
 UsbErrorKind kindOf(int code) {
