@@ -108,7 +108,7 @@ std::string readSerial(libusb_device_handle* h, const libusb_device_descriptor& 
 std::unique_ptr<UsbTransport> openLibusbCrazyradio(const DongleSelector& which, const Logger& log) {
   libusb_context* raw = nullptr;
   const int init = libusb_init(&raw);
-  if (init < 0) fail(init, "libusb_init");
+  if (init < 0) fail(init, "libusb_init (can this user read /dev/bus/usb and /sys/bus/usb?)");
   Context context(raw);
 
   libusb_device** list = nullptr;
