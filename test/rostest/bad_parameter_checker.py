@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""rostest node: starts controller_node and sim_bot_node with bad parameters and
+"""rostest node: starts controller_node, sim_bot_node and radio_node with bad parameters and
 checks each exits non-zero with a message naming the parameter."""
 import os
 import subprocess
@@ -48,6 +48,33 @@ class BadParameter(unittest.TestCase):
         code, out = run_node("controller_node", "_path_file:=/nonexistent/path.csv")
         self.assertNotEqual(code, 0, out)
         self.assertIn("/nonexistent/path.csv", out)
+
+    def test_radio_bad_uri(self):
+        code, out = run_node("radio_node", "_uri:=radio://0/200/2M")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("uri", out)
+        self.assertIn("channel must be 0..125", out)
+
+    def test_radio_bad_data_rate(self):
+        code, out = run_node("radio_node", "_uri:=radio://0/80/5M")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("data rate '5M'", out)
+
+    def test_radio_bad_power(self):
+        code, out = run_node("radio_node", "_power_dbm:=-10")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("power_dbm", out)
+
+    def test_radio_unknown_firmware(self):
+        code, out = run_node("radio_node", "_firmware:=betaflight")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("firmware", out)
+        self.assertIn("'betaflight' is not 'prism' or 'stock'", out)
+
+    def test_radio_timeout_too_long(self):
+        code, out = run_node("radio_node", "_command_timeout:=5.0")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("command_timeout", out)
 
     def test_sim_without_plant_file(self):
         code, out = run_node("sim_bot_node")

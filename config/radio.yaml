@@ -1,0 +1,43 @@
+# Parameters of the radio nodelet (prismbot/Radio, radio_node): one robot on a
+# Crazyradio PA. Read once at start; a bad value stops the nodelet with the
+# parameter's name. Several robots can share one dongle (same dongle index,
+# different address or channel), each nodelet in its own namespace.
+
+# radio://<dongle index>/<channel 0-125>/<250K|1M|2M>[/<address, 10 hex digits>]
+uri: radio://0/80/2M/E7E7E7E7E7
+# Choose the dongle by its USB serial instead of the URI's index ("" = by index).
+dongle_serial: ""
+# prism: the Prism bot firmware fork (legacy commander packet; its watchdog
+#        stops the motors 2 s after the last packet).
+# stock: stock Crazyflie firmware through the motorPowerSet parameters. IT HAS
+#        NO WATCHDOG: if the driver, radio or dongle dies the motors keep the
+#        last PWM until the robot is switched off. The driver warns at start.
+firmware: prism
+# Packets per second to the robot; the latest command is repeated (Hz, 10..1000).
+send_rate: 100.0
+# Zeros replace a command older than this (s, at most 1; at least 2 sends per timeout).
+command_timeout: 0.2
+# Commands above this are clamped (and counted); the firmware's own cap is 60000.
+max_pwm: 60000
+# Transmit power: -18, -12, -6 or 0 dBm.
+power_dbm: 0
+# Auto-retransmit count of the nRF24 (0..15) and the ack payload size the dongle waits for (bytes).
+retries: 3
+ack_payload_bytes: 32
+# Zero packets sent on the way out (unload, SIGINT, SIGTERM) until one is acked.
+stop_tries: 5
+# true: a missing dongle at start is an ERROR in diagnostics and is retried
+# (0.1 s doubling to 2 s); false: the nodelet does not start. A dongle that
+# cannot be opened (permissions, in use) always stops it.
+wait_for_dongle: true
+# Publish every exchange on radio_link (prismbot/RadioLink) for rosbag and debugging.
+publish_link: true
+# Link quality over the last link_window exchanges: WARN below warn_ack_ratio
+# (or more than 2 retries per packet), ERROR below error_ack_ratio or with no
+# ack for no_ack_error seconds.
+link_window: 100
+warn_ack_ratio: 0.9
+error_ack_ratio: 0.5
+no_ack_error: 0.5
+# Seconds between /diagnostics reports.
+diagnostics_period: 1.0

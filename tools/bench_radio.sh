@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Send rate, jitter and CPU of the radio driver at 100 Hz against the emulated
+# Crazyradio (umockdev). Needs the workspace built (tools/build.sh).
+#   bash tools/bench_radio.sh [--seconds 20] [--rate 100]
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+export PATH=/usr/bin:$PATH
+set +u
+# shellcheck disable=SC1091
+source "${PRISMBOT_WS:-$repo/.ws}/devel/setup.bash"
+set -u
+exec /usr/bin/python3 -m prismbot.bench_radio "$@"
