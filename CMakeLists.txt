@@ -107,7 +107,7 @@ target_link_libraries(prismbot_sim_collect prismbot_eval_core ${catkin_LIBRARIES
 add_dependencies(prismbot_sim_collect ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- nodelets: the thin ROS wrappers, and a nodelet::Loader shim per node ---
-add_library(prismbot_ros_util src/common/ros_params.cpp)
+add_library(prismbot_ros_util src/common/ros_params.cpp src/common/ros_diagnostics.cpp)
 target_link_libraries(prismbot_ros_util ${catkin_LIBRARIES})
 
 add_library(prismbot_sim_nodelet src/sim/sim_bot_nodelet.cpp)

@@ -8,6 +8,7 @@
 
 #include "prismbot/MotorCommand.h"
 #include "prismbot/Tracking.h"
+#include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_pose.h"
 #include "prismbot/control/strategy_params.h"
@@ -233,16 +234,9 @@ void ControllerNodelet::publishDiagnostics(const ros::TimerEvent&) {
   st.name = getName() + ": controller";
   st.hardware_id = ros_util::robotNameFromNamespace(getNodeHandle().getNamespace());
   auto add = [&st](const std::string& key, const std::string& value) {
-    diagnostic_msgs::KeyValue kv;
-    kv.key = key;
-    kv.value = value;
-    st.values.push_back(kv);
+    ros_util::addValue(st, key, value);
   };
-  auto number = [](double v, const char* format) {
-    char b[64];
-    std::snprintf(b, sizeof b, format, v);
-    return std::string(b);
-  };
+  const auto number = ros_util::formatNumber;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!follower_) return;

@@ -5,6 +5,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/RadioLink.h"
+#include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/common/ros_params.h"
 
 namespace prismbot {
@@ -186,16 +187,9 @@ void RadioNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
   st.level = diagnosticLevel(s.level);
   st.message = s.message;
   auto add = [&st](const std::string& key, const std::string& value) {
-    diagnostic_msgs::KeyValue kv;
-    kv.key = key;
-    kv.value = value;
-    st.values.push_back(kv);
+    ros_util::addValue(st, key, value);
   };
-  auto number = [](double v, const char* format) {
-    char b[64];
-    std::snprintf(b, sizeof b, format, v);
-    return std::string(b);
-  };
+  const auto number = ros_util::formatNumber;
   const unsigned long ticks = ticks_;
   const double elapsed = last_report_ == SteadyClock::time_point{}
                              ? 0
