@@ -87,6 +87,13 @@ add_library(prismbot_radio_usb src/radio/libusb_transport.cpp)
 target_include_directories(prismbot_radio_usb SYSTEM PRIVATE ${LIBUSB_INCLUDE_DIRS})
 target_link_libraries(prismbot_radio_usb prismbot_radio_core ${LIBUSB_LIBRARIES})
 
+# Motion capture: NatNet and VRPN wire formats and clients, no ROS.
+add_library(prismbot_mocap_core
+  src/mocap/natnet_parse.cpp
+  src/mocap/natnet_encode.cpp
+  src/mocap/pcapng.cpp)
+target_link_libraries(prismbot_mocap_core Threads::Threads)
+
 add_library(prismbot_eval_core
   src/eval/episode.cpp
   src/eval/batch.cpp
@@ -152,7 +159,8 @@ endforeach()
 foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_eval_core
     prismbot_eval prismbot_tune_diff_drive prismbot_sim_collect prismbot_bench_mdp prismbot_ros_util prismbot_sim_nodelet
     prismbot_controller_nodelet sim_bot_node controller_node prismbot_collector_nodelet
-    collector_node prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet radio_node)
+    collector_node prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet radio_node
+    prismbot_mocap_core)
   target_compile_options(${target} PRIVATE ${PRISMBOT_WARNINGS})
 endforeach()
 
@@ -160,7 +168,7 @@ endforeach()
 install(TARGETS prismbot_collector_nodelet prismbot_common prismbot_control_core
   prismbot_controller_nodelet
   prismbot_eval_core prismbot_ros_util prismbot_sim_core prismbot_sim_nodelet
-  prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet
+  prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet prismbot_mocap_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -200,9 +208,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_control_core prismbot_control_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp)
   target_link_libraries(test_eval prismbot_eval_core)
+  catkin_add_gtest(test_mocap test/gtest/gtest_main.cpp test/gtest/test_natnet_captures.cpp)
+  target_link_libraries(test_mocap prismbot_mocap_core)
   catkin_add_gtest(test_radio test/gtest/gtest_main.cpp test/gtest/test_radio.cpp)
   target_link_libraries(test_radio prismbot_radio_core)
-  foreach(t test_sim_core test_control_core test_eval test_radio)
+  foreach(t test_sim_core test_control_core test_eval test_radio test_mocap)
     target_compile_definitions(${t} PRIVATE ${PRISMBOT_TEST_DEFS})
     target_compile_options(${t} PRIVATE ${PRISMBOT_WARNINGS})
   endforeach()
