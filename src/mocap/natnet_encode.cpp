@@ -51,8 +51,8 @@ Bytes encodePacket(std::uint16_t id, const Bytes& payload) {
 Bytes encodeServerInfo(const ServerInfo& s) {
   ByteWriter w;
   w.fixedString(s.app_name, 256);
-  for (int x : {s.app_version.major, s.app_version.minor, s.app_version.build,
-                s.app_version.revision}) {
+  for (int x :
+       {s.app_version.major, s.app_version.minor, s.app_version.build, s.app_version.revision}) {
     w.put<std::uint8_t>(static_cast<std::uint8_t>(x));
   }
   for (int x : {s.natnet_version.major, s.natnet_version.minor, s.natnet_version.build,

@@ -16,8 +16,8 @@ Version parseVersion(const std::string& text) {
   Version v;
   int parts[4] = {0, 0, 0, 0};
   char tail = 0;
-  const int n = std::sscanf(text.c_str(), "%d.%d.%d.%d%c", &parts[0], &parts[1], &parts[2],
-                            &parts[3], &tail);
+  const int n =
+      std::sscanf(text.c_str(), "%d.%d.%d.%d%c", &parts[0], &parts[1], &parts[2], &parts[3], &tail);
   if (n < 2 || n > 4) {
     throw std::invalid_argument("NatNet version '" + text + "' is not like 3.1 or 4.1.0.0");
   }

@@ -95,8 +95,8 @@ std::vector<UdpDatagram> readPcapngUdp(const std::string& file) {
       if (itf >= interfaces.size()) throw ParseError(file + ": packet on an undeclared interface");
       const std::uint8_t* p = data.data() + pos + 8 + body.offset();
       UdpDatagram d;
-      d.time = static_cast<double>((static_cast<std::uint64_t>(hi) << 32) | lo) *
-               interfaces[itf].tick_s;
+      d.time =
+          static_cast<double>((static_cast<std::uint64_t>(hi) << 32) | lo) * interfaces[itf].tick_s;
       std::size_t ip = 0;
       bool ok = true;
       switch (interfaces[itf].link_type) {

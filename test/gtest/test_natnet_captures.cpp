@@ -119,12 +119,12 @@ TEST(NatNetCapture, ModelDefinitions) {
 }
 
 TEST(NatNetCapture, ClientRequests) {
-  for (const auto& [file, id] : std::vector<std::pair<std::string, int>>{
-           {"connect_packet_v3.bin", kConnect},
-           {"discovery_packet_v3.bin", kDiscovery},
-           {"requestmodeldef_packet_v3.bin", kRequestModelDef},
-           {"echorequest_packet_v3.bin", kEchoRequest},
-           {"echoresponse_packet_v3.bin", kEchoResponse}}) {
+  for (const auto& [file, id] :
+       std::vector<std::pair<std::string, int>>{{"connect_packet_v3.bin", kConnect},
+                                                {"discovery_packet_v3.bin", kDiscovery},
+                                                {"requestmodeldef_packet_v3.bin", kRequestModelDef},
+                                                {"echorequest_packet_v3.bin", kEchoRequest},
+                                                {"echoresponse_packet_v3.bin", kEchoResponse}}) {
     const Bytes p = readFile(file);
     EXPECT_EQ(parseHeader(p.data(), p.size()).id, id) << file;
   }

@@ -30,8 +30,7 @@ class ByteReader {
   void need(std::size_t n, const char* what) const {
     if (n > remaining()) {
       throw ParseError(std::string("truncated: ") + what + " needs " + std::to_string(n) +
-                       " bytes at offset " + std::to_string(pos_) + " of " +
-                       std::to_string(size_));
+                       " bytes at offset " + std::to_string(pos_) + " of " + std::to_string(size_));
     }
   }
   void skip(std::size_t n, const char* what) {
@@ -55,7 +54,8 @@ class ByteReader {
   // parser allocate or loop for long).
   int count(const char* what, std::size_t min_bytes_each) {
     const std::int32_t n = get<std::int32_t>(what);
-    if (n < 0 || (min_bytes_each > 0 && static_cast<std::size_t>(n) > remaining() / min_bytes_each)) {
+    if (n < 0 ||
+        (min_bytes_each > 0 && static_cast<std::size_t>(n) > remaining() / min_bytes_each)) {
       throw ParseError(std::string("bad ") + what + " " + std::to_string(n) + " at offset " +
                        std::to_string(pos_ - 4) + " (" + std::to_string(remaining()) +
                        " bytes left)");

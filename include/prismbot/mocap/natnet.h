@@ -61,7 +61,7 @@ struct ServerInfo {
 
 struct RigidBody {
   std::int32_t id = 0;
-  std::array<float, 3> position{{0, 0, 0}};       // m, in Motive's axes
+  std::array<float, 3> position{{0, 0, 0}};        // m, in Motive's axes
   std::array<float, 4> orientation{{0, 0, 0, 1}};  // qx, qy, qz, qw
   float mean_error = 0;                            // m (2.0+)
   bool tracking_valid = true;                      // params bit 0 (2.6+; always true before)

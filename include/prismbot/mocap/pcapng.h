@@ -13,7 +13,7 @@ namespace prismbot {
 namespace mocap {
 
 struct UdpDatagram {
-  double time = 0;  // s, the capture's timestamp
+  double time = 0;                       // s, the capture's timestamp
   std::uint32_t src_ip = 0, dst_ip = 0;  // host order
   std::uint16_t src_port = 0, dst_port = 0;
   std::vector<std::uint8_t> payload;
