@@ -91,7 +91,12 @@ target_link_libraries(prismbot_radio_usb prismbot_radio_core ${LIBUSB_LIBRARIES}
 add_library(prismbot_mocap_core
   src/mocap/natnet_parse.cpp
   src/mocap/natnet_encode.cpp
-  src/mocap/pcapng.cpp)
+  src/mocap/pcapng.cpp
+  src/mocap/net.cpp
+  src/mocap/body_pose.cpp
+  src/mocap/natnet_client.cpp
+  src/mocap/vrpn.cpp
+  src/mocap/vrpn_client.cpp)
 target_link_libraries(prismbot_mocap_core Threads::Threads)
 
 add_library(prismbot_eval_core
