@@ -96,8 +96,9 @@ add_library(prismbot_mocap_core
   src/mocap/body_pose.cpp
   src/mocap/natnet_client.cpp
   src/mocap/vrpn.cpp
-  src/mocap/vrpn_client.cpp)
-target_link_libraries(prismbot_mocap_core Threads::Threads)
+  src/mocap/vrpn_client.cpp
+  src/mocap/body_map.cpp)
+target_link_libraries(prismbot_mocap_core prismbot_common Threads::Threads)
 
 add_library(prismbot_eval_core
   src/eval/episode.cpp
@@ -141,6 +142,10 @@ target_link_libraries(prismbot_radio_nodelet prismbot_radio_usb prismbot_radio_c
   prismbot_ros_util ${catkin_LIBRARIES})
 add_dependencies(prismbot_radio_nodelet ${PROJECT_NAME}_generate_messages_cpp)
 
+add_library(prismbot_mocap_nodelet src/mocap/mocap_nodelet.cpp)
+target_link_libraries(prismbot_mocap_nodelet prismbot_mocap_core prismbot_ros_util
+  ${catkin_LIBRARIES})
+
 add_executable(collector_node src/nodes/nodelet_shim.cpp)
 target_compile_definitions(collector_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Collector"
   PRISMBOT_NODE_NAME="collector")
@@ -153,11 +158,20 @@ target_compile_definitions(controller_node PRIVATE PRISMBOT_NODELET_TYPE="prismb
 add_executable(radio_node src/nodes/nodelet_shim.cpp)
 target_compile_definitions(radio_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Radio"
   PRISMBOT_NODE_NAME="radio")
-foreach(node collector_node controller_node sim_bot_node radio_node)
+add_executable(mocap_node src/nodes/nodelet_shim.cpp)
+target_compile_definitions(mocap_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Mocap"
+  PRISMBOT_NODE_NAME="mocap")
+foreach(tool natnet_dump natnet_test_server vrpn_test_server bench_mocap)
+  add_executable(${tool} src/mocap/tools/${tool}.cpp)
+  target_link_libraries(${tool} prismbot_mocap_core)
+  target_compile_options(${tool} PRIVATE ${PRISMBOT_WARNINGS})
+endforeach()
+foreach(node collector_node controller_node sim_bot_node radio_node mocap_node)
   target_link_libraries(${node} ${catkin_LIBRARIES})
 endforeach()
 foreach(target prismbot_ros_util prismbot_sim_nodelet prismbot_controller_nodelet sim_bot_node
-    controller_node prismbot_collector_nodelet collector_node prismbot_radio_nodelet radio_node)
+    controller_node prismbot_collector_nodelet collector_node prismbot_radio_nodelet radio_node
+    prismbot_mocap_nodelet mocap_node)
   target_include_directories(${target} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 endforeach()
 
@@ -165,7 +179,7 @@ foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_
     prismbot_eval prismbot_tune_diff_drive prismbot_sim_collect prismbot_bench_mdp prismbot_ros_util prismbot_sim_nodelet
     prismbot_controller_nodelet sim_bot_node controller_node prismbot_collector_nodelet
     collector_node prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet radio_node
-    prismbot_mocap_core)
+    prismbot_mocap_core prismbot_mocap_nodelet mocap_node)
   target_compile_options(${target} PRIVATE ${PRISMBOT_WARNINGS})
 endforeach()
 
@@ -174,11 +188,12 @@ install(TARGETS prismbot_collector_nodelet prismbot_common prismbot_control_core
   prismbot_controller_nodelet
   prismbot_eval_core prismbot_ros_util prismbot_sim_core prismbot_sim_nodelet
   prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet prismbot_mocap_core
+  prismbot_mocap_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS collector_node controller_node prismbot_bench_mdp prismbot_eval prismbot_sim_collect prismbot_tune_diff_drive
-  sim_bot_node radio_node
+  sim_bot_node radio_node mocap_node natnet_dump natnet_test_server vrpn_test_server bench_mocap
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch udev DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -36,4 +36,13 @@
       </description>
     </class>
   </library>
+  <library path="lib/libprismbot_mocap_nodelet">
+    <class name="prismbot/Mocap" type="prismbot::mocap::MocapNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>
+        OptiTrack listener: NatNet (2.5 to 4.1+) or VRPN from Motive; each
+        robot's pose and TF, Z-up, stamped at the measurement.
+      </description>
+    </class>
+  </library>
 </class_libraries>

@@ -1,0 +1,33 @@
+// Which Motive rigid body is which robot: a YAML list of rigid-body names (or
+// NatNet ids) and the robot namespace each one's pose and TF go to.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "prismbot/mocap/body_pose.h"
+
+namespace prismbot {
+namespace mocap {
+
+struct BodyEntry {
+  std::string name;   // Motive's rigid-body name; "" when matched by id
+  int id = -1;        // NatNet id; -1 when matched by name
+  std::string robot;  // namespace: <robot>/pose, TF world -> <robot>/base_link
+};
+
+class BodyMap {
+ public:
+  // Throws YamlError naming the file and entry (duplicate robots, no name or id, ...).
+  static BodyMap loadFile(const std::string& file);
+  explicit BodyMap(std::vector<BodyEntry> entries);
+  // The entry a pose belongs to, or nullptr. Names match before ids.
+  const BodyEntry* find(const BodyPose& p) const;
+  const std::vector<BodyEntry>& entries() const { return entries_; }
+
+ private:
+  std::vector<BodyEntry> entries_;
+};
+
+}  // namespace mocap
+}  // namespace prismbot

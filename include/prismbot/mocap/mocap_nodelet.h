@@ -1,0 +1,69 @@
+// The OptiTrack listener: NatNet or VRPN in, per robot `pose` and TF out,
+// stamped at the measurement (server clock mapped to ROS time). Logic lives
+// in the ROS-free clients; this reads parameters, converts axes, publishes.
+#pragma once
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "prismbot/mocap/body_map.h"
+#include "prismbot/mocap/natnet_client.h"
+#include "prismbot/mocap/vrpn_client.h"
+
+namespace prismbot {
+namespace mocap {
+
+struct MocapParams {
+  std::string stream = "natnet";  // natnet | vrpn
+  NatNetClientConfig natnet;
+  VrpnClientConfig vrpn;
+  bool y_up = true;  // Motive's default; false when Motive streams Z-up
+  std::string bodies_file;
+  std::string world_frame = "world";
+  bool publish_tf = true;
+  double stale_after = 0.5;  // s without a pose: WARN for that robot
+  double diagnostics_period = 1.0;
+};
+
+class MocapNodelet : public nodelet::Nodelet {
+ public:
+  ~MocapNodelet() override;
+
+ private:
+  struct Robot {
+    ros::Publisher pub;
+    std::string base_frame;
+    unsigned long poses = 0, last_poses = 0;
+    double last_arrival = 0;
+    double latency_sum = 0, latency_max = 0;
+    unsigned long latency_n = 0;
+  };
+
+  void onInit() override;
+  void onPose(const BodyPose& pose);
+  void publishDiagnostics(const ros::WallTimerEvent&);
+  StreamCounters& counters();
+
+  MocapParams params_;
+  std::unique_ptr<BodyMap> bodies_;
+  std::map<std::string, Robot> robots_;
+  std::mutex mutex_;
+  unsigned long unmapped_ = 0;
+  std::map<std::string, unsigned long> unmapped_names_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
+  std::unique_ptr<NatNetClient> natnet_;
+  std::unique_ptr<VrpnClient> vrpn_;
+  ros::Publisher diag_pub_;
+  ros::WallTimer diag_timer_;
+  double last_report_ = 0;
+  unsigned long last_frames_ = 0;
+};
+
+}  // namespace mocap
+}  // namespace prismbot

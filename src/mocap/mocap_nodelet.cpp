@@ -1,0 +1,255 @@
+#include "prismbot/mocap/mocap_nodelet.h"
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+
+#include <pluginlib/class_list_macros.hpp>
+
+#include "prismbot/common/ros_diagnostics.h"
+#include "prismbot/common/ros_params.h"
+#include "prismbot/common/yaml_fields.h"
+
+namespace prismbot {
+namespace mocap {
+namespace {
+
+MocapParams readParams(const ros::NodeHandle& pnh) {
+  const ros_util::ParamReader p(pnh);
+  MocapParams c;
+  c.stream = p.getString("stream", c.stream);
+  if (c.stream != "natnet" && c.stream != "vrpn") {
+    p.fail("stream", "'" + c.stream + "' is not 'natnet' or 'vrpn'");
+  }
+  const std::string server = p.getString("server", "127.0.0.1");
+  const std::string local = p.getString("local_address", "");
+  auto check_ip = [&p](const std::string& name, const std::string& ip) {
+    if (ip.empty()) return;
+    try {
+      net::address(ip, 0);
+    } catch (const std::exception& e) {
+      p.fail(name, e.what());
+    }
+  };
+  check_ip("local_address", local);
+  NatNetClientConfig& n = c.natnet;
+  n.server = server;
+  n.local_address = local;
+  n.command_port = static_cast<std::uint16_t>(p.getInt("command_port", n.command_port, 1, 65535));
+  n.data_port = static_cast<std::uint16_t>(p.getInt("data_port", n.data_port, 1, 65535));
+  n.multicast_group = p.getString("multicast_group", n.multicast_group);
+  const std::string connection = p.getString("connection", "multicast");
+  if (connection != "multicast" && connection != "unicast") {
+    p.fail("connection", "'" + connection + "' is not 'multicast' or 'unicast'");
+  }
+  n.multicast = connection == "multicast";
+  n.version = p.getString("natnet_version", "");
+  if (!n.version.empty()) {
+    try {
+      natnet::parseVersion(n.version);
+    } catch (const std::invalid_argument& e) {
+      p.fail("natnet_version", e.what());
+    }
+  }
+  n.keepalive_s = p.getDouble("keepalive_period", n.keepalive_s, 0.05, 60);
+  VrpnClientConfig& v = c.vrpn;
+  v.server = server.empty() ? "127.0.0.1" : server;
+  v.local_address = local;
+  v.port = static_cast<std::uint16_t>(p.getInt("vrpn_port", v.port, 1, 65535));
+  const std::string mode = p.getString("vrpn_connection", "tcp");
+  if (mode != "tcp" && mode != "udp_callback") {
+    p.fail("vrpn_connection", "'" + mode + "' is not 'tcp' or 'udp_callback'");
+  }
+  v.udp_callback = mode == "udp_callback";
+  const std::string clock = p.getString("vrpn_clock", "server");
+  if (clock != "server" && clock != "mapped") {
+    p.fail("vrpn_clock", "'" + clock + "' is not 'server' or 'mapped'");
+  }
+  v.use_server_clock = clock == "server";
+  v.retry_s = p.getDouble("reconnect_period", v.retry_s, 0.05, 60);
+  if (c.stream == "natnet") check_ip("server", server);
+  const std::string up = p.getString("up_axis", "y");
+  if (up != "y" && up != "z")
+    p.fail("up_axis", "'" + up + "' is not 'y' (Motive's default) or 'z'");
+  c.y_up = up == "y";
+  c.bodies_file = p.requireString("bodies_file");
+  c.world_frame = p.getString("world_frame", c.world_frame);
+  c.publish_tf = p.getBool("publish_tf", c.publish_tf);
+  c.stale_after = p.getDouble("stale_after", c.stale_after, 0.01, 60);
+  c.diagnostics_period = p.getDouble("diagnostics_period", c.diagnostics_period, 0.1, 60);
+  return c;
+}
+
+}  // namespace
+
+MocapNodelet::~MocapNodelet() {
+  if (natnet_) natnet_->stop();
+  if (vrpn_) vrpn_->stop();
+}
+
+StreamCounters& MocapNodelet::counters() {
+  return natnet_ ? natnet_->session().counters() : vrpn_->session().counters();
+}
+
+void MocapNodelet::onInit() {
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  const Logger log = ros_util::rosLogger(getName());
+  try {
+    params_ = readParams(pnh);
+    try {
+      bodies_ = std::make_unique<BodyMap>(BodyMap::loadFile(params_.bodies_file));
+    } catch (const YamlError& e) {
+      throw ros_util::ParameterError("parameter " + pnh.getNamespace() +
+                                     "/bodies_file: " + e.what());
+    }
+    ros::NodeHandle root;
+    for (const BodyEntry& e : bodies_->entries()) {
+      Robot r;
+      const std::string ns = e.robot.front() == '/' ? e.robot : "/" + e.robot;
+      r.pub = root.advertise<geometry_msgs::PoseStamped>(ns + "/pose", 50);
+      r.base_frame = ros_util::robotNameFromNamespace(ns) + "/base_link";
+      robots_[e.robot] = r;
+      params_.vrpn.trackers.push_back(e.name);
+    }
+    tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+    diag_pub_ = root.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+    auto sink = [this](const BodyPose& p) { onPose(p); };
+    if (params_.stream == "natnet") {
+      natnet_ = std::make_unique<NatNetClient>(params_.natnet, sink, log);
+      natnet_->start();
+    } else {
+      vrpn_ = std::make_unique<VrpnClient>(params_.vrpn, sink, log);
+      vrpn_->start();
+    }
+  } catch (const std::exception& e) {
+    NODELET_FATAL_STREAM("mocap not started: " << e.what());
+    throw;
+  }
+  diag_timer_ = getNodeHandle().createWallTimer(ros::WallDuration(params_.diagnostics_period),
+                                                &MocapNodelet::publishDiagnostics, this);
+  NODELET_INFO_STREAM(
+      "mocap: " << params_.stream << " from "
+                << (params_.stream == "natnet"
+                        ? (params_.natnet.server.empty() ? "(discovery)" : params_.natnet.server) +
+                              (params_.natnet.multicast ? " (multicast " : " (unicast ") +
+                              params_.natnet.multicast_group + ")"
+                        : params_.vrpn.server + ":" + std::to_string(params_.vrpn.port))
+                << ", " << robots_.size() << " robot(s), "
+                << (params_.y_up ? "Y-up converted to Z-up" : "Z-up"));
+}
+
+void MocapNodelet::onPose(const BodyPose& in) {
+  const BodyEntry* e = bodies_->find(in);
+  if (!e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++unmapped_;
+    ++unmapped_names_[in.name.empty() ? "id " + std::to_string(in.id) : in.name];
+    return;
+  }
+  BodyPose p = in;
+  if (params_.y_up) yUpToZUp(p);
+  geometry_msgs::PoseStamped msg;
+  msg.header.stamp = ros::Time(p.stamp_s);
+  msg.header.frame_id = params_.world_frame;
+  msg.pose.position.x = p.position[0];
+  msg.pose.position.y = p.position[1];
+  msg.pose.position.z = p.position[2];
+  msg.pose.orientation.x = p.orientation[0];
+  msg.pose.orientation.y = p.orientation[1];
+  msg.pose.orientation.z = p.orientation[2];
+  msg.pose.orientation.w = p.orientation[3];
+  std::lock_guard<std::mutex> lock(mutex_);
+  Robot& r = robots_[e->robot];
+  r.pub.publish(msg);
+  if (params_.publish_tf) {
+    geometry_msgs::TransformStamped t;
+    t.header = msg.header;
+    t.child_frame_id = r.base_frame;
+    t.transform.translation.x = p.position[0];
+    t.transform.translation.y = p.position[1];
+    t.transform.translation.z = p.position[2];
+    t.transform.rotation = msg.pose.orientation;
+    tf_->sendTransform(t);
+  }
+  ++r.poses;
+  r.last_arrival = p.arrival_s;
+  r.latency_sum += p.latency_s;
+  r.latency_n += 1;
+  r.latency_max = std::max(r.latency_max, p.latency_s);
+}
+
+void MocapNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
+  const double now = net::wallNow();
+  const double elapsed = last_report_ > 0 ? now - last_report_ : 0;
+  StreamCounters& c = counters();
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = getName() + ": mocap";
+  st.hardware_id = params_.stream == "natnet"
+                       ? natnet_->serverAddress()
+                       : params_.vrpn.server + ":" + std::to_string(params_.vrpn.port);
+  auto add = [&st](const std::string& key, const std::string& value) {
+    ros_util::addValue(st, key, value);
+  };
+  const auto number = ros_util::formatNumber;
+  const unsigned long frames = c.frames;
+  add("stream", params_.stream);
+  if (natnet_) {
+    const NatNetSession& s = natnet_->session();
+    add("NatNet version", s.version().known() ? s.version().str() : "unknown yet");
+    add("server", s.haveServerInfo()
+                      ? s.serverInfo().app_name + " " + s.serverInfo().app_version.str()
+                      : "no answer yet");
+    add("model definitions", s.haveModels() ? "received" : "not yet");
+    add("last malformed", natnet_->session().lastError());
+  } else {
+    add("connected", vrpn_->connected() ? "true" : "false");
+    add("last error", vrpn_->lastError());
+    add("reconnects", std::to_string(c.reconnects.load()));
+  }
+  add("frame rate Hz", number(elapsed > 0 ? (frames - last_frames_) / elapsed : 0, "%.1f"));
+  add("datagrams", std::to_string(c.datagrams.load()));
+  add("frames", std::to_string(frames));
+  add("malformed (dropped)", std::to_string(c.malformed.load()));
+  add("occluded bodies (not published)", std::to_string(c.untracked.load()));
+  add("before version or models known", std::to_string(c.not_ready.load()));
+  st.level = diagnostic_msgs::DiagnosticStatus::OK;
+  st.message = "tracking";
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    add("poses of unmapped bodies", std::to_string(unmapped_));
+    std::string stale;
+    for (auto& [name, r] : robots_) {
+      add(name + " rate Hz", number(elapsed > 0 ? (r.poses - r.last_poses) / elapsed : 0, "%.1f"));
+      add(name + " latency mean ms",
+          number(r.latency_n ? 1e3 * r.latency_sum / r.latency_n : 0, "%.3f"));
+      add(name + " latency max ms", number(1e3 * r.latency_max, "%.3f"));
+      if (r.last_arrival == 0 || now - r.last_arrival > params_.stale_after) stale += " " + name;
+      r.last_poses = r.poses;
+      r.latency_sum = 0;
+      r.latency_n = 0;
+      r.latency_max = 0;
+    }
+    if (!stale.empty()) {
+      st.level = diagnostic_msgs::DiagnosticStatus::WARN;
+      st.message = "no pose for" + stale;
+      if (!unmapped_names_.empty()) {
+        st.message += "; Motive streams";
+        for (const auto& [n, k] : unmapped_names_) st.message += " '" + n + "'";
+      }
+    }
+  }
+  if (frames == last_frames_ && elapsed > 0) {
+    st.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    st.message = "no frames from " + st.hardware_id;
+  }
+  last_frames_ = frames;
+  last_report_ = now;
+  array.status.push_back(st);
+  diag_pub_.publish(array);
+}
+
+}  // namespace mocap
+}  // namespace prismbot
+
+PLUGINLIB_EXPORT_CLASS(prismbot::mocap::MocapNodelet, nodelet::Nodelet)

@@ -1,0 +1,157 @@
+// vrpn_test_server: a stand-in for Motive's VRPN server. Accepts TCP clients
+// on the port (and UDP "lob" call-back requests there), sends the cookie and
+// the sender and type descriptions, then vrpn_Tracker Pos_Quat messages for
+// each tracker (rigid bodies driving in circles, Y-up), stamped with this
+// server's clock plus --clock-offset. See --help.
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "prismbot/mocap/net.h"
+#include "prismbot/mocap/vrpn.h"
+
+using namespace prismbot::mocap;
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void onSignal(int) { g_stop = 1; }
+
+vrpn::Message at(double t) {
+  vrpn::Message m;
+  m.sec = static_cast<std::uint32_t>(t);
+  m.usec = static_cast<std::uint32_t>((t - m.sec) * 1e6);
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string bind = "127.0.0.1";
+  int port = 3883;
+  std::vector<std::string> trackers{"prismbot"};
+  double rate = 120, offset = 0, duration = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "vrpn_test_server: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--bind")
+      bind = next();
+    else if (a == "--port")
+      port = std::stoi(next());
+    else if (a == "--trackers") {
+      trackers.clear();
+      std::string s = next(), part;
+      for (char c : s + ",") {
+        if (c == ',') {
+          if (!part.empty()) trackers.push_back(part);
+          part.clear();
+        } else {
+          part += c;
+        }
+      }
+    } else if (a == "--rate")
+      rate = std::stod(next());
+    else if (a == "--clock-offset")
+      offset = std::stod(next());
+    else if (a == "--duration")
+      duration = std::stod(next());
+    else if (a == "-h" || a == "--help") {
+      std::printf(
+          "usage: vrpn_test_server [--bind IP] [--port 3883] [--trackers a,b] [--rate 120]\n"
+          "                        [--clock-offset S] [--duration S]\n"
+          "  --clock-offset S   stamps are this server's wall clock plus S seconds\n"
+          "  --duration S       exit after S seconds (0: run until SIGINT)\n");
+      return 0;
+    } else {
+      std::fprintf(stderr, "vrpn_test_server: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  std::signal(SIGPIPE, SIG_IGN);
+  net::Socket listener, lobs;
+  try {
+    listener = net::tcpListen(bind, static_cast<std::uint16_t>(port));
+    lobs = net::udpSocket(bind, static_cast<std::uint16_t>(port), true);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vrpn_test_server: %s\n", e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "vrpn_test_server: %zu tracker(s) on %s:%d, clock offset %.3f s\n",
+               trackers.size(), bind.c_str(), port, offset);
+  const double start = net::wallNow();
+  while (!g_stop && (duration <= 0 || net::wallNow() - start < duration)) {
+    net::Socket client = net::tcpAccept(listener, 50);
+    net::Datagram lob;
+    if (!client.valid() && net::receive({&lobs}, 0, lob) == 0) {
+      // "<ip> <port>\0": connect back to the client.
+      const std::string text(lob.data.begin(), lob.data.end());
+      char ip[64] = {0};
+      int back = 0;
+      if (std::sscanf(text.c_str(), "%63s %d", ip, &back) == 2) {
+        try {
+          client = net::tcpConnect(ip, static_cast<std::uint16_t>(back), 1000);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "vrpn_test_server: call-back: %s\n", e.what());
+        }
+      }
+    }
+    if (!client.valid()) continue;
+    std::fprintf(stderr, "vrpn_test_server: client connected\n");
+    try {
+      vrpn::Bytes hello = vrpn::cookie();
+      const double now = net::wallNow() + offset;
+      for (std::size_t k = 0; k < trackers.size(); ++k) {
+        const vrpn::Bytes d = vrpn::encodeDescription(
+            vrpn::kSenderDescription, static_cast<std::int32_t>(k), trackers[k], now);
+        hello.insert(hello.end(), d.begin(), d.end());
+      }
+      // Type ids are this server's own: 3 for Pos_Quat, after a type the client ignores.
+      for (const auto& [id, name] : std::vector<std::pair<int, std::string>>{
+               {2, "vrpn_Tracker Velocity"}, {3, vrpn::kPosQuatType}}) {
+        const vrpn::Bytes d = vrpn::encodeDescription(vrpn::kTypeDescription, id, name, now);
+        hello.insert(hello.end(), d.begin(), d.end());
+      }
+      net::sendAll(client, hello);
+      std::uint32_t sequence = 0;
+      auto next = std::chrono::steady_clock::now();
+      std::vector<std::uint8_t> incoming;
+      while (!g_stop && (duration <= 0 || net::wallNow() - start < duration)) {
+        if (!net::receiveSome(client, incoming, 0)) break;  // the client left
+        incoming.clear();
+        const double t = net::wallNow() + offset;
+        for (std::size_t k = 0; k < trackers.size(); ++k) {
+          vrpn::TrackerPose p;
+          const double a = 0.5 * (t - offset - start) + 2.0 * M_PI * k / trackers.size();
+          p.position = {{0.5 * std::cos(a), 0.02, -0.5 * std::sin(a)}};
+          const double heading = a + M_PI / 2;
+          p.orientation = {{0, std::sin(heading / 2), 0, std::cos(heading / 2)}};
+          vrpn::Message m = at(t);
+          m.sender = static_cast<std::int32_t>(k);
+          m.type = 3;
+          m.sequence = sequence++;
+          m.payload = vrpn::encodePosQuat(p);
+          net::sendAll(client, vrpn::encodeMessage(m));
+        }
+        next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(1.0 / rate));
+        std::this_thread::sleep_until(next);
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "vrpn_test_server: %s\n", e.what());
+    }
+    std::fprintf(stderr, "vrpn_test_server: client gone\n");
+  }
+  return 0;
+}
