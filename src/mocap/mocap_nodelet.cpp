@@ -3,6 +3,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 
+#include <algorithm>
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/common/ros_diagnostics.h"
@@ -101,17 +102,18 @@ void MocapNodelet::onInit() {
       throw ros_util::ParameterError("parameter " + pnh.getNamespace() +
                                      "/bodies_file: " + e.what());
     }
-    ros::NodeHandle root;
+    // A robot's name resolves like any ROS name: relative ones in this
+    // nodelet's namespace, so two listeners can run side by side.
+    ros::NodeHandle& nh = getNodeHandle();
     for (const BodyEntry& e : bodies_->entries()) {
       Robot r;
-      const std::string ns = e.robot.front() == '/' ? e.robot : "/" + e.robot;
-      r.pub = root.advertise<geometry_msgs::PoseStamped>(ns + "/pose", 50);
-      r.base_frame = ros_util::robotNameFromNamespace(ns) + "/base_link";
+      r.pub = nh.advertise<geometry_msgs::PoseStamped>(e.robot + "/pose", 50);
+      r.base_frame = ros_util::robotNameFromNamespace(nh.resolveName(e.robot)) + "/base_link";
       robots_[e.robot] = r;
       params_.vrpn.trackers.push_back(e.name);
     }
     tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
-    diag_pub_ = root.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+    diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
     auto sink = [this](const BodyPose& p) { onPose(p); };
     if (params_.stream == "natnet") {
       natnet_ = std::make_unique<NatNetClient>(params_.natnet, sink, log);
@@ -171,6 +173,9 @@ void MocapNodelet::onPose(const BodyPose& in) {
     tf_->sendTransform(t);
   }
   ++r.poses;
+  const double handled = net::wallNow() - p.arrival_s;
+  r.handling_sum += handled;
+  r.handling_max = std::max(r.handling_max, handled);
   r.last_arrival = p.arrival_s;
   r.latency_sum += p.latency_s;
   r.latency_n += 1;
@@ -224,6 +229,11 @@ void MocapNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
       add(name + " latency mean ms",
           number(r.latency_n ? 1e3 * r.latency_sum / r.latency_n : 0, "%.3f"));
       add(name + " latency max ms", number(1e3 * r.latency_max, "%.3f"));
+      add(name + " arrival to publish mean us",
+          number(r.latency_n ? 1e6 * r.handling_sum / r.latency_n : 0, "%.1f"));
+      add(name + " arrival to publish max us", number(1e6 * r.handling_max, "%.1f"));
+      r.handling_sum = 0;
+      r.handling_max = 0;
       if (r.last_arrival == 0 || now - r.last_arrival > params_.stale_after) stale += " " + name;
       r.last_poses = r.poses;
       r.latency_sum = 0;

@@ -41,7 +41,8 @@ class MocapNodelet : public nodelet::Nodelet {
     std::string base_frame;
     unsigned long poses = 0, last_poses = 0;
     double last_arrival = 0;
-    double latency_sum = 0, latency_max = 0;
+    double latency_sum = 0, latency_max = 0;    // measurement to arrival, s
+    double handling_sum = 0, handling_max = 0;  // arrival to publish, s
     unsigned long latency_n = 0;
   };
 

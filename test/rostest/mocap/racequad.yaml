@@ -1,0 +1,3 @@
+bodies:
+  - name: RaceQuad
+    robot: racequad

@@ -1,0 +1,5 @@
+bodies:
+  - name: robot1
+    robot: robot1
+  - id: 2
+    robot: robot2

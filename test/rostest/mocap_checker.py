@@ -1,0 +1,188 @@
+#!/usr/bin/env python3
+"""rostest node: the mocap nodelet against test servers on loopback.
+
+Expectations come from outside the code under test: the capture's README
+(shared/testdata/natnet-3.0-motive-2.1) for the replayed Motive session, the
+Y-up to Z-up rule of shared/PROTOCOLS.md, and what the test servers are told
+to send (circles of 0.5 m at 0.02 m height, a clock offset for VRPN).
+"""
+import math
+import os
+import subprocess
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PoseStamped
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+CAPTURE = os.path.join(REPO, "..", "shared", "testdata", "natnet-3.0-motive-2.1",
+                       "traffic.pcapng")
+
+
+def tool(name):
+    for root in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
+        path = os.path.join(root, "lib", "prismbot", name)
+        if os.path.exists(path):
+            return path
+    raise RuntimeError(name + " not built")
+
+
+class Listener:
+    def __init__(self, topic):
+        self.cond = threading.Condition()
+        self.poses = []  # (receive wall time, msg)
+        self.sub = rospy.Subscriber(topic, PoseStamped, self._on, queue_size=1000,
+                                    tcp_nodelay=True)
+
+    def _on(self, msg):
+        with self.cond:
+            self.poses.append((time.time(), msg))
+            self.cond.notify_all()
+
+    def wait(self, predicate, timeout, what):
+        with self.cond:
+            if not self.cond.wait_for(predicate, timeout):
+                raise AssertionError("timed out waiting for " + what)
+
+    def wait_connected(self, timeout=30):
+        deadline = time.monotonic() + timeout
+        while self.sub.get_num_connections() == 0:
+            if time.monotonic() > deadline:
+                raise AssertionError("no publisher on " + self.sub.name)
+            time.sleep(0.01)
+
+
+class Diagnostics:
+    def __init__(self, name):
+        self.cond = threading.Condition()
+        self.latest = None
+        self.name = name
+        self.sub = rospy.Subscriber("/diagnostics", DiagnosticArray, self._on)
+
+    def _on(self, msg):
+        for st in msg.status:
+            if st.name.startswith(self.name):
+                with self.cond:
+                    self.latest = st
+                    self.cond.notify_all()
+
+    def wait_for(self, predicate, timeout, what):
+        def ok():
+            return self.latest is not None and predicate(self.values())
+        with self.cond:
+            if not self.cond.wait_for(ok, timeout):
+                raise AssertionError("timed out waiting for %s; last: %s" %
+                                     (what, self.values() if self.latest else None))
+        return self.values()
+
+    def values(self):
+        return {kv.key: kv.value for kv in self.latest.values}
+
+
+class MocapLoopback(unittest.TestCase):
+    def test_replayed_motive_capture_gives_518_racequad_poses_z_up(self):
+        poses = Listener("/racequad/pose")
+        diag = Diagnostics("/mocap_replay")
+        poses.wait_connected()
+        server = subprocess.Popen([tool("natnet_test_server"), "--replay", CAPTURE, "--unicast",
+                                   "--wait-for-models", "--command-port", "15200"])
+        try:
+            self.assertEqual(server.wait(120), 0)
+            poses.wait(lambda: len(poses.poses) >= 518, 30, "518 poses")
+            d = diag.wait_for(lambda v: int(v["frames"]) >= 518, 10, "518 frames in diagnostics")
+        finally:
+            server.kill()
+        self.assertEqual(len(poses.poses), 518)
+        self.assertEqual(d["malformed (dropped)"], "0")
+        received, first = poses.poses[0]
+        self.assertEqual(first.header.frame_id, "world")
+        # README: position (0.1744466, 1.4471314, -0.7343040) Y-up -> (x, -z, y);
+        # quaternion (-0.05459423, 0.5099482, 0.04370357, -0.8573577) -> (qx, -qz, qy, qw).
+        p, q = first.pose.position, first.pose.orientation
+        for got, want in ((p.x, 0.1744466), (p.y, 0.7343040), (p.z, 1.4471314),
+                          (q.x, -0.05459423), (q.y, -0.04370357), (q.z, 0.5099482),
+                          (q.w, -0.8573577)):
+            self.assertAlmostEqual(got, want, places=6)
+        # Stamped at mid-exposure: (transmit - mid-exposure) / clock = (1416497748722 -
+        # 1416497730518) / 3312787 Hz = 5.495 ms before the frame left Motive.
+        self.assertLessEqual(first.header.stamp.to_sec(), received - 0.005495 + 1e-4)
+        stamps = [m.header.stamp.to_sec() for _, m in poses.poses]
+        self.assertTrue(all(b > a for a, b in zip(stamps, stamps[1:])))
+
+    def test_natnet_41_multicast_occlusion_and_garbage(self):
+        robot1 = Listener("/robot1/pose")
+        robot2 = Listener("/robot2/pose")
+        diag = Diagnostics("/mocap_multicast")
+        robot1.wait_connected()
+        server = subprocess.Popen([tool("natnet_test_server"), "--version", "4.1", "--bodies",
+                                   "robot1,robot2", "--occlude-last", "--garbage",
+                                   "--wait-for-models", "--command-port", "15300",
+                                   "--data-port", "15310", "--frames", "240"])
+        try:
+            self.assertEqual(server.wait(120), 0)
+            robot1.wait(lambda: len(robot1.poses) >= 240, 30, "240 robot1 poses")
+            d = diag.wait_for(lambda v: int(v["frames"]) >= 240, 10, "240 frames")
+        finally:
+            server.kill()
+        self.assertEqual(d["NatNet version"], "4.1.0.0")
+        self.assertEqual(d["malformed (dropped)"], "3")  # truncated, huge count, noise
+        self.assertEqual(d["occluded bodies (not published)"], "240")
+        self.assertEqual(len(robot2.poses), 0)  # never tracked: nothing published
+        for _, m in robot1.poses:  # a 0.5 m circle on the floor, 0.02 m up (Z-up)
+            p = m.pose.position
+            self.assertAlmostEqual(math.hypot(p.x, p.y), 0.5, places=5)
+            self.assertAlmostEqual(p.z, 0.02, places=6)
+            o = m.pose.orientation
+            self.assertAlmostEqual(o.x, 0, places=6)
+            self.assertAlmostEqual(o.y, 0, places=6)
+        # The server put mid-exposure 4 ms before transmit: the reported latency includes it.
+        self.assertGreater(float(d["robot1 latency mean ms"]), 3.9)
+
+    def test_vrpn_stamps_with_the_server_clock_and_reconnects(self):
+        poses = Listener("/vrpn/robot1/pose")
+        diag = Diagnostics("/vrpn/mocap_vrpn")
+        poses.wait_connected()
+        first = subprocess.Popen([tool("vrpn_test_server"), "--port", "15400", "--trackers",
+                                  "robot1,robot2", "--clock-offset", "1000", "--duration", "3"])
+        try:
+            poses.wait(lambda: len(poses.poses) >= 100, 30, "VRPN poses")
+            self.assertEqual(first.wait(30), 0)
+        finally:
+            first.kill()
+        for received, m in poses.poses[:100]:
+            self.assertAlmostEqual(m.header.stamp.to_sec() - received, 1000, delta=0.5)
+            self.assertAlmostEqual(math.hypot(m.pose.position.x, m.pose.position.y), 0.5,
+                                   places=6)
+            self.assertAlmostEqual(m.pose.position.z, 0.02, places=9)
+        n = len(poses.poses)
+        second = subprocess.Popen([tool("vrpn_test_server"), "--port", "15400", "--trackers",
+                                   "robot1,robot2", "--clock-offset", "2000"])
+        try:
+            poses.wait(lambda: len(poses.poses) >= n + 50, 30, "poses after the server came back")
+            d = diag.wait_for(lambda v: int(v["reconnects"]) >= 1, 10, "a counted reconnect")
+        finally:
+            second.terminate()
+            second.wait(10)
+        received, m = poses.poses[-1]
+        self.assertAlmostEqual(m.header.stamp.to_sec() - received, 2000, delta=0.5)
+        self.assertEqual(d["connected"], "true")
+
+    def test_vrpn_udp_callback(self):
+        poses = Listener("/vrpn_callback/robot1/pose")
+        poses.wait_connected()
+        server = subprocess.Popen([tool("vrpn_test_server"), "--port", "15500", "--trackers",
+                                   "robot1"])
+        try:
+            poses.wait(lambda: len(poses.poses) >= 50, 30, "poses by UDP call-back")
+        finally:
+            server.terminate()
+            server.wait(10)
+
+
+if __name__ == "__main__":
+    rospy.init_node("mocap_checker")
+    rostest.rosrun("prismbot", "mocap_loopback", MocapLoopback)
