@@ -29,6 +29,8 @@ PACKAGES=(
   rviz xvfb xauth imagemagick
   # USB emulation for the radio tests
   umockdev
+  # libFuzzer with ASan/UBSan for the mocap parsers
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -29,6 +29,9 @@ export LIBGL_ALWAYS_SOFTWARE=1
 status=0
 catkin_make run_tests -j1 || status=$?
 python3 -m pytest -q "$repo/test/pytest" --junit-xml="$results/prismbot/pytest-prismbot.xml" || true
+# The NatNet and VRPN parsers under libFuzzer with ASan and UBSan, a fixed number of runs.
+bash "$repo/tools/fuzz_parsers.sh" --runs "${PRISMBOT_FUZZ_RUNS:-300000}" \
+  --junit "$results/prismbot/fuzz-prismbot.xml" || status=1
 
 echo
 echo "== test results"
