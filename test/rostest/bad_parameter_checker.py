@@ -12,6 +12,7 @@ import rostest
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 CONFIG = os.path.join(HERE, "..", "..", "config")
+BODIES = os.path.join(CONFIG, "mocap_bodies.yaml")
 
 
 def run_node(node, *args, **private):
@@ -75,6 +76,49 @@ class BadParameter(unittest.TestCase):
         code, out = run_node("radio_node", "_command_timeout:=5.0")
         self.assertNotEqual(code, 0, out)
         self.assertIn("command_timeout", out)
+
+    def test_mocap_without_bodies_file(self):
+        code, out = run_node("mocap_node")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("bodies_file", out)
+
+    def test_mocap_unknown_stream(self):
+        code, out = run_node("mocap_node", "_stream:=vicon", "_bodies_file:=" + BODIES)
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("'vicon' is not 'natnet' or 'vrpn'", out)
+
+    def test_mocap_bad_up_axis(self):
+        code, out = run_node("mocap_node", "_up_axis:=x", "_bodies_file:=" + BODIES)
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("up_axis", out)
+
+    def test_mocap_unsupported_natnet_version(self):
+        code, out = run_node("mocap_node", "_bodies_file:=" + BODIES, natnet_version="2.4")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("natnet_version", out)
+        self.assertIn("not supported", out)
+
+    def test_mocap_two_bodies_for_one_robot(self):
+        bad = "/tmp/prismbot_bad_bodies_%d.yaml" % os.getpid()
+        with open(bad, "w") as f:
+            f.write("bodies:\n  - {name: a, robot: r}\n  - {name: b, robot: r}\n")
+        try:
+            code, out = run_node("mocap_node", "_bodies_file:=" + bad)
+        finally:
+            os.unlink(bad)
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("robot 'r' is given two rigid bodies", out)
+
+    def test_mocap_body_without_name_or_id(self):
+        bad = "/tmp/prismbot_bad_bodies2_%d.yaml" % os.getpid()
+        with open(bad, "w") as f:
+            f.write("bodies:\n  - {robot: r}\n")
+        try:
+            code, out = run_node("mocap_node", "_bodies_file:=" + bad)
+        finally:
+            os.unlink(bad)
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("bodies[0]", out)
 
     def test_sim_without_plant_file(self):
         code, out = run_node("sim_bot_node")
