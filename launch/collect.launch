@@ -2,8 +2,8 @@
   <!-- A system-identification run recorded with rosbag: the collector sends
        every PWM pair of the grid for one step each, shuffled, repeated, and
        keeps the robot inside the tracked area. sim:=true stands the simulated
-       robot in for radio, mocap and robot; with sim:=false the radio and mocap
-       nodelets must be publishing/consuming cmd and pose in the namespace. -->
+       robot in for radio, mocap and robot; sim:=false drives the real robot
+       through the radio and motion-capture nodelets (args as in experiment.launch). -->
   <arg name="sim" default="true"/>
   <arg name="robot" default="prismbot" doc="namespace of the robot's topics"/>
   <arg name="bag" default="$(env HOME)/.ros/prismbot_collect.bag" doc="bag to record"/>
@@ -14,6 +14,18 @@
   <arg name="plant_file" default="$(find prismbot)/config/plant_default.yaml"/>
   <arg name="exit_when_done" default="true" doc="end the launch when the schedule is complete"/>
   <arg name="speedup" default="5" doc="sim only: sim seconds per wall second (more makes the step timing jitter)"/>
+
+  <arg name="radio_uri" default="radio://0/80/2M/E7E7E7E7E7" doc="hardware: radio://index/channel/rate[/address]"/>
+  <arg name="firmware" default="prism" doc="hardware: prism or stock (NO watchdog)"/>
+  <arg name="mocap_stream" default="natnet" doc="hardware: natnet or vrpn"/>
+  <arg name="mocap_server" default="127.0.0.1" doc="hardware: Motive's PC"/>
+  <arg name="local_address" default="" doc="hardware: this PC's IP on the mocap network"/>
+  <arg name="mocap_connection" default="multicast" doc="hardware, NatNet: multicast or unicast"/>
+  <arg name="command_port" default="1510"/>
+  <arg name="data_port" default="1511"/>
+  <arg name="vrpn_port" default="3883"/>
+  <arg name="up_axis" default="y" doc="hardware: Motive's streaming up axis"/>
+  <arg name="rigid_body" default="$(arg robot)" doc="hardware: the robot's rigid-body name in Motive"/>
 
   <param if="$(arg sim)" name="/use_sim_time" value="true"/>
   <group ns="$(arg robot)">
@@ -27,6 +39,23 @@
         <arg name="start_yaw" value="0.0"/>
       </include>
     </group>
+    <group unless="$(arg sim)">
+      <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true"/>
+      <include file="$(find prismbot)/launch/include/hardware.launch">
+        <arg name="robot" value="$(arg robot)"/>
+        <arg name="radio_uri" value="$(arg radio_uri)"/>
+        <arg name="firmware" value="$(arg firmware)"/>
+        <arg name="mocap_stream" value="$(arg mocap_stream)"/>
+        <arg name="mocap_server" value="$(arg mocap_server)"/>
+        <arg name="local_address" value="$(arg local_address)"/>
+        <arg name="mocap_connection" value="$(arg mocap_connection)"/>
+        <arg name="command_port" value="$(arg command_port)"/>
+        <arg name="data_port" value="$(arg data_port)"/>
+        <arg name="vrpn_port" value="$(arg vrpn_port)"/>
+        <arg name="up_axis" value="$(arg up_axis)"/>
+        <arg name="rigid_body" value="$(arg rigid_body)"/>
+      </include>
+    </group>
     <include file="$(find prismbot)/launch/include/collector.launch">
       <arg name="repeats" value="$(arg repeats)"/>
       <arg name="levels" value="$(arg levels)"/>
@@ -35,6 +64,6 @@
       <arg name="min_subscribers" value="$(eval 1 if record else 0)"/>
     </include>
     <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
-          args="-O $(arg bag) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/excitation /tf"/>
+          args="-O $(arg bag) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/excitation /$(arg robot)/radio_link /diagnostics /tf"/>
   </group>
 </launch>

@@ -14,6 +14,7 @@
   <arg name="vrpn_connection" default="tcp" doc="tcp or udp_callback"/>
   <arg name="up_axis" default="y" doc="Motive's streaming up axis: y (default) or z"/>
   <arg name="bodies_file" default="$(find prismbot)/config/mocap_bodies.yaml" doc="rigid bodies to robots"/>
+  <arg name="rigid_body" default="" doc="with bodies_file empty: the one rigid body, published in this namespace"/>
   <arg name="params_file" default="$(find prismbot)/config/mocap.yaml" doc="all other parameters"/>
 
   <node pkg="nodelet" type="nodelet" name="mocap" args="load prismbot/Mocap $(arg manager)"
@@ -29,6 +30,7 @@
     <param name="vrpn_port" value="$(arg vrpn_port)"/>
     <param name="vrpn_connection" value="$(arg vrpn_connection)"/>
     <param name="up_axis" value="$(arg up_axis)"/>
-    <param name="bodies_file" value="$(arg bodies_file)"/>
+    <param name="bodies_file" type="str" value="$(arg bodies_file)"/>
+    <param name="rigid_body" type="str" value="$(arg rigid_body)"/>
   </node>
 </launch>

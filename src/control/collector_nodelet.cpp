@@ -53,6 +53,9 @@ void CollectorNodelet::onInit() {
   pose_sub_ =
       nh.subscribe("pose", 10, &CollectorNodelet::onPose, this, ros::TransportHints().tcpNoDelay());
   step_timer_ = nh.createTimer(ros::Duration(ex.step), &CollectorNodelet::onStep, this);
+  // The step's command again every 50 ms, so the radio's command timeout
+  // (0.2 s) only fires when the collector is gone.
+  keepalive_timer_ = nh.createTimer(ros::Duration(0.05), &CollectorNodelet::onKeepAlive, this);
   NODELET_INFO_STREAM("collector: " << schedule_->pairs() << " PWM pairs x " << ex.repeats
                                     << " steps of " << ex.step
                                     << " s = " << schedule_->plannedDuration() / 60.0
@@ -68,13 +71,26 @@ void CollectorNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   pose_stamp_ = msg->header.stamp;
 }
 
-void CollectorNodelet::send(const MotorPwm& pwm, bool usable) {
-  const ros::Time now = ros::Time::now();
+void CollectorNodelet::publishCommand(const MotorPwm& pwm, const ros::Time& now) {
   MotorCommand cmd;
   cmd.header.stamp = now;
   cmd.left = static_cast<std::uint16_t>(pwm.left);
   cmd.right = static_cast<std::uint16_t>(pwm.right);
   cmd_pub_.publish(cmd);
+  current_ = pwm;
+}
+
+void CollectorNodelet::onKeepAlive(const ros::TimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (current_) publishCommand(*current_, ros::Time::now());
+}
+
+void CollectorNodelet::send(const MotorPwm& pwm, bool usable) {
+  const ros::Time now = ros::Time::now();
+  publishCommand(pwm, now);
+  MotorCommand cmd;
+  cmd.left = static_cast<std::uint16_t>(pwm.left);
+  cmd.right = static_cast<std::uint16_t>(pwm.right);
   prismbot::ExcitationStep step;
   step.header.stamp = now;
   step.index = schedule_

@@ -57,6 +57,7 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   c.trail_length = p.getInt("trail_length", c.trail_length, 0, 1000000);
   c.trail_decimation = p.getInt("trail_decimation", c.trail_decimation, 1, 1000);
   c.diagnostics_period = p.getDouble("diagnostics_period", c.diagnostics_period, 0.1, 60);
+  c.command_keepalive = p.getDouble("command_keepalive", c.command_keepalive, 0.005, 0.1);
   if (c.strategy.name == "mdp" && c.follower.command_period > 0 &&
       std::abs(c.follower.command_period - m.step) > 1e-9) {
     p.fail("command_period", "the MDP plans steps of mdp/step = " + std::to_string(m.step) +
@@ -143,6 +144,8 @@ void ControllerNodelet::sendCommand(const MotorPwm& pwm, const ros::Time& stamp)
   cmd.left = static_cast<std::uint16_t>(pwm.left);
   cmd.right = static_cast<std::uint16_t>(pwm.right);
   cmd_pub_.publish(cmd);
+  last_command_ = pwm;
+  last_command_time_ = stamp;
 }
 
 void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
@@ -200,6 +203,11 @@ void ControllerNodelet::onTick(const ros::TimerEvent&) {
     // Repeated while stale, so a radio that joins late still hears it.
     sendCommand(*stop, ros::Time::now());
     zero_sent_ = true;
+  } else if (last_command_ &&
+             (ros::Time::now() - last_command_time_).toSec() >= params_.command_keepalive) {
+    // A command held for a whole model step is repeated, so the radio's
+    // command timeout (0.2 s) keeps meaning "the controller is gone".
+    sendCommand(*last_command_, ros::Time::now());
   }
 }
 

@@ -72,7 +72,11 @@ MocapParams readParams(const ros::NodeHandle& pnh) {
   if (up != "y" && up != "z")
     p.fail("up_axis", "'" + up + "' is not 'y' (Motive's default) or 'z'");
   c.y_up = up == "y";
-  c.bodies_file = p.requireString("bodies_file");
+  c.bodies_file = p.getString("bodies_file", "");
+  c.rigid_body = p.getString("rigid_body", "");
+  if (c.bodies_file.empty() && c.rigid_body.empty()) {
+    p.fail("bodies_file", "is needed (or rigid_body, for one robot in this namespace)");
+  }
   c.world_frame = p.getString("world_frame", c.world_frame);
   c.publish_tf = p.getBool("publish_tf", c.publish_tf);
   c.stale_after = p.getDouble("stale_after", c.stale_after, 0.01, 60);
@@ -97,7 +101,11 @@ void MocapNodelet::onInit() {
   try {
     params_ = readParams(pnh);
     try {
-      bodies_ = std::make_unique<BodyMap>(BodyMap::loadFile(params_.bodies_file));
+      // One robot: the rigid body named rigid_body is this namespace's robot.
+      bodies_ = params_.bodies_file.empty()
+                    ? std::make_unique<BodyMap>(std::vector<BodyEntry>{
+                          BodyEntry{params_.rigid_body, -1, getNodeHandle().getNamespace()}})
+                    : std::make_unique<BodyMap>(BodyMap::loadFile(params_.bodies_file));
     } catch (const YamlError& e) {
       throw ros_util::ParameterError("parameter " + pnh.getNamespace() +
                                      "/bodies_file: " + e.what());

@@ -80,7 +80,7 @@ class BadParameter(unittest.TestCase):
     def test_mocap_without_bodies_file(self):
         code, out = run_node("mocap_node")
         self.assertNotEqual(code, 0, out)
-        self.assertIn("bodies_file", out)
+        self.assertIn("bodies_file: is needed (or rigid_body", out)
 
     def test_mocap_unknown_stream(self):
         code, out = run_node("mocap_node", "_stream:=vicon", "_bodies_file:=" + BODIES)

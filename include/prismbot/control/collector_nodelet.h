@@ -26,6 +26,8 @@ class CollectorNodelet : public nodelet::Nodelet {
   void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void onStep(const ros::TimerEvent&);
   void send(const MotorPwm& pwm, bool usable);
+  void publishCommand(const MotorPwm& pwm, const ros::Time& now);
+  void onKeepAlive(const ros::TimerEvent&);
   void logProgress() const;
 
   std::unique_ptr<ExcitationSchedule> schedule_;
@@ -37,7 +39,8 @@ class CollectorNodelet : public nodelet::Nodelet {
   ros::Time pose_stamp_;
   ros::Publisher cmd_pub_, step_pub_;
   ros::Subscriber pose_sub_;
-  ros::Timer step_timer_;
+  ros::Timer step_timer_, keepalive_timer_;
+  std::optional<MotorPwm> current_;  // the command of the running step
   bool paused_ = false;
   bool finished_ = false;
 };

@@ -14,6 +14,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "prismbot/control/async_strategy.h"
@@ -35,6 +36,7 @@ struct ControllerParams {
   int trail_length = 2000;          // poses kept in the trail
   int trail_decimation = 6;         // every n-th pose goes into the trail
   double diagnostics_period = 1.0;  // s between /diagnostics reports
+  double command_keepalive = 0.05;  // s: a held command is sent again this often
 };
 
 class ControllerNodelet : public nodelet::Nodelet {
@@ -64,6 +66,8 @@ class ControllerNodelet : public nodelet::Nodelet {
   nav_msgs::Path trail_;
   unsigned pose_count_ = 0;
   bool zero_sent_ = false;
+  std::optional<MotorPwm> last_command_;
+  ros::Time last_command_time_;
   bool had_pose_ = false;
 };
 

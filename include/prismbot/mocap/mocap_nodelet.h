@@ -25,6 +25,7 @@ struct MocapParams {
   VrpnClientConfig vrpn;
   bool y_up = true;  // Motive's default; false when Motive streams Z-up
   std::string bodies_file;
+  std::string rigid_body;  // without bodies_file: the one robot, in this namespace
   std::string world_frame = "world";
   bool publish_tf = true;
   double stale_after = 0.5;  // s without a pose: WARN for that robot

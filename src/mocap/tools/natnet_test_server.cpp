@@ -44,6 +44,7 @@ struct Options {
   bool garbage = false;
   double exposure_to_transmit_ms = 4.0;
   bool occlude_last = false;
+  double radius = 0.5;
 };
 
 void usage() {
@@ -64,7 +65,8 @@ void usage() {
       "  --wait-for-models      send frames only after a client asked for the models\n"
       "  --garbage              first send a truncated, an oversized-count and a random datagram\n"
       "  --latency-ms X         synthesised mid-exposure to transmit time (4)\n"
-      "  --occlude-last         the last synthesised body is never tracked\n");
+      "  --occlude-last         the last synthesised body is never tracked\n"
+      "  --radius M             radius of the synthesised bodies' circles (0.5)\n");
 }
 
 std::vector<std::string> split(const std::string& s) {
@@ -124,6 +126,8 @@ int main(int argc, char** argv) {
       o.exposure_to_transmit_ms = std::stod(next());
     else if (a == "--occlude-last")
       o.occlude_last = true;
+    else if (a == "--radius")
+      o.radius = std::stod(next());
     else if (a == "-h" || a == "--help") {
       usage();
       return 0;
@@ -297,9 +301,9 @@ int main(int argc, char** argv) {
         RigidBody b;
         b.id = static_cast<int>(k + 1);
         const double a = 0.5 * t + 2.0 * M_PI * k / o.bodies.size();
-        b.position = {{static_cast<float>(0.5 * std::cos(a)), 0.02f,
-                       static_cast<float>(-0.5 * std::sin(a))}};  // Y-up: the floor is x-z
-        const double heading = a + M_PI / 2;                      // about +y (Y-up)
+        b.position = {{static_cast<float>(o.radius * std::cos(a)), 0.02f,
+                       static_cast<float>(-o.radius * std::sin(a))}};  // Y-up: the floor is x-z
+        const double heading = a + M_PI / 2;                           // about +y (Y-up)
         b.orientation = {{0.f, static_cast<float>(std::sin(heading / 2)), 0.f,
                           static_cast<float>(std::cos(heading / 2))}};
         b.mean_error = 0.0003f;
