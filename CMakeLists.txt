@@ -198,7 +198,7 @@ install(TARGETS collector_node controller_node prismbot_bench_mdp prismbot_eval 
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch udev DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/fit_models scripts/slider_sim scripts/tracking_monitor
+catkin_install_python(PROGRAMS scripts/evaluate_run scripts/fit_models scripts/slider_sim scripts/tracking_monitor
   scripts/tune_mdp
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

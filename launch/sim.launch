@@ -13,6 +13,8 @@
   <arg name="command_period" default="0.0"/>
   <arg name="rviz" default="true"/>
   <arg name="laps" default="0" doc="stop everything after this many laps and print the result (0: run on)"/>
+  <arg name="record" default="false" doc="record the run with rosbag (cmd, pose, tracking, reference_path, plan)"/>
+  <arg name="bag" default="$(env HOME)/.ros/prismbot_sim.bag" doc="the bag, when record is true"/>
 
   <param name="/use_sim_time" value="true"/>
   <group ns="$(arg robot)">
@@ -31,6 +33,8 @@
       <arg name="path_file" value="$(arg path_file)"/>
       <arg name="command_period" value="$(arg command_period)"/>
     </include>
+    <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
+          args="-O $(arg bag) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/tracking /$(arg robot)/reference_path /$(arg robot)/plan"/>
     <node if="$(eval laps > 0)" pkg="prismbot" type="tracking_monitor" name="tracking_monitor"
           args="--laps $(arg laps)" output="screen" required="true"/>
   </group>

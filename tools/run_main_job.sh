@@ -6,7 +6,13 @@
 #  2. a system-identification run on the simulated robot (the default schedule,
 #     recorded to a bag) and the Gaussian table and network fitted to it, with
 #     the report beside thesis Table 5.1 and the plots;
-#  3. one lap through the real nodelets and topics on sim time.
+#  3. the figure-8 with the differential drive, the MDP on the Gaussian table
+#     and the MDP on the network: 10 seeds each in the thesis' regime (one
+#     command per 0.5 s step), in the layout of the thesis' Table 5.2 with its
+#     numbers beside ours (table_5_2.md);
+#  4. one lap of each through the real nodelets and topics on sim time,
+#     recorded (runs/*.bag) and evaluated from the bags with their plots
+#     (plots/: trajectories over the path, errors over time).
 #   RVIZ=true bash tools/run_main_job.sh   to watch the live lap in rviz.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -36,5 +42,34 @@ echo
 echo "== fitting the Gaussian table and the network"
 python3 "$repo/scripts/fit_models" "$out/collect.bag" --out "$out/models"
 echo
-echo "== one lap through the nodelets (sim + controller on /clock, rviz=${RVIZ:-false})"
-roslaunch prismbot sim.launch rviz:="${RVIZ:-false}" laps:=1 2>&1 | grep --line-buffered -E '^prismbot run:|\[(ERROR|FATAL)\]' || true
+echo "== the figure-8, 10 seeds, one command per 0.5 s model step (the thesis' regime)"
+mkdir -p "$out/eval"
+"$prismbot_eval" --seeds 10 --command-period 0.5 --json >"$out/eval/diff_drive.json"
+"$prismbot_eval" --seeds 10 --command-period 0.5 --controller mdp \
+  --model "$out/models/gaussian_table.yaml" --json >"$out/eval/mdp_gaussian.json"
+"$prismbot_eval" --seeds 10 --command-period 0.5 --controller mdp \
+  --model "$out/models/mlp.yaml" --json >"$out/eval/mdp_network.json"
+python3 -m prismbot.thesis_table --thesis "$repo/../shared/data/README.md" \
+  --diff-drive "$out/eval/diff_drive.json" --mdp-gaussian "$out/eval/mdp_gaussian.json" \
+  --mdp-network "$out/eval/mdp_network.json" | tee "$out/table_5_2.md"
+echo
+echo "== one lap of each through the nodelets (sim + controller on /clock, recorded; rviz=${RVIZ:-false})"
+mkdir -p "$out/runs"
+lap() {  # label, then sim.launch args
+  local label=$1
+  shift
+  echo "-- $label"
+  roslaunch prismbot sim.launch rviz:="${RVIZ:-false}" laps:=1 command_period:=0.5 record:=true \
+    bag:="$out/runs/$label.bag" "$@" 2>&1 | grep --line-buffered -E '^prismbot run:|\[(ERROR|FATAL)\]' || true
+}
+lap diff_drive controller:=diff_drive params_file:="$repo/config/diff_drive_step.yaml"
+lap mdp_gaussian controller:=mdp params_file:="$repo/config/mdp_step.yaml" \
+  model_file:="$out/models/gaussian_table.yaml"
+lap mdp_network controller:=mdp params_file:="$repo/config/mdp_step.yaml" \
+  model_file:="$out/models/mlp.yaml"
+echo
+echo "== evaluating the recorded runs from their bags"
+python3 "$repo/scripts/evaluate_run" "$out/runs/diff_drive.bag" "$out/runs/mdp_gaussian.bag" \
+  "$out/runs/mdp_network.bag" --labels diff_drive,mdp_gaussian,mdp_network --out "$out/plots"
+echo
+echo "done: $out (table_5_2.md, eval/, runs/, plots/, models/, collect.bag)"

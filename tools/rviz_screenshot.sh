@@ -2,6 +2,7 @@
 # Starts the simulation with rviz on a virtual display, lets the robot drive for
 # SECONDS of wall time, and saves a screenshot:
 #   bash tools/rviz_screenshot.sh out.png [SECONDS] [launch args...]
+# (LAUNCH=multi_robot.launch for another launch file than sim.launch)
 set -euo pipefail
 out=${1:?usage: rviz_screenshot.sh OUT.png [SECONDS] [launch args...]}
 seconds=${2:-20}
@@ -17,7 +18,7 @@ display=:88
 Xvfb $display -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
 xvfb=$!
 export DISPLAY=$display LIBGL_ALWAYS_SOFTWARE=1
-roslaunch prismbot sim.launch rviz:=true "$@" >/tmp/prismbot_rviz_screenshot.log 2>&1 &
+roslaunch prismbot "${LAUNCH:-sim.launch}" rviz:=true "$@" >/tmp/prismbot_rviz_screenshot.log 2>&1 &
 launch=$!
 trap 'kill -INT $launch 2>/dev/null; wait $launch 2>/dev/null; kill $xvfb 2>/dev/null' EXIT
 sleep "$seconds"  # a demo tool: let the robot draw some trail

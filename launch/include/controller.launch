@@ -10,6 +10,7 @@
   <arg name="figure8_b" default="0.3" doc="figure-8 height, m"/>
   <arg name="command_period" default="0.0" doc="s to hold each command; 0: a new one at every pose"/>
   <arg name="stale_timeout" default="0.2" doc="s without a fresh pose before the motors stop"/>
+  <arg name="path_offset" default="[0.0, 0.0]" doc="m added to every path point (robots side by side)"/>
   <arg name="world_frame" default="world"/>
 
   <node pkg="nodelet" type="nodelet" name="controller" args="load prismbot/Controller $(arg manager)"
@@ -23,5 +24,6 @@
     <param name="command_period" value="$(arg command_period)"/>
     <param name="stale_timeout" value="$(arg stale_timeout)"/>
     <param name="world_frame" value="$(arg world_frame)"/>
+    <rosparam param="path_offset" subst_value="true">$(arg path_offset)</rosparam>
   </node>
 </launch>

@@ -50,6 +50,8 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   c.figure8_a = p.getDouble("figure8_a", c.figure8_a, 1e-3, 100);
   c.figure8_b = p.getDouble("figure8_b", c.figure8_b, 1e-3, 100);
   c.path_spacing = p.getDouble("path_spacing", c.path_spacing, 1e-4, 1);
+  c.path_offset = p.getDoubles("path_offset", c.path_offset, -1000, 1000);
+  if (c.path_offset.size() != 2) p.fail("path_offset", "must be [x, y] in metres");
   c.world_frame = p.getString("world_frame", c.world_frame);
   c.base_frame =
       p.getString("base_frame", ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link");
@@ -96,10 +98,16 @@ void ControllerNodelet::onInit() {
   ros::NodeHandle& pnh = getPrivateNodeHandle();
   try {
     params_ = readParams(nh, pnh);
-    path_ = std::make_unique<Path>(
-        params_.path_file.empty()
-            ? Path::figureEight(params_.figure8_a, params_.figure8_b, params_.path_spacing)
-            : Path::loadFile(params_.path_file, params_.path_spacing));
+    Path path = params_.path_file.empty()
+                    ? Path::figureEight(params_.figure8_a, params_.figure8_b, params_.path_spacing)
+                    : Path::loadFile(params_.path_file, params_.path_spacing);
+    if (params_.path_offset[0] != 0 || params_.path_offset[1] != 0) {
+      std::vector<Eigen::Vector2d> moved = path.points();
+      for (Eigen::Vector2d& q : moved)
+        q += Eigen::Vector2d(params_.path_offset[0], params_.path_offset[1]);
+      path = Path(moved, path.closed(), params_.path_spacing);
+    }
+    path_ = std::make_unique<Path>(std::move(path));
     std::unique_ptr<Strategy> strategy = makeStrategy(params_.strategy);
     if (params_.strategy.name == "mdp") {
       auto async = std::make_unique<AsyncStrategy>(

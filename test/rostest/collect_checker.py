@@ -21,14 +21,14 @@ class CollectChecker(unittest.TestCase):
         rospy.Subscriber("excitation", ExcitationStep,
                          lambda m: (lock.acquire(), steps.append(m), lock.release()))
         rospy.Subscriber("cmd", MotorCommand,
-                         lambda m: (lock.acquire(), commands.append((m.left, m.right)), lock.release()))
+                         lambda m: (lock.acquire(), commands.append(m), lock.release()))
         grid = [(l, r) for l in (0, 10000, 20000, 30000) for r in (0, 10000, 20000, 30000)]
         deadline = time.monotonic() + 200
         while True:
             with lock:
                 usable = [(s.left, s.right) for s in steps if s.usable]
-                ended = len(usable) == repeats * len(grid) and commands and commands[-1] == (0, 0) \
-                    and steps[-1].usable is False
+                ended = len(usable) == repeats * len(grid) and commands and \
+                    (commands[-1].left, commands[-1].right) == (0, 0) and steps[-1].usable is False
             if ended:
                 break
             self.assertLess(time.monotonic(), deadline, "run did not complete: %d usable steps"
@@ -36,15 +36,18 @@ class CollectChecker(unittest.TestCase):
             time.sleep(0.1)
         for pair in grid:
             self.assertEqual(usable.count(pair), repeats, pair)
-        # Each announced step was sent as a command. The two subscriptions may join at
-        # slightly different moments, so compare the streams from their common end.
+        # Each announced step was sent as a command at the same instant (the
+        # collector also repeats the running step's command every 50 ms, so the
+        # radio's command timeout holds; those repeats carry later stamps).
         with lock:
-            announced = [(s.left, s.right) for s in steps]
-            sent = list(commands)
-        n = min(len(announced), len(sent))
-        self.assertGreaterEqual(n, repeats * len(grid))
-        self.assertEqual(announced[-n:], sent[-n:])
-
+            sent = {(m.header.stamp, m.left, m.right) for m in commands}
+            first_cmd = min(m.header.stamp for m in commands)
+            announced = [(s.header.stamp, s.left, s.right) for s in steps
+                         if s.header.stamp >= first_cmd]
+        self.assertGreaterEqual(len(announced), repeats * len(grid))
+        self.assertEqual([a for a in announced if a not in sent], [])
+        # Between two steps (0.5 s) the command went out again about 9 times.
+        self.assertGreater(len(commands), 5 * len(announced))
 
 if __name__ == "__main__":
     rospy.init_node("collect_checker")

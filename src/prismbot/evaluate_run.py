@@ -1,0 +1,138 @@
+"""Evaluates recorded runs (real or simulated) from their bags: RMS cross-track
+and heading error, mean speed along the path and laps, from the controller's
+`tracking` messages (the one definition of the errors, the C++ tracking core),
+and plots of each run over its reference path and of its errors over time.
+Several runs give mean and spread. Reads bags offline: no ROS master."""
+import math
+import os
+
+from prismbot.bag_steps import BagError, _resolve_topic, quaternion_to_yaw
+from prismbot.tracking_monitor import TrackingSummary
+
+
+class Run:
+    """One bag's tracking, trajectory and reference path (SI units)."""
+
+    def __init__(self, bag, label):
+        self.bag = bag
+        self.label = label
+        self.summary = TrackingSummary()
+        self.t, self.cross_track, self.heading = [], [], []
+        self.x, self.y, self.yaw = [], [], []
+        self.path_x, self.path_y = [], []
+
+
+def read_run(path, label=None, tracking_topic="tracking", pose_topic="pose",
+             path_topic="reference_path"):
+    """Reads one bag; BagError names what is missing or damaged."""
+    import rosbag
+
+    run = Run(path, label or os.path.splitext(os.path.basename(path))[0])
+    try:
+        bag = rosbag.Bag(path, "r")
+    except rosbag.ROSBagUnindexedException:
+        raise BagError("%s: the bag is not indexed (recording was cut off?); "
+                       "run 'rosbag reindex %s' first" % (path, path))
+    except (rosbag.ROSBagException, OSError, ValueError) as e:
+        raise BagError("%s: cannot read the bag (truncated or not a bag?): %s" % (path, e))
+    with bag:
+        info = bag.get_type_and_topic_info().topics
+        available = sorted(info)
+        tracking = _resolve_topic(available, tracking_topic, path)
+        if tracking is None:
+            raise BagError("%s: no '%s' topic (record the controller's tracking); the bag has: %s"
+                           % (path, tracking_topic, ", ".join(available) or "no topics"))
+        pose = _resolve_topic(available, pose_topic, path)
+        ref = _resolve_topic(available, path_topic, path)
+        topics = [t for t in (tracking, pose, ref) if t]
+        try:
+            for topic, msg, _ in bag.read_messages(topics=topics):
+                if topic == tracking:
+                    run.summary.add_message(msg)
+                    run.t.append(msg.header.stamp.to_sec())
+                    run.cross_track.append(msg.cross_track_error)
+                    run.heading.append(msg.heading_error)
+                elif topic == pose:
+                    q = msg.pose.orientation
+                    run.x.append(msg.pose.position.x)
+                    run.y.append(msg.pose.position.y)
+                    run.yaw.append(float(quaternion_to_yaw(q.x, q.y, q.z, q.w)))
+                elif not run.path_x:
+                    run.path_x = [p.pose.position.x for p in msg.poses]
+                    run.path_y = [p.pose.position.y for p in msg.poses]
+        except rosbag.ROSBagException as e:
+            raise BagError("%s: the bag is damaged: %s" % (path, e))
+        except ValueError as e:
+            raise BagError("%s: %s" % (path, e))
+    if run.summary.count == 0:
+        raise BagError("%s: '%s' has no messages" % (path, tracking))
+    return run
+
+
+def spread(values):
+    """Mean and sample standard deviation (0 for one value)."""
+    n = len(values)
+    mean = sum(values) / n
+    std = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1)) if n > 1 else 0.0
+    return mean, std
+
+
+def table(runs):
+    """Text table of the runs, and their mean and spread when there are several."""
+    lines = ["%-28s %10s %10s %12s %6s" % ("run", "RMS cte mm", "RMS hdg rad", "speed mm/s",
+                                           "laps")]
+    for r in runs:
+        s = r.summary
+        lines.append("%-28s %10.2f %10.3f %12.2f %6d" % (r.label[:28], 1e3 * s.rms_cross_track,
+                                                         s.rms_heading, 1e3 * s.mean_speed,
+                                                         s.lap))
+    if len(runs) > 1:
+        cte = spread([1e3 * r.summary.rms_cross_track for r in runs])
+        hdg = spread([r.summary.rms_heading for r in runs])
+        spd = spread([1e3 * r.summary.mean_speed for r in runs])
+        lines.append("%-28s %5.2f+-%-4.2f %5.3f+-%-4.3f %6.2f+-%-5.2f" %
+                     ("mean +- std (%d runs)" % len(runs), cte[0], cte[1], hdg[0], hdg[1],
+                      spd[0], spd[1]))
+    return "\n".join(lines)
+
+
+def plot_runs(runs, out_dir, title=None):
+    """<out>/trajectories.png (every run over its path) and <out>/<label>_errors.png."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    os.makedirs(out_dir, exist_ok=True)
+    written = []
+    fig, ax = plt.subplots(figsize=(7, 5))
+    drawn_path = False
+    for r in runs:
+        if r.path_x and not drawn_path:
+            ax.plot(r.path_x, r.path_y, "k--", lw=1, label="reference path")
+            drawn_path = True
+        ax.plot(r.x, r.y, lw=1, label=r.label)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(title or "trajectories")
+    ax.legend(loc="best", fontsize=8)
+    path = os.path.join(out_dir, "trajectories.png")
+    fig.savefig(path, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    written.append(path)
+    for r in runs:
+        fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 4.5), sharex=True)
+        t0 = r.t[0]
+        a1.plot([t - t0 for t in r.t], [1e3 * c for c in r.cross_track], lw=0.8)
+        a1.set_ylabel("cross-track (mm)")
+        a1.axhline(0, color="k", lw=0.5)
+        a1.set_title("%s: RMS %.2f mm, %.3f rad" % (r.label, 1e3 * r.summary.rms_cross_track,
+                                                     r.summary.rms_heading))
+        a2.plot([t - t0 for t in r.t], r.heading, lw=0.8, color="C1")
+        a2.set_ylabel("heading error (rad)")
+        a2.set_xlabel("time (s)")
+        path = os.path.join(out_dir, "%s_errors.png" % r.label)
+        fig.savefig(path, dpi=120, bbox_inches="tight")
+        plt.close(fig)
+        written.append(path)
+    return written

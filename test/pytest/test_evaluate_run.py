@@ -1,0 +1,87 @@
+"""evaluate_run on bags written here with known tracking errors: the RMS,
+speed and spread it reports are computed independently below."""
+import math
+import os
+
+import pytest
+import rosbag
+import rospy
+from nav_msgs.msg import Path
+from geometry_msgs.msg import PoseStamped
+
+from prismbot.bag_steps import BagError
+from prismbot.evaluate_run import plot_runs, read_run, spread, table
+from prismbot.msg import Tracking
+
+
+def write_run(path, cte_of_t, heading, speed, seconds=10.0, rate=50.0):
+    with rosbag.Bag(path, "w") as bag:
+        ref = Path()
+        ref.header.frame_id = "world"
+        for k in range(20):
+            p = PoseStamped()
+            p.pose.position.x = 0.3 * math.cos(2 * math.pi * k / 20)
+            p.pose.position.y = 0.3 * math.sin(2 * math.pi * k / 20)
+            ref.poses.append(p)
+        bag.write("/prismbot/reference_path", ref, rospy.Time.from_sec(1.0))
+        n = int(seconds * rate)
+        for k in range(n + 1):
+            t = 1.0 + k / rate
+            m = Tracking()
+            m.header.stamp = rospy.Time.from_sec(t)
+            m.cross_track_error = cte_of_t(k / rate)
+            m.heading_error = heading
+            m.progress = speed * k / rate
+            bag.write("/prismbot/tracking", m, m.header.stamp)
+            p = PoseStamped()
+            p.header.stamp = m.header.stamp
+            p.pose.orientation.w = 1.0
+            bag.write("/prismbot/pose", p, m.header.stamp)
+
+
+def test_rms_speed_and_spread(tmp_path):
+    a, b = str(tmp_path / "a.bag"), str(tmp_path / "b.bag")
+    # A square wave of +-3 mm has RMS 3 mm; a constant 5 mm has RMS 5 mm.
+    write_run(a, lambda t: 0.003 if int(t * 10) % 2 else -0.003, 0.1, 0.02)
+    write_run(b, lambda t: 0.005, -0.2, 0.03)
+    ra, rb = read_run(a, "a"), read_run(b, "b")
+    assert ra.summary.rms_cross_track == pytest.approx(0.003, rel=1e-9)
+    assert rb.summary.rms_cross_track == pytest.approx(0.005, rel=1e-9)
+    assert ra.summary.rms_heading == pytest.approx(0.1)
+    assert rb.summary.rms_heading == pytest.approx(0.2)
+    assert ra.summary.mean_speed == pytest.approx(0.02)
+    assert len(ra.path_x) == 20 and len(ra.x) == ra.summary.count
+    mean, std = spread([3.0, 5.0])
+    assert (mean, std) == (4.0, pytest.approx(math.sqrt(2)))
+    text = table([ra, rb])
+    assert "4.00+-1.41" in text
+    written = plot_runs([ra, rb], str(tmp_path / "plots"))
+    assert all(os.path.getsize(p) > 1000 for p in written)
+    assert len(written) == 3
+
+
+def test_missing_tracking_is_named(tmp_path):
+    path = str(tmp_path / "poses_only.bag")
+    with rosbag.Bag(path, "w") as bag:
+        p = PoseStamped()
+        p.header.stamp = rospy.Time.from_sec(1)
+        bag.write("/prismbot/pose", p, p.header.stamp)
+    with pytest.raises(BagError, match="no 'tracking' topic"):
+        read_run(path)
+
+
+def test_corrupt_bag_is_reported(tmp_path):
+    good = str(tmp_path / "good.bag")
+    write_run(good, lambda t: 0.001, 0.0, 0.02)
+    cut = str(tmp_path / "cut.bag")
+    with open(good, "rb") as f:
+        data = f.read()
+    with open(cut, "wb") as f:
+        f.write(data[: len(data) // 2])
+    with pytest.raises(BagError, match="cut.bag"):
+        read_run(cut)
+    junk = str(tmp_path / "junk.bag")
+    with open(junk, "wb") as f:
+        f.write(b"not a bag at all")
+    with pytest.raises(BagError, match="not a bag"):
+        read_run(junk)
