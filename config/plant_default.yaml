@@ -54,6 +54,11 @@ latency:
 
 # A 250 mAh cell runs the robot about 20 minutes. As it drains, the motors get
 # less voltage: the PWM the table sees is scaled down linearly with charge used.
+# Per-side strength of the drive, each motor's PWM scaled before the table is
+# read (plant_damaged_leg.yaml weakens the right side).
+legs:
+  left_gain: 1.0
+  right_gain: 1.0
 battery:
   enabled: true
   capacity: 1200       # s of running at full duty on one charge

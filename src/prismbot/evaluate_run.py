@@ -78,7 +78,7 @@ def spread(values):
 
 
 def table(runs):
-    """Text table of the runs, and their mean and spread when there are several."""
+    """Text table of the runs; runs sharing a label also get their mean and spread."""
     lines = ["%-28s %10s %10s %12s %6s" % ("run", "RMS cte mm", "RMS hdg rad", "speed mm/s",
                                            "laps")]
     for r in runs:
@@ -86,13 +86,20 @@ def table(runs):
         lines.append("%-28s %10.2f %10.3f %12.2f %6d" % (r.label[:28], 1e3 * s.rms_cross_track,
                                                          s.rms_heading, 1e3 * s.mean_speed,
                                                          s.lap))
-    if len(runs) > 1:
-        cte = spread([1e3 * r.summary.rms_cross_track for r in runs])
-        hdg = spread([r.summary.rms_heading for r in runs])
-        spd = spread([1e3 * r.summary.mean_speed for r in runs])
+    labels = []
+    for r in runs:
+        if r.label not in labels:
+            labels.append(r.label)
+    for label in labels:
+        group = [r for r in runs if r.label == label]
+        if len(group) < 2:
+            continue
+        cte = spread([1e3 * r.summary.rms_cross_track for r in group])
+        hdg = spread([r.summary.rms_heading for r in group])
+        spd = spread([1e3 * r.summary.mean_speed for r in group])
         lines.append("%-28s %5.2f+-%-4.2f %5.3f+-%-4.3f %6.2f+-%-5.2f" %
-                     ("mean +- std (%d runs)" % len(runs), cte[0], cte[1], hdg[0], hdg[1],
-                      spd[0], spd[1]))
+                     (("%s: %d runs" % (label, len(group)))[:28], cte[0], cte[1], hdg[0],
+                      hdg[1], spd[0], spd[1]))
     return "\n".join(lines)
 
 
@@ -120,7 +127,7 @@ def plot_runs(runs, out_dir, title=None):
     fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)
     written.append(path)
-    for r in runs:
+    for i, r in enumerate(runs):
         fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 4.5), sharex=True)
         t0 = r.t[0]
         a1.plot([t - t0 for t in r.t], [1e3 * c for c in r.cross_track], lw=0.8)
@@ -131,7 +138,9 @@ def plot_runs(runs, out_dir, title=None):
         a2.plot([t - t0 for t in r.t], r.heading, lw=0.8, color="C1")
         a2.set_ylabel("heading error (rad)")
         a2.set_xlabel("time (s)")
-        path = os.path.join(out_dir, "%s_errors.png" % r.label)
+        same = [q for q in runs if q.label == r.label]
+        name = r.label if len(same) == 1 else "%s_%d" % (r.label, same.index(r) + 1)
+        path = os.path.join(out_dir, "%s_errors.png" % name)
         fig.savefig(path, dpi=120, bbox_inches="tight")
         plt.close(fig)
         written.append(path)

@@ -72,6 +72,11 @@ PlantConfig loadPlantConfig(const std::string& file) {
     c.latency.command = f.getDouble("command", c.latency.command, 0.0, 1.0);
     c.latency.mocap = f.getDouble("mocap", c.latency.mocap, 0.0, 1.0);
   }
+  if (root.has("legs")) {
+    const YamlField f = root["legs"];
+    c.legs.left_gain = f.getDouble("left_gain", c.legs.left_gain, 0.0, 2.0);
+    c.legs.right_gain = f.getDouble("right_gain", c.legs.right_gain, 0.0, 2.0);
+  }
   if (root.has("battery")) {
     const YamlField f = root["battery"];
     c.battery.enabled = f.getBool("enabled", c.battery.enabled);

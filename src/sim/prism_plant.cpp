@@ -127,7 +127,10 @@ double PrismPlant::batteryFactor() const {
   return 1.0 - (1.0 - config_.battery.end_pwm_factor) * std::min(battery_used_, 1.0);
 }
 
-Eigen::Vector2d PrismPlant::effectivePwm() const { return motor_pwm_ * batteryFactor(); }
+Eigen::Vector2d PrismPlant::effectivePwm() const {
+  return motor_pwm_.cwiseProduct(Eigen::Vector2d(config_.legs.left_gain, config_.legs.right_gain)) *
+         batteryFactor();
+}
 
 double PrismPlant::floorField(int first_wave, double x, double y) const {
   const int n = config_.floor.waves;

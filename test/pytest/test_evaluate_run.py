@@ -44,7 +44,7 @@ def test_rms_speed_and_spread(tmp_path):
     # A square wave of +-3 mm has RMS 3 mm; a constant 5 mm has RMS 5 mm.
     write_run(a, lambda t: 0.003 if int(t * 10) % 2 else -0.003, 0.1, 0.02)
     write_run(b, lambda t: 0.005, -0.2, 0.03)
-    ra, rb = read_run(a, "a"), read_run(b, "b")
+    ra, rb = read_run(a, "same"), read_run(b, "same")
     assert ra.summary.rms_cross_track == pytest.approx(0.003, rel=1e-9)
     assert rb.summary.rms_cross_track == pytest.approx(0.005, rel=1e-9)
     assert ra.summary.rms_heading == pytest.approx(0.1)
@@ -54,7 +54,8 @@ def test_rms_speed_and_spread(tmp_path):
     mean, std = spread([3.0, 5.0])
     assert (mean, std) == (4.0, pytest.approx(math.sqrt(2)))
     text = table([ra, rb])
-    assert "4.00+-1.41" in text
+    assert "same: 2 runs" in text and "4.00+-1.41" in text
+    assert "runs" not in table([read_run(a, "a"), read_run(b, "b")])
     written = plot_runs([ra, rb], str(tmp_path / "plots"))
     assert all(os.path.getsize(p) > 1000 for p in written)
     assert len(written) == 3

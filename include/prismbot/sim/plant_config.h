@@ -61,6 +61,13 @@ struct MocapConfig {
   double drop_probability = 0.0;        // chance a frame is lost
 };
 
+// Per-side strength of the drive (a replaced or damaged leg): each motor's
+// PWM is scaled before the table is read.
+struct LegsConfig {
+  double left_gain = 1.0;
+  double right_gain = 1.0;
+};
+
 struct FirmwareConfig {
   double min_pwm = 1000;       // below this the firmware sends 0
   double max_pwm = 60000;      // firmware cap
@@ -75,6 +82,7 @@ struct PlantConfig {
   SpinUpConfig spin_up;
   LatencyConfig latency;
   BatteryConfig battery;
+  LegsConfig legs;
   FloorConfig floor;
   LurchConfig lurch;
   MocapConfig mocap;
