@@ -70,7 +70,8 @@ add_library(prismbot_control_core
   src/control/grid_kernels.cpp
   src/control/grid_solver.cpp
   src/control/mdp_strategy.cpp
-  src/control/async_strategy.cpp)
+  src/control/async_strategy.cpp
+  src/control/online_steps.cpp)
 target_link_libraries(prismbot_control_core prismbot_common Threads::Threads)
 
 # The radio: protocol, dongle and link logic without libusb; libusb lives in
@@ -224,7 +225,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_motion_model.cpp
     test/gtest/test_mdp_solver.cpp
     test/gtest/test_grid_solver.cpp
-    test/gtest/test_async_strategy.cpp)
+    test/gtest/test_async_strategy.cpp
+    test/gtest/test_online_steps.cpp)
   target_link_libraries(test_control_core prismbot_control_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp)
   target_link_libraries(test_eval prismbot_eval_core)

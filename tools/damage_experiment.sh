@@ -28,6 +28,10 @@ echo "== the tuned differential drive, old gains: intact robot, damaged robot"
 echo "== the MDP on the intact robot's models, damaged robot"
 "$eval" "${args[@]}" --plant "$damaged" --controller mdp --model "$old/gaussian_table.yaml" >"$out/mdp_table_old.json"
 "$eval" "${args[@]}" --plant "$damaged" --controller mdp --model "$old/mlp.yaml" >"$out/mdp_net_old.json"
+echo "== the MDP on the intact robot's models, learning while it runs (config/mdp_step_learn.yaml)"
+learn=(--params "$repo/config/mdp_step_learn.yaml")
+"$eval" "${args[@]}" --plant "$damaged" --controller mdp --model "$old/gaussian_table.yaml" "${learn[@]}" >"$out/mdp_table_learn.json"
+"$eval" "${args[@]}" --plant "$damaged" --controller mdp --model "$old/mlp.yaml" "${learn[@]}" >"$out/mdp_net_learn.json"
 echo "== a fresh collection on the damaged robot, and the fit"
 "$ws/devel/lib/prismbot/prismbot_sim_collect" --out "$out/collect_damaged.bag" --plant "$damaged" --seed 2 --quiet
 python3 "$repo/scripts/fit_models" "$out/collect_damaged.bag" --out "$out/models" --no-plots | tail -n 3
@@ -40,5 +44,18 @@ python3 -m prismbot.damage_report --collection "$out/collect_damaged.bag" \
   --row "diff drive (old gains)" damaged "$out/dd_damaged.json" \
   --row "MDP, old Gaussian table" damaged "$out/mdp_table_old.json" \
   --row "MDP, old network" damaged "$out/mdp_net_old.json" \
+  --row "MDP, old Gaussian table, learning while it runs" damaged "$out/mdp_table_learn.json" \
+  --row "MDP, old network, learning while it runs" damaged "$out/mdp_net_learn.json" \
   --row "MDP, re-fitted Gaussian table" damaged "$out/mdp_table_new.json" \
   --row "MDP, re-fitted network" damaged "$out/mdp_net_new.json" | tee "$out/damage_report.md"
+echo
+echo "== the weakening battery (config/plant_weak_battery.yaml), 3 laps: learning while it runs"
+battery=(--seeds 10 --laps 3 --command-period 0.5 --plant "$repo/config/plant_weak_battery.yaml")
+{
+  echo
+  echo "Weakening battery (config/plant_weak_battery.yaml), 3 laps, 10 seeds:"
+  printf '%-44s' "diff drive (old gains)"; "$eval" "${battery[@]}" | grep " mean"
+  printf '%-44s' "MDP, Gaussian table"; "$eval" "${battery[@]}" --controller mdp --model "$old/gaussian_table.yaml" | grep " mean"
+  printf '%-44s' "MDP, Gaussian table, learning while it runs"; "$eval" "${battery[@]}" --controller mdp \
+    --model "$old/gaussian_table.yaml" "${learn[@]}" | grep " mean"
+} | tee -a "$out/damage_report.md"

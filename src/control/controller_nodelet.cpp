@@ -27,6 +27,9 @@ struct Prefixed {
   int getInt(const std::string& k, int fallback, int min, int max) const {
     return r.getInt(prefix + k, fallback, min, max);
   }
+  bool getBool(const std::string& k, bool fallback) const {
+    return r.getBool(prefix + k, fallback);
+  }
   std::string getString(const std::string& k, const std::string& fallback) const {
     return r.getString(prefix + k, fallback);
   }

@@ -39,6 +39,7 @@ void validate(const MdpParams& p) {
   check(p.step > 0 && p.step <= 10, "step", "must be in (0, 10] s");
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
   for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
+  if (p.learn.enabled) validate(p.learn);
 }
 
 MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionModel> model)
@@ -81,10 +82,31 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionMo
   problem_.discount = params_.discount;
   problem_.horizon = params_.horizon;
   solver_ = std::make_unique<GridSolver>(problem_);
+  if (params_.learn.enabled) online_ = std::make_unique<OnlineSteps>(steps_, params_.learn);
+}
+
+void MdpStrategy::learnFrom(double t, const Pose2D& pose) {
+  const double interval = t - last_decision_t_;
+  const double tol = params_.learn.timing_tolerance * params_.step;
+  if (last_action_ >= 0 && std::abs(interval - params_.step) <= tol) {
+    // The step the robot made under the last action, in its frame at the start.
+    const double c = std::cos(last_pose_.yaw), s = std::sin(last_pose_.yaw);
+    const double wx = pose.x - last_pose_.x, wy = pose.y - last_pose_.y;
+    online_->observe(last_action_, Eigen::Vector3d(c * wx + s * wy, -s * wx + c * wy,
+                                                   wrapAngle(pose.yaw - last_pose_.yaw)));
+  }
+  if (online_->accepted() - accepted_at_rebuild_ >=
+      static_cast<unsigned long>(params_.learn.rebuild_every)) {
+    steps_ = online_->all();
+    problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
+    solver_ = std::make_unique<GridSolver>(problem_);
+    accepted_at_rebuild_ = online_->accepted();
+  }
 }
 
 MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
                              const Path& path) {
+  if (online_) learnFrom(t, pose);
   const GridSpec& g = problem_.grid;
   if (params_.bias_tau > 0) {
     const double dt = std::isfinite(last_t_) ? std::clamp(t - last_t_, 0.0, params_.bias_tau) : 0.0;
@@ -158,6 +180,9 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
     const Eigen::Vector3d& d = steps_[static_cast<std::size_t>(a)].mean;
     plan_.push_back(afterStep(q, d.x(), d.y(), d.z()));
   }
+  last_decision_t_ = t;
+  last_pose_ = pose;
+  last_action_ = action;
   return params_.actions[static_cast<std::size_t>(action)];
 }
 

@@ -33,6 +33,7 @@ class YamlSource {
   int getInt(const std::string& k, int fallback, int min, int max) const {
     return f_.has(k) ? static_cast<int>(f_[k].asInt(min, max)) : fallback;
   }
+  bool getBool(const std::string& k, bool fallback) const { return f_.getBool(k, fallback); }
   std::string getString(const std::string& k, const std::string& fallback) const {
     return f_.has(k) ? f_[k].asString() : fallback;
   }

@@ -12,6 +12,7 @@
 
 #include "prismbot/control/grid_solver.h"
 #include "prismbot/control/motion_model.h"
+#include "prismbot/control/online_steps.h"
 #include "prismbot/control/strategy.h"
 
 namespace prismbot {
@@ -45,6 +46,7 @@ struct MdpParams {
   double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
   std::vector<double> levels = {0, 10000, 20000, 30000};  // every pair of these (a network)
+  OnlineLearningParams learn;  // learning while it runs (one command per step only)
 };
 
 void validate(const MdpParams& p);  // throws std::invalid_argument naming the parameter
@@ -55,7 +57,8 @@ class MdpStrategy : public Strategy {
   MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                   const Path& path) override;
   std::string name() const override { return "mdp"; }
-  void reset() override { bias_ = 0.0, last_t_ = NAN; }
+  void reset() override { bias_ = 0.0, last_t_ = NAN, last_decision_t_ = NAN; }
+  const OnlineSteps* online() const { return online_.get(); }
   // The mean path predicted under the policy from the last decision (world frame).
   std::vector<Pose2D> plan() const override { return plan_; }
 
@@ -69,6 +72,13 @@ class MdpStrategy : public Strategy {
   std::vector<Pose2D> plan_;
   double bias_ = 0.0;  // m, the integrated cross-track error: the aim's shift
   double last_t_ = NAN;
+  // Learning while it runs: the last decision's time, pose and action.
+  void learnFrom(double t, const Pose2D& pose);
+  std::unique_ptr<OnlineSteps> online_;
+  double last_decision_t_ = NAN;
+  Pose2D last_pose_;
+  int last_action_ = -1;
+  unsigned long accepted_at_rebuild_ = 0;
 };
 
 }  // namespace control

@@ -40,6 +40,14 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.grid.cell = s.getDouble("cell", p.grid.cell, 1e-4, 1.0);
   p.lookahead = s.getDouble("lookahead", p.lookahead, 0, 1);
   p.levels = s.getDoubles("levels", p.levels, 0, 65535);
+  OnlineLearningParams& l = p.learn;
+  l.enabled = s.getBool("learn_online", l.enabled);
+  l.memory = s.getDouble("learn_memory", l.memory, 1, 1e6);
+  l.prior_weight = s.getDouble("learn_prior_weight", l.prior_weight, 1e-6, 1e6);
+  l.gate = s.getDouble("learn_gate", l.gate, 1e-3, 1e3);
+  l.max_shift_xy = s.getDouble("learn_max_shift_xy", l.max_shift_xy, 0, 1);
+  l.max_shift_yaw = s.getDouble("learn_max_shift_yaw", l.max_shift_yaw, 0, 3.2);
+  l.rebuild_every = s.getInt("learn_rebuild_every", l.rebuild_every, 1, 100000);
 }
 
 }  // namespace control

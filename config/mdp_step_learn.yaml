@@ -1,0 +1,44 @@
+# config/mdp_step.yaml with learning while it runs switched on.
+# The MDP controller with one command per model step (the thesis' regime,
+# command_period = mdp/step), tuned by
+#   scripts/tune_mdp output/models/gaussian_table.yaml --path config/paths/tuning_peanut.csv \
+#       --command-period 0.5 --seeds 3 --w1 50,100,200,300 --w2 10000,20000,30000 \
+#       --cell 0.003,0.006 --n 41 --nh 36,72
+# on the tuning peanut (turns both ways), tuning seeds 101-103, never the
+# figure-8 or the evaluation seeds: margin +0.40 over the tuned diff drive
+# there (1.73 mm at 30.9 mm/s against 1.96 mm at 22.1 mm/s). The network's
+# levels (steps of 5000, 49 pairs) were chosen on the same path and seeds
+# (1.69 mm against 1.85 mm with the 16 pairs it was trained on). Every field
+# is described in config/mdp.yaml.
+mdp:
+  model_file: ""
+  step: 0.5
+  w1: 100
+  w2: 20000
+  bias_tau: 0
+  bias_limit: 0.003
+  w_progress: 0
+  w_terminal: 0
+  discount: 0.9
+  horizon: 10
+  solver: backward_induction
+  nx: 41
+  ny: 41
+  nh: 72
+  cell: 0.003
+  lookahead: 0.5
+  levels: [0, 5000, 10000, 15000, 20000, 25000, 30000]
+  # --- learning while it runs (one command per step only) -------------------
+  # Each step the robot makes refines the planner's Gaussian of the action it
+  # took: forgetting moments over learn_memory steps, blended with the model's
+  # own Gaussian at learn_prior_weight steps; a step farther than learn_gate
+  # sigma is rejected and the mean never moves more than learn_max_shift_xy (m)
+  # and learn_max_shift_yaw (rad) from the model's. The stencils are rebuilt
+  # every learn_rebuild_every accepted steps.
+  learn_online: true
+  learn_memory: 40
+  learn_prior_weight: 10
+  learn_gate: 4
+  learn_max_shift_xy: 0.01
+  learn_max_shift_yaw: 0.3
+  learn_rebuild_every: 8
