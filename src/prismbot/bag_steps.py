@@ -54,20 +54,26 @@ def _resolve_topic(available, wanted, bag):
     return None
 
 
+def open_bag(path):
+    """A bag opened for reading; BagError says why one cannot be."""
+    import rosbag
+
+    try:
+        return rosbag.Bag(path, "r")
+    except rosbag.ROSBagUnindexedException:
+        raise BagError("%s: the bag is not indexed (recording was cut off?); "
+                       "run 'rosbag reindex %s' first" % (path, path))
+    except (rosbag.ROSBagException, OSError, ValueError) as e:
+        raise BagError("%s: cannot read the bag (truncated or not a bag?): %s" % (path, e))
+
+
 def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="excitation"):
     """Reads commands, poses and (if recorded) excitation steps from bags."""
     import rosbag
 
     cmd_t, cmd_v, pose_t, pose_v, ex_t, ex_v, sources = [], [], [], [], [], [], []
     for path in paths:
-        try:
-            bag = rosbag.Bag(path, "r")
-        except rosbag.ROSBagUnindexedException:
-            raise BagError("%s: the bag is not indexed (recording was cut off?); "
-                           "run 'rosbag reindex %s' first" % (path, path))
-        except (rosbag.ROSBagException, OSError, ValueError) as e:
-            raise BagError("%s: cannot read the bag (truncated or not a bag?): %s" % (path, e))
-        with bag:
+        with open_bag(path) as bag:
             info = bag.get_type_and_topic_info().topics
             available = sorted(info)
             cmd = _resolve_topic(available, command_topic, path)

@@ -6,7 +6,7 @@ Several runs give mean and spread. Reads bags offline: no ROS master."""
 import math
 import os
 
-from prismbot.bag_steps import BagError, _resolve_topic, quaternion_to_yaw
+from prismbot.bag_steps import BagError, _resolve_topic, open_bag, quaternion_to_yaw
 from prismbot.tracking_monitor import TrackingSummary
 
 
@@ -28,14 +28,7 @@ def read_run(path, label=None, tracking_topic="tracking", pose_topic="pose",
     import rosbag
 
     run = Run(path, label or os.path.splitext(os.path.basename(path))[0])
-    try:
-        bag = rosbag.Bag(path, "r")
-    except rosbag.ROSBagUnindexedException:
-        raise BagError("%s: the bag is not indexed (recording was cut off?); "
-                       "run 'rosbag reindex %s' first" % (path, path))
-    except (rosbag.ROSBagException, OSError, ValueError) as e:
-        raise BagError("%s: cannot read the bag (truncated or not a bag?): %s" % (path, e))
-    with bag:
+    with open_bag(path) as bag:
         info = bag.get_type_and_topic_info().topics
         available = sorted(info)
         tracking = _resolve_topic(available, tracking_topic, path)

@@ -19,6 +19,7 @@ import unittest
 
 import rospy
 import rostest
+from prismbot_test_tools import built_tool
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 
@@ -28,12 +29,6 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__
 EMU = os.path.join(REPO, "test", "umockdev")
 
 
-def tool(name):
-    for root in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        path = os.path.join(root, "lib", "prismbot", name)
-        if os.path.exists(path):
-            return path
-    raise RuntimeError(name + " not built")
 
 
 def emulated(cmd):
@@ -61,7 +56,7 @@ class Topic:
 
 class Hardware(unittest.TestCase):
     def start(self, robot, launch_file, *args, port=15700):
-        server = subprocess.Popen([tool("natnet_test_server"), "--bodies", robot, "--radius",
+        server = subprocess.Popen([built_tool("natnet_test_server"), "--bodies", robot, "--radius",
                                    "0.1", "--command-port", str(port), "--data-port",
                                    str(port + 10)])
         log = tempfile.NamedTemporaryFile(prefix="hw_", suffix=".log", delete=False).name

@@ -15,6 +15,7 @@ import unittest
 
 import rospy
 import rostest
+from prismbot_test_tools import built_tool
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 
@@ -23,12 +24,6 @@ CAPTURE = os.path.join(REPO, "..", "shared", "testdata", "natnet-3.0-motive-2.1"
                        "traffic.pcapng")
 
 
-def tool(name):
-    for root in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        path = os.path.join(root, "lib", "prismbot", name)
-        if os.path.exists(path):
-            return path
-    raise RuntimeError(name + " not built")
 
 
 class Listener:
@@ -88,7 +83,7 @@ class MocapLoopback(unittest.TestCase):
         poses = Listener("/racequad/pose")
         diag = Diagnostics("/mocap_replay")
         poses.wait_connected()
-        server = subprocess.Popen([tool("natnet_test_server"), "--replay", CAPTURE, "--unicast",
+        server = subprocess.Popen([built_tool("natnet_test_server"), "--replay", CAPTURE, "--unicast",
                                    "--wait-for-models", "--command-port", "15200"])
         try:
             self.assertEqual(server.wait(120), 0)
@@ -118,7 +113,7 @@ class MocapLoopback(unittest.TestCase):
         robot2 = Listener("/robot2/pose")
         diag = Diagnostics("/mocap_multicast")
         robot1.wait_connected()
-        server = subprocess.Popen([tool("natnet_test_server"), "--version", "4.1", "--bodies",
+        server = subprocess.Popen([built_tool("natnet_test_server"), "--version", "4.1", "--bodies",
                                    "robot1,robot2", "--occlude-last", "--garbage",
                                    "--wait-for-models", "--command-port", "15300",
                                    "--data-port", "15310", "--frames", "240"])
@@ -146,7 +141,7 @@ class MocapLoopback(unittest.TestCase):
         poses = Listener("/vrpn/robot1/pose")
         diag = Diagnostics("/vrpn/mocap_vrpn")
         poses.wait_connected()
-        first = subprocess.Popen([tool("vrpn_test_server"), "--port", "15400", "--trackers",
+        first = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15400", "--trackers",
                                   "robot1,robot2", "--clock-offset", "1000", "--duration", "3"])
         try:
             poses.wait(lambda: len(poses.poses) >= 100, 30, "VRPN poses")
@@ -159,7 +154,7 @@ class MocapLoopback(unittest.TestCase):
                                    places=6)
             self.assertAlmostEqual(m.pose.position.z, 0.02, places=9)
         n = len(poses.poses)
-        second = subprocess.Popen([tool("vrpn_test_server"), "--port", "15400", "--trackers",
+        second = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15400", "--trackers",
                                    "robot1,robot2", "--clock-offset", "2000"])
         try:
             poses.wait(lambda: len(poses.poses) >= n + 50, 30, "poses after the server came back")
@@ -174,7 +169,7 @@ class MocapLoopback(unittest.TestCase):
     def test_vrpn_udp_callback(self):
         poses = Listener("/vrpn_callback/robot1/pose")
         poses.wait_connected()
-        server = subprocess.Popen([tool("vrpn_test_server"), "--port", "15500", "--trackers",
+        server = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15500", "--trackers",
                                    "robot1"])
         try:
             poses.wait(lambda: len(poses.poses) >= 50, 30, "poses by UDP call-back")

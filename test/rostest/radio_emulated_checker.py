@@ -20,6 +20,7 @@ import unittest
 
 import rospy
 import rostest
+from prismbot_test_tools import built_tool
 from diagnostic_msgs.msg import DiagnosticArray
 
 from prismbot.msg import MotorCommand, RadioLink
@@ -29,12 +30,9 @@ EMU = os.path.join(PKG, "test", "umockdev")
 DEVICE = "/dev/bus/usb/001/002"
 
 
+
 def radio_node():
-    for root in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        path = os.path.join(root, "lib", "prismbot", "radio_node")
-        if os.path.exists(path):
-            return path
-    raise RuntimeError("radio_node not built")
+    return built_tool("radio_node")
 
 
 class Radio:
