@@ -97,7 +97,8 @@ def table(runs):
 
 
 def plot_runs(runs, out_dir, title=None):
-    """<out>/trajectories.png (every run over its path) and <out>/<label>_errors.png."""
+    """<out>/trajectories.png (every run over its path), and per run
+    <label>_trajectory.png and <label>_errors.png."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -121,6 +122,22 @@ def plot_runs(runs, out_dir, title=None):
     plt.close(fig)
     written.append(path)
     for i, r in enumerate(runs):
+        same = [q for q in runs if q.label == r.label]
+        name = r.label if len(same) == 1 else "%s_%d" % (r.label, same.index(r) + 1)
+        # The run alone over its path (the thesis' figures 5.9 to 5.11).
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        if r.path_x:
+            ax.plot(r.path_x, r.path_y, "k--", lw=1, label="reference path")
+        ax.plot(r.x, r.y, lw=1, color="C%d" % (i % 10), label=r.label)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_title("%s: RMS cross-track %.2f mm" % (r.label, 1e3 * r.summary.rms_cross_track))
+        ax.legend(loc="best", fontsize=8)
+        path = os.path.join(out_dir, "%s_trajectory.png" % name)
+        fig.savefig(path, dpi=120, bbox_inches="tight")
+        plt.close(fig)
+        written.append(path)
         fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 4.5), sharex=True)
         t0 = r.t[0]
         a1.plot([t - t0 for t in r.t], [1e3 * c for c in r.cross_track], lw=0.8)
@@ -131,8 +148,6 @@ def plot_runs(runs, out_dir, title=None):
         a2.plot([t - t0 for t in r.t], r.heading, lw=0.8, color="C1")
         a2.set_ylabel("heading error (rad)")
         a2.set_xlabel("time (s)")
-        same = [q for q in runs if q.label == r.label]
-        name = r.label if len(same) == 1 else "%s_%d" % (r.label, same.index(r) + 1)
         path = os.path.join(out_dir, "%s_errors.png" % name)
         fig.savefig(path, dpi=120, bbox_inches="tight")
         plt.close(fig)

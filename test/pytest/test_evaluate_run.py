@@ -58,7 +58,7 @@ def test_rms_speed_and_spread(tmp_path):
     assert "runs" not in table([read_run(a, "a"), read_run(b, "b")])
     written = plot_runs([ra, rb], str(tmp_path / "plots"))
     assert all(os.path.getsize(p) > 1000 for p in written)
-    assert len(written) == 3
+    assert len(written) == 5  # all runs, then a trajectory and errors per run
 
 
 def test_missing_tracking_is_named(tmp_path):
