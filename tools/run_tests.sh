@@ -18,11 +18,14 @@ rm -rf "$results"
 mkdir -p "$results/prismbot"
 
 # rviz needs a display: give the tests a virtual one unless there is a real one.
+# A free display number: another X server (or a stale lock) may hold :87.
 if [[ -z ${DISPLAY:-} ]]; then
-  Xvfb :87 -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
+  display=87
+  while [[ -e /tmp/.X$display-lock || -e /tmp/.X11-unix/X$display ]]; do display=$((display + 1)); done
+  Xvfb ":$display" -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
   xvfb_pid=$!
   trap 'kill $xvfb_pid 2>/dev/null || true' EXIT
-  export DISPLAY=:87
+  export DISPLAY=":$display"
 fi
 export LIBGL_ALWAYS_SOFTWARE=1
 
