@@ -3,7 +3,6 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <visualization_msgs/Marker.h>
 
-#include <cstdio>
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/MotorCommand.h"

@@ -1,7 +1,5 @@
 #include "prismbot/radio/radio_nodelet.h"
 
-#include <cmath>
-#include <cstdio>
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/RadioLink.h"

@@ -84,8 +84,7 @@ ExchangeResult RobotLink::exchange(const SharedDongle::PacketMaker& make,
   return r;
 }
 
-ZeroReason RobotLink::choose(SteadyClock::time_point now, unsigned long generation,
-                             LinkTick& t) const {
+void RobotLink::choose(SteadyClock::time_point now, unsigned long generation, LinkTick& t) const {
   ZeroReason reason = ZeroReason::None;
   if (!have_command_) {
     reason = ZeroReason::NoCommand;
@@ -98,7 +97,6 @@ ZeroReason RobotLink::choose(SteadyClock::time_point now, unsigned long generati
   t.left = reason == ZeroReason::None ? left_ : 0;
   t.right = reason == ZeroReason::None ? right_ : 0;
   t.zero_reason = reason;
-  return reason;
 }
 
 LinkTick RobotLink::tick(SteadyClock::time_point now) {
@@ -108,7 +106,7 @@ LinkTick RobotLink::tick(SteadyClock::time_point now) {
   unsigned long chosen_on = 0;
   // Chosen once the dongle is open, so the first packet after a reconnect is
   // zeros; a later packet of the same tick on a newer connection is zeros too.
-  auto motors = [&](unsigned long g, int motor) {
+  auto pick = [&](unsigned long g) {
     if (chosen_on == 0) {
       chosen_on = g;
       choose(now, g, t);
@@ -116,32 +114,40 @@ LinkTick RobotLink::tick(SteadyClock::time_point now) {
       t.left = t.right = 0;
       t.zero_reason = ZeroReason::AfterReconnect;
     }
-    if (motor == 0) return motorPacket(t.left, t.right);
-    return stockMotorPower(motor, motor == 4 ? t.left : t.right);
+  };
+  auto stockMotor = [&](int motor) {
+    return [&, motor](unsigned long g) {
+      pick(g);
+      return stockMotorPower(motor, motor == 4 ? t.left : t.right);
+    };
   };
   if (config_.firmware == Firmware::Prism) {
     t.packets = 1;
-    t.last = exchange([&](unsigned long g) { return motors(g, 0); }, now);
+    t.last = exchange(
+        [&](unsigned long g) {
+          pick(g);
+          return motorPacket(t.left, t.right);
+        },
+        now);
   } else {
     // motorPowerSet.enable once per connection, then M4 (left) and M1 (right).
     bool enabling = false;
     t.last = exchange(
         [&](unsigned long g) {
           enabling = stock_enabled_generation_ != g;
-          if (!enabling) return motors(g, 4);
-          chosen_on = g;
-          choose(now, g, t);
+          if (!enabling) return stockMotor(4)(g);
+          pick(g);
           return stockMotorsEnable(true);
         },
         now);
     t.packets = 1;
     if (t.last.outcome == ExchangeResult::Outcome::Sent && enabling) {
       stock_enabled_generation_ = t.last.generation;
-      t.last = exchange([&](unsigned long g) { return motors(g, 4); }, now);
+      t.last = exchange(stockMotor(4), now);
       ++t.packets;
     }
     if (t.last.outcome == ExchangeResult::Outcome::Sent) {
-      t.last = exchange([&](unsigned long g) { return motors(g, 1); }, now);
+      t.last = exchange(stockMotor(1), now);
       ++t.packets;
     }
   }
@@ -161,14 +167,13 @@ bool RobotLink::stopMotors(SteadyClock::time_point now, int tries) {
   std::lock_guard<std::mutex> lock(mutex_);
   zero_reason_ = ZeroReason::Stopping;
   have_command_ = false;
-  const Bytes zero = config_.firmware == Firmware::Prism ? motorPacket(0, 0) : Bytes{};
   auto acked = [this, now](const Bytes& packet) {
     const ExchangeResult r = exchange([&packet](unsigned long) { return packet; }, now);
     return r.outcome == ExchangeResult::Outcome::Sent && r.reply.ack.acked;
   };
   for (int i = 0; i < tries; ++i) {
     if (config_.firmware == Firmware::Prism) {
-      if (acked(zero)) return true;
+      if (acked(motorPacket(0, 0))) return true;
     } else if (acked(stockMotorPower(4, 0)) && acked(stockMotorPower(1, 0)) &&
                acked(stockMotorsEnable(false))) {
       return true;

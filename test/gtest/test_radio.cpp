@@ -270,14 +270,11 @@ TEST_F(LinkFixture, UnplugRetriesWithBackoffAndResumesOnlyOnAFreshCommand) {
   LinkTick t = link->tick(at(10));  // the transfer fails: dongle closed
   EXPECT_EQ(t.last.outcome, ExchangeResult::Outcome::Failed);
   EXPECT_EQ(t.last.error_kind, UsbErrorKind::Disconnected);
-  // Reopen attempts: immediately, then after 0.1, 0.2, 0.4 s, ...
-  std::vector<int> attempts;
-  int failures_seen = 0;
+  // Unplugged: nothing goes out (the reopen times are SharedDongleBackoff's).
   for (int ms = 10; ms < 2000; ms += 10) {
     link->setCommand(20000, 30000, at(ms));  // the controller keeps commanding
     t = link->tick(at(ms));
     EXPECT_EQ(t.last.outcome, ExchangeResult::Outcome::NotConnected);
-    if (t.last.error != "" && failures_seen++ == 0) attempts.push_back(ms);
   }
   EXPECT_EQ(link->summary(at(2000)).level, LinkLevel::Error);
   EXPECT_NE(link->summary(at(2000)).message.find("no fake dongle"), std::string::npos);
@@ -302,20 +299,18 @@ TEST_F(LinkFixture, UnplugRetriesWithBackoffAndResumesOnlyOnAFreshCommand) {
 TEST(SharedDongleBackoff, DoublesToTheLimit) {
   FakeDongle d;
   d.plugged = false;
-  int calls = 0;
-  std::vector<double> attempt_s;
+  int attempts = 0;
   const auto t0 = SteadyClock::now();
   TransportOpener counting = [&](const DongleSelector& w) {
-    attempt_s.push_back(0);
-    ++calls;
+    ++attempts;
     return fakeOpener(d)(w);
   };
   SharedDongle dongle(DongleSelector{}, counting, Logger{});
   std::vector<int> at_ms;
   for (int ms = 0; ms <= 8000; ms += 5) {
-    const std::size_t before = attempt_s.size();
+    const int before = attempts;
     dongle.exchange(RadioSettings{}, motorPacket(0, 0), t0 + milliseconds(ms));
-    if (attempt_s.size() > before) at_ms.push_back(ms);
+    if (attempts > before) at_ms.push_back(ms);
   }
   // 0, +0.1, +0.2, +0.4, +0.8, +1.6, then every 2 s.
   const std::vector<int> expected = {0, 100, 300, 700, 1500, 3100, 5100, 7100};

@@ -81,7 +81,7 @@ class RobotLink {
   };
   ExchangeResult exchange(const SharedDongle::PacketMaker& make, SteadyClock::time_point now);
   // What to send on a dongle opened `generation` times.
-  ZeroReason choose(SteadyClock::time_point now, unsigned long generation, LinkTick& t) const;
+  void choose(SteadyClock::time_point now, unsigned long generation, LinkTick& t) const;
 
   const RobotLinkConfig config_;
   const std::shared_ptr<SharedDongle> dongle_;
