@@ -128,8 +128,10 @@ int receive(const std::vector<const Socket*>& sockets, int timeout_ms, Datagram&
   }
   for (std::size_t i = 0; i < fds.size(); ++i) {
     if (!(fds[i].revents & POLLIN)) continue;
-    out.data.resize(65536);
-    iovec io{out.data.data(), out.data.size()};
+    // One receive buffer per thread: growing out.data to 64 KiB for every
+    // datagram would zero it each time, on the path from arrival to pose.
+    thread_local std::vector<std::uint8_t> buffer(65536);
+    iovec io{buffer.data(), buffer.size()};
     char control[256];
     msghdr msg{};
     msg.msg_name = &out.from;
@@ -143,7 +145,7 @@ int receive(const std::vector<const Socket*>& sockets, int timeout_ms, Datagram&
       if (errno == EAGAIN || errno == EINTR) continue;
       fail("recvmsg");
     }
-    out.data.resize(static_cast<std::size_t>(n));
+    out.data.assign(buffer.begin(), buffer.begin() + n);
     out.arrival_s = 0;
     for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c)) {
       if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
