@@ -103,13 +103,8 @@ void ControllerNodelet::onInit() {
     Path path = params_.path_file.empty()
                     ? Path::figureEight(params_.figure8_a, params_.figure8_b, params_.path_spacing)
                     : Path::loadFile(params_.path_file, params_.path_spacing);
-    if (params_.path_offset[0] != 0 || params_.path_offset[1] != 0) {
-      std::vector<Eigen::Vector2d> moved = path.points();
-      for (Eigen::Vector2d& q : moved)
-        q += Eigen::Vector2d(params_.path_offset[0], params_.path_offset[1]);
-      path = Path(moved, path.closed(), params_.path_spacing);
-    }
-    path_ = std::make_unique<Path>(std::move(path));
+    const Eigen::Vector2d offset(params_.path_offset[0], params_.path_offset[1]);
+    path_ = std::make_unique<Path>(offset.isZero() ? std::move(path) : path.shifted(offset));
     std::unique_ptr<Strategy> strategy = makeStrategy(params_.strategy);
     if (params_.strategy.name == "mdp") {
       auto async = std::make_unique<AsyncStrategy>(

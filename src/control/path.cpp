@@ -65,6 +65,12 @@ Path::Path(const std::vector<Eigen::Vector2d>& points, bool closed, double spaci
   }
 }
 
+Path Path::shifted(const Eigen::Vector2d& by) const {
+  std::vector<Eigen::Vector2d> moved = points_;
+  for (Eigen::Vector2d& q : moved) q += by;
+  return Path(moved, closed_, spacing_);
+}
+
 Path Path::figureEight(double a, double b, double spacing) {
   if (!(a > 0.0) || !(b > 0.0)) throw std::invalid_argument("figure-8 size must be positive");
   const int n = 20000;  // dense enough that resampling error is far below a micrometre

@@ -137,3 +137,13 @@ TEST(Path, FastCostMapSearchAgreesWithTheExactProjection) {
     }
   }
 }
+
+TEST(Path, ShiftedMovesEveryPointAndKeepsTheShape) {
+  const Path p = Path::figureEight(0.3, 0.3);
+  const Path q = p.shifted(Eigen::Vector2d(-0.75, 0.2));
+  EXPECT_EQ(q.closed(), p.closed());
+  EXPECT_NEAR(q.length(), p.length(), 1e-6);
+  // The lemniscate's right lobe tip (0.3, 0), moved.
+  EXPECT_NEAR((q.pointAt(0.0) - Eigen::Vector2d(-0.45, 0.2)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(q.headingAt(0.1), p.headingAt(0.1), 1e-5);  // resampled once more
+}

@@ -29,6 +29,9 @@ class Path {
   // file, metres. Throws with the file and line or field on bad input.
   static Path loadFile(const std::string& file, double spacing = 0.005);
 
+  // The same path moved by `by` (m), e.g. to set robots side by side.
+  Path shifted(const Eigen::Vector2d& by) const;
+
   double length() const { return length_; }
   bool closed() const { return closed_; }
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
