@@ -118,7 +118,7 @@ void MocapNodelet::onInit() {
       r.pub = nh.advertise<geometry_msgs::PoseStamped>(e.robot + "/pose", 50);
       r.base_frame = ros_util::robotNameFromNamespace(nh.resolveName(e.robot)) + "/base_link";
       robots_[e.robot] = r;
-      params_.vrpn.trackers.push_back(e.name);
+      if (!e.name.empty()) params_.vrpn.trackers.push_back(e.name);  // VRPN has no ids
     }
     tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
     diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);

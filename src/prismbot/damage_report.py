@@ -3,20 +3,15 @@ on the intact and on the damaged robot, the MDP on the model of the intact
 robot, and the MDP after a fresh collection and fit on the damaged robot, with
 the robot time the fresh data took. Rows come from prismbot_eval --json files."""
 import argparse
-import json
 import sys
 
-
-def load(path):
-    with open(path) as f:
-        m = json.load(f)["runs"][0]["mean"]
-    return 1e3 * m["rms_cross_track_m"], m["rms_heading_rad"], 1e3 * m["mean_speed_mps"]
+from prismbot.bag_steps import BagError, open_bag
+from prismbot.thesis_table import ours_from_eval
 
 
 def robot_minutes(bag_path):
     """Minutes from the first to the last message of a collection bag."""
-    import rosbag
-    with rosbag.Bag(bag_path, "r") as bag:
+    with open_bag(bag_path) as bag:
         return (bag.get_end_time() - bag.get_start_time()) / 60.0
 
 
@@ -39,12 +34,10 @@ def main(argv=None):
     p.add_argument("--regime", default="one command per 0.5 s model step")
     args = p.parse_args(argv)
     try:
-        rows = [(label, robot, load(path)) for label, robot, path in args.row]
+        rows = [(label, robot, ours_from_eval(path)[:3]) for label, robot, path in args.row]
         minutes = robot_minutes(args.collection)
-    except (OSError, ValueError, KeyError) as e:
+    except (OSError, ValueError, KeyError, BagError) as e:
         sys.exit("damage_report: %s" % e)
-    except Exception as e:  # rosbag's own errors
-        sys.exit("damage_report: %s: %s" % (args.collection, e))
     print(render(rows, minutes, args.regime))
 
 

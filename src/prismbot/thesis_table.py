@@ -29,7 +29,7 @@ def read_thesis_table(readme):
 
 
 def ours_from_eval(path):
-    """(cross-track mm, heading rad, speed mm/s, seeds) of one prismbot_eval --json file."""
+    """(cross-track mm, heading rad, speed mm/s, seeds): the mean of one prismbot_eval --json file."""
     with open(path) as f:
         run = json.load(f)["runs"][0]
     m = run["mean"]
