@@ -13,13 +13,11 @@ import os
 import signal
 import subprocess
 import tempfile
-import threading
-import time
 import unittest
 
 import rospy
 import rostest
-from prismbot_test_tools import built_tool
+from prismbot_test_tools import TopicLog, built_tool, diagnostic_values
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 
@@ -34,24 +32,6 @@ EMU = os.path.join(REPO, "test", "umockdev")
 def emulated(cmd):
     return ["umockdev-run", "-d", os.path.join(EMU, "crazyradio.umockdev"),
             "-i", "/dev/bus/usb/001/002=" + os.path.join(EMU, "crazyradio.ioctl"), "--"] + cmd
-
-
-class Topic:
-    def __init__(self, name, kind):
-        self.cond = threading.Condition()
-        self.msgs = []
-        self.sub = rospy.Subscriber(name, kind, self._on, queue_size=1000)
-
-    def _on(self, m):
-        with self.cond:
-            self.msgs.append(m)
-            self.cond.notify_all()
-
-    def wait(self, predicate, timeout, what, log=None):
-        with self.cond:
-            if not self.cond.wait_for(predicate, timeout):
-                raise AssertionError("timed out waiting for %s\n%s" %
-                                     (what, open(log).read()[-4000:] if log else ""))
 
 
 class Hardware(unittest.TestCase):
@@ -69,9 +49,9 @@ class Hardware(unittest.TestCase):
 
     def test_collection_on_the_emulated_robot(self):
         robot = "hw_collect"
-        links = Topic("/%s/radio_link" % robot, RadioLink)
-        poses = Topic("/%s/pose" % robot, PoseStamped)
-        diags = Topic("/diagnostics", DiagnosticArray)
+        links = TopicLog("/%s/radio_link" % robot, RadioLink)
+        poses = TopicLog("/%s/pose" % robot, PoseStamped)
+        diags = TopicLog("/diagnostics", DiagnosticArray)
         server, launch, log = self.start(robot, "collect.launch", "sim:=false", "record:=false",
                                          "repeats:=2")
         try:
@@ -89,15 +69,15 @@ class Hardware(unittest.TestCase):
         self.assertTrue(all(m.sent and m.acked for m in links.msgs))
         radio = [st for d in diags.msgs for st in d.status if st.name == "/%s/radio: radio link" % robot]
         self.assertTrue(radio)
-        values = {kv.key: kv.value for kv in radio[-1].values}
+        values = diagnostic_values(radio[-1])
         self.assertEqual(values["usb errors"], "0")
         # The schedule ends in zeros (the collector's, then the radio's own timeout).
         self.assertEqual((links.msgs[-1].left, links.msgs[-1].right), (0, 0))
 
     def test_experiment_launch_runs_the_loop(self):
         robot = "hw_run"
-        links = Topic("/%s/radio_link" % robot, RadioLink)
-        tracking = Topic("/%s/tracking" % robot, Tracking)
+        links = TopicLog("/%s/radio_link" % robot, RadioLink)
+        tracking = TopicLog("/%s/tracking" % robot, Tracking)
         server, launch, log = self.start(robot, "experiment.launch", "rviz:=false",
                                          "record:=false", port=15800)
         try:

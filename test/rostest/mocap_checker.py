@@ -10,12 +10,11 @@ import math
 import os
 import subprocess
 import threading
-import time
 import unittest
 
 import rospy
 import rostest
-from prismbot_test_tools import built_tool
+from prismbot_test_tools import TopicLog, built_tool, diagnostic_values
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 
@@ -24,31 +23,6 @@ CAPTURE = os.path.join(REPO, "..", "shared", "testdata", "natnet-3.0-motive-2.1"
                        "traffic.pcapng")
 
 
-
-
-class Listener:
-    def __init__(self, topic):
-        self.cond = threading.Condition()
-        self.poses = []  # (receive wall time, msg)
-        self.sub = rospy.Subscriber(topic, PoseStamped, self._on, queue_size=1000,
-                                    tcp_nodelay=True)
-
-    def _on(self, msg):
-        with self.cond:
-            self.poses.append((time.time(), msg))
-            self.cond.notify_all()
-
-    def wait(self, predicate, timeout, what):
-        with self.cond:
-            if not self.cond.wait_for(predicate, timeout):
-                raise AssertionError("timed out waiting for " + what)
-
-    def wait_connected(self, timeout=30):
-        deadline = time.monotonic() + timeout
-        while self.sub.get_num_connections() == 0:
-            if time.monotonic() > deadline:
-                raise AssertionError("no publisher on " + self.sub.name)
-            time.sleep(0.01)
 
 
 class Diagnostics:
@@ -75,25 +49,25 @@ class Diagnostics:
         return self.values()
 
     def values(self):
-        return {kv.key: kv.value for kv in self.latest.values}
+        return diagnostic_values(self.latest)
 
 
 class MocapLoopback(unittest.TestCase):
     def test_replayed_motive_capture_gives_518_racequad_poses_z_up(self):
-        poses = Listener("/racequad/pose")
+        poses = TopicLog("/racequad/pose", PoseStamped)
         diag = Diagnostics("/mocap_replay")
         poses.wait_connected()
         server = subprocess.Popen([built_tool("natnet_test_server"), "--replay", CAPTURE, "--unicast",
                                    "--wait-for-models", "--command-port", "15200"])
         try:
             self.assertEqual(server.wait(120), 0)
-            poses.wait(lambda: len(poses.poses) >= 518, 30, "518 poses")
+            poses.wait(lambda: len(poses.entries) >= 518, 30, "518 poses")
             d = diag.wait_for(lambda v: int(v["frames"]) >= 518, 10, "518 frames in diagnostics")
         finally:
             server.kill()
-        self.assertEqual(len(poses.poses), 518)
+        self.assertEqual(len(poses.entries), 518)
         self.assertEqual(d["malformed (dropped)"], "0")
-        received, first = poses.poses[0]
+        received, first = poses.entries[0]
         self.assertEqual(first.header.frame_id, "world")
         # README: position (0.1744466, 1.4471314, -0.7343040) Y-up -> (x, -z, y);
         # quaternion (-0.05459423, 0.5099482, 0.04370357, -0.8573577) -> (qx, -qz, qy, qw).
@@ -105,12 +79,12 @@ class MocapLoopback(unittest.TestCase):
         # Stamped at mid-exposure: (transmit - mid-exposure) / clock = (1416497748722 -
         # 1416497730518) / 3312787 Hz = 5.495 ms before the frame left Motive.
         self.assertLessEqual(first.header.stamp.to_sec(), received - 0.005495 + 1e-4)
-        stamps = [m.header.stamp.to_sec() for _, m in poses.poses]
+        stamps = [m.header.stamp.to_sec() for _, m in poses.entries]
         self.assertTrue(all(b > a for a, b in zip(stamps, stamps[1:])))
 
     def test_natnet_41_multicast_occlusion_and_garbage(self):
-        robot1 = Listener("/robot1/pose")
-        robot2 = Listener("/robot2/pose")
+        robot1 = TopicLog("/robot1/pose", PoseStamped)
+        robot2 = TopicLog("/robot2/pose", PoseStamped)
         diag = Diagnostics("/mocap_multicast")
         robot1.wait_connected()
         server = subprocess.Popen([built_tool("natnet_test_server"), "--version", "4.1", "--bodies",
@@ -119,15 +93,15 @@ class MocapLoopback(unittest.TestCase):
                                    "--data-port", "15310", "--frames", "240"])
         try:
             self.assertEqual(server.wait(120), 0)
-            robot1.wait(lambda: len(robot1.poses) >= 240, 30, "240 robot1 poses")
+            robot1.wait(lambda: len(robot1.entries) >= 240, 30, "240 robot1 poses")
             d = diag.wait_for(lambda v: int(v["frames"]) >= 240, 10, "240 frames")
         finally:
             server.kill()
         self.assertEqual(d["NatNet version"], "4.1.0.0")
         self.assertEqual(d["malformed (dropped)"], "3")  # truncated, huge count, noise
         self.assertEqual(d["occluded bodies (not published)"], "240")
-        self.assertEqual(len(robot2.poses), 0)  # never tracked: nothing published
-        for _, m in robot1.poses:  # a 0.5 m circle on the floor, 0.02 m up (Z-up)
+        self.assertEqual(len(robot2.entries), 0)  # never tracked: nothing published
+        for _, m in robot1.entries:  # a 0.5 m circle on the floor, 0.02 m up (Z-up)
             p = m.pose.position
             self.assertAlmostEqual(math.hypot(p.x, p.y), 0.5, places=5)
             self.assertAlmostEqual(p.z, 0.02, places=6)
@@ -138,41 +112,41 @@ class MocapLoopback(unittest.TestCase):
         self.assertGreater(float(d["robot1 latency mean ms"]), 3.9)
 
     def test_vrpn_stamps_with_the_server_clock_and_reconnects(self):
-        poses = Listener("/vrpn/robot1/pose")
+        poses = TopicLog("/vrpn/robot1/pose", PoseStamped)
         diag = Diagnostics("/vrpn/mocap_vrpn")
         poses.wait_connected()
         first = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15400", "--trackers",
                                   "robot1,robot2", "--clock-offset", "1000", "--duration", "3"])
         try:
-            poses.wait(lambda: len(poses.poses) >= 100, 30, "VRPN poses")
+            poses.wait(lambda: len(poses.entries) >= 100, 30, "VRPN poses")
             self.assertEqual(first.wait(30), 0)
         finally:
             first.kill()
-        for received, m in poses.poses[:100]:
+        for received, m in poses.entries[:100]:
             self.assertAlmostEqual(m.header.stamp.to_sec() - received, 1000, delta=0.5)
             self.assertAlmostEqual(math.hypot(m.pose.position.x, m.pose.position.y), 0.5,
                                    places=6)
             self.assertAlmostEqual(m.pose.position.z, 0.02, places=9)
-        n = len(poses.poses)
+        n = len(poses.entries)
         second = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15400", "--trackers",
                                    "robot1,robot2", "--clock-offset", "2000"])
         try:
-            poses.wait(lambda: len(poses.poses) >= n + 50, 30, "poses after the server came back")
+            poses.wait(lambda: len(poses.entries) >= n + 50, 30, "poses after the server came back")
             d = diag.wait_for(lambda v: int(v["reconnects"]) >= 1, 10, "a counted reconnect")
         finally:
             second.terminate()
             second.wait(10)
-        received, m = poses.poses[-1]
+        received, m = poses.entries[-1]
         self.assertAlmostEqual(m.header.stamp.to_sec() - received, 2000, delta=0.5)
         self.assertEqual(d["connected"], "true")
 
     def test_vrpn_udp_callback(self):
-        poses = Listener("/vrpn_callback/robot1/pose")
+        poses = TopicLog("/vrpn_callback/robot1/pose", PoseStamped)
         poses.wait_connected()
         server = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15500", "--trackers",
                                    "robot1"])
         try:
-            poses.wait(lambda: len(poses.poses) >= 50, 30, "poses by UDP call-back")
+            poses.wait(lambda: len(poses.entries) >= 50, 30, "poses by UDP call-back")
         finally:
             server.terminate()
             server.wait(10)

@@ -1,5 +1,9 @@
 """Helpers the rostest checkers share."""
 import os
+import threading
+import time
+
+import rospy
 
 
 def built_tool(name):
@@ -9,3 +13,43 @@ def built_tool(name):
         if os.path.exists(path):
             return path
     raise RuntimeError(name + " not built")
+
+
+def diagnostic_values(status):
+    """A DiagnosticStatus's key/value lines as a dict."""
+    return {kv.key: kv.value for kv in status.values}
+
+
+class TopicLog:
+    """Every message on a topic with its (wall-clock) receive time, and waits
+    on conditions over them."""
+
+    def __init__(self, topic, kind):
+        self.cond = threading.Condition()
+        self.entries = []  # (receive time, msg)
+        self.sub = rospy.Subscriber(topic, kind, self._on, queue_size=1000, tcp_nodelay=True)
+
+    @property
+    def msgs(self):
+        return [m for _, m in self.entries]
+
+    def _on(self, msg):
+        with self.cond:
+            self.entries.append((time.time(), msg))
+            self.cond.notify_all()
+
+    def wait(self, predicate, timeout, what, log=None):
+        """Waits until predicate() holds; on timeout fails naming `what` (and
+        the tail of `log`, a file)."""
+        with self.cond:
+            if not self.cond.wait_for(predicate, timeout):
+                raise AssertionError("timed out waiting for %s\n%s" %
+                                     (what, open(log).read()[-4000:] if log else ""))
+
+    def wait_connected(self, timeout=30):
+        """Waits for a publisher (polling the connection count, which has no event)."""
+        deadline = time.monotonic() + timeout
+        while self.sub.get_num_connections() == 0:
+            if time.monotonic() > deadline:
+                raise AssertionError("no publisher on " + self.sub.name)
+            time.sleep(0.01)

@@ -20,7 +20,7 @@ import unittest
 
 import rospy
 import rostest
-from prismbot_test_tools import built_tool
+from prismbot_test_tools import built_tool, diagnostic_values
 from diagnostic_msgs.msg import DiagnosticArray
 
 from prismbot.msg import MotorCommand, RadioLink
@@ -105,10 +105,6 @@ class Recorder:
             s.unregister()
 
 
-def values(status):
-    return {kv.key: kv.value for kv in status.values}
-
-
 class RadioEmulated(unittest.TestCase):
     def test_init_motor_packets_timeout_and_sigint(self):
         rec = Recorder("/emu")
@@ -145,7 +141,7 @@ class RadioEmulated(unittest.TestCase):
             self.assertEqual(late[-1].zero_reason, "command timed out")
             # Diagnostics: steady 100 Hz, no USB errors, firmware from bcdDevice.
             rec.wait(lambda: len(rec.diags) >= 3, 10, "radio diagnostics")
-            d = values(rec.diags[-1])
+            d = diagnostic_values(rec.diags[-1])
             self.assertEqual(d["usb errors"], "0")
             self.assertEqual(d["reconnects"], "0")
             self.assertEqual(d["dongle firmware"], "99.55")
@@ -190,7 +186,7 @@ class RadioEmulated(unittest.TestCase):
             self.assertTrue(all(m.status == 0x21 for m in m2))
             rec1.wait(lambda: len(rec1.diags) >= 2 and len(rec2.diags) >= 2, 10,
                       "two diagnostics reports from each")
-            for d in (values(rec1.diags[-1]), values(rec2.diags[-1])):
+            for d in (diagnostic_values(rec1.diags[-1]), diagnostic_values(rec2.diags[-1])):
                 self.assertEqual(d["usb errors"], "0")
                 self.assertAlmostEqual(float(d["send rate Hz"]), 100, delta=10)
         finally:
@@ -243,7 +239,7 @@ class RadioEmulated(unittest.TestCase):
             bad = next(d for d in rec.diags if d.level == 2)
             self.assertIn("robot not answering", bad.message)
             self.assertTrue(all(m.sent and not m.acked for _, m in rec.links))
-            self.assertEqual(values(bad)["usb errors"], "0")
+            self.assertEqual(diagnostic_values(bad)["usb errors"], "0")
         finally:
             radio.stop(signal.SIGINT)
             radio.stop(signal.SIGKILL)
