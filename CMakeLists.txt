@@ -41,7 +41,7 @@ include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native PRISMBOT_HAS_MARCH_NATIVE)
 if(PRISMBOT_NATIVE_ARCH AND PRISMBOT_HAS_MARCH_NATIVE)
   set_source_files_properties(src/control/grid_kernels.cpp PROPERTIES COMPILE_OPTIONS
-    "-march=native;-O3;-DPRISMBOT_KERNEL_BLOCK=6")
+    "-march=native;-O3")
 endif()
 include_directories(include)
 include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})

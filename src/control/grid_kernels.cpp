@@ -19,7 +19,7 @@ constexpr std::size_t kLanes = 8;
 #else
 constexpr std::size_t kLanes = 4;
 #endif
-constexpr int kBlock = PRISMBOT_KERNEL_BLOCK;
+constexpr int kBlock = 6;
 typedef float Vec __attribute__((vector_size(kLanes * sizeof(float))));
 typedef std::int32_t IVec __attribute__((vector_size(kLanes * sizeof(float))));
 
