@@ -225,6 +225,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_motion_model.cpp
     test/gtest/test_mdp_solver.cpp
     test/gtest/test_grid_solver.cpp
+    test/gtest/test_mdp_strategy.cpp
     test/gtest/test_async_strategy.cpp
     test/gtest/test_online_steps.cpp)
   target_link_libraries(test_control_core prismbot_control_core)

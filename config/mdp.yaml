@@ -1,18 +1,20 @@
 # The MDP controller on a learned model (the thesis' section 4.3), for
 # `controller: mdp` with a new command at every pose. Stage cost
 # g = w1 * |cross-track error| + |heading error| + exp(w2 / (PWM_left + PWM_right));
-# discount and horizon as the thesis. Tuned by
-#   scripts/tune_mdp output/models/gaussian_table.yaml --path config/paths/tuning_peanut.csv \
-#       --seeds 2 --w1 300,500 --w2 20000,25000 --cell 0.003 --n 41 --nh 72 --bias-tau 2
-# (after a wider search without integral action) on the tuning peanut, tuning
-# seeds 101-102, never the figure-8 or the evaluation seeds: 0.99 mm at
-# 27.4 mm/s against the tuned diff drive's 0.92 mm at 22.6 mm/s there.
+# discount and horizon as the thesis. With a new command at every pose an
+# action lasts one pose, not a step, so the action is picked by `decision:
+# instant` (below). Tuned by hand-run candidates of `prismbot_eval --params`
+# on the tuning peanut (config/paths/tuning_peanut.csv), tuning seeds 101-104,
+# never the figure-8, the other paths or the evaluation seeds: 0.92 mm at
+# 27.4 mm/s against the tuned diff drive's 0.89 mm at 22.4 mm/s there (the
+# held decision's best was 0.99 mm at 27.4 mm/s against 0.92 at 22.6, seeds
+# 101-102).
 # config/mdp_step.yaml holds the parameters for one command per model step.
 mdp:
   model_file: ""  # prismbot-model/1 file from fit_models (a Gaussian table or a network); required
   step: 0.5  # s per planning step; the model's dt must equal it
   w1: 300  # 1/m: cross-track weight against the heading error (rad)
-  w2: 20000  # PWM: the speed term exp(w2 / (left + right)); larger favours faster pairs
+  w2: 30000  # PWM: the speed term exp(w2 / (left + right)); larger favours faster pairs
   bias_tau: 2  # s: integral action, the aim shifted by the integrated cross-track error over this (0: off, the thesis)
   bias_limit: 0.003  # m: bound on that shift
   w_progress: 0  # 1/m: reward for progress along the path over the horizon (0: the thesis' cost)
@@ -20,9 +22,15 @@ mdp:
   discount: 0.9  # per step
   horizon: 10  # steps solved by backward induction at every decision
   solver: backward_induction  # or policy_iteration (the thesis' infinite-horizon solve; slow, for command_period = step)
+  # held (the thesis): the policy's first action, as if held a whole step.
+  # instant: the action that lowers the stage-0 cost-to-go most in the instant
+  # it lasts (action cost + value gradient . mean step + 1/2 trace(spread x
+  # value curvature), by differences on the grid at the robot): for a new
+  # command at every pose.
+  decision: instant
   nx: 41  # planning grid cells along the planning frame's x
   ny: 41  # ... and y
-  nh: 72  # heading bins over a full turn
-  cell: 0.003  # m per grid cell
+  nh: 36  # heading bins over a full turn
+  cell: 0.0025  # m per grid cell
   lookahead: 0.5  # centre the grid this fraction of half the horizon's travel ahead of the robot
   levels: [0, 10000, 20000, 30000]  # PWM levels whose pairs a network plans over (a table: its measured pairs)

@@ -21,6 +21,7 @@ mdp:
   discount: 0.9
   horizon: 10
   solver: backward_induction
+  decision: held
   nx: 41
   ny: 41
   nh: 72

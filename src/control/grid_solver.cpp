@@ -95,16 +95,16 @@ void GridSolver::solve() {
   run(all);
 }
 
-void GridSolver::solveFrom(int start) {
+void GridSolver::solveFrom(int start, int margin) {
   const GridSpec& g = p_.grid;
   const int ih0 = start / (g.nx * g.ny), iy0 = (start / g.nx) % g.ny;
   std::vector<StageRange> ranges;
   for (int k = 0; k < p_.horizon; ++k) {
     StageRange r;
-    r.y_lo = std::max(0, iy0 - k * reach_xy_);
-    r.y_hi = std::min(g.ny - 1, iy0 + k * reach_xy_);
-    r.h_count = std::min(g.nh, k * (turn_hi_ - turn_lo_) + 1);
-    r.h_first = r.h_count == g.nh ? 0 : ((ih0 + k * turn_lo_) % g.nh + g.nh) % g.nh;
+    r.y_lo = std::max(0, iy0 - k * reach_xy_ - margin);
+    r.y_hi = std::min(g.ny - 1, iy0 + k * reach_xy_ + margin);
+    r.h_count = std::min(g.nh, k * (turn_hi_ - turn_lo_) + 1 + 2 * margin);
+    r.h_first = r.h_count == g.nh ? 0 : ((ih0 + k * turn_lo_ - margin) % g.nh + g.nh) % g.nh;
     ranges.push_back(r);
   }
   run(ranges);

@@ -36,6 +36,7 @@ void validate(const MdpParams& p) {
         "must be backward_induction or policy_iteration");
   check(p.solver != "policy_iteration" || p.discount < 1, "discount",
         "must be below 1 for policy_iteration");
+  check(p.decision == "held" || p.decision == "instant", "decision", "must be held or instant");
   check(p.step > 0 && p.step <= 10, "step", "must be in (0, 10] s");
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
   for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
@@ -104,6 +105,49 @@ void MdpStrategy::learnFrom(double t, const Pose2D& pose) {
   }
 }
 
+int MdpStrategy::instantAction(int x, int y, int h) const {
+  const GridSpec& g = problem_.grid;
+  const std::vector<float>& v = solver_->value();
+  // Offsets to the neighbours on each axis: one each side, or only the one
+  // inside where the window ends (headings wrap).
+  const int x0 = x > 0 ? -1 : 0, x1 = x < g.nx - 1 ? 1 : 0;
+  const int y0 = y > 0 ? -1 : 0, y1 = y < g.ny - 1 ? 1 : 0;
+  auto at = [&](int dx, int dy, int dh) {
+    const int ih = ((h + dh) % g.nh + g.nh) % g.nh;
+    return static_cast<double>(v[static_cast<std::size_t>(g.index(x + dx, y + dy, ih))]);
+  };
+  // Gradient and curvature in cells and heading bins.
+  const double c = at(0, 0, 0);
+  const double gx = (at(x1, 0, 0) - at(x0, 0, 0)) / std::max(1, x1 - x0);
+  const double gy = (at(0, y1, 0) - at(0, y0, 0)) / std::max(1, y1 - y0);
+  const double gh = 0.5 * (at(0, 0, 1) - at(0, 0, -1));
+  const double hxx = x1 - x0 == 2 ? at(1, 0, 0) - 2 * c + at(-1, 0, 0) : 0.0;
+  const double hyy = y1 - y0 == 2 ? at(0, 1, 0) - 2 * c + at(0, -1, 0) : 0.0;
+  const double hhh = at(0, 0, 1) - 2 * c + at(0, 0, -1);
+  const double hxy = (at(x1, y1, 0) - at(x1, y0, 0) - at(x0, y1, 0) + at(x0, y0, 0)) /
+                     (std::max(1, x1 - x0) * std::max(1, y1 - y0));
+  // The robot's heading in the planning frame: its bin's centre.
+  const double hc = std::cos(g.headingOf(h)), hs = std::sin(g.headingOf(h));
+  int best = 0;
+  double best_score = INFINITY;
+  for (std::size_t a = 0; a < steps_.size(); ++a) {
+    const Eigen::Vector3d& m = steps_[a].mean;
+    const Eigen::Vector3d& sd = steps_[a].stddev;
+    const double u = (hc * m.x() - hs * m.y()) / g.cell, w = (hs * m.x() + hc * m.y()) / g.cell;
+    const double turn = m.z() / g.headingBin();
+    // The step's spread in the planning frame (cells^2, bins^2).
+    const double sx2 = sd.x() * sd.x() / (g.cell * g.cell),
+                 sy2 = sd.y() * sd.y() / (g.cell * g.cell);
+    const double suu = hc * hc * sx2 + hs * hs * sy2, sww = hs * hs * sx2 + hc * hc * sy2;
+    const double suw = hc * hs * (sx2 - sy2);
+    const double sh2 = sd.z() * sd.z() / (g.headingBin() * g.headingBin());
+    const double score = problem_.action_cost[a] + gx * u + gy * w + gh * turn +
+                         0.5 * (hxx * suu + 2 * hxy * suw + hyy * sww + hhh * sh2);
+    if (score < best_score) best_score = score, best = static_cast<int>(a);
+  }
+  return best;
+}
+
 MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
                              const Path& path) {
   if (online_) learnFrom(t, pose);
@@ -157,12 +201,14 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
   const int start = g.index(robot_x, robot_y, robot_h);
   solver_->costsChanged();
   const bool stationary = params_.solver == "policy_iteration";
+  const bool instant = params_.decision == "instant";
   if (stationary) {
     solver_->solvePolicyIteration();
   } else {
-    solver_->solveFrom(start);
+    solver_->solveFrom(start, instant ? 1 : 0);
   }
-  const int action = solver_->firstAction(start);
+  const int action =
+      instant ? instantAction(robot_x, robot_y, robot_h) : solver_->firstAction(start);
 
   // The predicted mean path, for rviz: the stage policies along the mean steps.
   auto stateOf = [&](const Pose2D& q) {

@@ -199,6 +199,28 @@ TEST(GridSolver, ReachableSetSolveEqualsTheFullSolveWhereTheRobotCanBe) {
   }
 }
 
+TEST(GridSolver, AMarginAlsoSolvesTheStartsNeighbours) {
+  std::mt19937 rng(23);
+  GridProblem p = randomProblem(rng);
+  p.grid.nx = 25, p.grid.ny = 23, p.grid.nh = 16, p.grid.cell = 0.003;
+  p.stencils = buildSeparableStencils(p.grid, someActions());
+  p.state_cost.clear();
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int s = 0; s < p.grid.states(); ++s) p.state_cost.push_back(unit(rng));
+  GridSolver full(p), from(p);
+  full.solve();
+  from.solveFrom(p.grid.index(12, 11, 5), 1);
+  for (int dh = -1; dh <= 1; ++dh) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int s = p.grid.index(12 + dx, 11 + dy, (5 + dh + 16) % 16);
+        EXPECT_NEAR(from.value()[s], full.value()[s], 1e-6 * full.value()[s])
+            << "neighbour " << dx << " " << dy << " " << dh;
+      }
+    }
+  }
+}
+
 TEST(GridSolver, PolicyIterationEqualsTheGenericPolicyIteration) {
   std::mt19937 rng(17);
   for (int trial = 0; trial < 3; ++trial) {

@@ -34,9 +34,11 @@ class GridSolver {
   // Every state at every stage (the benchmark's full solve).
   void solve();
   // Only the states `start` can reach at each stage (a box of rows and a range
-  // of headings that grows by the kernels' reach per step): the same values and
-  // actions there, fewer backups. Other states hold stale numbers.
-  void solveFrom(int start);
+  // of headings that grows by the kernels' reach per step), widened by
+  // `margin` rows and headings (at stage 0: the start's neighbours, for a
+  // value gradient): the same values and actions there, fewer backups. Other
+  // states hold stale numbers.
+  void solveFrom(int start, int margin = 0);
   // Policy iteration, the thesis' solver, on the infinite-horizon discounted
   // problem (discount < 1; horizon and terminal cost unused): from the last
   // policy iteration's policy (greedy on zero at first), evaluate the policy by

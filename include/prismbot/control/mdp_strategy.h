@@ -42,6 +42,14 @@ struct MdpParams {
   // reach (fast: every pose); policy_iteration: the thesis' infinite-horizon
   // solve of every state (slow: for one command per step).
   std::string solver = "backward_induction";
+  // How the action is picked from the solved values. held (the thesis): the
+  // first step of the policy, the action as if it were held a whole step.
+  // instant: for a new command at every pose, where an action lasts one pose
+  // before the next decision: the action whose instantaneous effect lowers the
+  // cost-to-go most, action cost + gradient . mean step + 1/2 trace(spread x
+  // curvature) of the stage-0 values at the robot (the short-step limit of the
+  // same backup, taken from the grid by differences).
+  std::string decision = "held";
   GridSpec grid;                  // nx, ny, nh, cell; placed at each solve
   double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
@@ -74,6 +82,8 @@ class MdpStrategy : public Strategy {
   double last_t_ = NAN;
   // Learning while it runs: the last decision's time, pose and action.
   void learnFrom(double t, const Pose2D& pose);
+  // decision instant: the action at grid cell (x, y) and heading bin h.
+  int instantAction(int x, int y, int h) const;
   std::unique_ptr<OnlineSteps> online_;
   double last_decision_t_ = NAN;
   Pose2D last_pose_;

@@ -26,6 +26,7 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.model_file = s.getString("model_file", p.model_file);
   p.step = s.getDouble("step", p.step, 1e-3, 10);
   p.solver = s.getString("solver", p.solver);
+  p.decision = s.getString("decision", p.decision);
   p.w1 = s.getDouble("w1", p.w1, 0, 1e9);
   p.w2 = s.getDouble("w2", p.w2, 0, 1e9);
   p.bias_tau = s.getDouble("bias_tau", p.bias_tau, 0, 1e4);
