@@ -37,7 +37,7 @@ GridSolver::GridSolver(const GridProblem& p) : p_(p) {
   px_ = g.nx + 2 * m_;
   py_ = g.ny + 2 * m_;
   ph_ = g.nh + 2 * mh_;
-  const long plane_size = static_cast<long>(px_) * py_;
+  plane_stride_ = wholeLines<float>(static_cast<std::size_t>(px_) * py_ + kernels::slack());
   for (const auto& s : p.stencils.plane) {
     Kernel k;
     for (const PlaneEntry& e : s) {
@@ -50,19 +50,18 @@ GridSolver::GridSolver(const GridProblem& p) : p_(p) {
   for (const auto& s : p.stencils.heading) {
     Kernel k;
     for (const HeadingEntry& e : s) {
-      k.offset.push_back(e.dh * plane_size);
+      k.offset.push_back(e.dh * static_cast<long>(plane_stride_));
       k.weight.push_back(static_cast<float>(e.p));
     }
     turn_.push_back(k);
   }
   states_ = static_cast<std::size_t>(g.states());
-  const std::size_t plane = static_cast<std::size_t>(px_) * py_;
-  padded_.assign(plane * static_cast<std::size_t>(ph_) + kernels::slack(), 0.0f);
+  padded_.assign(plane_stride_ * static_cast<std::size_t>(ph_) + kernels::slack(), 0.0f);
   value_.assign(states_, 0.0f);
   next_ = value_;
-  mixed_.assign(plane + kernels::slack(), 0.0f);
-  best_.assign(plane + kernels::slack(), 0.0f);
-  arg_.assign(plane + kernels::slack(), 0);
+  mixed_.assign(kFront + plane_stride_, 0.0f);
+  best_.assign(plane_stride_, 0.0f);
+  arg_.assign(plane_stride_, 0);
   policy_.assign(states_ * static_cast<std::size_t>(p.horizon), 0);
   costsChanged();
 }
@@ -81,7 +80,8 @@ void GridSolver::pad(const std::vector<float>& v) {
     for (int y = 0; y < py_; ++y) {
       const int iy = std::clamp(y - m_, 0, g.ny - 1);  // edges clamp
       const float* src = &v[static_cast<std::size_t>(g.index(0, iy, ih))];
-      float* dst = &padded_[(static_cast<std::size_t>(h) * py_ + y) * px_];
+      float* dst =
+          &padded_[static_cast<std::size_t>(h) * plane_stride_ + static_cast<std::size_t>(y) * px_];
       std::fill(dst, dst + m_, src[0]);
       std::copy(src, src + g.nx, dst + m_);
       std::fill(dst + m_ + g.nx, dst + px_, src[g.nx - 1]);
@@ -112,8 +112,7 @@ void GridSolver::solveFrom(int start, int margin) {
 
 void GridSolver::sweep(const std::vector<float>& v, bool greedy, std::vector<float>& out) {
   const GridSpec& g = p_.grid;
-  const std::size_t arg_stride = static_cast<std::size_t>(px_) * py_ + kernels::slack();
-  backupStage(v, {0, g.ny - 1, 0, g.nh}, greedy, pi_policy_.data(), arg_stride, policy_.data(),
+  backupStage(v, {0, g.ny - 1, 0, g.nh}, greedy, pi_policy_.data(), plane_stride_, policy_.data(),
               out);
 }
 
@@ -121,10 +120,9 @@ int GridSolver::solvePolicyIteration(double tolerance, int max_rounds, int max_s
   if (!(p_.discount < 1.0)) {
     throw std::invalid_argument("planner: policy iteration needs a discount below 1");
   }
-  const std::size_t plane = static_cast<std::size_t>(px_) * py_ + kernels::slack();
   backups_ = 0;
   if (pi_policy_.empty()) {
-    pi_policy_.assign(plane * static_cast<std::size_t>(p_.grid.nh), 0);
+    pi_policy_.assign(plane_stride_ * static_cast<std::size_t>(p_.grid.nh), 0);
     std::fill(value_.begin(), value_.end(), 0.0f);
     sweep(value_, true, next_);  // greedy on zero
     value_.swap(next_);
@@ -164,12 +162,14 @@ void GridSolver::backupStage(const std::vector<float>& v, const StageRange& r, b
                              std::int32_t* args, std::size_t arg_stride, std::uint8_t* policy,
                              std::vector<float>& out) {
   const GridSpec& g = p_.grid;
-  const std::size_t plane = static_cast<std::size_t>(px_) * py_;
   const float discount = static_cast<float>(p_.discount);
   pad(v);
+  // Spans start on a whole cache line: every mixing load and store, and every
+  // load and store of the best values, lies on whole lines.
+  auto line = [](std::size_t j) { return j / 16 * 16; };
   // The rows of the range as one flat span of the padded plane; the pad
   // columns inside it are computed too and thrown away.
-  const std::size_t j0 = static_cast<std::size_t>(r.y_lo + m_) * px_ + m_;
+  const std::size_t j0 = line(static_cast<std::size_t>(r.y_lo + m_) * px_ + m_);
   const std::size_t j1 = static_cast<std::size_t>(r.y_hi + m_) * px_ + m_ + g.nx;
   for (int n = 0; n < r.h_count; ++n) {
     const int ih = (r.h_first + n) % g.nh;
@@ -183,19 +183,20 @@ void GridSolver::backupStage(const std::vector<float>& v, const StageRange& r, b
       // heading), on the rows the plane kernel will read.
       const Kernel& turn = turn_[static_cast<std::size_t>(a)];
       const Kernel& kernel = plane_[static_cast<std::size_t>(ih * p_.actions + a)];
-      const std::size_t m0 = static_cast<std::size_t>(r.y_lo + m_ + kernel.row_lo) * px_;
+      const std::size_t m0 = line(static_cast<std::size_t>(r.y_lo + m_ + kernel.row_lo) * px_);
       const std::size_t m1 = static_cast<std::size_t>(r.y_hi + m_ + kernel.row_hi + 1) * px_;
-      kernels::weightedSum(mixed_.data() + m0,
-                           &padded_[static_cast<std::size_t>(ih + mh_) * plane + m0],
+      float* mixed = mixed_.data() + kFront;
+      kernels::weightedSum(mixed + m0,
+                           &padded_[static_cast<std::size_t>(ih + mh_) * plane_stride_ + m0],
                            turn.offset.data(), turn.weight.data(), turn.entries(), m1 - m0);
       // Then over the plane kernel of this heading and action: keeping the
       // best action, or where the held policy takes this one.
       const float cost = action_cost_[static_cast<std::size_t>(a)];
       if (greedy) {
-        kernels::backup(best + j0, arg + j0, mixed_.data() + j0, kernel.offset.data(),
-                        kernel.weight.data(), kernel.entries(), cost, discount, a, j1 - j0);
+        kernels::backup(best + j0, arg + j0, mixed + j0, kernel.offset.data(), kernel.weight.data(),
+                        kernel.entries(), cost, discount, a, j1 - j0);
       } else {
-        kernels::policyBackup(best + j0, arg + j0, mixed_.data() + j0, kernel.offset.data(),
+        kernels::policyBackup(best + j0, arg + j0, mixed + j0, kernel.offset.data(),
                               kernel.weight.data(), kernel.entries(), cost, discount, a, j1 - j0);
       }
     }

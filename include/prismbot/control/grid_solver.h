@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "prismbot/control/aligned_buffer.h"
 #include "prismbot/control/mdp_grid.h"
 
 namespace prismbot {
@@ -89,10 +90,17 @@ class GridSolver {
   std::vector<Kernel> plane_;  // per (ih, a)
   std::vector<Kernel> turn_;   // per a
   std::vector<float> state_cost_, action_cost_, terminal_;
-  std::vector<float> padded_, value_, next_, mixed_, best_;
-  std::vector<std::int32_t> arg_;
-  std::vector<std::uint8_t> policy_;     // horizon x states
-  std::vector<std::int32_t> pi_policy_;  // policy iteration's, nh padded planes
+  std::vector<float> value_, next_;
+  // The padded volume, planes plane_stride_ apart (whole cache lines, so a
+  // turn's offset keeps a load's alignment), and the scratch planes; each
+  // scratch plane has kFront floats before its cell 0, since the kernels
+  // start a span on a whole line, up to a line before the first cell.
+  static constexpr std::size_t kFront = 16;
+  std::size_t plane_stride_ = 0;
+  AlignedBuffer<float> padded_, mixed_, best_;
+  AlignedBuffer<std::int32_t> arg_;
+  std::vector<std::uint8_t> policy_;       // horizon x states
+  AlignedBuffer<std::int32_t> pi_policy_;  // policy iteration's, nh planes plane_stride_ apart
 };
 
 }  // namespace control

@@ -1,0 +1,45 @@
+// A std::vector whose storage starts on a cache line (64 bytes), so the
+// planner's kernels can lay their vectors on whole lines: a vector load that
+// straddles two lines costs about half again as much on the CPUs measured.
+#pragma once
+
+#include <cstddef>
+#include <new>
+#include <vector>
+
+namespace prismbot {
+namespace control {
+
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::size_t kAlign = 64;
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kAlign)));
+  }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(kAlign)); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const CacheLineAllocator<U>&) const {
+    return false;
+  }
+};
+
+template <class T>
+using AlignedBuffer = std::vector<T, CacheLineAllocator<T>>;
+
+// n rounded up to whole cache lines of T.
+template <class T>
+constexpr std::size_t wholeLines(std::size_t n) {
+  constexpr std::size_t per_line = CacheLineAllocator<T>::kAlign / sizeof(T);
+  return (n + per_line - 1) / per_line * per_line;
+}
+
+}  // namespace control
+}  // namespace prismbot
