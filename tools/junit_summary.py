@@ -1,12 +1,24 @@
 #!/usr/bin/env python3
 """Counts the test cases in a folder of JUnit XML files (gtest, rostest, pytest)
 and prints one line 'prismbot: N passed, N failed, N skipped'. Exits 1 when any
-case failed or errored, or when no case ran at all."""
+case failed or errored, or when no case ran at all. A rostest case whose test
+node ran no test (a required node died and took the launch down before the
+checker reported) counts as failed: rostest itself passes it."""
 import argparse
 import glob
 import os
+import re
 import sys
 import xml.etree.ElementTree as ET
+
+# rostest's log line for a test node that left an empty result file.
+EMPTY_RESULT = re.compile(r"test \[([^\]]+)\] results summary: \d+ errors, \d+ failures, 0 tests")
+
+
+def tests_that_ran_nothing(root):
+    """Names of the rostest cases (test<name>) in a rostest result whose node ran no test."""
+    out = root.find("system-out")
+    return {"test" + m.group(1) for m in EMPTY_RESULT.finditer(out.text or "")} if out is not None else set()
 
 
 def count(folder):
@@ -19,12 +31,17 @@ def count(folder):
             failures.append("%s: unreadable result file (%s)" % (path, e))
             failed += 1
             continue
+        empty = tests_that_ran_nothing(root)
         for case in root.iter("testcase"):
             kinds = {child.tag for child in case}
             name = "%s.%s" % (case.get("classname", "?"), case.get("name", "?"))
             if kinds & {"failure", "error"}:
                 failed += 1
                 failures.append("%s: %s" % (os.path.basename(path), name))
+            elif case.get("name") in empty:
+                failed += 1
+                failures.append("%s: %s ran no test (did a required node die?)" % (
+                    os.path.basename(path), name))
             elif "skipped" in kinds:
                 skipped += 1
             else:
