@@ -124,6 +124,17 @@ GridProblem randomProblem(std::mt19937& rng) {
   return p;
 }
 
+// A grid big enough that the robot's reach from its middle leaves states out.
+GridProblem largerRandomProblem(std::mt19937& rng) {
+  GridProblem p = randomProblem(rng);
+  p.grid.nx = 25, p.grid.ny = 23, p.grid.nh = 16, p.grid.cell = 0.003;
+  p.stencils = buildSeparableStencils(p.grid, someActions());
+  p.state_cost.clear();
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int s = 0; s < p.grid.states(); ++s) p.state_cost.push_back(unit(rng));
+  return p;
+}
+
 // The expected cost of taking `a` in `s` first and acting optimally after, in double precision.
 double firstActionCost(const SparseMdp& m, const Eigen::VectorXd& after, double discount, int s,
                        int a) {
@@ -176,12 +187,7 @@ TEST(GridSolver, EqualsTheGenericSolverOnTheSameMdp) {
 TEST(GridSolver, ReachableSetSolveEqualsTheFullSolveWhereTheRobotCanBe) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 5; ++trial) {
-    GridProblem p = randomProblem(rng);
-    p.grid.nx = 25, p.grid.ny = 23, p.grid.nh = 16, p.grid.cell = 0.003;
-    p.stencils = buildSeparableStencils(p.grid, someActions());
-    p.state_cost.clear();
-    std::uniform_real_distribution<double> unit(0, 1);
-    for (int s = 0; s < p.grid.states(); ++s) p.state_cost.push_back(unit(rng));
+    const GridProblem p = largerRandomProblem(rng);
     GridSolver full(p), from(p);
     full.solve();
     const int start = p.grid.index(12, 3 + trial, 2 * trial);
@@ -201,12 +207,7 @@ TEST(GridSolver, ReachableSetSolveEqualsTheFullSolveWhereTheRobotCanBe) {
 
 TEST(GridSolver, AMarginAlsoSolvesTheStartsNeighbours) {
   std::mt19937 rng(23);
-  GridProblem p = randomProblem(rng);
-  p.grid.nx = 25, p.grid.ny = 23, p.grid.nh = 16, p.grid.cell = 0.003;
-  p.stencils = buildSeparableStencils(p.grid, someActions());
-  p.state_cost.clear();
-  std::uniform_real_distribution<double> unit(0, 1);
-  for (int s = 0; s < p.grid.states(); ++s) p.state_cost.push_back(unit(rng));
+  const GridProblem p = largerRandomProblem(rng);
   GridSolver full(p), from(p);
   full.solve();
   from.solveFrom(p.grid.index(12, 11, 5), 1);
