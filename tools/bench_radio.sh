@@ -4,9 +4,7 @@
 #   bash tools/bench_radio.sh [--seconds 20] [--rate 100]
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-export PATH=/usr/bin:$PATH
-set +u
-# shellcheck disable=SC1091
-source "${PRISMBOT_WS:-$repo/.ws}/devel/setup.bash"
-set -u
+# shellcheck source=tools/workspace_env.sh
+source "$repo/tools/workspace_env.sh"
+source_workspace
 exec /usr/bin/python3 -m prismbot.bench_radio "$@"

@@ -7,12 +7,9 @@
 #   bash tools/damage_experiment.sh [OLD_MODEL_DIR]   (default: output/models of the main job)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-ws=${PRISMBOT_WS:-$repo/.ws}
-export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
-set +u
-# shellcheck disable=SC1091
-source "$ws/devel/setup.bash"
-set -u
+# shellcheck source=tools/workspace_env.sh
+source "$repo/tools/workspace_env.sh"
+source_workspace
 old=${1:-$repo/output/models}
 out=${OUT:-$repo/output/damage}
 damaged=$repo/config/plant_damaged_leg.yaml

@@ -16,14 +16,11 @@
 #   RVIZ=true bash tools/run_main_job.sh   to watch the live lap in rviz.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-ws=${PRISMBOT_WS:-$repo/.ws}
-export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+# shellcheck source=tools/workspace_env.sh
+source "$repo/tools/workspace_env.sh"
 
 bash "$repo/tools/build.sh" >/dev/null
-# shellcheck disable=SC1091
-set +u  # catkin\'s setup scripts read unset variables
-source "$ws/devel/setup.bash"
-set -u
+source_workspace
 
 out=${OUT:-$repo/output}
 mkdir -p "$out"

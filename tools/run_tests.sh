@@ -4,28 +4,20 @@
 # alone exits 0 on failures; catkin_test_results is the verdict).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-ws=${PRISMBOT_WS:-$repo/.ws}
-export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+# shellcheck source=tools/workspace_env.sh
+source "$repo/tools/workspace_env.sh"
 
 bash "$repo/tools/build.sh"
 cd "$ws"
-# shellcheck disable=SC1091
-set +u  # catkin\'s setup scripts read unset variables
-source devel/setup.bash
-set -u
+source_workspace
 results=$ws/build/test_results
 rm -rf "$results"
 mkdir -p "$results/prismbot"
 
 # rviz needs a display: give the tests a virtual one unless there is a real one.
-# A free display number: another X server (or a stale lock) may hold :87.
 if [[ -z ${DISPLAY:-} ]]; then
-  display=87
-  while [[ -e /tmp/.X$display-lock || -e /tmp/.X11-unix/X$display ]]; do display=$((display + 1)); done
-  Xvfb ":$display" -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
-  xvfb_pid=$!
+  start_virtual_display
   trap 'kill $xvfb_pid 2>/dev/null || true' EXIT
-  export DISPLAY=":$display"
 fi
 export LIBGL_ALWAYS_SOFTWARE=1
 

@@ -8,19 +8,14 @@ out=${1:?usage: rviz_screenshot.sh OUT.png [SECONDS] [launch args...]}
 seconds=${2:-20}
 shift $(( $# >= 2 ? 2 : 1 ))
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-ws=${PRISMBOT_WS:-$repo/.ws}
-export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
-set +u
-# shellcheck disable=SC1091
-source "$ws/devel/setup.bash"
-set -u
-display=:88
-Xvfb $display -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-export DISPLAY=$display LIBGL_ALWAYS_SOFTWARE=1
+# shellcheck source=tools/workspace_env.sh
+source "$repo/tools/workspace_env.sh"
+source_workspace
+start_virtual_display
+export LIBGL_ALWAYS_SOFTWARE=1
 roslaunch prismbot "${LAUNCH:-sim.launch}" rviz:=true "$@" >/tmp/prismbot_rviz_screenshot.log 2>&1 &
 launch=$!
-trap 'kill -INT $launch 2>/dev/null; wait $launch 2>/dev/null; kill $xvfb 2>/dev/null' EXIT
+trap 'kill -INT $launch 2>/dev/null; wait $launch 2>/dev/null; kill $xvfb_pid 2>/dev/null' EXIT
 sleep "$seconds"  # a demo tool: let the robot draw some trail
 import -window root "$out"
 echo "wrote $out"

@@ -1,0 +1,22 @@
+# Sourced by the tools after they set `repo`: Debian's ROS first on PATH (the
+# pyenv python3 has no rospy), `ws` the catkin workspace (PRISMBOT_WS, default
+# .ws in the repository), and its devel/setup.bash sourced.
+ws=${PRISMBOT_WS:-$repo/.ws}
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+
+source_workspace() {
+  set +u  # catkin's setup scripts read unset variables
+  # shellcheck disable=SC1091
+  source "$ws/devel/setup.bash"
+  set -u
+}
+
+# A virtual display for rviz, on the first free display number (another X
+# server, or a stale lock, may hold one); killed when the script exits.
+start_virtual_display() {
+  local display=87
+  while [[ -e /tmp/.X$display-lock || -e /tmp/.X11-unix/X$display ]]; do display=$((display + 1)); done
+  Xvfb ":$display" -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
+  xvfb_pid=$!
+  export DISPLAY=":$display"
+}
