@@ -166,10 +166,9 @@ void GridSolver::backupStage(const std::vector<float>& v, const StageRange& r, b
   pad(v);
   // Spans start on a whole cache line: every mixing load and store, and every
   // load and store of the best values, lies on whole lines.
-  auto line = [](std::size_t j) { return j / 16 * 16; };
   // The rows of the range as one flat span of the padded plane; the pad
   // columns inside it are computed too and thrown away.
-  const std::size_t j0 = line(static_cast<std::size_t>(r.y_lo + m_) * px_ + m_);
+  const std::size_t j0 = lineStart<float>(static_cast<std::size_t>(r.y_lo + m_) * px_ + m_);
   const std::size_t j1 = static_cast<std::size_t>(r.y_hi + m_) * px_ + m_ + g.nx;
   for (int n = 0; n < r.h_count; ++n) {
     const int ih = (r.h_first + n) % g.nh;
@@ -183,7 +182,8 @@ void GridSolver::backupStage(const std::vector<float>& v, const StageRange& r, b
       // heading), on the rows the plane kernel will read.
       const Kernel& turn = turn_[static_cast<std::size_t>(a)];
       const Kernel& kernel = plane_[static_cast<std::size_t>(ih * p_.actions + a)];
-      const std::size_t m0 = line(static_cast<std::size_t>(r.y_lo + m_ + kernel.row_lo) * px_);
+      const std::size_t m0 =
+          lineStart<float>(static_cast<std::size_t>(r.y_lo + m_ + kernel.row_lo) * px_);
       const std::size_t m1 = static_cast<std::size_t>(r.y_hi + m_ + kernel.row_hi + 1) * px_;
       float* mixed = mixed_.data() + kFront;
       kernels::weightedSum(mixed + m0,

@@ -34,11 +34,20 @@ struct CacheLineAllocator {
 template <class T>
 using AlignedBuffer = std::vector<T, CacheLineAllocator<T>>;
 
+// Elements of T on one cache line.
+template <class T>
+constexpr std::size_t perLine() {
+  return CacheLineAllocator<T>::kAlign / sizeof(T);
+}
 // n rounded up to whole cache lines of T.
 template <class T>
 constexpr std::size_t wholeLines(std::size_t n) {
-  constexpr std::size_t per_line = CacheLineAllocator<T>::kAlign / sizeof(T);
-  return (n + per_line - 1) / per_line * per_line;
+  return (n + perLine<T>() - 1) / perLine<T>() * perLine<T>();
+}
+// Index j rounded down to the start of its cache line (in an aligned buffer).
+template <class T>
+constexpr std::size_t lineStart(std::size_t j) {
+  return j / perLine<T>() * perLine<T>();
 }
 
 }  // namespace control

@@ -92,10 +92,11 @@ class GridSolver {
   std::vector<float> state_cost_, action_cost_, terminal_;
   std::vector<float> value_, next_;
   // The padded volume, planes plane_stride_ apart (whole cache lines, so a
-  // turn's offset keeps a load's alignment), and the scratch planes; each
-  // scratch plane has kFront floats before its cell 0, since the kernels
-  // start a span on a whole line, up to a line before the first cell.
-  static constexpr std::size_t kFront = 16;
+  // turn's offset keeps a load's alignment), and the scratch planes. Spans
+  // start on a whole line, up to a line before their first cell, so the plane
+  // kernels' reads of the mixed plane reach up to a line before its cell 0:
+  // it has kFront floats there.
+  static constexpr std::size_t kFront = perLine<float>();
   std::size_t plane_stride_ = 0;
   AlignedBuffer<float> padded_, mixed_, best_;
   AlignedBuffer<std::int32_t> arg_;
