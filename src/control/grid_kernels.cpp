@@ -2,6 +2,10 @@
 
 #include <cstring>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace prismbot {
 namespace control {
 namespace kernels {
@@ -22,6 +26,9 @@ constexpr std::size_t kLanes = 4;
 constexpr int kBlock = 6;
 typedef float Vec __attribute__((vector_size(kLanes * sizeof(float))));
 typedef std::int32_t IVec __attribute__((vector_size(kLanes * sizeof(float))));
+// One action index (< 256) per lane: a quarter of the cache the best
+// values take.
+typedef std::uint8_t Actions __attribute__((vector_size(kLanes)));
 
 inline Vec load(const float* p) {
   Vec v;
@@ -29,16 +36,17 @@ inline Vec load(const float* p) {
   return v;
 }
 inline void store(float* p, Vec v) { std::memcpy(p, &v, sizeof v); }
-inline IVec loadInt(const std::int32_t* p) {
-  IVec v;
+inline Actions loadActions(const std::uint8_t* p) {
+  Actions v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void storeInt(std::int32_t* p, IVec v) { std::memcpy(p, &v, sizeof v); }
+inline void storeActions(std::uint8_t* p, Actions v) { std::memcpy(p, &v, sizeof v); }
 
 template <int kVectors>
-inline void blockSum(Vec* acc, const float* in, const long* off, const float* w, int entries) {
-  for (int v = 0; v < kVectors; ++v) acc[v] = Vec{} + 0.0f;
+inline void blockSum(Vec* acc, float init, const float* in, const long* off, const float* w,
+                     int entries) {
+  for (int v = 0; v < kVectors; ++v) acc[v] = Vec{} + init;
   for (int e = 0; e < entries; ++e) {
     const float* src = in + off[e];
     const float we = w[e];
@@ -46,16 +54,26 @@ inline void blockSum(Vec* acc, const float* in, const long* off, const float* w,
   }
 }
 
+// Where q < best: best = q and arg = action.
+inline void keepBetter(float* best, std::uint8_t* arg, Vec q, std::uint8_t action) {
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+  // A compare into a mask register and two masked stores: no blends, no
+  // narrowing of the mask to bytes.
+  const __mmask16 better = _mm512_cmp_ps_mask(q, _mm512_loadu_ps(best), _CMP_LT_OQ);
+  _mm512_mask_storeu_ps(best, better, q);
+  _mm_mask_storeu_epi8(arg, better, _mm_set1_epi8(static_cast<char>(action)));
+#else
+  const Vec b = load(best);
+  const IVec better = q < b;  // all ones where q is better
+  store(best, better ? q : b);
+  const Actions better8 = __builtin_convertvector(better, Actions);
+  storeActions(arg, better8 ? (Actions{} + action) : loadActions(arg));
+#endif
+}
+
 template <int kVectors>
-inline void keepBetterBlock(float* best, std::int32_t* arg, const Vec* acc, float cost,
-                            float discount, std::int32_t action) {
-  for (int v = 0; v < kVectors; ++v) {
-    const Vec q = cost + discount * acc[v];
-    const Vec b = load(best + v * kLanes);
-    const IVec better = q < b;  // all ones where q is better
-    store(best + v * kLanes, better ? q : b);
-    storeInt(arg + v * kLanes, better ? (IVec{} + action) : loadInt(arg + v * kLanes));
-  }
+inline void keepBetterBlock(float* best, std::uint8_t* arg, const Vec* q, std::uint8_t action) {
+  for (int v = 0; v < kVectors; ++v) keepBetter(best + v * kLanes, arg + v * kLanes, q[v], action);
 }
 
 }  // namespace
@@ -67,49 +85,45 @@ void weightedSum(float* out, const float* in, const long* off, const float* w, i
   std::size_t j = 0;
   for (; j + kBlock * kLanes <= n; j += kBlock * kLanes) {
     Vec acc[kBlock];
-    blockSum<kBlock>(acc, in + j, off, w, entries);
+    blockSum<kBlock>(acc, 0.0f, in + j, off, w, entries);
     for (int v = 0; v < kBlock; ++v) store(out + j + v * kLanes, acc[v]);
   }
   for (; j < n; j += kLanes) {  // the last part vector runs into the slack
     Vec acc[1];
-    blockSum<1>(acc, in + j, off, w, entries);
+    blockSum<1>(acc, 0.0f, in + j, off, w, entries);
     store(out + j, acc[0]);
   }
 }
 
-void backup(float* best, std::int32_t* arg, const float* in, const long* off, const float* w,
-            int entries, float cost, float discount, std::int32_t action, std::size_t n) {
+void backup(float* best, std::uint8_t* arg, const float* in, const long* off, const float* w,
+            int entries, float cost, std::uint8_t action, std::size_t n) {
   std::size_t j = 0;
   for (; j + kBlock * kLanes <= n; j += kBlock * kLanes) {
-    Vec acc[kBlock];
-    blockSum<kBlock>(acc, in + j, off, w, entries);
-    keepBetterBlock<kBlock>(best + j, arg + j, acc, cost, discount, action);
+    Vec q[kBlock];
+    blockSum<kBlock>(q, cost, in + j, off, w, entries);
+    keepBetterBlock<kBlock>(best + j, arg + j, q, action);
   }
   for (; j < n; j += kLanes) {
-    Vec acc[1];
-    blockSum<1>(acc, in + j, off, w, entries);
-    keepBetterBlock<1>(best + j, arg + j, acc, cost, discount, action);
+    Vec q[1];
+    blockSum<1>(q, cost, in + j, off, w, entries);
+    keepBetterBlock<1>(best + j, arg + j, q, action);
   }
 }
 
-void policyBackup(float* out, const std::int32_t* policy, const float* in, const long* off,
-                  const float* w, int entries, float cost, float discount, std::int32_t action,
-                  std::size_t n) {
+void policyBackup(float* out, const std::uint8_t* policy, const float* in, const long* off,
+                  const float* w, int entries, float cost, std::uint8_t action, std::size_t n) {
   for (std::size_t j = 0; j < n; j += kLanes) {  // the last part vector runs into the slack
     Vec acc[1];
-    blockSum<1>(acc, in + j, off, w, entries);
-    const Vec q = cost + discount * acc[0];
-    const IVec mine = loadInt(policy + j) == (IVec{} + action);
+    blockSum<1>(acc, cost, in + j, off, w, entries);
+    const Vec q = acc[0];
+    const IVec mine = __builtin_convertvector(loadActions(policy + j), IVec) == (IVec{} + action);
     store(out + j, mine ? q : load(out + j));
   }
 }
 
-void finish(float* __restrict value, std::uint8_t* __restrict policy, const float* __restrict cost,
-            const float* __restrict best, const std::int32_t* __restrict arg, std::size_t n) {
-  for (std::size_t j = 0; j < n; ++j) {
-    value[j] = cost[j] + best[j];
-    policy[j] = static_cast<std::uint8_t>(arg[j]);
-  }
+void finish(float* __restrict value, const float* __restrict cost, const float* __restrict best,
+            std::size_t n) {
+  for (std::size_t j = 0; j < n; ++j) value[j] = cost[j] + best[j];
 }
 
 }  // namespace kernels

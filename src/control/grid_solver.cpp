@@ -25,66 +25,113 @@ GridSolver::GridSolver(const GridProblem& p) : p_(p) {
   for (const auto& s : p.stencils.plane) {
     for (const PlaneEntry& e : s) m_ = std::max({m_, std::abs(e.dx), std::abs(e.dy)});
   }
+  int mh = 0;
   turn_lo_ = std::numeric_limits<int>::max(), turn_hi_ = std::numeric_limits<int>::min();
   for (const auto& s : p.stencils.heading) {
     for (const HeadingEntry& e : s) {
-      mh_ = std::max(mh_, std::abs(e.dh));
+      mh = std::max(mh, std::abs(e.dh));
       turn_lo_ = std::min(turn_lo_, e.dh), turn_hi_ = std::max(turn_hi_, e.dh);
     }
   }
-  if (mh_ >= g.nh) throw std::invalid_argument("planner: a step turns more than a full turn");
+  if (mh >= g.nh) throw std::invalid_argument("planner: a step turns more than a full turn");
   reach_xy_ = m_;
   px_ = g.nx + 2 * m_;
   py_ = g.ny + 2 * m_;
-  ph_ = g.nh + 2 * mh_;
   plane_stride_ = wholeLines<float>(static_cast<std::size_t>(px_) * py_ + kernels::slack());
+  volume_ = plane_stride_ * static_cast<std::size_t>(g.nh);
   for (const auto& s : p.stencils.plane) {
     Kernel k;
     for (const PlaneEntry& e : s) {
       k.offset.push_back(static_cast<long>(e.dy) * px_ + e.dx);
-      k.weight.push_back(static_cast<float>(e.p));
+      k.weight.push_back(static_cast<float>(p.discount * e.p));  // discounted here, once
       k.row_lo = std::min(k.row_lo, e.dy), k.row_hi = std::max(k.row_hi, e.dy);
     }
     plane_.push_back(k);
   }
+  std::size_t most_turns = 0;
   for (const auto& s : p.stencils.heading) {
     Kernel k;
     for (const HeadingEntry& e : s) {
-      k.offset.push_back(e.dh * static_cast<long>(plane_stride_));
+      k.turn.push_back(e.dh);
       k.weight.push_back(static_cast<float>(e.p));
     }
+    most_turns = std::max(most_turns, s.size());
     turn_.push_back(k);
   }
+  turn_offset_.assign(most_turns, 0);
+  // Actions that turn alike read the same planes: one after the other, those
+  // planes are still in the L1 cache.
+  for (int a = 0; a < p.actions; ++a) order_.push_back(a);
+  std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) {
+    return turn_[static_cast<std::size_t>(a)].turn < turn_[static_cast<std::size_t>(b)].turn;
+  });
   states_ = static_cast<std::size_t>(g.states());
-  padded_.assign(plane_stride_ * static_cast<std::size_t>(ph_) + kernels::slack(), 0.0f);
   value_.assign(states_, 0.0f);
-  next_ = value_;
+  for (auto& v : values_) v.assign(volume_ + kernels::slack(), 0.0f);
   mixed_.assign(kFront + plane_stride_, 0.0f);
   best_.assign(plane_stride_, 0.0f);
-  arg_.assign(plane_stride_, 0);
-  policy_.assign(states_ * static_cast<std::size_t>(p.horizon), 0);
+  policy_.assign(volume_ * static_cast<std::size_t>(p.horizon) + kernels::slack(), 0);
   costsChanged();
 }
 
 void GridSolver::costsChanged() {
-  state_cost_.assign(p_.state_cost.begin(), p_.state_cost.end());
   action_cost_.assign(p_.action_cost.begin(), p_.action_cost.end());
-  terminal_.assign(p_.terminal.begin(), p_.terminal.end());
-  if (terminal_.empty()) terminal_.assign(states_, 0.0f);
+  toPadded(p_.state_cost, state_cost_);
+  toPadded(p_.terminal.empty() ? std::vector<double>(states_, 0.0) : p_.terminal, terminal_);
 }
 
-void GridSolver::pad(const std::vector<float>& v) {
+std::size_t GridSolver::paddedIndex(int state) const {
   const GridSpec& g = p_.grid;
-  for (int h = 0; h < ph_; ++h) {
-    const int ih = ((h - mh_) % g.nh + g.nh) % g.nh;  // heading wraps
-    for (int y = 0; y < py_; ++y) {
-      const int iy = std::clamp(y - m_, 0, g.ny - 1);  // edges clamp
-      const float* src = &v[static_cast<std::size_t>(g.index(0, iy, ih))];
-      float* dst =
-          &padded_[static_cast<std::size_t>(h) * plane_stride_ + static_cast<std::size_t>(y) * px_];
-      std::fill(dst, dst + m_, src[0]);
-      std::copy(src, src + g.nx, dst + m_);
-      std::fill(dst + m_ + g.nx, dst + px_, src[g.nx - 1]);
+  const int ih = state / (g.nx * g.ny), iy = (state / g.nx) % g.ny, ix = state % g.nx;
+  return static_cast<std::size_t>(ih) * plane_stride_ + static_cast<std::size_t>(iy + m_) * px_ +
+         static_cast<std::size_t>(ix + m_);
+}
+
+static void toPaddedValues(const std::vector<double>& in, const GridSpec& g, int m, int px, int py,
+                           std::size_t stride, float* out) {
+  for (int ih = 0; ih < g.nh; ++ih) {
+    for (int y = 0; y < py; ++y) {
+      const int iy = std::clamp(y - m, 0, g.ny - 1);  // edges clamp
+      const double* src = &in[static_cast<std::size_t>(g.index(0, iy, ih))];
+      float* dst = out + static_cast<std::size_t>(ih) * stride + static_cast<std::size_t>(y) * px;
+      std::fill(dst, dst + m, static_cast<float>(src[0]));
+      std::transform(src, src + g.nx, dst + m, [](double x) { return static_cast<float>(x); });
+      std::fill(dst + m + g.nx, dst + px, static_cast<float>(src[g.nx - 1]));
+    }
+  }
+}
+
+void GridSolver::toPadded(const std::vector<double>& in, AlignedBuffer<float>& out) const {
+  out.assign(volume_ + kernels::slack(), 0.0f);
+  toPaddedValues(in, p_.grid, m_, px_, py_, plane_stride_, out.data());
+}
+
+void GridSolver::fillPad(float* v, const StageRange& r) const {
+  const GridSpec& g = p_.grid;
+  for (int n = 0; n < r.h_count; ++n) {
+    float* plane = v + static_cast<std::size_t>((r.h_first + n) % g.nh) * plane_stride_;
+    auto row = [&](int y) { return plane + static_cast<std::size_t>(y) * px_; };
+    for (int iy = r.y_lo; iy <= r.y_hi; ++iy) {
+      float* cells = row(iy + m_);
+      std::fill(cells, cells + m_, cells[m_]);
+      std::fill(cells + m_ + g.nx, cells + px_, cells[m_ + g.nx - 1]);
+    }
+    if (r.y_lo == 0) {
+      for (int y = 0; y < m_; ++y) std::copy(row(m_), row(m_ + 1), row(y));
+    }
+    if (r.y_hi == g.ny - 1) {
+      for (int y = m_ + g.ny; y < py_; ++y) std::copy(row(m_ + g.ny - 1), row(m_ + g.ny), row(y));
+    }
+  }
+}
+
+void GridSolver::extractValue(const float* v, const StageRange& r) {
+  const GridSpec& g = p_.grid;
+  for (int n = 0; n < r.h_count; ++n) {
+    const int ih = (r.h_first + n) % g.nh;
+    for (int iy = r.y_lo; iy <= r.y_hi; ++iy) {
+      const float* cells = v + paddedIndex(g.index(0, iy, ih));
+      std::copy(cells, cells + g.nx, &value_[static_cast<std::size_t>(g.index(0, iy, ih))]);
     }
   }
 }
@@ -110,103 +157,122 @@ void GridSolver::solveFrom(int start, int margin) {
   run(ranges);
 }
 
-void GridSolver::sweep(const std::vector<float>& v, bool greedy, std::vector<float>& out) {
+void GridSolver::sweep(const float* v, bool greedy, float* out) {
   const GridSpec& g = p_.grid;
-  backupStage(v, {0, g.ny - 1, 0, g.nh}, greedy, pi_policy_.data(), plane_stride_, policy_.data(),
-              out);
+  const StageRange all{0, g.ny - 1, 0, g.nh};
+  backupStage(v, all, greedy, policy_.data(), out);
+  fillPad(out, all);
 }
 
 int GridSolver::solvePolicyIteration(double tolerance, int max_rounds, int max_sweeps) {
   if (!(p_.discount < 1.0)) {
     throw std::invalid_argument("planner: policy iteration needs a discount below 1");
   }
+  const GridSpec& g = p_.grid;
   backups_ = 0;
-  if (pi_policy_.empty()) {
-    pi_policy_.assign(plane_stride_ * static_cast<std::size_t>(p_.grid.nh), 0);
-    std::fill(value_.begin(), value_.end(), 0.0f);
-    sweep(value_, true, next_);  // greedy on zero
-    value_.swap(next_);
+  // The value starts from the last solve's stage 0 (any finite start converges).
+  float* cur = values_[0].data();
+  float* next = values_[1].data();
+  if (!pi_started_) {
+    pi_started_ = true;
+    std::fill(values_[0].begin(), values_[0].end(), 0.0f);
+    sweep(cur, true, next);  // greedy on zero
+    std::swap(cur, next);
   }
+  // The policy at the states (not the pad) is what has to settle.
+  auto same_policy = [&](const std::vector<std::uint8_t>& before) {
+    for (int ih = 0; ih < g.nh; ++ih) {
+      for (int iy = 0; iy < g.ny; ++iy) {
+        const std::size_t j = paddedIndex(g.index(0, iy, ih));
+        if (!std::equal(&before[j], &before[j] + g.nx, &policy_[j])) return false;
+      }
+    }
+    return true;
+  };
   int round = 0;
   for (round = 1; round <= max_rounds; ++round) {
-    // Evaluate the policy: backups under it until the value settles.
+    // Evaluate the policy: backups under it until the value settles (the pad
+    // holds copies of states, so it can be compared too).
     for (int k = 0; k < max_sweeps; ++k) {
-      sweep(value_, false, next_);
+      sweep(cur, false, next);
       float moved = 0.0f;
-      for (std::size_t s = 0; s < states_; ++s)
-        moved = std::max(moved, std::abs(next_[s] - value_[s]));
-      value_.swap(next_);
+      for (std::size_t j = 0; j < volume_; ++j) moved = std::max(moved, std::abs(next[j] - cur[j]));
+      std::swap(cur, next);
       if (moved < tolerance) break;
     }
     // Improve it: greedy on the evaluated value; done when no action changes.
-    const std::vector<std::uint8_t> before(policy_.begin(), policy_.begin() + states_);
-    sweep(value_, true, next_);
-    const bool stable = std::equal(before.begin(), before.end(), policy_.begin());
-    value_.swap(next_);
+    const std::vector<std::uint8_t> before(policy_.begin(), policy_.begin() + volume_);
+    sweep(cur, true, next);
+    const bool stable = same_policy(before);
+    std::swap(cur, next);
     if (stable) break;
   }
+  if (cur != values_[0].data()) std::swap(values_[0], values_[1]);
+  extractValue(values_[0].data(), {0, g.ny - 1, 0, g.nh});
   return std::min(round, max_rounds);
 }
 
 void GridSolver::run(const std::vector<StageRange>& ranges) {
-  value_ = terminal_;
   backups_ = 0;
+  const float* in = terminal_.data();
   for (int stage = p_.horizon - 1; stage >= 0; --stage) {
-    backupStage(value_, ranges[static_cast<std::size_t>(stage)], true, arg_.data(), 0,
-                &policy_[static_cast<std::size_t>(stage) * states_], next_);
-    value_.swap(next_);
+    // Stage 0 ends in values_[0], where policy iteration starts.
+    float* out = values_[stage % 2].data();
+    const StageRange& r = ranges[static_cast<std::size_t>(stage)];
+    backupStage(in, r, true, &policy_[static_cast<std::size_t>(stage) * volume_], out);
+    fillPad(out, r);
+    in = out;
   }
+  extractValue(in, ranges.front());
 }
 
-void GridSolver::backupStage(const std::vector<float>& v, const StageRange& r, bool greedy,
-                             std::int32_t* args, std::size_t arg_stride, std::uint8_t* policy,
-                             std::vector<float>& out) {
+void GridSolver::backupStage(const float* v, const StageRange& r, bool greedy, std::uint8_t* policy,
+                             float* out) {
   const GridSpec& g = p_.grid;
-  const float discount = static_cast<float>(p_.discount);
-  pad(v);
   // Spans start on a whole cache line: every mixing load and store, and every
   // load and store of the best values, lies on whole lines.
   // The rows of the range as one flat span of the padded plane; the pad
-  // columns inside it are computed too and thrown away.
+  // columns inside it are computed too, and overwritten by fillPad (so are the
+  // cells up to a line before the span's first, outside the range).
   const std::size_t j0 = lineStart<float>(static_cast<std::size_t>(r.y_lo + m_) * px_ + m_);
   const std::size_t j1 = static_cast<std::size_t>(r.y_hi + m_) * px_ + m_ + g.nx;
   for (int n = 0; n < r.h_count; ++n) {
     const int ih = (r.h_first + n) % g.nh;
+    const std::size_t plane = static_cast<std::size_t>(ih) * plane_stride_;
     float* best = best_.data();
-    std::int32_t* arg = args + static_cast<std::size_t>(ih) * arg_stride;
+    std::uint8_t* arg = policy + plane;
     if (greedy) {
       std::fill(best + j0, best + j1 + kernels::slack(), std::numeric_limits<float>::infinity());
     }
-    for (int a = 0; a < p_.actions; ++a) {
+    for (const int a : order_) {
       // Mix the next value over this action's turn (the same for every
-      // heading), on the rows the plane kernel will read.
+      // heading; headings wrap), on the rows the plane kernel will read.
       const Kernel& turn = turn_[static_cast<std::size_t>(a)];
+      for (int e = 0; e < turn.entries(); ++e) {
+        const int to = ((ih + turn.turn[static_cast<std::size_t>(e)]) % g.nh + g.nh) % g.nh;
+        turn_offset_[static_cast<std::size_t>(e)] = static_cast<long>(to) * plane_stride_;
+      }
       const Kernel& kernel = plane_[static_cast<std::size_t>(ih * p_.actions + a)];
       const std::size_t m0 =
           lineStart<float>(static_cast<std::size_t>(r.y_lo + m_ + kernel.row_lo) * px_);
       const std::size_t m1 = static_cast<std::size_t>(r.y_hi + m_ + kernel.row_hi + 1) * px_;
       float* mixed = mixed_.data() + kFront;
-      kernels::weightedSum(mixed + m0,
-                           &padded_[static_cast<std::size_t>(ih + mh_) * plane_stride_ + m0],
-                           turn.offset.data(), turn.weight.data(), turn.entries(), m1 - m0);
+      kernels::weightedSum(mixed + m0, v + m0, turn_offset_.data(), turn.weight.data(),
+                           turn.entries(), m1 - m0);
       // Then over the plane kernel of this heading and action: keeping the
       // best action, or where the held policy takes this one.
       const float cost = action_cost_[static_cast<std::size_t>(a)];
       if (greedy) {
         kernels::backup(best + j0, arg + j0, mixed + j0, kernel.offset.data(), kernel.weight.data(),
-                        kernel.entries(), cost, discount, a, j1 - j0);
+                        kernel.entries(), cost, static_cast<std::uint8_t>(a), j1 - j0);
       } else {
         kernels::policyBackup(best + j0, arg + j0, mixed + j0, kernel.offset.data(),
-                              kernel.weight.data(), kernel.entries(), cost, discount, a, j1 - j0);
+                              kernel.weight.data(), kernel.entries(), cost,
+                              static_cast<std::uint8_t>(a), j1 - j0);
       }
     }
     backups_ += static_cast<std::size_t>(p_.actions) * (r.y_hi - r.y_lo + 1) * g.nx;
-    for (int iy = r.y_lo; iy <= r.y_hi; ++iy) {
-      const std::size_t s = static_cast<std::size_t>(g.index(0, iy, ih));
-      const std::size_t j = static_cast<std::size_t>(iy + m_) * px_ + m_;
-      kernels::finish(&out[s], &policy[s], &state_cost_[s], best + j, arg + j,
-                      static_cast<std::size_t>(g.nx));
-    }
+    kernels::finish(out + plane + j0, state_cost_.data() + plane + j0, best + j0, j1 - j0);
   }
 }
 

@@ -17,19 +17,17 @@ std::size_t slack();
 // out[j] = sum_e w[e] * in[j + off[e]], j in [0, n)
 void weightedSum(float* out, const float* in, const long* off, const float* w, int entries,
                  std::size_t n);
-// q = cost + discount * sum_e w[e] * in[j + off[e]]; where q < best[j]: best[j] = q and
-// arg[j] = action.
-void backup(float* best, std::int32_t* arg, const float* in, const long* off, const float* w,
-            int entries, float cost, float discount, std::int32_t action, std::size_t n);
+// q = cost + sum_e w[e] * in[j + off[e]] (w holds the discount); where q < best[j]:
+// best[j] = q and arg[j] = action.
+void backup(float* best, std::uint8_t* arg, const float* in, const long* off, const float* w,
+            int entries, float cost, std::uint8_t action, std::size_t n);
 
-// Where policy[j] == action: out[j] = cost + discount * sum_e w[e] * in[j + off[e]].
-void policyBackup(float* out, const std::int32_t* policy, const float* in, const long* off,
-                  const float* w, int entries, float cost, float discount, std::int32_t action,
-                  std::size_t n);
+// Where policy[j] == action: out[j] = cost + sum_e w[e] * in[j + off[e]].
+void policyBackup(float* out, const std::uint8_t* policy, const float* in, const long* off,
+                  const float* w, int entries, float cost, std::uint8_t action, std::size_t n);
 
-// value[j] = cost[j] + best[j]; policy[j] = arg[j] (an action index < 256).
-void finish(float* value, std::uint8_t* policy, const float* cost, const float* best,
-            const std::int32_t* arg, std::size_t n);
+// value[j] = cost[j] + best[j]
+void finish(float* value, const float* cost, const float* best, std::size_t n);
 
 }  // namespace kernels
 }  // namespace control

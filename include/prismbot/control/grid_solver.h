@@ -1,9 +1,9 @@
 // Finite-horizon backward induction on the planner's grid, using the
 // separable stencils: per stage, per heading and action, the next value is
-// first mixed over the heading kernel, then the plane kernel runs over the
-// padded plane (edge clamp and heading wrap in the padding), so every kernel
-// entry is one fixed offset in memory and the inner loops run over contiguous
-// cells. Values are single precision (relative error ~1e-7 a backup, far below
+// first mixed over the heading kernel (headings wrap), then the plane kernel
+// runs over the padded plane (the edge clamp is in the padding), so every
+// kernel entry is one fixed offset in memory and the inner loops run over
+// contiguous cells. Values are single precision (relative error ~1e-7 a backup, far below
 // anything a learned model resolves), which halves the memory traffic.
 #pragma once
 
@@ -52,9 +52,11 @@ class GridSolver {
   // Call after the problem's state or terminal costs changed.
   void costsChanged();
 
-  const std::vector<float>& value() const { return value_; }  // stage 0, grid.index order
+  // Stage 0's values, grid.index order: every state after solve() and policy
+  // iteration, the rows and headings of stage 0's range after solveFrom().
+  const std::vector<float>& value() const { return value_; }
   int action(int stage, int state) const {
-    return policy_[static_cast<std::size_t>(stage) * states_ + static_cast<std::size_t>(state)];
+    return policy_[static_cast<std::size_t>(stage) * volume_ + paddedIndex(state)];
   }
   int firstAction(int state) const { return action(0, state); }
   std::size_t backups() const { return backups_; }  // state-action backups in the last solve
@@ -64,44 +66,55 @@ class GridSolver {
     int y_lo, y_hi;        // rows, inclusive
     int h_first, h_count;  // headings h_first, h_first + 1, ... (wrapping)
   };
+  // Values live in the padded layout the kernels read: per heading a plane of
+  // py_ rows of px_ cells (m_ pad cells on every side, holding the edge's
+  // value), planes plane_stride_ apart (whole cache lines, so a turn's offset
+  // keeps a load's alignment). A stage writes its values straight into the
+  // next stage's input; only the pad is filled afterwards.
+  std::size_t paddedIndex(int state) const;
   void run(const std::vector<StageRange>& ranges);
   // Policy iteration's backup of every state from v into out: greedy (min over
   // actions, its policy stored) or under its stored policy.
-  void sweep(const std::vector<float>& v, bool greedy, std::vector<float>& out);
-  // One backup of the states in r from v into out and policy (grid.index
-  // order). Greedy: the best action of each cell goes to args; else each cell
-  // takes the action args holds. args has one padded plane per heading,
-  // arg_stride apart (0: one scratch plane shared by all).
-  void backupStage(const std::vector<float>& v, const StageRange& r, bool greedy,
-                   std::int32_t* args, std::size_t arg_stride, std::uint8_t* policy,
-                   std::vector<float>& out);
-  void pad(const std::vector<float>& v);
+  void sweep(const float* v, bool greedy, float* out);
+  // One backup of the states in r from v into out (padded layout). Greedy:
+  // each cell's best action goes to policy (a padded volume); else each cell
+  // takes the action policy holds.
+  void backupStage(const float* v, const StageRange& r, bool greedy, std::uint8_t* policy,
+                   float* out);
+  // Fills the pad of r's rows and headings in a padded volume: edge columns
+  // and, at the grid's edges, the edge rows (the edge clamp).
+  void fillPad(float* v, const StageRange& r) const;
+  void toPadded(const std::vector<double>& in, AlignedBuffer<float>& out) const;
+  void extractValue(const float* v, const StageRange& r);
 
   const GridProblem& p_;
   std::size_t states_ = 0, backups_ = 0;
-  int m_ = 0, mh_ = 0, px_ = 0, py_ = 0, ph_ = 0;
+  int m_ = 0, px_ = 0, py_ = 0;
   int reach_xy_ = 0, turn_lo_ = 0, turn_hi_ = 0;  // per-step kernel reach, cells and bins
   struct Kernel {
-    std::vector<long> offset;  // flat, in the padded plane (plane kernels) or volume (turns)
+    std::vector<long> offset;  // flat, in the padded plane (plane kernels)
     std::vector<float> weight;
+    std::vector<int> turn;       // heading bins (turn kernels)
     int row_lo = 0, row_hi = 0;  // the rows it reaches (plane kernels)
-    int entries() const { return static_cast<int>(offset.size()); }
+    int entries() const { return static_cast<int>(weight.size()); }
   };
   std::vector<Kernel> plane_;  // per (ih, a)
   std::vector<Kernel> turn_;   // per a
-  std::vector<float> state_cost_, action_cost_, terminal_;
-  std::vector<float> value_, next_;
-  // The padded volume, planes plane_stride_ apart (whole cache lines, so a
-  // turn's offset keeps a load's alignment), and the scratch planes. Spans
-  // start on a whole line, up to a line before their first cell, so the plane
-  // kernels' reads of the mixed plane reach up to a line before its cell 0:
-  // it has kFront floats there.
+  std::vector<int> order_;     // the actions in the order backed up
+  std::vector<float> action_cost_;
+  std::vector<float> value_;
+  // Spans start on a whole line, up to a line before their first cell, so the
+  // plane kernels' reads of the mixed plane reach up to a line before its cell
+  // 0: it has kFront floats there.
   static constexpr std::size_t kFront = perLine<float>();
-  std::size_t plane_stride_ = 0;
-  AlignedBuffer<float> padded_, mixed_, best_;
-  AlignedBuffer<std::int32_t> arg_;
-  std::vector<std::uint8_t> policy_;       // horizon x states
-  AlignedBuffer<std::int32_t> pi_policy_;  // policy iteration's, nh planes plane_stride_ apart
+  std::size_t plane_stride_ = 0, volume_ = 0;   // floats: a plane, all headings
+  AlignedBuffer<float> state_cost_, terminal_;  // padded
+  AlignedBuffer<float> values_[2];              // padded, the stages alternate
+  AlignedBuffer<float> mixed_, best_;
+  std::vector<long> turn_offset_;  // a turn's offsets at the heading backed up
+  // horizon x padded volume; policy iteration's policy is stage 0's
+  AlignedBuffer<std::uint8_t> policy_;
+  bool pi_started_ = false;
 };
 
 }  // namespace control
