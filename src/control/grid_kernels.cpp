@@ -23,7 +23,7 @@ constexpr std::size_t kLanes = 8;
 #else
 constexpr std::size_t kLanes = 4;
 #endif
-constexpr int kBlock = 6;
+constexpr int kBlock = 8;
 typedef float Vec __attribute__((vector_size(kLanes * sizeof(float))));
 typedef std::int32_t IVec __attribute__((vector_size(kLanes * sizeof(float))));
 // One action index (< 256) per lane: a quarter of the cache the best
@@ -71,9 +71,10 @@ inline void keepBetter(float* best, std::uint8_t* arg, Vec q, std::uint8_t actio
 #endif
 }
 
-template <int kVectors>
-inline void keepBetterBlock(float* best, std::uint8_t* arg, const Vec* q, std::uint8_t action) {
-  for (int v = 0; v < kVectors; ++v) keepBetter(best + v * kLanes, arg + v * kLanes, q[v], action);
+// The first action of a backup: it is the best so far everywhere.
+inline void keepFirst(float* best, std::uint8_t* arg, Vec q, std::uint8_t action) {
+  store(best, q);
+  storeActions(arg, Actions{} + action);
 }
 
 }  // namespace
@@ -95,18 +96,35 @@ void weightedSum(float* out, const float* in, const long* off, const float* w, i
   }
 }
 
-void backup(float* best, std::uint8_t* arg, const float* in, const long* off, const float* w,
-            int entries, float cost, std::uint8_t action, std::size_t n) {
+template <bool kFirst>
+void backupAll(float* best, std::uint8_t* arg, const float* in, const long* off, const float* w,
+               int entries, float cost, std::uint8_t action, std::size_t n) {
+  auto keep = [&](std::size_t j, Vec q) {
+    if (kFirst) {
+      keepFirst(best + j, arg + j, q, action);
+    } else {
+      keepBetter(best + j, arg + j, q, action);
+    }
+  };
   std::size_t j = 0;
   for (; j + kBlock * kLanes <= n; j += kBlock * kLanes) {
     Vec q[kBlock];
     blockSum<kBlock>(q, cost, in + j, off, w, entries);
-    keepBetterBlock<kBlock>(best + j, arg + j, q, action);
+    for (int v = 0; v < kBlock; ++v) keep(j + v * kLanes, q[v]);
   }
   for (; j < n; j += kLanes) {
     Vec q[1];
     blockSum<1>(q, cost, in + j, off, w, entries);
-    keepBetterBlock<1>(best + j, arg + j, q, action);
+    keep(j, q[0]);
+  }
+}
+
+void backup(float* best, std::uint8_t* arg, const float* in, const long* off, const float* w,
+            int entries, float cost, std::uint8_t action, bool first, std::size_t n) {
+  if (first) {
+    backupAll<true>(best, arg, in, off, w, entries, cost, action, n);
+  } else {
+    backupAll<false>(best, arg, in, off, w, entries, cost, action, n);
   }
 }
 

@@ -48,23 +48,28 @@ GridSolver::GridSolver(const GridProblem& p) : p_(p) {
     }
     plane_.push_back(k);
   }
-  std::size_t most_turns = 0;
-  for (const auto& s : p.stencils.heading) {
-    Kernel k;
-    for (const HeadingEntry& e : s) {
-      k.turn.push_back(e.dh);
-      k.weight.push_back(static_cast<float>(e.p));
+  // A turn's offsets from plane 0 to the planes it mixes, per heading
+  // (headings wrap).
+  for (int ih = 0; ih < g.nh; ++ih) {
+    for (const auto& s : p.stencils.heading) {
+      Kernel k;
+      for (const HeadingEntry& e : s) {
+        k.offset.push_back(((ih + e.dh) % g.nh + g.nh) % g.nh * static_cast<long>(plane_stride_));
+        k.weight.push_back(static_cast<float>(e.p));
+      }
+      turn_.push_back(k);
     }
-    most_turns = std::max(most_turns, s.size());
-    turn_.push_back(k);
   }
-  turn_offset_.assign(most_turns, 0);
   // Actions that turn alike read the same planes: one after the other, those
   // planes are still in the L1 cache.
   for (int a = 0; a < p.actions; ++a) order_.push_back(a);
-  std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) {
-    return turn_[static_cast<std::size_t>(a)].turn < turn_[static_cast<std::size_t>(b)].turn;
-  });
+  auto bins = [&](int a) {
+    std::vector<int> dh;
+    for (const HeadingEntry& e : p.stencils.heading[static_cast<std::size_t>(a)])
+      dh.push_back(e.dh);
+    return dh;
+  };
+  std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return bins(a) < bins(b); });
   states_ = static_cast<std::size_t>(g.states());
   value_.assign(states_, 0.0f);
   for (auto& v : values_) v.assign(volume_ + kernels::slack(), 0.0f);
@@ -241,30 +246,24 @@ void GridSolver::backupStage(const float* v, const StageRange& r, bool greedy, s
     const std::size_t plane = static_cast<std::size_t>(ih) * plane_stride_;
     float* best = best_.data();
     std::uint8_t* arg = policy + plane;
-    if (greedy) {
-      std::fill(best + j0, best + j1 + kernels::slack(), std::numeric_limits<float>::infinity());
-    }
     for (const int a : order_) {
       // Mix the next value over this action's turn (the same for every
       // heading; headings wrap), on the rows the plane kernel will read.
-      const Kernel& turn = turn_[static_cast<std::size_t>(a)];
-      for (int e = 0; e < turn.entries(); ++e) {
-        const int to = ((ih + turn.turn[static_cast<std::size_t>(e)]) % g.nh + g.nh) % g.nh;
-        turn_offset_[static_cast<std::size_t>(e)] = static_cast<long>(to) * plane_stride_;
-      }
+      const Kernel& turn = turn_[static_cast<std::size_t>(ih * p_.actions + a)];
       const Kernel& kernel = plane_[static_cast<std::size_t>(ih * p_.actions + a)];
       const std::size_t m0 =
           lineStart<float>(static_cast<std::size_t>(r.y_lo + m_ + kernel.row_lo) * px_);
       const std::size_t m1 = static_cast<std::size_t>(r.y_hi + m_ + kernel.row_hi + 1) * px_;
       float* mixed = mixed_.data() + kFront;
-      kernels::weightedSum(mixed + m0, v + m0, turn_offset_.data(), turn.weight.data(),
+      kernels::weightedSum(mixed + m0, v + m0, turn.offset.data(), turn.weight.data(),
                            turn.entries(), m1 - m0);
       // Then over the plane kernel of this heading and action: keeping the
       // best action, or where the held policy takes this one.
       const float cost = action_cost_[static_cast<std::size_t>(a)];
       if (greedy) {
         kernels::backup(best + j0, arg + j0, mixed + j0, kernel.offset.data(), kernel.weight.data(),
-                        kernel.entries(), cost, static_cast<std::uint8_t>(a), j1 - j0);
+                        kernel.entries(), cost, static_cast<std::uint8_t>(a), a == order_.front(),
+                        j1 - j0);
       } else {
         kernels::policyBackup(best + j0, arg + j0, mixed + j0, kernel.offset.data(),
                               kernel.weight.data(), kernel.entries(), cost,

@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   try {
     std::string model_file =
         eval::defaultConfigDir() + "/models/recovered_table_5_1_gaussian_table.yaml";
-    int repeats = 30, numpy_repeats = 3;
+    // 200 solves, about half a second: a median a passing stall of the machine does not move.
+    int repeats = 200, numpy_repeats = 3;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--model" && i + 1 < argc) {

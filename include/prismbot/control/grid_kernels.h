@@ -17,10 +17,10 @@ std::size_t slack();
 // out[j] = sum_e w[e] * in[j + off[e]], j in [0, n)
 void weightedSum(float* out, const float* in, const long* off, const float* w, int entries,
                  std::size_t n);
-// q = cost + sum_e w[e] * in[j + off[e]] (w holds the discount); where q < best[j]:
-// best[j] = q and arg[j] = action.
+// q = cost + sum_e w[e] * in[j + off[e]] (w holds the discount); where q < best[j], or
+// everywhere for the first action backed up: best[j] = q and arg[j] = action.
 void backup(float* best, std::uint8_t* arg, const float* in, const long* off, const float* w,
-            int entries, float cost, std::uint8_t action, std::size_t n);
+            int entries, float cost, std::uint8_t action, bool first, std::size_t n);
 
 // Where policy[j] == action: out[j] = cost + sum_e w[e] * in[j + off[e]].
 void policyBackup(float* out, const std::uint8_t* policy, const float* in, const long* off,

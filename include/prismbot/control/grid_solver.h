@@ -92,14 +92,13 @@ class GridSolver {
   int m_ = 0, px_ = 0, py_ = 0;
   int reach_xy_ = 0, turn_lo_ = 0, turn_hi_ = 0;  // per-step kernel reach, cells and bins
   struct Kernel {
-    std::vector<long> offset;  // flat, in the padded plane (plane kernels)
+    std::vector<long> offset;  // flat: in the padded plane, or from plane 0 (turns)
     std::vector<float> weight;
-    std::vector<int> turn;       // heading bins (turn kernels)
     int row_lo = 0, row_hi = 0;  // the rows it reaches (plane kernels)
     int entries() const { return static_cast<int>(weight.size()); }
   };
   std::vector<Kernel> plane_;  // per (ih, a)
-  std::vector<Kernel> turn_;   // per a
+  std::vector<Kernel> turn_;   // per (ih, a)
   std::vector<int> order_;     // the actions in the order backed up
   std::vector<float> action_cost_;
   std::vector<float> value_;
@@ -111,7 +110,6 @@ class GridSolver {
   AlignedBuffer<float> state_cost_, terminal_;  // padded
   AlignedBuffer<float> values_[2];              // padded, the stages alternate
   AlignedBuffer<float> mixed_, best_;
-  std::vector<long> turn_offset_;  // a turn's offsets at the heading backed up
   // horizon x padded volume; policy iteration's policy is stage 0's
   AlignedBuffer<std::uint8_t> policy_;
   bool pi_started_ = false;
