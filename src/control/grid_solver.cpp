@@ -107,7 +107,8 @@ static void toPaddedValues(const std::vector<double>& in, const GridSpec& g, int
 }
 
 void GridSolver::toPadded(const std::vector<double>& in, AlignedBuffer<float>& out) const {
-  out.assign(volume_ + kernels::slack(), 0.0f);
+  // Every cell of every row is written: only the first call allocates.
+  if (out.size() != volume_ + kernels::slack()) out.assign(volume_ + kernels::slack(), 0.0f);
   toPaddedValues(in, p_.grid, m_, px_, py_, plane_stride_, out.data());
 }
 
