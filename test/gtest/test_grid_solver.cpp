@@ -222,6 +222,39 @@ TEST(GridSolver, AMarginAlsoSolvesTheStartsNeighbours) {
   }
 }
 
+TEST(GridSolver, NewCostsAndATerminalCostAreTheOnesSolved) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> unit(0, 1);
+  GridProblem p = randomProblem(rng);
+  GridSolver fast(p);  // solves the problem it refers to, as it is at each call
+  fast.solve();
+  for (double& c : p.state_cost) c = 3.0 * unit(rng);
+  for (int s = 0; s < p.grid.states(); ++s) p.terminal.push_back(10.0 * unit(rng));
+  fast.costsChanged();
+  fast.solve();
+  const SparseMdp m = spellOut(p);
+  Eigen::VectorXd terminal(m.states);
+  for (int s = 0; s < m.states; ++s) terminal[s] = p.terminal[static_cast<std::size_t>(s)];
+  const MdpSolution ref = backwardInduction(m, p.horizon, p.discount, terminal);
+  for (int s = 0; s < m.states; ++s) {
+    EXPECT_NEAR(fast.value()[s], ref.value[s], 1e-6 * std::abs(ref.value[s])) << "state " << s;
+  }
+}
+
+TEST(GridSolver, PolicyIterationAfterAReachableSetSolveStillConverges) {
+  // The reachable-set solve leaves stale numbers outside its reach, where
+  // policy iteration then starts from: its answer must not depend on them.
+  std::mt19937 rng(31);
+  const GridProblem p = randomProblem(rng);
+  GridSolver fast(p);
+  fast.solveFrom(p.grid.index(4, 3, 2));
+  fast.solvePolicyIteration(1e-6, 100, 2000);
+  const MdpSolution ref = policyIteration(spellOut(p), p.discount);
+  for (int s = 0; s < p.grid.states(); ++s) {
+    EXPECT_NEAR(fast.value()[s], ref.value[s], 1e-5 * std::abs(ref.value[s])) << "state " << s;
+  }
+}
+
 TEST(GridSolver, PolicyIterationEqualsTheGenericPolicyIteration) {
   std::mt19937 rng(17);
   for (int trial = 0; trial < 3; ++trial) {
