@@ -2,6 +2,8 @@
 // positions x 36 headings, 16 actions, 10 steps, discount 0.9, Gaussian
 // successors from a learned table), timed on one core, and the same solve by
 // the plain numpy baseline (src/prismbot/bench_mdp_numpy.py) in the same run.
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -89,6 +91,13 @@ int main(int argc, char** argv) {
       const double sum = static_cast<double>(a.left) + a.right;
       p.action_cost.push_back(std::exp(sum > 0 ? std::min(20000.0 / sum, 50.0) : 50.0));
     }
+    // One core, literally: the solves (and numpy, which inherits it) stay on
+    // the CPU this started on instead of migrating mid-solve.
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(sched_getcpu(), &one);
+    if (sched_setaffinity(0, sizeof one, &one) != 0)
+      std::perror("prismbot_bench_mdp: sched_setaffinity");
     GridSolver solver(p);
     std::vector<double> times;
     for (int i = 0; i < repeats; ++i) {
