@@ -82,7 +82,13 @@ GridSolver::GridSolver(const GridProblem& p) : p_(p) {
 void GridSolver::costsChanged() {
   action_cost_.assign(p_.action_cost.begin(), p_.action_cost.end());
   toPadded(p_.state_cost, state_cost_);
-  toPadded(p_.terminal.empty() ? std::vector<double>(states_, 0.0) : p_.terminal, terminal_);
+  // Called at every pose: without a terminal cost the volume is zeroed in
+  // place, not padded from a vector of zeros made for the call.
+  if (p_.terminal.empty()) {
+    terminal_.assign(volume_ + kernels::slack(), 0.0f);
+  } else {
+    toPadded(p_.terminal, terminal_);
+  }
 }
 
 std::size_t GridSolver::paddedIndex(int state) const {
@@ -92,24 +98,21 @@ std::size_t GridSolver::paddedIndex(int state) const {
          static_cast<std::size_t>(ix + m_);
 }
 
-static void toPaddedValues(const std::vector<double>& in, const GridSpec& g, int m, int px, int py,
-                           std::size_t stride, float* out) {
-  for (int ih = 0; ih < g.nh; ++ih) {
-    for (int y = 0; y < py; ++y) {
-      const int iy = std::clamp(y - m, 0, g.ny - 1);  // edges clamp
-      const double* src = &in[static_cast<std::size_t>(g.index(0, iy, ih))];
-      float* dst = out + static_cast<std::size_t>(ih) * stride + static_cast<std::size_t>(y) * px;
-      std::fill(dst, dst + m, static_cast<float>(src[0]));
-      std::transform(src, src + g.nx, dst + m, [](double x) { return static_cast<float>(x); });
-      std::fill(dst + m + g.nx, dst + px, static_cast<float>(src[g.nx - 1]));
-    }
-  }
-}
-
 void GridSolver::toPadded(const std::vector<double>& in, AlignedBuffer<float>& out) const {
+  const GridSpec& g = p_.grid;
   // Every cell of every row is written: only the first call allocates.
   if (out.size() != volume_ + kernels::slack()) out.assign(volume_ + kernels::slack(), 0.0f);
-  toPaddedValues(in, p_.grid, m_, px_, py_, plane_stride_, out.data());
+  for (int ih = 0; ih < g.nh; ++ih) {
+    for (int y = 0; y < py_; ++y) {
+      const int iy = std::clamp(y - m_, 0, g.ny - 1);  // edges clamp
+      const double* src = &in[static_cast<std::size_t>(g.index(0, iy, ih))];
+      float* dst =
+          &out[static_cast<std::size_t>(ih) * plane_stride_ + static_cast<std::size_t>(y) * px_];
+      std::fill(dst, dst + m_, static_cast<float>(src[0]));
+      std::transform(src, src + g.nx, dst + m_, [](double x) { return static_cast<float>(x); });
+      std::fill(dst + m_ + g.nx, dst + px_, static_cast<float>(src[g.nx - 1]));
+    }
+  }
 }
 
 void GridSolver::fillPad(float* v, const StageRange& r) const {

@@ -3,8 +3,9 @@
 // first mixed over the heading kernel (headings wrap), then the plane kernel
 // runs over the padded plane (the edge clamp is in the padding), so every
 // kernel entry is one fixed offset in memory and the inner loops run over
-// contiguous cells. Values are single precision (relative error ~1e-7 a backup, far below
-// anything a learned model resolves), which halves the memory traffic.
+// contiguous cells. Values are single precision (relative error ~1e-7 a
+// backup, far below anything a learned model resolves), which halves the
+// memory traffic.
 #pragma once
 
 #include <cstdint>
