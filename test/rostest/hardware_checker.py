@@ -27,8 +27,6 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__
 EMU = os.path.join(REPO, "test", "umockdev")
 
 
-
-
 def emulated(cmd):
     return ["umockdev-run", "-d", os.path.join(EMU, "crazyradio.umockdev"),
             "-i", "/dev/bus/usb/001/002=" + os.path.join(EMU, "crazyradio.ioctl"), "--"] + cmd

@@ -23,8 +23,6 @@ CAPTURE = os.path.join(REPO, "..", "shared", "testdata", "natnet-3.0-motive-2.1"
                        "traffic.pcapng")
 
 
-
-
 class Diagnostics:
     def __init__(self, name):
         self.cond = threading.Condition()
