@@ -12,7 +12,8 @@ source_workspace() {
 }
 
 # A virtual display for rviz, on the first free display number (another X
-# server, or a stale lock, may hold one); killed when the script exits.
+# server, or a stale lock, may hold one); its pid is in xvfb_pid, for the
+# caller's exit trap to kill.
 start_virtual_display() {
   local display=87
   while [[ -e /tmp/.X$display-lock || -e /tmp/.X11-unix/X$display ]]; do display=$((display + 1)); done
