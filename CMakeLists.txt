@@ -23,7 +23,8 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES prismbot_common prismbot_sim_core prismbot_control_core prismbot_radio_core
+  LIBRARIES prismbot_common prismbot_sim_core prismbot_planner_core prismbot_collect_core
+    prismbot_control_core prismbot_radio_core prismbot_mocap_core
   CATKIN_DEPENDS ${PRISMBOT_ROS_DEPS} message_runtime
   DEPENDS EIGEN3
 )
@@ -33,46 +34,57 @@ get_filename_component(PRISMBOT_REAL_SOURCE_DIR "${PROJECT_SOURCE_DIR}" REALPATH
 set(PRISMBOT_SHARED_DIR "${PRISMBOT_REAL_SOURCE_DIR}/../shared" CACHE PATH "the project's shared/ folder")
 
 set(PRISMBOT_WARNINGS -Wall -Wextra -Werror)
-# The planner's inner loops (src/control/grid_kernels.cpp: plain loops on
-# floats, no Eigen, no templates shared with other files) are compiled for this
-# machine's vector units: a catkin workspace is built where it runs.
-option(PRISMBOT_NATIVE_ARCH "compile the planner's kernels for this CPU (-march=native)" ON)
-include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag(-march=native PRISMBOT_HAS_MARCH_NATIVE)
-if(PRISMBOT_NATIVE_ARCH AND PRISMBOT_HAS_MARCH_NATIVE)
-  set_source_files_properties(src/control/grid_kernels.cpp PROPERTIES COMPILE_OPTIONS
-    "-march=native;-O3")
-endif()
 include_directories(include)
 include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 
 # --- ROS-free cores: Eigen, yaml-cpp and the standard library only ----------
-add_library(prismbot_common src/common/yaml_fields.cpp)
+# Layers: common <- sim, planner, collect, radio, mocap; planner <- control;
+# control, sim <- eval. Nothing includes a layer above its own.
+add_library(prismbot_common src/common/yaml_fields.cpp src/common/param_table.cpp)
 target_link_libraries(prismbot_common yaml-cpp)
 
 add_library(prismbot_sim_core
   src/sim/motion_table.cpp
   src/sim/plant_config.cpp
   src/sim/prism_plant.cpp
-  src/sim/sim_rig.cpp)
+  src/sim/sim_rig.cpp
+  src/sim/sim_bot_params.cpp)
 target_link_libraries(prismbot_sim_core prismbot_common)
 
+# The MDP engine: learned motion models, the planning grid and its solver.
+add_library(prismbot_planner_core
+  src/planner/motion_model.cpp
+  src/planner/mdp_grid.cpp
+  src/planner/grid_kernels.cpp
+  src/planner/grid_solver.cpp
+  src/planner/online_steps.cpp)
+target_link_libraries(prismbot_planner_core prismbot_common)
+# The planner's inner loops (src/planner/grid_kernels.cpp: plain loops on
+# floats, no Eigen, no templates shared with other files) are compiled for this
+# machine's vector units: a catkin workspace is built where it runs.
+option(PRISMBOT_NATIVE_ARCH "compile the planner's kernels for this CPU (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native PRISMBOT_HAS_MARCH_NATIVE)
+if(PRISMBOT_NATIVE_ARCH AND PRISMBOT_HAS_MARCH_NATIVE)
+  set_source_files_properties(src/planner/grid_kernels.cpp PROPERTIES COMPILE_OPTIONS
+    "-march=native;-O3")
+endif()
+
+# System identification: the excitation schedule the collector runs.
+add_library(prismbot_collect_core src/collect/excitation_schedule.cpp src/collect/collector_params.cpp)
+target_link_libraries(prismbot_collect_core prismbot_common)
+
+# Path following: paths, tracking, the strategies (diff drive; the MDP adapter on the planner).
 add_library(prismbot_control_core
   src/control/path.cpp
   src/control/tracking.cpp
   src/control/diff_drive.cpp
   src/control/path_follower.cpp
   src/control/strategy_factory.cpp
-  src/control/excitation_schedule.cpp
-  src/control/motion_model.cpp
-  src/control/mdp_solver.cpp
-  src/control/mdp_grid.cpp
-  src/control/grid_kernels.cpp
-  src/control/grid_solver.cpp
   src/control/mdp_strategy.cpp
   src/control/async_strategy.cpp
-  src/control/online_steps.cpp)
-target_link_libraries(prismbot_control_core prismbot_common Threads::Threads)
+  src/control/controller_params.cpp)
+target_link_libraries(prismbot_control_core prismbot_planner_core prismbot_common Threads::Threads)
 
 # The radio: protocol, dongle and link logic without libusb; libusb lives in
 # prismbot_radio_usb alone, and its headers stay private to that library.
@@ -82,8 +94,9 @@ add_library(prismbot_radio_core
   src/radio/crazyradio.cpp
   src/radio/shared_dongle.cpp
   src/radio/robot_link.cpp
-  src/radio/usb_transport.cpp)
-target_link_libraries(prismbot_radio_core Threads::Threads)
+  src/radio/usb_transport.cpp
+  src/radio/radio_params.cpp)
+target_link_libraries(prismbot_radio_core prismbot_common Threads::Threads)
 add_library(prismbot_radio_usb src/radio/libusb_transport.cpp)
 target_include_directories(prismbot_radio_usb SYSTEM PRIVATE ${LIBUSB_INCLUDE_DIRS})
 target_link_libraries(prismbot_radio_usb prismbot_radio_core ${LIBUSB_LIBRARIES})
@@ -98,9 +111,12 @@ add_library(prismbot_mocap_core
   src/mocap/natnet_client.cpp
   src/mocap/vrpn.cpp
   src/mocap/vrpn_client.cpp
-  src/mocap/body_map.cpp)
+  src/mocap/body_map.cpp
+  src/mocap/latency_stats.cpp
+  src/mocap/mocap_params.cpp)
 target_link_libraries(prismbot_mocap_core prismbot_common Threads::Threads)
 
+# The evaluator: closed-loop episodes of a strategy on the simulated robot.
 add_library(prismbot_eval_core
   src/eval/episode.cpp
   src/eval/batch.cpp
@@ -109,99 +125,77 @@ target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core
 target_compile_definitions(prismbot_eval_core PRIVATE
   PRISMBOT_CONFIG_DIR="${PRISMBOT_REAL_SOURCE_DIR}/config")
 
-add_executable(prismbot_eval src/eval/eval_main.cpp)
-target_link_libraries(prismbot_eval prismbot_eval_core)
-add_executable(prismbot_tune_diff_drive src/eval/tune_diff_drive_main.cpp)
-target_link_libraries(prismbot_tune_diff_drive prismbot_eval_core)
-add_executable(prismbot_bench_mdp src/eval/bench_mdp_main.cpp)
-target_link_libraries(prismbot_bench_mdp prismbot_eval_core)
-add_executable(prismbot_sim_collect src/eval/sim_collect_main.cpp)
-target_include_directories(prismbot_sim_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(prismbot_sim_collect prismbot_eval_core ${catkin_LIBRARIES})
-add_dependencies(prismbot_sim_collect ${PROJECT_NAME}_generate_messages_cpp)
-
-# --- nodelets: the thin ROS wrappers, and a nodelet::Loader shim per node ---
+# --- nodelets: the thin ROS wrappers ------------------------------------------
 add_library(prismbot_ros_util src/common/ros_params.cpp src/common/ros_diagnostics.cpp)
-target_link_libraries(prismbot_ros_util ${catkin_LIBRARIES})
+target_link_libraries(prismbot_ros_util prismbot_common ${catkin_LIBRARIES})
 
-add_library(prismbot_sim_nodelet src/sim/sim_bot_nodelet.cpp)
-target_link_libraries(prismbot_sim_nodelet prismbot_sim_core prismbot_ros_util ${catkin_LIBRARIES})
-add_dependencies(prismbot_sim_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+set(PRISMBOT_NODELETS)
+# prismbot_nodelet(<library> <source> <core libraries...>)
+function(prismbot_nodelet name source)
+  add_library(${name} ${source})
+  target_link_libraries(${name} ${ARGN} prismbot_ros_util ${catkin_LIBRARIES})
+  add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
+  set(PRISMBOT_NODELETS ${PRISMBOT_NODELETS} ${name} PARENT_SCOPE)
+endfunction()
+prismbot_nodelet(prismbot_sim_nodelet src/sim/sim_bot_nodelet.cpp prismbot_sim_core)
+prismbot_nodelet(prismbot_controller_nodelet src/control/controller_nodelet.cpp prismbot_control_core)
+prismbot_nodelet(prismbot_collector_nodelet src/collect/collector_nodelet.cpp prismbot_collect_core)
+prismbot_nodelet(prismbot_radio_nodelet src/radio/radio_nodelet.cpp prismbot_radio_usb prismbot_radio_core)
+prismbot_nodelet(prismbot_mocap_nodelet src/mocap/mocap_nodelet.cpp prismbot_mocap_core)
 
-add_library(prismbot_controller_nodelet src/control/controller_nodelet.cpp)
-target_link_libraries(prismbot_controller_nodelet prismbot_control_core prismbot_ros_util
-  ${catkin_LIBRARIES})
-add_dependencies(prismbot_controller_nodelet ${PROJECT_NAME}_generate_messages_cpp)
-
-add_library(prismbot_collector_nodelet src/control/collector_nodelet.cpp)
-target_link_libraries(prismbot_collector_nodelet prismbot_control_core prismbot_ros_util
-  ${catkin_LIBRARIES})
-add_dependencies(prismbot_collector_nodelet ${PROJECT_NAME}_generate_messages_cpp)
-
-add_library(prismbot_radio_nodelet src/radio/radio_nodelet.cpp)
-target_link_libraries(prismbot_radio_nodelet prismbot_radio_usb prismbot_radio_core
-  prismbot_ros_util ${catkin_LIBRARIES})
-add_dependencies(prismbot_radio_nodelet ${PROJECT_NAME}_generate_messages_cpp)
-
-add_library(prismbot_mocap_nodelet src/mocap/mocap_nodelet.cpp)
-target_link_libraries(prismbot_mocap_nodelet prismbot_mocap_core prismbot_ros_util
-  ${catkin_LIBRARIES})
-
-add_executable(collector_node src/nodes/nodelet_shim.cpp)
-target_compile_definitions(collector_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Collector"
-  PRISMBOT_NODE_NAME="collector")
-add_executable(sim_bot_node src/nodes/nodelet_shim.cpp)
-target_compile_definitions(sim_bot_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/SimBot"
-  PRISMBOT_NODE_NAME="sim_bot")
-add_executable(controller_node src/nodes/nodelet_shim.cpp)
-target_compile_definitions(controller_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Controller"
-  PRISMBOT_NODE_NAME="controller")
-add_executable(radio_node src/nodes/nodelet_shim.cpp)
-target_compile_definitions(radio_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Radio"
-  PRISMBOT_NODE_NAME="radio")
-add_executable(mocap_node src/nodes/nodelet_shim.cpp)
-target_compile_definitions(mocap_node PRIVATE PRISMBOT_NODELET_TYPE="prismbot/Mocap"
-  PRISMBOT_NODE_NAME="mocap")
+# --- every command-line program, from src/programs/ -----------------------------
+set(PRISMBOT_PROGRAMS)
+# A standalone node: a nodelet::Loader shim around one nodelet, so node and nodelet cannot drift.
+# prismbot_node(<executable> <default node name> <nodelet type>)
+function(prismbot_node name node_name nodelet_type)
+  add_executable(${name} src/programs/nodelet_shim.cpp)
+  target_compile_definitions(${name} PRIVATE PRISMBOT_NODELET_TYPE="${nodelet_type}"
+    PRISMBOT_NODE_NAME="${node_name}")
+  target_link_libraries(${name} ${catkin_LIBRARIES})
+  target_include_directories(${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  set(PRISMBOT_PROGRAMS ${PRISMBOT_PROGRAMS} ${name} PARENT_SCOPE)
+endfunction()
+# A program of its own: src/programs/<name>.cpp linked with the given libraries.
+function(prismbot_program name)
+  add_executable(${name} src/programs/${name}.cpp)
+  target_link_libraries(${name} ${ARGN})
+  set(PRISMBOT_PROGRAMS ${PRISMBOT_PROGRAMS} ${name} PARENT_SCOPE)
+endfunction()
+prismbot_node(collector_node collector prismbot/Collector)
+prismbot_node(sim_bot_node sim_bot prismbot/SimBot)
+prismbot_node(controller_node controller prismbot/Controller)
+prismbot_node(radio_node radio prismbot/Radio)
+prismbot_node(mocap_node mocap prismbot/Mocap)
+prismbot_program(prismbot_eval prismbot_eval_core)
+prismbot_program(prismbot_tune_diff_drive prismbot_eval_core)
+prismbot_program(prismbot_bench_mdp prismbot_eval_core)
+prismbot_program(prismbot_model_predict prismbot_planner_core)
+prismbot_program(prismbot_sim_collect prismbot_eval_core prismbot_collect_core ${catkin_LIBRARIES})
+target_include_directories(prismbot_sim_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(prismbot_sim_collect ${PROJECT_NAME}_generate_messages_cpp)
 foreach(tool natnet_dump natnet_test_server vrpn_test_server bench_mocap)
-  add_executable(${tool} src/mocap/tools/${tool}.cpp)
-  target_link_libraries(${tool} prismbot_mocap_core)
-  target_compile_options(${tool} PRIVATE ${PRISMBOT_WARNINGS})
+  prismbot_program(${tool} prismbot_mocap_core)
 endforeach()
-foreach(node collector_node controller_node sim_bot_node radio_node mocap_node)
-  target_link_libraries(${node} ${catkin_LIBRARIES})
-endforeach()
-foreach(target prismbot_ros_util prismbot_sim_nodelet prismbot_controller_nodelet sim_bot_node
-    controller_node prismbot_collector_nodelet collector_node prismbot_radio_nodelet radio_node
-    prismbot_mocap_nodelet mocap_node)
+
+set(PRISMBOT_CORES prismbot_common prismbot_sim_core prismbot_planner_core prismbot_collect_core
+  prismbot_control_core prismbot_radio_core prismbot_radio_usb prismbot_mocap_core prismbot_eval_core)
+foreach(target prismbot_ros_util ${PRISMBOT_NODELETS})
   target_include_directories(${target} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 endforeach()
-
-foreach(target prismbot_common prismbot_sim_core prismbot_control_core prismbot_eval_core
-    prismbot_eval prismbot_tune_diff_drive prismbot_sim_collect prismbot_bench_mdp prismbot_ros_util prismbot_sim_nodelet
-    prismbot_controller_nodelet sim_bot_node controller_node prismbot_collector_nodelet
-    collector_node prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet radio_node
-    prismbot_mocap_core prismbot_mocap_nodelet mocap_node)
+foreach(target ${PRISMBOT_CORES} prismbot_ros_util ${PRISMBOT_NODELETS} ${PRISMBOT_PROGRAMS})
   target_compile_options(${target} PRIVATE ${PRISMBOT_WARNINGS})
 endforeach()
 
-
-install(TARGETS prismbot_collector_nodelet prismbot_common prismbot_control_core
-  prismbot_controller_nodelet
-  prismbot_eval_core prismbot_ros_util prismbot_sim_core prismbot_sim_nodelet
-  prismbot_radio_core prismbot_radio_usb prismbot_radio_nodelet prismbot_mocap_core
-  prismbot_mocap_nodelet
+install(TARGETS ${PRISMBOT_CORES} prismbot_ros_util ${PRISMBOT_NODELETS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS collector_node controller_node prismbot_bench_mdp prismbot_eval prismbot_sim_collect prismbot_tune_diff_drive
-  sim_bot_node radio_node mocap_node natnet_dump natnet_test_server vrpn_test_server bench_mocap
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ${PRISMBOT_PROGRAMS} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch udev DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/evaluate_run scripts/fit_models scripts/slider_sim scripts/tracking_monitor
-  scripts/tune_mdp
-  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+file(GLOB PRISMBOT_SCRIPTS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scripts/*)
+catkin_install_python(PROGRAMS ${PRISMBOT_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests -------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -216,19 +210,27 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_plant_effects.cpp
     test/gtest/test_plant_config.cpp)
   target_link_libraries(test_sim_core prismbot_sim_core)
+  catkin_add_gtest(test_planner_core
+    test/gtest/gtest_main.cpp
+    test/gtest/mdp_solver.cpp
+    test/gtest/test_motion_model.cpp
+    test/gtest/test_mdp_solver.cpp
+    test/gtest/test_grid_solver.cpp
+    test/gtest/test_online_steps.cpp)
+  target_link_libraries(test_planner_core prismbot_planner_core)
   catkin_add_gtest(test_control_core
     test/gtest/gtest_main.cpp
     test/gtest/test_path.cpp
     test/gtest/test_tracking.cpp
     test/gtest/test_diff_drive.cpp
     test/gtest/test_path_follower.cpp
-    test/gtest/test_motion_model.cpp
-    test/gtest/test_mdp_solver.cpp
-    test/gtest/test_grid_solver.cpp
     test/gtest/test_mdp_strategy.cpp
-    test/gtest/test_async_strategy.cpp
-    test/gtest/test_online_steps.cpp)
+    test/gtest/test_async_strategy.cpp)
   target_link_libraries(test_control_core prismbot_control_core)
+  # Each nodelet's parameter table against its documented yaml in config/.
+  catkin_add_gtest(test_param_defaults test/gtest/gtest_main.cpp test/gtest/test_param_defaults.cpp)
+  target_link_libraries(test_param_defaults prismbot_sim_core prismbot_collect_core
+    prismbot_control_core prismbot_radio_core prismbot_mocap_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp)
   target_link_libraries(test_eval prismbot_eval_core)
   catkin_add_gtest(test_mocap test/gtest/gtest_main.cpp test/gtest/test_natnet_captures.cpp
@@ -237,7 +239,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_mocap prismbot_mocap_core)
   catkin_add_gtest(test_radio test/gtest/gtest_main.cpp test/gtest/test_radio.cpp)
   target_link_libraries(test_radio prismbot_radio_core)
-  foreach(t test_sim_core test_control_core test_eval test_radio test_mocap)
+  foreach(t test_sim_core test_planner_core test_control_core test_param_defaults test_eval test_radio
+      test_mocap)
     target_compile_definitions(${t} PRIVATE ${PRISMBOT_TEST_DEFS})
     target_compile_options(${t} PRIVATE ${PRISMBOT_WARNINGS})
   endforeach()

@@ -18,7 +18,7 @@
     </class>
   </library>
   <library path="lib/libprismbot_collector_nodelet">
-    <class name="prismbot/Collector" type="prismbot::control::CollectorNodelet"
+    <class name="prismbot/Collector" type="prismbot::collect::CollectorNodelet"
            base_class_type="nodelet::Nodelet">
       <description>
         System-identification collector: every PWM pair of a grid held for one

@@ -8,9 +8,11 @@ stream: natnet
 server: 127.0.0.1
 # This PC's address on the mocap network (the interface to use); "" = any.
 local_address: ""
-# bodies_file (no default here; mocap.launch passes config/mocap_bodies.yaml):
-# rigid bodies -> robot namespaces. Without it, rigid_body names the one rigid
-# body whose pose goes to this nodelet's namespace (hardware.launch does that).
+# Rigid bodies -> robot namespaces (a YAML file; mocap.launch passes
+# config/mocap_bodies.yaml). Without it, rigid_body names the one rigid body
+# whose pose goes to this nodelet's namespace (hardware.launch does that).
+bodies_file: ""
+rigid_body: ""
 # Motive streams Y-up by default ("y": converted to Z-up, REP 103); "z" when
 # Motive's streaming up axis is set to Z.
 up_axis: y

@@ -3,28 +3,29 @@
        every PWM pair of the grid for one step each, shuffled, repeated, and
        keeps the robot inside the tracked area. sim:=true stands the simulated
        robot in for radio, mocap and robot; sim:=false drives the real robot
-       through the radio and motion-capture nodelets (args as in experiment.launch). -->
+       through the radio and motion-capture nodelets (args as in experiment.launch).
+       An arg left empty keeps the default in config/<nodelet>.yaml. -->
   <arg name="sim" default="true"/>
   <arg name="robot" default="prismbot" doc="namespace of the robot's topics"/>
   <arg name="bag" default="$(env HOME)/.ros/prismbot_collect.bag" doc="bag to record"/>
   <arg name="record" default="true"/>
-  <arg name="repeats" default="20"/>
-  <arg name="levels" default="[0, 10000, 20000, 30000]"/>
-  <arg name="seed" default="1"/>
+  <arg name="repeats" default=""/>
+  <arg name="levels" default=""/>
+  <arg name="seed" default=""/>
   <arg name="plant_file" default="$(find prismbot)/config/plant_default.yaml"/>
   <arg name="exit_when_done" default="true" doc="end the launch when the schedule is complete"/>
   <arg name="speedup" default="5" doc="sim only: sim seconds per wall second (more makes the step timing jitter)"/>
 
-  <arg name="radio_uri" default="radio://0/80/2M/E7E7E7E7E7" doc="hardware: radio://index/channel/rate[/address]"/>
-  <arg name="firmware" default="prism" doc="hardware: prism or stock (NO watchdog)"/>
-  <arg name="mocap_stream" default="natnet" doc="hardware: natnet or vrpn"/>
-  <arg name="mocap_server" default="127.0.0.1" doc="hardware: Motive's PC"/>
+  <arg name="radio_uri" default="" doc="hardware: radio://index/channel/rate[/address]"/>
+  <arg name="firmware" default="" doc="hardware: prism or stock (NO watchdog)"/>
+  <arg name="mocap_stream" default="" doc="hardware: natnet or vrpn"/>
+  <arg name="mocap_server" default="" doc="hardware: Motive's PC"/>
   <arg name="local_address" default="" doc="hardware: this PC's IP on the mocap network"/>
-  <arg name="mocap_connection" default="multicast" doc="hardware, NatNet: multicast or unicast"/>
-  <arg name="command_port" default="1510"/>
-  <arg name="data_port" default="1511"/>
-  <arg name="vrpn_port" default="3883"/>
-  <arg name="up_axis" default="y" doc="hardware: Motive's streaming up axis"/>
+  <arg name="mocap_connection" default="" doc="hardware, NatNet: multicast or unicast"/>
+  <arg name="command_port" default=""/>
+  <arg name="data_port" default=""/>
+  <arg name="vrpn_port" default=""/>
+  <arg name="up_axis" default="" doc="hardware: Motive's streaming up axis"/>
   <arg name="rigid_body" default="$(arg robot)" doc="hardware: the robot's rigid-body name in Motive"/>
 
   <param if="$(arg sim)" name="/use_sim_time" value="true"/>

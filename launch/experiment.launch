@@ -1,24 +1,25 @@
 <launch>
   <!-- The real Prism bot following a path: radio, motion capture and the
        controller in one nodelet manager in the robot's namespace, the run
-       recorded with rosbag, rviz. Wall time (no /clock). -->
+       recorded with rosbag, rviz. Wall time (no /clock). An arg left empty keeps
+       the default in config/<nodelet>.yaml. -->
   <arg name="robot" default="prismbot" doc="the robot's namespace, frame prefix and (by default) Motive rigid body"/>
-  <arg name="radio_uri" default="radio://0/80/2M/E7E7E7E7E7" doc="radio://index/channel/rate[/address]"/>
-  <arg name="firmware" default="prism" doc="prism (has a watchdog) or stock (NO watchdog)"/>
-  <arg name="mocap_stream" default="natnet" doc="natnet or vrpn"/>
-  <arg name="mocap_server" default="127.0.0.1" doc="Motive's PC (IPv4)"/>
+  <arg name="radio_uri" default="" doc="radio://index/channel/rate[/address]"/>
+  <arg name="firmware" default="" doc="prism (has a watchdog) or stock (NO watchdog)"/>
+  <arg name="mocap_stream" default="" doc="natnet or vrpn"/>
+  <arg name="mocap_server" default="" doc="Motive's PC (IPv4)"/>
   <arg name="local_address" default="" doc="this PC's IP on the mocap network"/>
-  <arg name="mocap_connection" default="multicast" doc="NatNet: multicast or unicast"/>
-  <arg name="command_port" default="1510" doc="NatNet command port"/>
-  <arg name="data_port" default="1511" doc="NatNet data port"/>
-  <arg name="vrpn_port" default="3883"/>
-  <arg name="up_axis" default="y" doc="Motive's streaming up axis: y (default) or z"/>
+  <arg name="mocap_connection" default="" doc="NatNet: multicast or unicast"/>
+  <arg name="command_port" default="" doc="NatNet command port"/>
+  <arg name="data_port" default="" doc="NatNet data port"/>
+  <arg name="vrpn_port" default=""/>
+  <arg name="up_axis" default="" doc="Motive's streaming up axis: y (default) or z"/>
   <arg name="rigid_body" default="$(arg robot)" doc="the robot's rigid-body name in Motive"/>
   <arg name="controller" default="diff_drive" doc="diff_drive or mdp"/>
   <arg name="params_file" default="$(find prismbot)/config/$(arg controller).yaml"/>
   <arg name="model_file" default="" doc="learned model for mdp (from fit_models)"/>
   <arg name="path_file" default="" doc="path CSV/YAML in the world frame; empty: the figure-8"/>
-  <arg name="command_period" default="0.0" doc="s per command; 0: a new one at every pose"/>
+  <arg name="command_period" default="" doc="s per command; 0: a new one at every pose"/>
   <arg name="record" default="true" doc="record the run with rosbag"/>
   <arg name="bag_prefix" default="$(env HOME)/.ros/prismbot_run" doc="rosbag -o prefix (a date is appended)"/>
   <arg name="rviz" default="true"/>

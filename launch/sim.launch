@@ -1,6 +1,7 @@
 <launch>
   <!-- The simulated Prism bot following a path: sim + controller in one nodelet
-       manager in the robot's namespace, on sim time, and rviz. -->
+       manager in the robot's namespace, on sim time, and rviz. An arg left empty keeps the default in
+       config/<nodelet>.yaml. -->
   <arg name="robot" default="prismbot" doc="robot name: its namespace and frame prefix"/>
   <arg name="controller" default="diff_drive" doc="strategy: diff_drive or mdp"/>
   <arg name="params_file" default="$(find prismbot)/config/$(arg controller).yaml"/>
@@ -8,9 +9,9 @@
        doc="learned model for mdp (prismbot-model/1)"/>
   <arg name="path_file" default="" doc="path CSV/YAML; empty: the figure-8"/>
   <arg name="plant_file" default="$(find prismbot)/config/plant_default.yaml"/>
-  <arg name="seed" default="1"/>
+  <arg name="seed" default=""/>
   <arg name="speedup" default="10" doc="sim seconds per wall second"/>
-  <arg name="command_period" default="0.0"/>
+  <arg name="command_period" default=""/>
   <arg name="rviz" default="true"/>
   <arg name="laps" default="0" doc="stop everything after this many laps and print the result (0: run on)"/>
   <arg name="record" default="false" doc="record the run with rosbag (cmd, pose, tracking, reference_path, plan)"/>

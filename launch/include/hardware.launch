@@ -1,19 +1,20 @@
 <launch>
   <!-- The real robot's two ends in its namespace: the radio driver (cmd -> the
        Crazyradio) and the OptiTrack listener (Motive -> pose, TF), loaded
-       into `manager`. Included by experiment.launch and collect.launch. -->
+       into `manager`. Included by experiment.launch and collect.launch. An arg
+       left empty keeps the default of config/radio.yaml or config/mocap.yaml. -->
   <arg name="manager" default="manager"/>
   <arg name="robot" default="prismbot" doc="the robot's namespace and frame prefix"/>
-  <arg name="radio_uri" default="radio://0/80/2M/E7E7E7E7E7" doc="radio://index/channel/rate[/address]"/>
-  <arg name="firmware" default="prism" doc="prism (has a watchdog) or stock (NO watchdog)"/>
-  <arg name="mocap_stream" default="natnet" doc="natnet or vrpn"/>
-  <arg name="mocap_server" default="127.0.0.1" doc="Motive's PC"/>
+  <arg name="radio_uri" default="" doc="radio://index/channel/rate[/address]"/>
+  <arg name="firmware" default="" doc="prism (has a watchdog) or stock (NO watchdog)"/>
+  <arg name="mocap_stream" default="" doc="natnet or vrpn"/>
+  <arg name="mocap_server" default="" doc="Motive's PC"/>
   <arg name="local_address" default="" doc="this PC's IP on the mocap network"/>
-  <arg name="mocap_connection" default="multicast" doc="NatNet: multicast or unicast"/>
-  <arg name="command_port" default="1510"/>
-  <arg name="data_port" default="1511"/>
-  <arg name="vrpn_port" default="3883"/>
-  <arg name="up_axis" default="y" doc="Motive's streaming up axis"/>
+  <arg name="mocap_connection" default="" doc="NatNet: multicast or unicast"/>
+  <arg name="command_port" default=""/>
+  <arg name="data_port" default=""/>
+  <arg name="vrpn_port" default=""/>
+  <arg name="up_axis" default="" doc="Motive's streaming up axis"/>
   <arg name="rigid_body" default="$(arg robot)" doc="the robot's rigid-body name in Motive"/>
 
   <include file="$(find prismbot)/launch/include/radio.launch">

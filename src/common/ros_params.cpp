@@ -1,6 +1,7 @@
 #include "prismbot/common/ros_params.h"
 
 #include <ros/console.h>
+#include <ros/param.h>
 
 #include <cmath>
 #include <sstream>
@@ -86,6 +87,46 @@ std::string ParamReader::requireString(const std::string& name) const {
   const std::string v = getString(name, "");
   if (v.empty()) fail(name, "must not be empty");
   return v;
+}
+
+const ParamTable& ParamReader::table() const {
+  if (table_ == nullptr) throw std::logic_error("ParamReader: no parameter table given");
+  return *table_;
+}
+
+double ParamReader::number(const std::string& name) const {
+  const ParamSpec& s = table().at(name);
+  return getDouble(name, std::get<double>(s.fallback), s.min, s.max);
+}
+
+int ParamReader::whole(const std::string& name) const {
+  const ParamSpec& s = table().at(name);
+  return getInt(name, std::get<int>(s.fallback), static_cast<int>(s.min), static_cast<int>(s.max));
+}
+
+bool ParamReader::flag(const std::string& name) const {
+  return getBool(name, std::get<bool>(table().at(name).fallback));
+}
+
+std::string ParamReader::text(const std::string& name) const {
+  return getString(name, std::get<std::string>(table().at(name).fallback));
+}
+
+std::vector<double> ParamReader::numbers(const std::string& name) const {
+  const ParamSpec& s = table().at(name);
+  return getDoubles(name, std::get<std::vector<double>>(s.fallback), s.min, s.max);
+}
+
+std::vector<std::string> ParamReader::unknown() const {
+  std::vector<std::string> all, out;
+  if (!ros::param::getParamNames(all)) return out;
+  const std::string prefix = nh_.getNamespace() + "/";
+  for (const std::string& full : all) {
+    if (full.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string name = full.substr(prefix.size());
+    if (!table().known(name)) out.push_back(table().unknownMessage(name));
+  }
+  return out;
 }
 
 std::string robotNameFromNamespace(const std::string& ns) {

@@ -39,29 +39,32 @@ struct Prefixed {
 };
 
 ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
-  const ros_util::ParamReader p(pnh);
+  const ros_util::ParamReader p(pnh, controllerParamTable());
+  for (const std::string& w : p.unknown()) ROS_WARN_STREAM("controller: " << w);
   ControllerParams c;
-  c.strategy.name = p.getString("controller", c.strategy.name);
+  c.strategy.name = p.text("controller");
   readDiffDriveParams(Prefixed{p, "diff_drive/"}, c.strategy.diff_drive);
   readMdpParams(Prefixed{p, "mdp/"}, c.strategy.mdp);
   const MdpParams& m = c.strategy.mdp;
-  c.follower.command_period = p.getDouble("command_period", c.follower.command_period, 0, 10);
-  c.follower.stale_timeout = p.getDouble("stale_timeout", c.follower.stale_timeout, 1e-3, 5);
-  c.follower.stop_at_end = p.getBool("stop_at_end", c.follower.stop_at_end);
-  c.path_file = p.getString("path_file", "");
-  c.figure8_a = p.getDouble("figure8_a", c.figure8_a, 1e-3, 100);
-  c.figure8_b = p.getDouble("figure8_b", c.figure8_b, 1e-3, 100);
-  c.path_spacing = p.getDouble("path_spacing", c.path_spacing, 1e-4, 1);
-  c.path_offset = p.getDoubles("path_offset", c.path_offset, -1000, 1000);
+  c.follower.command_period = p.number("command_period");
+  c.follower.stale_timeout = p.number("stale_timeout");
+  c.follower.stop_at_end = p.flag("stop_at_end");
+  c.path_file = p.text("path_file");
+  c.figure8_a = p.number("figure8_a");
+  c.figure8_b = p.number("figure8_b");
+  c.path_spacing = p.number("path_spacing");
+  c.path_offset = p.numbers("path_offset");
   if (c.path_offset.size() != 2) p.fail("path_offset", "must be [x, y] in metres");
-  c.world_frame = p.getString("world_frame", c.world_frame);
-  c.base_frame =
-      p.getString("base_frame", ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link");
-  c.tick_rate = p.getDouble("tick_rate", c.tick_rate, 5, 1000);
-  c.trail_length = p.getInt("trail_length", c.trail_length, 0, 1000000);
-  c.trail_decimation = p.getInt("trail_decimation", c.trail_decimation, 1, 1000);
-  c.diagnostics_period = p.getDouble("diagnostics_period", c.diagnostics_period, 0.1, 60);
-  c.command_keepalive = p.getDouble("command_keepalive", c.command_keepalive, 0.005, 0.1);
+  c.world_frame = p.text("world_frame");
+  c.base_frame = p.text("base_frame");
+  if (c.base_frame.empty()) {
+    c.base_frame = ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link";
+  }
+  c.tick_rate = p.number("tick_rate");
+  c.trail_length = p.whole("trail_length");
+  c.trail_decimation = p.whole("trail_decimation");
+  c.diagnostics_period = p.number("diagnostics_period");
+  c.command_keepalive = p.number("command_keepalive");
   if (c.strategy.name == "mdp" && c.follower.command_period > 0 &&
       std::abs(c.follower.command_period - m.step) > 1e-9) {
     p.fail("command_period", "the MDP plans steps of mdp/step = " + std::to_string(m.step) +

@@ -43,7 +43,7 @@ void validate(const MdpParams& p) {
   if (p.learn.enabled) validate(p.learn);
 }
 
-MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionModel> model)
+MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner::MotionModel> model)
     : params_(params), model_(std::move(model)) {
   validate(params_);
   if (!model_) throw std::invalid_argument("mdp: no motion model");
@@ -82,8 +82,8 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionMo
   }
   problem_.discount = params_.discount;
   problem_.horizon = params_.horizon;
-  solver_ = std::make_unique<GridSolver>(problem_);
-  if (params_.learn.enabled) online_ = std::make_unique<OnlineSteps>(steps_, params_.learn);
+  solver_ = std::make_unique<planner::GridSolver>(problem_);
+  if (params_.learn.enabled) online_ = std::make_unique<planner::OnlineSteps>(steps_, params_.learn);
 }
 
 void MdpStrategy::learnFrom(double t, const Pose2D& pose) {
@@ -100,13 +100,13 @@ void MdpStrategy::learnFrom(double t, const Pose2D& pose) {
       static_cast<unsigned long>(params_.learn.rebuild_every)) {
     steps_ = online_->all();
     problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
-    solver_ = std::make_unique<GridSolver>(problem_);
+    solver_ = std::make_unique<planner::GridSolver>(problem_);
     accepted_at_rebuild_ = online_->accepted();
   }
 }
 
 int MdpStrategy::instantAction(int x, int y, int h) const {
-  const GridSpec& g = problem_.grid;
+  const planner::GridSpec& g = problem_.grid;
   const std::vector<float>& v = solver_->value();
   // Offsets to the neighbours on each axis: one each side, or only the one
   // inside where the window ends (headings wrap).
@@ -151,7 +151,7 @@ int MdpStrategy::instantAction(int x, int y, int h) const {
 MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
                              const Path& path) {
   if (online_) learnFrom(t, pose);
-  const GridSpec& g = problem_.grid;
+  const planner::GridSpec& g = problem_.grid;
   if (params_.bias_tau > 0) {
     const double dt = std::isfinite(last_t_) ? std::clamp(t - last_t_, 0.0, params_.bias_tau) : 0.0;
     bias_ += error.cross_track * dt / params_.bias_tau;  // integral: settles at a zero mean

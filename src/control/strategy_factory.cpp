@@ -13,8 +13,8 @@ std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config) {
   if (config.name == "diff_drive") return std::make_unique<DiffDriveStrategy>(config.diff_drive);
   if (config.name == "mdp") {
     if (config.mdp.model_file.empty()) throw std::invalid_argument("mdp/model_file: is required");
-    std::shared_ptr<const MotionModel> model =
-        loadMotionModel(config.mdp.model_file, config.mdp.step);
+    std::shared_ptr<const planner::MotionModel> model =
+        planner::loadMotionModel(config.mdp.model_file, config.mdp.step);
     return std::make_unique<MdpStrategy>(config.mdp, model);
   }
   throw std::invalid_argument("controller: unknown strategy '" + config.name +

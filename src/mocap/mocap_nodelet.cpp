@@ -15,14 +15,15 @@ namespace mocap {
 namespace {
 
 MocapParams readParams(const ros::NodeHandle& pnh) {
-  const ros_util::ParamReader p(pnh);
+  const ros_util::ParamReader p(pnh, mocapParamTable());
+  for (const std::string& w : p.unknown()) ROS_WARN_STREAM("mocap: " << w);
   MocapParams c;
-  c.stream = p.getString("stream", c.stream);
+  c.stream = p.text("stream");
   if (c.stream != "natnet" && c.stream != "vrpn") {
     p.fail("stream", "'" + c.stream + "' is not 'natnet' or 'vrpn'");
   }
-  const std::string server = p.getString("server", "127.0.0.1");
-  const std::string local = p.getString("local_address", "");
+  const std::string server = p.text("server");
+  const std::string local = p.text("local_address");
   auto check_ip = [&p](const std::string& name, const std::string& ip) {
     if (ip.empty()) return;
     try {
@@ -35,15 +36,15 @@ MocapParams readParams(const ros::NodeHandle& pnh) {
   NatNetClientConfig& n = c.natnet;
   n.server = server;
   n.local_address = local;
-  n.command_port = static_cast<std::uint16_t>(p.getInt("command_port", n.command_port, 1, 65535));
-  n.data_port = static_cast<std::uint16_t>(p.getInt("data_port", n.data_port, 1, 65535));
-  n.multicast_group = p.getString("multicast_group", n.multicast_group);
-  const std::string connection = p.getString("connection", "multicast");
+  n.command_port = static_cast<std::uint16_t>(p.whole("command_port"));
+  n.data_port = static_cast<std::uint16_t>(p.whole("data_port"));
+  n.multicast_group = p.text("multicast_group");
+  const std::string connection = p.text("connection");
   if (connection != "multicast" && connection != "unicast") {
     p.fail("connection", "'" + connection + "' is not 'multicast' or 'unicast'");
   }
   n.multicast = connection == "multicast";
-  n.version = p.getString("natnet_version", "");
+  n.version = p.text("natnet_version");
   if (!n.version.empty()) {
     try {
       natnet::parseVersion(n.version);
@@ -51,36 +52,36 @@ MocapParams readParams(const ros::NodeHandle& pnh) {
       p.fail("natnet_version", e.what());
     }
   }
-  n.keepalive_s = p.getDouble("keepalive_period", n.keepalive_s, 0.05, 60);
+  n.keepalive_s = p.number("keepalive_period");
   VrpnClientConfig& v = c.vrpn;
   v.server = server.empty() ? "127.0.0.1" : server;
   v.local_address = local;
-  v.port = static_cast<std::uint16_t>(p.getInt("vrpn_port", v.port, 1, 65535));
-  const std::string mode = p.getString("vrpn_connection", "tcp");
+  v.port = static_cast<std::uint16_t>(p.whole("vrpn_port"));
+  const std::string mode = p.text("vrpn_connection");
   if (mode != "tcp" && mode != "udp_callback") {
     p.fail("vrpn_connection", "'" + mode + "' is not 'tcp' or 'udp_callback'");
   }
   v.udp_callback = mode == "udp_callback";
-  const std::string clock = p.getString("vrpn_clock", "server");
+  const std::string clock = p.text("vrpn_clock");
   if (clock != "server" && clock != "mapped") {
     p.fail("vrpn_clock", "'" + clock + "' is not 'server' or 'mapped'");
   }
   v.use_server_clock = clock == "server";
-  v.retry_s = p.getDouble("reconnect_period", v.retry_s, 0.05, 60);
+  v.retry_s = p.number("reconnect_period");
   if (c.stream == "natnet") check_ip("server", server);
-  const std::string up = p.getString("up_axis", "y");
+  const std::string up = p.text("up_axis");
   if (up != "y" && up != "z")
     p.fail("up_axis", "'" + up + "' is not 'y' (Motive's default) or 'z'");
   c.y_up = up == "y";
-  c.bodies_file = p.getString("bodies_file", "");
-  c.rigid_body = p.getString("rigid_body", "");
+  c.bodies_file = p.text("bodies_file");
+  c.rigid_body = p.text("rigid_body");
   if (c.bodies_file.empty() && c.rigid_body.empty()) {
     p.fail("bodies_file", "is needed (or rigid_body, for one robot in this namespace)");
   }
-  c.world_frame = p.getString("world_frame", c.world_frame);
-  c.publish_tf = p.getBool("publish_tf", c.publish_tf);
-  c.stale_after = p.getDouble("stale_after", c.stale_after, 0.01, 60);
-  c.diagnostics_period = p.getDouble("diagnostics_period", c.diagnostics_period, 0.1, 60);
+  c.world_frame = p.text("world_frame");
+  c.publish_tf = p.flag("publish_tf");
+  c.stale_after = p.number("stale_after");
+  c.diagnostics_period = p.number("diagnostics_period");
   return c;
 }
 
@@ -180,14 +181,7 @@ void MocapNodelet::onPose(const BodyPose& in) {
     t.transform.rotation = msg.pose.orientation;
     tf_->sendTransform(t);
   }
-  ++r.poses;
-  const double handled = net::wallNow() - p.arrival_s;
-  r.handling_sum += handled;
-  r.handling_max = std::max(r.handling_max, handled);
-  r.last_arrival = p.arrival_s;
-  r.latency_sum += p.latency_s;
-  r.latency_n += 1;
-  r.latency_max = std::max(r.latency_max, p.latency_s);
+  r.stats.add(p.arrival_s, p.latency_s, net::wallNow() - p.arrival_s);
 }
 
 void MocapNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
@@ -233,20 +227,13 @@ void MocapNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
     add("poses of unmapped bodies", std::to_string(unmapped_));
     std::string stale;
     for (auto& [name, r] : robots_) {
-      add(name + " rate Hz", number(elapsed > 0 ? (r.poses - r.last_poses) / elapsed : 0, "%.1f"));
-      add(name + " latency mean ms",
-          number(r.latency_n ? 1e3 * r.latency_sum / r.latency_n : 0, "%.3f"));
-      add(name + " latency max ms", number(1e3 * r.latency_max, "%.3f"));
-      add(name + " arrival to publish mean us",
-          number(r.latency_n ? 1e6 * r.handling_sum / r.latency_n : 0, "%.1f"));
-      add(name + " arrival to publish max us", number(1e6 * r.handling_max, "%.1f"));
-      r.handling_sum = 0;
-      r.handling_max = 0;
-      if (r.last_arrival == 0 || now - r.last_arrival > params_.stale_after) stale += " " + name;
-      r.last_poses = r.poses;
-      r.latency_sum = 0;
-      r.latency_n = 0;
-      r.latency_max = 0;
+      const PoseStreamReport s = r.stats.report(now, elapsed, params_.stale_after);
+      add(name + " rate Hz", number(s.rate_hz, "%.1f"));
+      add(name + " latency mean ms", number(1e3 * s.latency_mean_s, "%.3f"));
+      add(name + " latency max ms", number(1e3 * s.latency_max_s, "%.3f"));
+      add(name + " arrival to publish mean us", number(1e6 * s.handling_mean_s, "%.1f"));
+      add(name + " arrival to publish max us", number(1e6 * s.handling_max_s, "%.1f"));
+      if (s.stale) stale += " " + name;
     }
     if (!stale.empty()) {
       st.level = diagnostic_msgs::DiagnosticStatus::WARN;

@@ -11,9 +11,10 @@ namespace radio {
 namespace {
 
 RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
-  const ros_util::ParamReader p(pnh);
+  const ros_util::ParamReader p(pnh, radioParamTable());
+  for (const std::string& w : p.unknown()) ROS_WARN_STREAM("radio: " << w);
   RadioNodeletParams c;
-  c.uri = p.getString("uri", c.uri);
+  c.uri = p.text("uri");
   RadioUri uri;
   try {
     uri = parseRadioUri(c.uri);
@@ -21,10 +22,10 @@ RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
     p.fail("uri", e.what());
   }
   c.dongle.index = uri.dongle_index;
-  c.dongle.serial = p.getString("dongle_serial", "");
+  c.dongle.serial = p.text("dongle_serial");
   RobotLinkConfig& l = c.link;
   l.radio = uri.settings;
-  const std::string firmware = p.getString("firmware", "prism");
+  const std::string firmware = p.text("firmware");
   if (firmware == "prism") {
     l.firmware = Firmware::Prism;
   } else if (firmware == "stock") {
@@ -32,25 +33,25 @@ RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
   } else {
     p.fail("firmware", "'" + firmware + "' is not 'prism' or 'stock'");
   }
-  const int dbm = p.getInt("power_dbm", 0, -18, 0);
+  const int dbm = p.whole("power_dbm");
   if (dbm != -18 && dbm != -12 && dbm != -6 && dbm != 0) {
     p.fail("power_dbm",
            "the Crazyradio PA sends at -18, -12, -6 or 0 dBm, not " + std::to_string(dbm));
   }
   l.radio.power = (dbm + 18) / 6;
-  l.radio.retries = p.getInt("retries", l.radio.retries, 0, 15);
-  l.radio.ack_payload_bytes = p.getInt("ack_payload_bytes", l.radio.ack_payload_bytes, 0, 32);
-  l.command_timeout_s = p.getDouble("command_timeout", l.command_timeout_s, 0.01, 1.0);
-  l.max_pwm = static_cast<std::uint16_t>(p.getInt("max_pwm", l.max_pwm, 1000, 60000));
-  l.window = p.getInt("link_window", l.window, 1, 100000);
-  l.warn_ack_ratio = p.getDouble("warn_ack_ratio", l.warn_ack_ratio, 0, 1);
-  l.error_ack_ratio = p.getDouble("error_ack_ratio", l.error_ack_ratio, 0, 1);
-  l.no_ack_error_s = p.getDouble("no_ack_error", l.no_ack_error_s, 0.01, 60);
-  c.send_rate = p.getDouble("send_rate", c.send_rate, 10, 1000);
-  c.stop_tries = p.getInt("stop_tries", c.stop_tries, 1, 100);
-  c.wait_for_dongle = p.getBool("wait_for_dongle", c.wait_for_dongle);
-  c.publish_link = p.getBool("publish_link", c.publish_link);
-  c.diagnostics_period = p.getDouble("diagnostics_period", c.diagnostics_period, 0.1, 60);
+  l.radio.retries = p.whole("retries");
+  l.radio.ack_payload_bytes = p.whole("ack_payload_bytes");
+  l.command_timeout_s = p.number("command_timeout");
+  l.max_pwm = static_cast<std::uint16_t>(p.whole("max_pwm"));
+  l.window = p.whole("link_window");
+  l.warn_ack_ratio = p.number("warn_ack_ratio");
+  l.error_ack_ratio = p.number("error_ack_ratio");
+  l.no_ack_error_s = p.number("no_ack_error");
+  c.send_rate = p.number("send_rate");
+  c.stop_tries = p.whole("stop_tries");
+  c.wait_for_dongle = p.flag("wait_for_dongle");
+  c.publish_link = p.flag("publish_link");
+  c.diagnostics_period = p.number("diagnostics_period");
   if (1.0 / c.send_rate > 0.5 * l.command_timeout_s) {
     p.fail("send_rate", "must send at least twice per command_timeout");
   }

@@ -23,19 +23,23 @@ void SimBotNodelet::onInit() {
   ros::NodeHandle& pnh = getPrivateNodeHandle();
   PlantConfig plant;
   try {
-    const ros_util::ParamReader p(pnh);
-    params_.plant_file = p.requireString("plant_file");
-    params_.seed = p.getInt("seed", params_.seed, 0, 1 << 30);
-    params_.speedup = p.getDouble("speedup", params_.speedup, 0.0, 1e4);
-    params_.publish_clock = p.getBool("publish_clock", params_.publish_clock);
-    params_.clock_start = p.getDouble("clock_start", params_.clock_start, 0.001, 1e9);
-    params_.start.x = p.getDouble("start_x", 0.3, -100, 100);
-    params_.start.y = p.getDouble("start_y", 0.0, -100, 100);
-    params_.start.yaw = p.getDouble("start_yaw", M_PI / 2, -10, 10);
-    params_.world_frame = p.getString("world_frame", params_.world_frame);
-    params_.base_frame = p.getString(
-        "base_frame", ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link");
-    params_.publish_tf = p.getBool("publish_tf", params_.publish_tf);
+    const ros_util::ParamReader p(pnh, simBotParamTable());
+    for (const std::string& w : p.unknown()) NODELET_WARN_STREAM("sim bot: " << w);
+    params_.plant_file = p.text("plant_file");
+    if (params_.plant_file.empty()) p.fail("plant_file", "is required and not set");
+    params_.seed = p.whole("seed");
+    params_.speedup = p.number("speedup");
+    params_.publish_clock = p.flag("publish_clock");
+    params_.clock_start = p.number("clock_start");
+    params_.start.x = p.number("start_x");
+    params_.start.y = p.number("start_y");
+    params_.start.yaw = p.number("start_yaw");
+    params_.world_frame = p.text("world_frame");
+    params_.base_frame = p.text("base_frame");
+    if (params_.base_frame.empty()) {
+      params_.base_frame = ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link";
+    }
+    params_.publish_tf = p.flag("publish_tf");
     if (!params_.publish_clock && params_.speedup != 1.0) {
       p.fail("speedup", "must be 1 when publish_clock is false (the sim then runs on wall time)");
     }

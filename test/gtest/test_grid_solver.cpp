@@ -4,11 +4,11 @@
 
 #include <random>
 
-#include "prismbot/control/grid_solver.h"
-#include "prismbot/control/mdp_solver.h"
+#include "prismbot/planner/grid_solver.h"
+#include "mdp_solver.h"
 
 using namespace prismbot;
-using namespace prismbot::control;
+using namespace prismbot::planner;
 
 namespace {
 

@@ -4,9 +4,9 @@
 #include <Eigen/Dense>
 #include <random>
 
-#include "prismbot/control/mdp_solver.h"
+#include "mdp_solver.h"
 
-using namespace prismbot::control;
+using namespace prismbot::planner;
 
 namespace {
 

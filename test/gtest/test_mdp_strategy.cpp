@@ -12,8 +12,8 @@ using namespace prismbot::control;
 
 namespace {
 
-std::shared_ptr<const MotionModel> thesisTable() {
-  return loadMotionModel(std::string(PRISMBOT_CONFIG_DIR) +
+std::shared_ptr<const planner::MotionModel> thesisTable() {
+  return planner::loadMotionModel(std::string(PRISMBOT_CONFIG_DIR) +
                          "/models/recovered_table_5_1_gaussian_table.yaml");
 }
 

@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "prismbot/common/yaml_fields.h"
-#include "prismbot/control/motion_model.h"
+#include "prismbot/planner/motion_model.h"
 
 using namespace prismbot;
-using namespace prismbot::control;
+using namespace prismbot::planner;
 
 namespace {
 

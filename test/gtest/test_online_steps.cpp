@@ -4,10 +4,10 @@
 
 #include <random>
 
-#include "prismbot/control/online_steps.h"
+#include "prismbot/planner/online_steps.h"
 
 namespace prismbot {
-namespace control {
+namespace planner {
 namespace {
 
 StepGaussian prior() {
@@ -80,5 +80,5 @@ TEST(OnlineSteps, OtherActionsAndBadInputUntouched) {
 }
 
 }  // namespace
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

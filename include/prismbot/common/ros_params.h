@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "prismbot/common/logging.h"
+#include "prismbot/common/param_table.h"
 
 namespace prismbot {
 namespace ros_util {
@@ -21,6 +22,19 @@ class ParameterError : public std::invalid_argument {
 class ParamReader {
  public:
   explicit ParamReader(const ros::NodeHandle& private_nh) : nh_(private_nh) {}
+  // Defaults and ranges from the nodelet's table (common/param_table.h).
+  ParamReader(const ros::NodeHandle& private_nh, const ParamTable& table)
+      : nh_(private_nh), table_(&table) {}
+
+  // The table's parameter: its default when unset, its range checked.
+  double number(const std::string& name) const;
+  int whole(const std::string& name) const;
+  bool flag(const std::string& name) const;
+  std::string text(const std::string& name) const;
+  std::vector<double> numbers(const std::string& name) const;
+  // The private parameters the table does not know (typos), each named with
+  // the nearest known one: "unknown parameter 'comand_timeout' (did you mean ...)".
+  std::vector<std::string> unknown() const;
 
   double getDouble(const std::string& name, double fallback, double min, double max) const;
   int getInt(const std::string& name, int fallback, int min, int max) const;
@@ -34,7 +48,10 @@ class ParamReader {
   [[noreturn]] void fail(const std::string& name, const std::string& why) const;
 
  private:
+  const ParamTable& table() const;
+
   ros::NodeHandle nh_;
+  const ParamTable* table_ = nullptr;
 };
 
 // The namespace's last component ("/lab/prismbot" -> "prismbot"), for frame names.

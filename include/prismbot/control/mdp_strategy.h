@@ -10,9 +10,9 @@
 #include <memory>
 #include <vector>
 
-#include "prismbot/control/grid_solver.h"
-#include "prismbot/control/motion_model.h"
-#include "prismbot/control/online_steps.h"
+#include "prismbot/planner/grid_solver.h"
+#include "prismbot/planner/motion_model.h"
+#include "prismbot/planner/online_steps.h"
 #include "prismbot/control/strategy.h"
 
 namespace prismbot {
@@ -50,32 +50,32 @@ struct MdpParams {
   // curvature) of the stage-0 values at the robot (the short-step limit of the
   // same backup, taken from the grid by differences).
   std::string decision = "held";
-  GridSpec grid;                  // nx, ny, nh, cell; placed at each solve
+  planner::GridSpec grid;                  // nx, ny, nh, cell; placed at each solve
   double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
   std::vector<double> levels = {0, 10000, 20000, 30000};  // every pair of these (a network)
-  OnlineLearningParams learn;  // learning while it runs (one command per step only)
+  planner::OnlineLearningParams learn;  // learning while it runs (one command per step only)
 };
 
 void validate(const MdpParams& p);  // throws std::invalid_argument naming the parameter
 
 class MdpStrategy : public Strategy {
  public:
-  MdpStrategy(const MdpParams& params, std::shared_ptr<const MotionModel> model);
+  MdpStrategy(const MdpParams& params, std::shared_ptr<const planner::MotionModel> model);
   MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                   const Path& path) override;
   std::string name() const override { return "mdp"; }
   void reset() override { bias_ = 0.0, last_t_ = NAN, last_decision_t_ = NAN; }
-  const OnlineSteps* online() const { return online_.get(); }
+  const planner::OnlineSteps* online() const { return online_.get(); }
   // The mean path predicted under the policy from the last decision (world frame).
   std::vector<Pose2D> plan() const override { return plan_; }
 
  private:
   MdpParams params_;
-  std::shared_ptr<const MotionModel> model_;
-  std::vector<StepGaussian> steps_;
-  GridProblem problem_;
-  std::unique_ptr<GridSolver> solver_;
+  std::shared_ptr<const planner::MotionModel> model_;
+  std::vector<planner::StepGaussian> steps_;
+  planner::GridProblem problem_;
+  std::unique_ptr<planner::GridSolver> solver_;
   double mean_travel_ = 0.0;  // m per step of the fastest action
   std::vector<Pose2D> plan_;
   double bias_ = 0.0;  // m, the integrated cross-track error: the aim's shift
@@ -84,7 +84,7 @@ class MdpStrategy : public Strategy {
   void learnFrom(double t, const Pose2D& pose);
   // decision instant: the action at grid cell (x, y) and heading bin h.
   int instantAction(int x, int y, int h) const;
-  std::unique_ptr<OnlineSteps> online_;
+  std::unique_ptr<planner::OnlineSteps> online_;
   double last_decision_t_ = NAN;
   Pose2D last_pose_;
   int last_action_ = -1;

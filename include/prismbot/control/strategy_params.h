@@ -41,7 +41,7 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.grid.cell = s.getDouble("cell", p.grid.cell, 1e-4, 1.0);
   p.lookahead = s.getDouble("lookahead", p.lookahead, 0, 1);
   p.levels = s.getDoubles("levels", p.levels, 0, 65535);
-  OnlineLearningParams& l = p.learn;
+  planner::OnlineLearningParams& l = p.learn;
   l.enabled = s.getBool("learn_online", l.enabled);
   l.memory = s.getDouble("learn_memory", l.memory, 1, 1e6);
   l.prior_weight = s.getDouble("learn_prior_weight", l.prior_weight, 1e-6, 1e6);

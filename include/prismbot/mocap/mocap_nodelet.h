@@ -13,24 +13,14 @@
 #include <mutex>
 
 #include "prismbot/mocap/body_map.h"
+#include "prismbot/mocap/latency_stats.h"
+#include "prismbot/mocap/mocap_params.h"
 #include "prismbot/mocap/natnet_client.h"
 #include "prismbot/mocap/vrpn_client.h"
 
 namespace prismbot {
 namespace mocap {
 
-struct MocapParams {
-  std::string stream = "natnet";  // natnet | vrpn
-  NatNetClientConfig natnet;
-  VrpnClientConfig vrpn;
-  bool y_up = true;  // Motive's default; false when Motive streams Z-up
-  std::string bodies_file;
-  std::string rigid_body;  // without bodies_file: the one robot, in this namespace
-  std::string world_frame = "world";
-  bool publish_tf = true;
-  double stale_after = 0.5;  // s without a pose: WARN for that robot
-  double diagnostics_period = 1.0;
-};
 
 class MocapNodelet : public nodelet::Nodelet {
  public:
@@ -40,11 +30,7 @@ class MocapNodelet : public nodelet::Nodelet {
   struct Robot {
     ros::Publisher pub;
     std::string base_frame;
-    unsigned long poses = 0, last_poses = 0;
-    double last_arrival = 0;
-    double latency_sum = 0, latency_max = 0;    // measurement to arrival, s
-    double handling_sum = 0, handling_max = 0;  // arrival to publish, s
-    unsigned long latency_n = 0;
+    PoseStreamStats stats;
   };
 
   void onInit() override;

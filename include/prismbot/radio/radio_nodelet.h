@@ -13,21 +13,12 @@
 #include <thread>
 
 #include "prismbot/MotorCommand.h"
+#include "prismbot/radio/radio_params.h"
 #include "prismbot/radio/robot_link.h"
 
 namespace prismbot {
 namespace radio {
 
-struct RadioNodeletParams {
-  std::string uri = "radio://0/80/2M/E7E7E7E7E7";
-  DongleSelector dongle;
-  RobotLinkConfig link;
-  double send_rate = 100;  // Hz
-  int stop_tries = 5;      // zero packets on the way out until one is acked
-  bool wait_for_dongle = true;
-  bool publish_link = true;
-  double diagnostics_period = 1.0;  // s
-};
 
 class RadioNodelet : public nodelet::Nodelet {
  public:

@@ -12,23 +12,13 @@
 #include <thread>
 
 #include "prismbot/MotorCommand.h"
+#include "prismbot/sim/sim_bot_params.h"
 #include "prismbot/sim/sim_rig.h"
 #include "std_msgs/Bool.h"
 
 namespace prismbot {
 namespace sim {
 
-struct SimBotParams {
-  std::string plant_file;
-  int seed = 1;
-  double speedup = 1.0;  // sim seconds per wall second; 0 = as fast as possible
-  bool publish_clock = true;
-  double clock_start = 1.0;  // s, sim time at the start (ROS treats 0 as unset)
-  Pose2D start;
-  std::string world_frame = "world";
-  std::string base_frame;  // default <robot name>/base_link
-  bool publish_tf = true;
-};
 
 class SimBotNodelet : public nodelet::Nodelet {
  public:

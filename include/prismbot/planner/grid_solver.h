@@ -11,11 +11,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "prismbot/control/aligned_buffer.h"
-#include "prismbot/control/mdp_grid.h"
+#include "prismbot/planner/aligned_buffer.h"
+#include "prismbot/planner/mdp_grid.h"
 
 namespace prismbot {
-namespace control {
+namespace planner {
 
 // Stage cost g(s, a) = state_cost[s] + action_cost[a] (the thesis' cost is of this form).
 struct GridProblem {
@@ -116,5 +116,5 @@ class GridSolver {
   bool pi_started_ = false;
 };
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

@@ -1,4 +1,4 @@
-#include "prismbot/control/excitation_schedule.h"
+#include "prismbot/collect/excitation_schedule.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <string>
 
 namespace prismbot {
-namespace control {
+namespace collect {
 
 void validate(const ExcitationParams& p) {
   auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
@@ -76,5 +76,5 @@ ExcitationStep ExcitationSchedule::next(const Pose2D& pose) {
   return s;
 }
 
-}  // namespace control
+}  // namespace collect
 }  // namespace prismbot

@@ -14,7 +14,7 @@
 #include "prismbot/ExcitationStep.h"
 #include "prismbot/MotorCommand.h"
 #include "prismbot/common/ros_pose.h"
-#include "prismbot/control/excitation_schedule.h"
+#include "prismbot/collect/excitation_schedule.h"
 #include "prismbot/eval/eval_options.h"
 #include "prismbot/sim/sim_rig.h"
 
@@ -47,7 +47,7 @@ std::vector<double> parseList(const std::string& s, const std::string& what) {
   return out;
 }
 
-void progress(const prismbot::control::ExcitationSchedule& s, double t) {
+void progress(const prismbot::collect::ExcitationSchedule& s, double t) {
   const double f = static_cast<double>(s.usableSteps()) / static_cast<double>(s.totalUsableSteps());
   const int width = 30, filled = static_cast<int>(f * width);
   int least = 1 << 30;
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   try {
     std::string out, plant_file = eval::defaultConfigDir() + "/plant_default.yaml",
                      robot = "prismbot";
-    control::ExcitationParams ex;
+    collect::ExcitationParams ex;
     std::vector<std::string> disabled;
     bool quiet = false;
     for (int i = 1; i < argc; ++i) {
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     if (out.empty()) throw std::invalid_argument("--out FILE.bag is required");
     sim::PlantConfig plant = sim::loadPlantConfig(plant_file);
     for (const std::string& e : disabled) sim::disableEffect(plant, e);
-    control::ExcitationSchedule schedule(ex);
+    collect::ExcitationSchedule schedule(ex);
 
     const double base = 1.0;  // s: ROS time of the run's start (0 means unset to ROS)
     const std::string ns = "/" + robot + "/";
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     while (!schedule.done() || rig.time() < next_step - eps) {
       if (rig.time() >= next_step - eps) {
         const double now = rig.time();
-        const control::ExcitationStep s = schedule.next(latest);
+        const collect::ExcitationStep s = schedule.next(latest);
         rig.sendCommand(now, s.pwm);
         const ros::Time stamp(base + now);
         MotorCommand cmd;

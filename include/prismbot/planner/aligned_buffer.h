@@ -8,7 +8,7 @@
 #include <vector>
 
 namespace prismbot {
-namespace control {
+namespace planner {
 
 template <class T>
 struct CacheLineAllocator {
@@ -50,5 +50,5 @@ constexpr std::size_t lineStart(std::size_t j) {
   return j / perLine<T>() * perLine<T>();
 }
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

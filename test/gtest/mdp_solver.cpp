@@ -1,4 +1,4 @@
-#include "prismbot/control/mdp_solver.h"
+#include "mdp_solver.h"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <string>
 
 namespace prismbot {
-namespace control {
+namespace planner {
 namespace {
 
 // Q(s, a) = g(s, a) + discount * E[value(next)].
@@ -114,5 +114,5 @@ MdpSolution policyIteration(const SparseMdp& m, double discount, std::vector<int
   return sol;
 }
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

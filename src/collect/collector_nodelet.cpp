@@ -1,4 +1,4 @@
-#include "prismbot/control/collector_nodelet.h"
+#include "prismbot/collect/collector_nodelet.h"
 
 #include <algorithm>
 #include <pluginlib/class_list_macros.hpp>
@@ -9,7 +9,7 @@
 #include "prismbot/common/ros_params.h"
 
 namespace prismbot {
-namespace control {
+namespace collect {
 
 CollectorNodelet::~CollectorNodelet() {
   if (cmd_pub_ && ros::ok()) send(MotorPwm{0, 0}, false);
@@ -18,29 +18,26 @@ CollectorNodelet::~CollectorNodelet() {
 void CollectorNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
-  ExcitationParams ex;
   try {
-    const ros_util::ParamReader p(pnh);
-    if (pnh.hasParam("levels")) {
-      std::vector<double> levels;
-      if (!pnh.getParam("levels", levels)) p.fail("levels", "expected a list of PWM values");
-      ex.levels = levels;
-    }
-    ex.repeats = p.getInt("repeats", ex.repeats, 1, 100000);
-    ex.step = p.getDouble("step", ex.step, 0.01, 10);
-    ex.seed = static_cast<std::uint64_t>(p.getInt("seed", 1, 0, 1 << 30));
-    ex.area.x_min = p.getDouble("area/x_min", ex.area.x_min, -100, 100);
-    ex.area.x_max = p.getDouble("area/x_max", ex.area.x_max, -100, 100);
-    ex.area.y_min = p.getDouble("area/y_min", ex.area.y_min, -100, 100);
-    ex.area.y_max = p.getDouble("area/y_max", ex.area.y_max, -100, 100);
-    ex.area.margin = p.getDouble("area/margin", ex.area.margin, 0, 10);
-    ex.return_pwm = p.getDouble("return_pwm", ex.return_pwm, 0, 65535);
-    ex.return_gain = p.getDouble("return_gain", ex.return_gain, 0, 1e7);
-    stale_timeout_ = p.getDouble("stale_timeout", stale_timeout_, 0.01, 5);
-    shutdown_when_done_ = p.getBool("shutdown_when_done", shutdown_when_done_);
-    min_subscribers_ = p.getInt("min_subscribers", min_subscribers_, 0, 100);
+    const ros_util::ParamReader p(pnh, collectorParamTable());
+    for (const std::string& w : p.unknown()) NODELET_WARN_STREAM("collector: " << w);
+    ExcitationParams& ex = params_.excitation;
+    ex.levels = p.numbers("levels");
+    ex.repeats = p.whole("repeats");
+    ex.step = p.number("step");
+    ex.seed = static_cast<std::uint64_t>(p.whole("seed"));
+    ex.area.x_min = p.number("area/x_min");
+    ex.area.x_max = p.number("area/x_max");
+    ex.area.y_min = p.number("area/y_min");
+    ex.area.y_max = p.number("area/y_max");
+    ex.area.margin = p.number("area/margin");
+    ex.return_pwm = p.number("return_pwm");
+    ex.return_gain = p.number("return_gain");
+    params_.stale_timeout = p.number("stale_timeout");
+    params_.shutdown_when_done = p.flag("shutdown_when_done");
+    params_.min_subscribers = p.whole("min_subscribers");
     try {
-      schedule_ = std::make_unique<ExcitationSchedule>(ex);
+      schedule_ = std::make_unique<ExcitationSchedule>(params_.excitation);
     } catch (const std::invalid_argument& e) {
       throw ros_util::ParameterError("parameter " + pnh.getNamespace() + "/" + e.what());
     }
@@ -52,12 +49,12 @@ void CollectorNodelet::onInit() {
   step_pub_ = nh.advertise<prismbot::ExcitationStep>("excitation", 10);
   pose_sub_ =
       nh.subscribe("pose", 10, &CollectorNodelet::onPose, this, ros::TransportHints().tcpNoDelay());
-  step_timer_ = nh.createTimer(ros::Duration(ex.step), &CollectorNodelet::onStep, this);
+  step_timer_ = nh.createTimer(ros::Duration(params_.excitation.step), &CollectorNodelet::onStep, this);
   // The step's command again every 50 ms, so the radio's command timeout
   // (0.2 s) only fires when the collector is gone.
   keepalive_timer_ = nh.createTimer(ros::Duration(0.05), &CollectorNodelet::onKeepAlive, this);
-  NODELET_INFO_STREAM("collector: " << schedule_->pairs() << " PWM pairs x " << ex.repeats
-                                    << " steps of " << ex.step
+  NODELET_INFO_STREAM("collector: " << schedule_->pairs() << " PWM pairs x " << params_.excitation.repeats
+                                    << " steps of " << params_.excitation.step
                                     << " s = " << schedule_->plannedDuration() / 60.0
                                     << " min of robot time, plus returns from the edge");
 }
@@ -118,7 +115,7 @@ void CollectorNodelet::logProgress() const {
 void CollectorNodelet::onStep(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return;
-  const bool stale = !pose_ || (ros::Time::now() - pose_stamp_).toSec() > stale_timeout_;
+  const bool stale = !pose_ || (ros::Time::now() - pose_stamp_).toSec() > params_.stale_timeout;
   if (stale) {
     // No pose, no data and no safe way to keep the robot inside: stop and wait.
     if (!paused_) NODELET_WARN("collector: no fresh pose, motors stopped, schedule paused");
@@ -130,10 +127,10 @@ void CollectorNodelet::onStep(const ros::TimerEvent&) {
   paused_ = false;
   // A step nobody records, or no robot hears, is a step lost: wait for both first.
   if (schedule_->usableSteps() + schedule_->returnSteps() == 0 &&
-      (static_cast<int>(step_pub_.getNumSubscribers()) < min_subscribers_ ||
+      (static_cast<int>(step_pub_.getNumSubscribers()) < params_.min_subscribers ||
        cmd_pub_.getNumSubscribers() == 0)) {
     NODELET_INFO_THROTTLE(5.0, "collector: waiting for the robot on %s and %d recorder(s) on %s",
-                          cmd_pub_.getTopic().c_str(), min_subscribers_,
+                          cmd_pub_.getTopic().c_str(), params_.min_subscribers,
                           step_pub_.getTopic().c_str());
     send(MotorPwm{0, 0}, false);
     return;
@@ -143,7 +140,7 @@ void CollectorNodelet::onStep(const ros::TimerEvent&) {
     finished_ = true;
     logProgress();
     NODELET_INFO("collector: schedule complete, motors stopped");
-    if (shutdown_when_done_) ros::requestShutdown();
+    if (params_.shutdown_when_done) ros::requestShutdown();
     return;
   }
   const ExcitationStep s = schedule_->next(*pose_);
@@ -151,7 +148,7 @@ void CollectorNodelet::onStep(const ros::TimerEvent&) {
   if ((s.index + 1) % 40 == 0) logProgress();
 }
 
-}  // namespace control
+}  // namespace collect
 }  // namespace prismbot
 
-PLUGINLIB_EXPORT_CLASS(prismbot::control::CollectorNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(prismbot::collect::CollectorNodelet, nodelet::Nodelet)

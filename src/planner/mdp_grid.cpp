@@ -1,10 +1,10 @@
-#include "prismbot/control/mdp_grid.h"
+#include "prismbot/planner/mdp_grid.h"
 
 #include <cmath>
 #include <map>
 
 namespace prismbot {
-namespace control {
+namespace planner {
 
 std::vector<std::pair<int, double>> discretiseGaussian(double mean, double variance) {
   std::map<int, double> mass;
@@ -81,5 +81,5 @@ Stencils combine(const SeparableStencils& sep, int headings) {
   return out;
 }
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

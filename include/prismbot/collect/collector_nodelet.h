@@ -12,10 +12,10 @@
 #include <mutex>
 #include <optional>
 
-#include "prismbot/control/excitation_schedule.h"
+#include "prismbot/collect/collector_params.h"
 
 namespace prismbot {
-namespace control {
+namespace collect {
 
 class CollectorNodelet : public nodelet::Nodelet {
  public:
@@ -31,9 +31,7 @@ class CollectorNodelet : public nodelet::Nodelet {
   void logProgress() const;
 
   std::unique_ptr<ExcitationSchedule> schedule_;
-  double stale_timeout_ = 0.2;
-  bool shutdown_when_done_ = true;
-  int min_subscribers_ = 1;  // on `excitation` (the recorder) before the schedule starts
+  CollectorParams params_;
   std::mutex mutex_;
   std::optional<Pose2D> pose_;
   ros::Time pose_stamp_;
@@ -45,5 +43,5 @@ class CollectorNodelet : public nodelet::Nodelet {
   bool finished_ = false;
 };
 
-}  // namespace control
+}  // namespace collect
 }  // namespace prismbot

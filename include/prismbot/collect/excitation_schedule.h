@@ -12,7 +12,7 @@
 #include "prismbot/common/pose2d.h"
 
 namespace prismbot {
-namespace control {
+namespace collect {
 
 struct TrackedArea {
   double x_min = -0.4, x_max = 0.4, y_min = -0.3, y_max = 0.3;  // m, world frame
@@ -68,5 +68,5 @@ class ExcitationSchedule {
   bool returning_ = false;
 };
 
-}  // namespace control
+}  // namespace collect
 }  // namespace prismbot

@@ -12,7 +12,7 @@
 #include "prismbot/common/pose2d.h"
 
 namespace prismbot {
-namespace control {
+namespace planner {
 
 struct StepGaussian {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();    // m, m, rad
@@ -81,5 +81,5 @@ class MlpModel : public MotionModel {
 // fit, a non-finite number. expected_dt > 0 also checks the model's step.
 std::unique_ptr<MotionModel> loadMotionModel(const std::string& file, double expected_dt = 0.0);
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

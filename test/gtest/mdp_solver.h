@@ -8,7 +8,7 @@
 #include <vector>
 
 namespace prismbot {
-namespace control {
+namespace planner {
 
 // Transitions of (state s, action a) are entries [offset[s*A+a], offset[s*A+a+1]).
 struct SparseMdp {
@@ -39,5 +39,5 @@ MdpSolution backwardInduction(const SparseMdp& mdp, int horizon, double discount
 MdpSolution policyIteration(const SparseMdp& mdp, double discount, std::vector<int> initial = {},
                             int max_rounds = 1000);
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

@@ -8,10 +8,10 @@
 
 #include <vector>
 
-#include "prismbot/control/motion_model.h"
+#include "prismbot/planner/motion_model.h"
 
 namespace prismbot {
-namespace control {
+namespace planner {
 
 struct OnlineLearningParams {
   bool enabled = false;
@@ -50,5 +50,5 @@ class OnlineSteps {
   unsigned long accepted_ = 0, rejected_ = 0;
 };
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

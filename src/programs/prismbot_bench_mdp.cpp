@@ -14,8 +14,8 @@
 #include <memory>
 #include <string>
 
-#include "prismbot/control/grid_solver.h"
-#include "prismbot/control/motion_model.h"
+#include "prismbot/planner/grid_solver.h"
+#include "prismbot/planner/motion_model.h"
 #include "prismbot/control/path.h"
 #include "prismbot/eval/eval_options.h"
 
@@ -39,6 +39,7 @@ double percentile(std::vector<double> v, double q) {
 int main(int argc, char** argv) {
   using namespace prismbot;
   using namespace prismbot::control;
+  using namespace prismbot::planner;
   try {
     std::string model_file =
         eval::defaultConfigDir() + "/models/recovered_table_5_1_gaussian_table.yaml";

@@ -32,10 +32,10 @@
 #include <utility>
 #include <vector>
 
-#include "prismbot/control/motion_model.h"
+#include "prismbot/planner/motion_model.h"
 
 namespace prismbot {
-namespace control {
+namespace planner {
 
 struct GridSpec {
   int nx = 41, ny = 41, nh = 36;
@@ -96,5 +96,5 @@ inline int successor(const GridSpec& g, int ix, int iy, int ih, const StencilEnt
   return g.index(x, y, h);
 }
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

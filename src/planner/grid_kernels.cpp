@@ -1,4 +1,4 @@
-#include "prismbot/control/grid_kernels.h"
+#include "prismbot/planner/grid_kernels.h"
 
 #include <cstring>
 
@@ -7,7 +7,7 @@
 #endif
 
 namespace prismbot {
-namespace control {
+namespace planner {
 namespace kernels {
 
 namespace {
@@ -145,5 +145,5 @@ void finish(float* __restrict value, const float* __restrict cost, const float* 
 }
 
 }  // namespace kernels
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

@@ -1,4 +1,4 @@
-#include "prismbot/control/motion_model.h"
+#include "prismbot/planner/motion_model.h"
 
 #include <cmath>
 #include <sstream>
@@ -7,7 +7,7 @@
 #include "prismbot/common/yaml_fields.h"
 
 namespace prismbot {
-namespace control {
+namespace planner {
 namespace {
 
 unsigned pwmValue(const YamlField& f) { return static_cast<unsigned>(f.asInt(0, 65535)); }
@@ -138,5 +138,5 @@ std::unique_ptr<MotionModel> loadMotionModel(const std::string& file, double exp
   root["kind"].fail("must be gaussian_table or mlp, got '" + kind + "'");
 }
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

@@ -1,4 +1,4 @@
-#include "prismbot/control/online_steps.h"
+#include "prismbot/planner/online_steps.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <string>
 
 namespace prismbot {
-namespace control {
+namespace planner {
 
 void validate(const OnlineLearningParams& p) {
   auto check = [](bool ok, const char* name, const char* why) {
@@ -73,5 +73,5 @@ std::vector<StepGaussian> OnlineSteps::all() const {
   return out;
 }
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

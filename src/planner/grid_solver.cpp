@@ -1,14 +1,14 @@
-#include "prismbot/control/grid_solver.h"
+#include "prismbot/planner/grid_solver.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "prismbot/control/grid_kernels.h"
+#include "prismbot/planner/grid_kernels.h"
 
 namespace prismbot {
-namespace control {
+namespace planner {
 
 GridSolver::GridSolver(const GridProblem& p) : p_(p) {
   const GridSpec& g = p.grid;
@@ -279,5 +279,5 @@ void GridSolver::backupStage(const float* v, const StageRange& r, bool greedy, s
   }
 }
 
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 namespace prismbot {
-namespace control {
+namespace planner {
 namespace kernels {
 
 // The kernels work in whole vectors: they read and write up to slack() floats
@@ -30,5 +30,5 @@ void policyBackup(float* out, const std::uint8_t* policy, const float* in, const
 void finish(float* value, const float* cost, const float* best, std::size_t n);
 
 }  // namespace kernels
-}  // namespace control
+}  // namespace planner
 }  // namespace prismbot

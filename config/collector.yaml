@@ -1,0 +1,32 @@
+# Parameters of the system-identification collector (prismbot/Collector,
+# collector_node): it sends every pair of PWM levels `repeats` times, each
+# held for `step` s, in a shuffled order, steering the robot back when it
+# nears the tracked area's edge. Read once at start; a bad value stops the
+# nodelet with the parameter's name, an unknown one is warned about. These
+# are the defaults (src/collect/collector_params.cpp; a test keeps the two equal).
+
+# PWM levels on each motor (raw firmware PWM, 0..65535).
+levels: [0, 10000, 20000, 30000]
+# Usable steps per PWM pair (20: 320 steps, about 3.6 minutes of robot time).
+repeats: 20
+# s each command is held: the model's dt.
+step: 0.5
+# Shuffle seed.
+seed: 1
+# The tracked area, m, world frame, and how close to its edge (m) the robot
+# may come before it is steered back.
+area:
+  x_min: -0.4
+  x_max: 0.4
+  y_min: -0.3
+  y_max: 0.3
+  margin: 0.08
+# Steering back: PWM of both motors, and PWM per rad of heading error towards the centre.
+return_pwm: 22000.0
+return_gain: 12000.0
+# s without a fresh pose before the motors stop.
+stale_timeout: 0.2
+# Exit (and so end the launch) when the schedule is complete.
+shutdown_when_done: true
+# Subscribers on `excitation` (the recorder) to wait for before starting.
+min_subscribers: 1

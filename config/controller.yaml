@@ -1,0 +1,36 @@
+# Parameters of the path-following controller (prismbot/Controller,
+# controller_node), besides its strategy's own section (diff_drive/ or mdp/,
+# in config/diff_drive.yaml, config/mdp.yaml and the others). Read once at
+# start; a bad value stops the nodelet with the parameter's name, an unknown
+# one is warned about. These are the defaults
+# (src/control/controller_params.cpp; a test keeps the two equal).
+
+# The strategy: diff_drive (thesis Algorithm 1) or mdp (the planner on a learned model).
+controller: diff_drive
+# s each command is held; 0: a new command at every pose. With mdp: 0 or mdp/step.
+command_period: 0.0
+# s without a fresh pose before the motors stop.
+stale_timeout: 0.2
+# Zero command once an open path is finished.
+stop_at_end: true
+# The path: a CSV of x,y lines in metres or YAML {closed: true, points: [...]};
+# "": the figure-8 (lemniscate of Gerono) of half-width figure8_a and height figure8_b, m.
+path_file: ""
+figure8_a: 0.3
+figure8_b: 0.3
+# m between the resampled path's points.
+path_spacing: 0.005
+# m added to every path point (robots side by side).
+path_offset: [0.0, 0.0]
+world_frame: world
+# "": <robot name>/base_link, the robot name being the namespace's last part.
+base_frame: ""
+# Hz: how often a stale pose is looked for (at least twice per stale_timeout).
+tick_rate: 50.0
+# Poses kept in the trail, and every n-th pose goes into it.
+trail_length: 2000
+trail_decimation: 6
+# s between /diagnostics reports.
+diagnostics_period: 1.0
+# s: a held command is sent again this often (the radio zeros a command older than its timeout).
+command_keepalive: 0.05

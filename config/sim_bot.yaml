@@ -1,0 +1,25 @@
+# Parameters of the simulated Prism bot (prismbot/SimBot, sim_bot_node): it
+# stands in for the radio, the robot and the motion capture, on the same
+# topics. Read once at start; a bad value stops the nodelet with the
+# parameter's name, an unknown one is warned about. These are the defaults
+# (src/sim/sim_bot_params.cpp; a test keeps the two equal).
+
+# The simulated robot (a plant YAML such as config/plant_default.yaml); required.
+plant_file: ""
+# Random seed of the plant's noise and the motion capture.
+seed: 1
+# Sim seconds per wall second (0: as fast as the CPU goes). Must be 1 when
+# publish_clock is false.
+speedup: 1.0
+# Drive /clock (sim time); false runs on wall time.
+publish_clock: true
+# s: sim time at the start (ROS treats time 0 as unset).
+clock_start: 1.0
+# Start pose in the world frame: m, m, rad (counter-clockwise from x).
+start_x: 0.3
+start_y: 0.0
+start_yaw: 1.5707963267948966
+world_frame: world
+# "": <robot name>/base_link, the robot name being the namespace's last part.
+base_frame: ""
+publish_tf: true

@@ -1,0 +1,29 @@
+// The radio driver's parameters (prismbot/Radio): the structs' initialisers
+// are the defaults, the table names them for rosparam, and config/radio.yaml
+// documents them (checked against the table by a test).
+#pragma once
+
+#include <string>
+
+#include "prismbot/common/param_table.h"
+#include "prismbot/radio/robot_link.h"
+#include "prismbot/radio/usb_transport.h"
+
+namespace prismbot {
+namespace radio {
+
+struct RadioNodeletParams {
+  std::string uri = "radio://0/80/2M/E7E7E7E7E7";
+  DongleSelector dongle;
+  RobotLinkConfig link;
+  double send_rate = 100;  // Hz
+  int stop_tries = 5;      // zero packets on the way out until one is acked
+  bool wait_for_dongle = true;
+  bool publish_link = true;
+  double diagnostics_period = 1.0;  // s
+};
+
+const ParamTable& radioParamTable();
+
+}  // namespace radio
+}  // namespace prismbot

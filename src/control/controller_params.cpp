@@ -1,0 +1,32 @@
+#include "prismbot/control/controller_params.h"
+
+namespace prismbot {
+namespace control {
+
+const ParamTable& controllerParamTable() {
+  static const ControllerParams d;
+  static const ParamTable table("prismbot/Controller",
+                                {
+                                    {"controller", d.strategy.name},
+                                    {"command_period", d.follower.command_period, 0, 10},
+                                    {"stale_timeout", d.follower.stale_timeout, 1e-3, 5},
+                                    {"stop_at_end", d.follower.stop_at_end},
+                                    {"path_file", d.path_file},
+                                    {"figure8_a", d.figure8_a, 1e-3, 100},
+                                    {"figure8_b", d.figure8_b, 1e-3, 100},
+                                    {"path_spacing", d.path_spacing, 1e-4, 1},
+                                    {"path_offset", d.path_offset, -1000, 1000},
+                                    {"world_frame", d.world_frame},
+                                    {"base_frame", d.base_frame},
+                                    {"tick_rate", d.tick_rate, 5, 1000},
+                                    {"trail_length", d.trail_length, 0, 1000000},
+                                    {"trail_decimation", d.trail_decimation, 1, 1000},
+                                    {"diagnostics_period", d.diagnostics_period, 0.1, 60},
+                                    {"command_keepalive", d.command_keepalive, 0.005, 0.1},
+                                },
+                                {"diff_drive", "mdp"});
+  return table;
+}
+
+}  // namespace control
+}  // namespace prismbot

@@ -1,0 +1,34 @@
+#include "prismbot/radio/radio_params.h"
+
+namespace prismbot {
+namespace radio {
+
+const ParamTable& radioParamTable() {
+  static const RadioNodeletParams d;
+  static const RobotLinkConfig& l = d.link;
+  static const ParamTable table(
+      "prismbot/Radio",
+      {
+          {"uri", d.uri},
+          {"dongle_serial", d.dongle.serial},
+          {"firmware", std::string(l.firmware == Firmware::Prism ? "prism" : "stock")},
+          {"send_rate", d.send_rate, 10, 1000},
+          {"command_timeout", l.command_timeout_s, 0.01, 1.0},
+          {"max_pwm", int{l.max_pwm}, 1000, 60000},
+          {"power_dbm", l.radio.power * 6 - 18, -18, 0},  // power index 0..3 = -18..0 dBm
+          {"retries", l.radio.retries, 0, 15},
+          {"ack_payload_bytes", l.radio.ack_payload_bytes, 0, 32},
+          {"stop_tries", d.stop_tries, 1, 100},
+          {"wait_for_dongle", d.wait_for_dongle},
+          {"publish_link", d.publish_link},
+          {"link_window", l.window, 1, 100000},
+          {"warn_ack_ratio", l.warn_ack_ratio, 0, 1},
+          {"error_ack_ratio", l.error_ack_ratio, 0, 1},
+          {"no_ack_error", l.no_ack_error_s, 0.01, 60},
+          {"diagnostics_period", d.diagnostics_period, 0.1, 60},
+      });
+  return table;
+}
+
+}  // namespace radio
+}  // namespace prismbot
