@@ -169,6 +169,8 @@ prismbot_node(mocap_node mocap prismbot/Mocap)
 prismbot_program(prismbot_eval prismbot_eval_core)
 prismbot_program(prismbot_tune_diff_drive prismbot_eval_core)
 prismbot_program(prismbot_bench_mdp prismbot_eval_core)
+target_compile_definitions(prismbot_bench_mdp PRIVATE
+  PRISMBOT_SCRIPTS_DIR="${PRISMBOT_REAL_SOURCE_DIR}/scripts")
 prismbot_program(prismbot_model_predict prismbot_planner_core)
 prismbot_program(prismbot_sim_collect prismbot_eval_core prismbot_collect_core ${catkin_LIBRARIES})
 target_include_directories(prismbot_sim_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -35,13 +35,29 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rostopic</exec_depend>
+  <exec_depend>rosnode</exec_depend>
+  <exec_depend>rosparam</exec_depend>
+  <exec_depend>rosbash</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-sklearn</exec_depend>
+  <exec_depend>python3-tk</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>umockdev</test_depend>
+  <!-- the tests' tools: style checks, a virtual display for rviz, the parsers' fuzzers -->
+  <test_depend>python3-catkin-lint</test_depend>
+  <test_depend>clang-format</test_depend>
+  <test_depend>xvfb</test_depend>
+  <test_depend>xauth</test_depend>
+  <test_depend>imagemagick</test_depend>
+  <test_depend>clang-14</test_depend>
+  <test_depend>libclang-rt-14-dev</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

@@ -7,4 +7,4 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # shellcheck source=tools/workspace_env.sh
 source "$repo/tools/workspace_env.sh"
 source_workspace
-exec /usr/bin/python3 -m prismbot.bench_radio "$@"
+exec /usr/bin/python3 "$repo/scripts/bench_radio" "$@"

@@ -36,7 +36,7 @@ echo "== the MDP on the fresh models, damaged robot"
 "$eval" "${args[@]}" --plant "$damaged" --controller mdp --model "$out/models/gaussian_table.yaml" >"$out/mdp_table_new.json"
 "$eval" "${args[@]}" --plant "$damaged" --controller mdp --model "$out/models/mlp.yaml" >"$out/mdp_net_new.json"
 echo
-python3 -m prismbot.damage_report --collection "$out/collect_damaged.bag" \
+python3 "$repo/scripts/damage_report" --collection "$out/collect_damaged.bag" \
   --row "diff drive (old gains)" intact "$out/dd_intact.json" \
   --row "diff drive (old gains)" damaged "$out/dd_damaged.json" \
   --row "MDP, old Gaussian table" damaged "$out/mdp_table_old.json" \

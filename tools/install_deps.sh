@@ -1,49 +1,69 @@
 #!/usr/bin/env bash
-# Installs the Debian packages prismbot needs to build, run and test.
-# Idempotent: packages already present are skipped by apt-get.
+# Installs the Debian packages prismbot needs to build, run and test: every
+# dependency in package.xml (the one list), each rosdep key resolved to
+# Debian's own ROS 1 packages below. A key with no resolution stops the script,
+# so package.xml and what is installed cannot drift apart.
+# Idempotent: packages already present are skipped.
 set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
-PACKAGES=(
-  # build system and message generation
-  build-essential cmake catkin python3-catkin-pkg ros-message-generation
-  ros-message-runtime python3-genmsg python3-gencpp python3-genpy catkin-lint
-  clang-format
-  # roscpp, nodelet, pluginlib, tf2, rosbag, rostest
-  libroscpp-dev python3-rospy libnodeletlib-dev libnodelet-dev libnodeletlib-tools
-  pluginlib-dev libtf2-ros-dev libtf2-dev libtf2-msgs-dev python3-tf2-ros
-  librosbag-dev python3-rosbag librostest-dev python3-rostest
-  python3-roslaunch python3-rosmaster python3-rostopic python3-rosnode
-  python3-rosparam python3-rosgraph libros-rosgraph-msgs-dev rosbash
-  # messages
-  ros-std-msgs ros-geometry-msgs ros-nav-msgs ros-visualization-msgs ros-diagnostic-msgs
-  ros-rosgraph-msgs ros-tf2-msgs
-  libstd-msgs-dev python3-std-msgs libgeometry-msgs-dev python3-geometry-msgs
-  libnav-msgs-dev python3-nav-msgs libvisualization-msgs-dev
-  python3-visualization-msgs libdiagnostic-msgs-dev python3-diagnostic-msgs
-  libdiagnostic-updater-dev
-  # C++ libraries
-  libeigen3-dev libyaml-cpp-dev libgtest-dev libusb-1.0-0-dev
-  # Python libraries (Debian's, so /usr/bin/python3 sees rospy and numpy alike)
-  python3-numpy python3-yaml python3-pytest python3-matplotlib python3-sklearn python3-tk
-  # rviz and headless display for tests and screenshots
-  rviz xvfb xauth imagemagick
-  # USB emulation for the radio tests
-  umockdev
-  # libFuzzer with ASan/UBSan for the mocap parsers
-  clang-14 libclang-rt-14-dev
+# rosdep key -> Debian 12 packages (keys not listed install the package of that name)
+declare -A DEBIAN=(
+  [catkin]="catkin python3-catkin-pkg build-essential cmake"
+  [message_generation]="ros-message-generation python3-genmsg python3-gencpp python3-genpy"
+  [message_runtime]="ros-message-runtime"
+  [eigen]="libeigen3-dev"
+  [yaml-cpp]="libyaml-cpp-dev"
+  [libusb-1.0-dev]="libusb-1.0-0-dev"
+  [roscpp]="libroscpp-dev"
+  [nodelet]="libnodeletlib-dev libnodelet-dev libnodeletlib-tools"
+  [pluginlib]="pluginlib-dev"
+  [std_msgs]="ros-std-msgs libstd-msgs-dev python3-std-msgs"
+  [geometry_msgs]="ros-geometry-msgs libgeometry-msgs-dev python3-geometry-msgs"
+  [nav_msgs]="ros-nav-msgs libnav-msgs-dev python3-nav-msgs"
+  [visualization_msgs]="ros-visualization-msgs libvisualization-msgs-dev python3-visualization-msgs"
+  [diagnostic_msgs]="ros-diagnostic-msgs libdiagnostic-msgs-dev python3-diagnostic-msgs"
+  [rosgraph_msgs]="ros-rosgraph-msgs libros-rosgraph-msgs-dev"
+  [tf2_ros]="libtf2-ros-dev libtf2-dev python3-tf2-ros"
+  [tf2_msgs]="ros-tf2-msgs libtf2-msgs-dev"
+  [rosbag_storage]="librosbag-dev"
+  [rospy]="python3-rospy"
+  [rosbag]="python3-rosbag"
+  [roslaunch]="python3-roslaunch python3-rosmaster python3-rosgraph"
+  [rostopic]="python3-rostopic"
+  [rosnode]="python3-rosnode"
+  [rosparam]="python3-rosparam"
+  [rostest]="librostest-dev python3-rostest"
+  [gtest]="libgtest-dev"
+  [python3-catkin-lint]="catkin-lint"
 )
+
+# Every <*depend> of package.xml, in order, without repeats.
+mapfile -t keys < <(sed -n 's/.*<\(build_\|buildtool_\|exec_\|test_\|\)depend>\([^<]*\)<.*/\2/p' \
+  "$repo/package.xml" | awk '!seen[$0]++')
+PACKAGES=()
+for key in "${keys[@]}"; do
+  # shellcheck disable=SC2206
+  PACKAGES+=(${DEBIAN[$key]:-$key})
+done
 
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
 done
 if ((${#missing[@]} == 0)); then
-  echo "install_deps: all ${#PACKAGES[@]} packages present"
+  echo "install_deps: all ${#PACKAGES[@]} packages of package.xml's ${#keys[@]} dependencies present"
   exit 0
 fi
-SUDO=""
-[[ $(id -u) -eq 0 ]] || SUDO="sudo"
-echo "install_deps: installing ${#missing[@]} packages: ${missing[*]}"
+SUDO=()
+if [[ $(id -u) -ne 0 ]]; then
+  if ! command -v sudo >/dev/null; then
+    echo "install_deps: not root and no sudo; as root run: apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+  SUDO=(sudo env DEBIAN_FRONTEND=noninteractive)  # sudo drops the variable otherwise
+fi
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install_deps: installing ${#missing[@]} packages: ${missing[*]}"
+"${SUDO[@]}" apt-get update -qq
+"${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -46,7 +46,7 @@ mkdir -p "$out/eval"
   --model "$out/models/gaussian_table.yaml" --json >"$out/eval/mdp_gaussian.json"
 "$prismbot_eval" --seeds 10 --command-period 0.5 --controller mdp \
   --model "$out/models/mlp.yaml" --json >"$out/eval/mdp_network.json"
-python3 -m prismbot.thesis_table --thesis "$repo/../shared/data/README.md" \
+python3 "$repo/scripts/thesis_table" --thesis "$repo/../shared/data/README.md" \
   --diff-drive "$out/eval/diff_drive.json" --mdp-gaussian "$out/eval/mdp_gaussian.json" \
   --mdp-network "$out/eval/mdp_network.json" | tee "$out/table_5_2.md"
 echo

@@ -42,7 +42,7 @@ class RecordedRun:
         self.sources = sources        # dicts: bag, command_topic, pose_topic
 
 
-def _resolve_topic(available, wanted, bag):
+def resolve_topic(available, wanted, bag):
     """Exact name, or the one topic that ends with /wanted."""
     if wanted in available:
         return wanted
@@ -76,14 +76,14 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
         with open_bag(path) as bag:
             info = bag.get_type_and_topic_info().topics
             available = sorted(info)
-            cmd = _resolve_topic(available, command_topic, path)
-            pose = _resolve_topic(available, pose_topic, path)
+            cmd = resolve_topic(available, command_topic, path)
+            pose = resolve_topic(available, pose_topic, path)
             if cmd is None or pose is None:
                 missing = [t for t, r in ((command_topic, cmd), (pose_topic, pose)) if r is None]
                 raise BagError("%s: no topic %s; the bag has: %s" % (
                     path, " or ".join("'%s'" % m for m in missing),
                     ", ".join("%s (%s)" % (t, info[t].msg_type) for t in available) or "no topics"))
-            ex = _resolve_topic(available, excitation_topic, path) if excitation_topic else None
+            ex = resolve_topic(available, excitation_topic, path) if excitation_topic else None
             topics = [cmd, pose] + ([ex] if ex else [])
             try:
                 for topic, msg, t in bag.read_messages(topics=topics):

@@ -1,6 +1,7 @@
 """The baseline for prismbot_bench_mdp: the same finite-horizon backup in plain
 numpy, on a problem the C++ benchmark exported. Prints JSON with its timings and
 the largest difference from the C++ values (relative, for values above 1)."""
+import argparse
 import json
 import os
 import sys
@@ -29,8 +30,12 @@ def solve(idx, prob, state_cost, action_cost, discount, horizon):
     return value
 
 
-def main():
-    folder, repeats = sys.argv[1], int(sys.argv[2])
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("folder", help="the problem prismbot_bench_mdp exported")
+    p.add_argument("repeats", type=int, help="solves to time")
+    args = p.parse_args(argv)
+    folder, repeats = args.folder, args.repeats
     meta, idx, prob, state_cost, action_cost, expected = load(folder)
     times, value = [], None
     for _ in range(repeats):
@@ -44,4 +49,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

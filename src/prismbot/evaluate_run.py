@@ -3,10 +3,14 @@ and heading error, mean speed along the path and laps, from the controller's
 `tracking` messages (the one definition of the errors, the C++ tracking core),
 and plots of each run over its reference path and of its errors over time.
 Several runs give mean and spread. Reads bags offline: no ROS master."""
+import argparse
 import math
 import os
+import sys
 
-from prismbot.bag_steps import BagError, _resolve_topic, open_bag, quaternion_to_yaw
+import rospy
+
+from prismbot.bag_steps import BagError, resolve_topic, open_bag, quaternion_to_yaw
 from prismbot.tracking_monitor import TrackingSummary
 
 
@@ -31,12 +35,12 @@ def read_run(path, label=None, tracking_topic="tracking", pose_topic="pose",
     with open_bag(path) as bag:
         info = bag.get_type_and_topic_info().topics
         available = sorted(info)
-        tracking = _resolve_topic(available, tracking_topic, path)
+        tracking = resolve_topic(available, tracking_topic, path)
         if tracking is None:
             raise BagError("%s: no '%s' topic (record the controller's tracking); the bag has: %s"
                            % (path, tracking_topic, ", ".join(available) or "no topics"))
-        pose = _resolve_topic(available, pose_topic, path)
-        ref = _resolve_topic(available, path_topic, path)
+        pose = resolve_topic(available, pose_topic, path)
+        ref = resolve_topic(available, path_topic, path)
         topics = [t for t in (tracking, pose, ref) if t]
         try:
             for topic, msg, _ in bag.read_messages(topics=topics):
@@ -153,3 +157,28 @@ def plot_runs(runs, out_dir, title=None):
         plt.close(fig)
         written.append(path)
     return written
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("bags", nargs="+", help="bags with */tracking (experiment.launch, sim.launch record:=true)")
+    p.add_argument("--labels", help="comma-separated names of the runs [the bag names]")
+    p.add_argument("--out", help="folder for the plots [none: no plots]")
+    p.add_argument("--tracking-topic", default="tracking", help="[tracking: any */tracking]")
+    p.add_argument("--pose-topic", default="pose", help="[pose: any */pose]")
+    args = p.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
+    labels = args.labels.split(",") if args.labels else [None] * len(args.bags)
+    if len(labels) != len(args.bags):
+        sys.exit("evaluate_run: %d labels for %d bags" % (len(labels), len(args.bags)))
+    try:
+        runs = [read_run(b, l, args.tracking_topic, args.pose_topic)
+                for b, l in zip(args.bags, labels)]
+    except BagError as e:
+        sys.exit("evaluate_run: %s" % e)
+    print(table(runs))
+    if args.out:
+        for path in plot_runs(runs, args.out):
+            print("wrote " + path)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,11 +1,14 @@
 """Bags in, model files, report and plots out: the Gaussian table and the
 neural network fitted to the control steps of system-identification runs."""
+import argparse
 import os
+import sys
 
 import numpy as np
+import rospy
 
 from prismbot import fit_plots
-from prismbot.bag_steps import StepExtractor, read_bags
+from prismbot.bag_steps import BagError, StepExtractor, read_bags
 from prismbot.gaussian_fit import (compare_to_reference, default_thesis_table, fit_gaussian_table,
                                    format_table, interpolate_table, read_thesis_table,
                                    table_model)
@@ -88,3 +91,35 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
     log("\n".join(report))
     log("wrote " + ", ".join(written))
     return cells, fit, written
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("bags", nargs="+", help="bags recorded by collect.launch or prismbot_sim_collect")
+    p.add_argument("--out", required=True, help="folder for models, report and plots")
+    p.add_argument("--dt", type=float, default=0.5, help="s per control step [0.5]")
+    p.add_argument("--command-topic", default="cmd", help="MotorCommand topic [cmd: any */cmd]")
+    p.add_argument("--pose-topic", default="pose", help="PoseStamped topic [pose: any */pose]")
+    p.add_argument("--min-samples", type=int, default=5, help="fewest steps a pair needs [5]")
+    p.add_argument("--hidden", default="32,32", help="hidden layer sizes [32,32]")
+    p.add_argument("--epochs", type=int, default=5000,
+                   help="training epochs [5000; the thesis' 75 leave the network far from "
+                        "converged on minutes of data]")
+    p.add_argument("--batch", type=int, default=1000, help="batch size [1000, the thesis']")
+    p.add_argument("--learning-rate", type=float, default=1e-3, help="Adam step [1e-3, the thesis']")
+    p.add_argument("--validation", type=float, default=0.2, help="held-out fraction [0.2]")
+    p.add_argument("--seed", type=int, default=0, help="split and initialisation seed [0]")
+    p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    p.add_argument("--reference", help="Table 5.1 CSV to print beside the fit [shared/data]")
+    args = p.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
+    try:
+        settings = MlpSettings(hidden=[int(h) for h in args.hidden.split(",")], epochs=args.epochs,
+                               batch=args.batch, learning_rate=args.learning_rate,
+                               validation=args.validation, seed=args.seed)
+        fit_models(args.bags, args.out, args.dt, args.command_topic, args.pose_topic,
+                   args.min_samples, settings, not args.no_plots, args.reference)
+    except (BagError, ValueError, OSError) as e:
+        sys.exit("fit_models: %s" % e)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,9 +1,12 @@
 """The slider simulator (thesis figure 4.2): a slider per motor (0 to 35000 PWM)
 drives a robot under a model file, drawing its path; or it plays a command
 sequence back open loop. The model's mean step is integrated over its dt."""
+import argparse
 import math
+import sys
 
 import numpy as np
+import rospy
 
 from prismbot.gaussian_fit import interpolate_table
 from prismbot.mlp_fit import evaluate_layers
@@ -106,3 +109,26 @@ def run_window(model, commands=None, seconds_per_step=0.1):
     animation = FuncAnimation(fig, step, interval=seconds_per_step * 1000, blit=False,
                               cache_frame_data=False)
     return fig, animation
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("model", help="a model file (gaussian_table or mlp)")
+    p.add_argument("--play", help="command sequence to play back")
+    p.add_argument("--print", action="store_true", help="with --play: print the poses, no window")
+    args = p.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
+    try:
+        model = ModelStep(args.model)
+        commands = read_commands(args.play) if args.play else None
+    except (OSError, ValueError) as e:
+        sys.exit("slider_sim: %s" % e)
+    if args.print:
+        for x, y, yaw in play(model, commands or []):
+            print("%.5f %.5f %.4f" % (x, y, yaw))
+        return
+    import matplotlib.pyplot as plt
+    fig, animation = run_window(model, commands)  # keep the animation alive while shown
+    plt.show()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

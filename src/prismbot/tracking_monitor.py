@@ -1,7 +1,9 @@
 """Summarises a run from the controller's `tracking` messages: RMS cross-track
 and heading error, mean speed along the path, laps. The errors themselves are
 the controller's (one definition, in the C++ tracking core); this only adds up."""
+import argparse
 import math
+import sys
 
 
 class TrackingSummary:
@@ -91,3 +93,16 @@ def run_node(laps, timeout):
         text = summary.report()
     print("prismbot run: " + text, flush=True)
     return 0 if (not laps or done.is_set()) else 1
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--laps", type=int, default=0, help="exit after this many laps (0: never)")
+    parser.add_argument("--timeout", type=float, default=0.0,
+                        help="give up after this many wall-clock seconds (0: never)")
+    args = parser.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
+    rospy.init_node("tracking_monitor")
+    sys.exit(run_node(args.laps, args.timeout))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

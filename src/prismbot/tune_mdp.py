@@ -4,11 +4,15 @@ the evaluation seeds): every candidate of a small grid runs in prismbot_eval,
 and the one with the largest margin over the baseline wins. The margin is the
 issue's own test: 1 - error / baseline error when at least as fast, or speed /
 baseline speed - 1 when at most as wrong; 0.25 beats the baseline by 25 %."""
+import argparse
 import itertools
 import json
 import os
 import subprocess
+import sys
 import tempfile
+
+import rospy
 
 
 def margin(candidate, baseline):
@@ -73,3 +77,41 @@ def tune(binary, model, grid, path, seeds, first_seed, command_period, log=print
                 result[1] * 1e3, m))
     best = max(rows, key=lambda r: r[2])
     return best[0], best[1], baseline, rows
+
+CONFIG = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "config")
+
+
+def numbers(text):
+    return [float(x) if "." in x or "e" in x else int(x) for x in text.split(",")]
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("model", help="the learned model file to plan on")
+    p.add_argument("--eval", default="prismbot_eval", help="the prismbot_eval binary")
+    p.add_argument("--path", default=os.path.join(CONFIG, "paths",
+                                                  "tuning_ellipse.csv"))
+    p.add_argument("--seeds", type=int, default=3)
+    p.add_argument("--first-seed", type=int, default=101)
+    p.add_argument("--command-period", type=float, default=0.0)
+    p.add_argument("--w1", type=numbers, default=[300, 600, 1000])
+    p.add_argument("--w2", type=numbers, default=[20000, 30000])
+    p.add_argument("--cell", type=numbers, default=[0.004])
+    p.add_argument("--n", type=numbers, default=[45], help="grid cells per side")
+    p.add_argument("--nh", type=numbers, default=[36])
+    p.add_argument("--bias-tau", type=numbers, default=[0], help="integral action, s (0: off)")
+    args = p.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
+    if args.first_seed <= 10:
+        sys.exit("tune_mdp: seeds 1-10 are the evaluation's; tune on others (--first-seed 101)")
+    grid = {"w1": args.w1, "w2": args.w2, "cell": args.cell, "nx": args.n, "nh": args.nh,
+            "bias_tau": args.bias_tau}
+    best, result, baseline, _ = tune(args.eval, args.model, grid, args.path, args.seeds,
+                                     args.first_seed, args.command_period)
+    best["ny"] = best["nx"]
+    print("best: %s: %.2f mm at %.2f mm/s (baseline %.2f mm at %.2f mm/s)" % (
+        ", ".join("%s: %s" % kv for kv in sorted(best.items())), result[0] * 1e3,
+        result[1] * 1e3, baseline[0] * 1e3, baseline[1] * 1e3))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -157,8 +157,8 @@ int main(int argc, char** argv) {
         << ", \"discount\": " << p.discount << ", \"horizon\": " << p.horizon << "}\n";
     // One core for numpy too.
     const std::string cmd =
-        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 /usr/bin/python3 -m "
-        "prismbot.bench_mdp_numpy " +
+        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 /usr/bin/python3 " PRISMBOT_SCRIPTS_DIR
+        "/bench_mdp_numpy " +
         dir + " " + std::to_string(numpy_repeats);
     FILE* py = popen(cmd.c_str(), "r");
     if (!py) throw std::runtime_error("cannot run the numpy baseline");
