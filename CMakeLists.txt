@@ -196,8 +196,11 @@ install(TARGETS ${PRISMBOT_PROGRAMS} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DE
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch udev DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-file(GLOB PRISMBOT_SCRIPTS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scripts/*)
-catkin_install_python(PROGRAMS ${PRISMBOT_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# Every script: a thin entry point to src/prismbot/<name>.py.
+catkin_install_python(PROGRAMS scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
+  scripts/evaluate_run scripts/fit_models scripts/slider_sim scripts/thesis_table
+  scripts/tracking_monitor scripts/tune_mdp
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests -------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

@@ -49,12 +49,14 @@ void CollectorNodelet::onInit() {
   step_pub_ = nh.advertise<prismbot::ExcitationStep>("excitation", 10);
   pose_sub_ =
       nh.subscribe("pose", 10, &CollectorNodelet::onPose, this, ros::TransportHints().tcpNoDelay());
-  step_timer_ = nh.createTimer(ros::Duration(params_.excitation.step), &CollectorNodelet::onStep, this);
+  step_timer_ =
+      nh.createTimer(ros::Duration(params_.excitation.step), &CollectorNodelet::onStep, this);
   // The step's command again every 50 ms, so the radio's command timeout
   // (0.2 s) only fires when the collector is gone.
   keepalive_timer_ = nh.createTimer(ros::Duration(0.05), &CollectorNodelet::onKeepAlive, this);
-  NODELET_INFO_STREAM("collector: " << schedule_->pairs() << " PWM pairs x " << params_.excitation.repeats
-                                    << " steps of " << params_.excitation.step
+  NODELET_INFO_STREAM("collector: " << schedule_->pairs() << " PWM pairs x "
+                                    << params_.excitation.repeats << " steps of "
+                                    << params_.excitation.step
                                     << " s = " << schedule_->plannedDuration() / 60.0
                                     << " min of robot time, plus returns from the edge");
 }

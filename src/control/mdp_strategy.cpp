@@ -83,7 +83,8 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
   problem_.discount = params_.discount;
   problem_.horizon = params_.horizon;
   solver_ = std::make_unique<planner::GridSolver>(problem_);
-  if (params_.learn.enabled) online_ = std::make_unique<planner::OnlineSteps>(steps_, params_.learn);
+  if (params_.learn.enabled)
+    online_ = std::make_unique<planner::OnlineSteps>(steps_, params_.learn);
 }
 
 void MdpStrategy::learnFrom(double t, const Pose2D& pose) {

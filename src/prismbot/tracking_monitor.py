@@ -95,6 +95,8 @@ def run_node(laps, timeout):
     return 0 if (not laps or done.is_set()) else 1
 
 def main(argv=None):
+    import rospy  # here, so the summary above needs no ROS
+
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--laps", type=int, default=0, help="exit after this many laps (0: never)")
     parser.add_argument("--timeout", type=float, default=0.0,

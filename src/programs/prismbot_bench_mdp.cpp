@@ -14,10 +14,10 @@
 #include <memory>
 #include <string>
 
-#include "prismbot/planner/grid_solver.h"
-#include "prismbot/planner/motion_model.h"
 #include "prismbot/control/path.h"
 #include "prismbot/eval/eval_options.h"
+#include "prismbot/planner/grid_solver.h"
+#include "prismbot/planner/motion_model.h"
 
 namespace {
 

@@ -28,9 +28,10 @@ int main(int argc, char** argv) {
       char* end_right = nullptr;
       const long left = std::strtol(argv[i], &end_left, 10);
       const long right = std::strtol(argv[i + 1], &end_right, 10);
-      if (*end_left != '\0' || *end_right != '\0' || left < 0 || left > 65535 ||
-          right < 0 || right > 65535) {
-        std::fprintf(stderr, "prismbot_model_predict: '%s %s' is not a PWM pair (whole numbers 0..65535)\n",
+      if (*end_left != '\0' || *end_right != '\0' || left < 0 || left > 65535 || right < 0 ||
+          right > 65535) {
+        std::fprintf(stderr,
+                     "prismbot_model_predict: '%s %s' is not a PWM pair (whole numbers 0..65535)\n",
                      argv[i], argv[i + 1]);
         return 2;
       }
@@ -40,8 +41,8 @@ int main(int argc, char** argv) {
     std::printf("# %s, %s, dt %g s\n", model->file().c_str(), model->kind().c_str(), model->dt());
     for (const MotorPwm& p : pairs) {
       const prismbot::planner::StepGaussian g = model->predict(p);
-      std::printf("%u %u %.9g %.9g %.9g %.9g %.9g %.9g\n", p.left, p.right, g.mean[0],
-                  g.mean[1], g.mean[2], g.stddev[0], g.stddev[1], g.stddev[2]);
+      std::printf("%u %u %.9g %.9g %.9g %.9g %.9g %.9g\n", p.left, p.right, g.mean[0], g.mean[1],
+                  g.mean[2], g.stddev[0], g.stddev[1], g.stddev[2]);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "prismbot_model_predict: %s\n", e.what());

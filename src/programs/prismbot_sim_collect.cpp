@@ -13,8 +13,8 @@
 
 #include "prismbot/ExcitationStep.h"
 #include "prismbot/MotorCommand.h"
-#include "prismbot/common/ros_pose.h"
 #include "prismbot/collect/excitation_schedule.h"
+#include "prismbot/common/ros_pose.h"
 #include "prismbot/eval/eval_options.h"
 #include "prismbot/sim/sim_rig.h"
 

@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "prismbot/planner/grid_solver.h"
 #include "mdp_solver.h"
+#include "prismbot/planner/grid_solver.h"
 
 using namespace prismbot;
 using namespace prismbot::planner;

@@ -14,7 +14,7 @@ namespace {
 
 std::shared_ptr<const planner::MotionModel> thesisTable() {
   return planner::loadMotionModel(std::string(PRISMBOT_CONFIG_DIR) +
-                         "/models/recovered_table_5_1_gaussian_table.yaml");
+                                  "/models/recovered_table_5_1_gaussian_table.yaml");
 }
 
 MdpParams params(const std::string& decision) {

@@ -100,18 +100,17 @@ TEST(ParamDefaults, ControllerYamlIsTheControllersDefaults) {
 }
 
 TEST(ParamDefaults, EveryDefaultIsInItsOwnRange) {
-  for (const ParamTable* t : {&radio::radioParamTable(), &mocap::mocapParamTable(),
-                              &sim::simBotParamTable(), &collect::collectorParamTable(),
-                              &control::controllerParamTable()}) {
+  for (const ParamTable* t :
+       {&radio::radioParamTable(), &mocap::mocapParamTable(), &sim::simBotParamTable(),
+        &collect::collectorParamTable(), &control::controllerParamTable()}) {
     for (const ParamSpec& s : t->specs()) {
       std::vector<double> numbers;
       if (const int* i = std::get_if<int>(&s.fallback)) numbers = {double(*i)};
       if (const double* d = std::get_if<double>(&s.fallback)) numbers = {*d};
       if (const auto* l = std::get_if<std::vector<double>>(&s.fallback)) numbers = *l;
       for (double x : numbers) {
-        EXPECT_TRUE(x >= s.min && x <= s.max)
-            << t->owner() << " '" << s.name << "': default " << x << " outside [" << s.min
-            << ", " << s.max << "]";
+        EXPECT_TRUE(x >= s.min && x <= s.max) << t->owner() << " '" << s.name << "': default " << x
+                                              << " outside [" << s.min << ", " << s.max << "]";
       }
     }
   }

@@ -11,7 +11,7 @@ namespace collect {
 
 struct CollectorParams {
   ExcitationParams excitation;
-  double stale_timeout = 0.2;     // s without a fresh pose before the motors stop
+  double stale_timeout = 0.2;      // s without a fresh pose before the motors stop
   bool shutdown_when_done = true;  // exit (and so end a launch) when the schedule is complete
   int min_subscribers = 1;         // on `excitation` (the recorder) before the schedule starts
 };

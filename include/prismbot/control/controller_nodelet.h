@@ -25,7 +25,6 @@
 namespace prismbot {
 namespace control {
 
-
 class ControllerNodelet : public nodelet::Nodelet {
  public:
   ~ControllerNodelet() override;

@@ -21,7 +21,7 @@ struct ControllerParams {
   std::string path_file;                    // empty: the figure-8 below
   double figure8_a = 0.3, figure8_b = 0.3;  // m
   double path_spacing = 0.005;              // m
-  std::vector<double> path_offset{0, 0};   // m, added to every path point (robots side by side)
+  std::vector<double> path_offset{0, 0};    // m, added to every path point (robots side by side)
   std::string world_frame = "world";
   std::string base_frame;           // "": <robot name>/base_link
   double tick_rate = 50.0;          // Hz, staleness checks

@@ -10,10 +10,10 @@
 #include <memory>
 #include <vector>
 
+#include "prismbot/control/strategy.h"
 #include "prismbot/planner/grid_solver.h"
 #include "prismbot/planner/motion_model.h"
 #include "prismbot/planner/online_steps.h"
-#include "prismbot/control/strategy.h"
 
 namespace prismbot {
 namespace control {
@@ -50,7 +50,7 @@ struct MdpParams {
   // curvature) of the stage-0 values at the robot (the short-step limit of the
   // same backup, taken from the grid by differences).
   std::string decision = "held";
-  planner::GridSpec grid;                  // nx, ny, nh, cell; placed at each solve
+  planner::GridSpec grid;         // nx, ny, nh, cell; placed at each solve
   double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
   std::vector<double> levels = {0, 10000, 20000, 30000};  // every pair of these (a network)

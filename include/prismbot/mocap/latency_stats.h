@@ -7,8 +7,8 @@ namespace prismbot {
 namespace mocap {
 
 struct PoseStreamReport {
-  double rate_hz = 0;          // poses per second over the period
-  double latency_mean_s = 0;   // measurement to arrival
+  double rate_hz = 0;         // poses per second over the period
+  double latency_mean_s = 0;  // measurement to arrival
   double latency_max_s = 0;
   double handling_mean_s = 0;  // arrival to publish
   double handling_max_s = 0;

@@ -21,7 +21,6 @@
 namespace prismbot {
 namespace mocap {
 
-
 class MocapNodelet : public nodelet::Nodelet {
  public:
   ~MocapNodelet() override;

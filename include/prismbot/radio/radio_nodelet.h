@@ -19,7 +19,6 @@
 namespace prismbot {
 namespace radio {
 
-
 class RadioNodelet : public nodelet::Nodelet {
  public:
   ~RadioNodelet() override;

@@ -19,7 +19,6 @@
 namespace prismbot {
 namespace sim {
 
-
 class SimBotNodelet : public nodelet::Nodelet {
  public:
   ~SimBotNodelet() override;

@@ -17,8 +17,8 @@ struct SimBotParams {
   int seed = 1;
   double speedup = 1.0;  // sim seconds per wall second; 0 = as fast as possible
   bool publish_clock = true;
-  double clock_start = 1.0;               // s, sim time at the start (ROS treats 0 as unset)
-  Pose2D start{0.3, 0.0, M_PI / 2};       // m, m, rad in the world frame
+  double clock_start = 1.0;          // s, sim time at the start (ROS treats 0 as unset)
+  Pose2D start{0.3, 0.0, M_PI / 2};  // m, m, rad in the world frame
   std::string world_frame = "world";
   std::string base_frame;  // "": <robot name>/base_link
   bool publish_tf = true;
