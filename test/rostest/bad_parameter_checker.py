@@ -50,6 +50,16 @@ class BadParameter(unittest.TestCase):
         self.assertNotEqual(code, 0, out)
         self.assertIn("/nonexistent/path.csv", out)
 
+    def test_a_misspelt_parameter_is_named_with_the_known_one(self):
+        # The typo alone would start the node on defaults; a bad path stops it after the warning.
+        code, out = run_node("controller_node", "_comand_period:=0.5",
+                             "_path_file:=/nonexistent/path.csv")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("unknown parameter 'comand_period' (did you mean 'command_period'?)", out)
+        code, out = run_node("radio_node", "_comand_timeout:=5", "_uri:=radio://0/200/2M")
+        self.assertNotEqual(code, 0, out)
+        self.assertIn("unknown parameter 'comand_timeout' (did you mean 'command_timeout'?)", out)
+
     def test_radio_bad_uri(self):
         code, out = run_node("radio_node", "_uri:=radio://0/200/2M")
         self.assertNotEqual(code, 0, out)
