@@ -82,13 +82,6 @@ std::string ParamReader::getString(const std::string& name, const std::string& f
   return v;
 }
 
-std::string ParamReader::requireString(const std::string& name) const {
-  if (!nh_.hasParam(name)) fail(name, "is required and not set");
-  const std::string v = getString(name, "");
-  if (v.empty()) fail(name, "must not be empty");
-  return v;
-}
-
 const ParamTable& ParamReader::table() const {
   if (table_ == nullptr) throw std::logic_error("ParamReader: no parameter table given");
   return *table_;

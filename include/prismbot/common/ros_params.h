@@ -43,7 +43,6 @@ class ParamReader {
   std::vector<double> getDoubles(const std::string& name, const std::vector<double>& fallback,
                                  double min, double max) const;
   std::string getString(const std::string& name, const std::string& fallback) const;
-  std::string requireString(const std::string& name) const;
 
   [[noreturn]] void fail(const std::string& name, const std::string& why) const;
 
