@@ -63,8 +63,8 @@ void CollectorNodelet::onInit() {
 
 void CollectorNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   const auto& q = msg->pose.orientation;
-  Pose2D p{msg->pose.position.x, msg->pose.position.y, yawFromQuaternion(q.x, q.y, q.z, q.w)};
-  if (!isFinite(p)) return;
+  const Pose2D p = planarPose(msg->pose.position.x, msg->pose.position.y, q.x, q.y, q.z, q.w);
+  if (!isFinite(p)) return;  // no fresh pose: the schedule pauses on its stale timeout
   std::lock_guard<std::mutex> lock(mutex_);
   pose_ = p;
   pose_stamp_ = msg->header.stamp;

@@ -158,10 +158,10 @@ void ControllerNodelet::sendCommand(const MotorPwm& pwm, const ros::Time& stamp)
 
 void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   const auto& q = msg->pose.orientation;
-  Pose2D pose;
-  pose.x = msg->pose.position.x;
-  pose.y = msg->pose.position.y;
-  pose.yaw = yawFromQuaternion(q.x, q.y, q.z, q.w);
+  // A non-finite position or a quaternion that is no orientation: not finite,
+  // rejected by the follower, motors stopped.
+  const Pose2D pose =
+      planarPose(msg->pose.position.x, msg->pose.position.y, q.x, q.y, q.z, q.w);
   if (msg->header.frame_id != params_.world_frame) {
     NODELET_WARN_STREAM_THROTTLE(5.0, "pose in frame '" << msg->header.frame_id << "', expected '"
                                                         << params_.world_frame << "'");
@@ -175,7 +175,7 @@ void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
     zero_sent_ = *out.command == MotorPwm{0, 0};
   }
   if (!out.accepted) {
-    if (!isFinite(pose)) NODELET_WARN_THROTTLE(1.0, "non-finite pose: motors stopped");
+    if (!isFinite(pose)) NODELET_WARN_THROTTLE(1.0, "non-finite or degenerate pose: motors stopped");
     return;
   }
   Tracking t;

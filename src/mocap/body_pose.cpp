@@ -1,7 +1,19 @@
 #include "prismbot/mocap/body_pose.h"
 
+#include <cmath>
+
+#include "prismbot/common/pose2d.h"
+
 namespace prismbot {
 namespace mocap {
+
+bool plausible(const BodyPose& p) {
+  for (double x : p.position) {
+    if (!std::isfinite(x)) return false;
+  }
+  const auto& q = p.orientation;
+  return isOrientation(q[0], q[1], q[2], q[3]);
+}
 
 void ClockMapper::observe(double server_send_s, double arrival_s) {
   const double offset = arrival_s - server_send_s;

@@ -218,6 +218,7 @@ void MocapNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
   add("datagrams", std::to_string(c.datagrams.load()));
   add("frames", std::to_string(frames));
   add("malformed (dropped)", std::to_string(c.malformed.load()));
+  add("degenerate poses (NaN or no orientation; dropped)", std::to_string(c.degenerate.load()));
   add("occluded bodies (not published)", std::to_string(c.untracked.load()));
   add("before version or models known", std::to_string(c.not_ready.load()));
   st.level = diagnostic_msgs::DiagnosticStatus::OK;

@@ -107,9 +107,11 @@ void NatNetSession::frame(const std::uint8_t* p, std::size_t n, double arrival_s
     const double hz = static_cast<double>(info_.clock_frequency);
     clock_.observe(static_cast<double>(f.transmit) / hz, arrival_s);
     stamp = clock_.toLocal(static_cast<double>(f.mid_exposure) / hz);
-  } else {
+  } else if (version_.atLeast(2, 6)) {
     clock_.observe(f.timestamp, arrival_s);
     stamp = clock_.toLocal(f.timestamp);
+  } else {
+    stamp = arrival_s;  // a 2.5 frame carries no timestamp
   }
   for (const RigidBody& b : f.rigid_bodies) {
     if (!b.tracking_valid) {
@@ -124,6 +126,10 @@ void NatNetSession::frame(const std::uint8_t* p, std::size_t n, double arrival_s
     pose.stamp_s = stamp;
     pose.arrival_s = arrival_s;
     pose.latency_s = arrival_s - stamp;
+    if (!plausible(pose)) {
+      ++counters_.degenerate;
+      continue;
+    }
     ++counters_.poses;
     if (sink) sink(pose);
   }

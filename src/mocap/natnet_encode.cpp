@@ -90,13 +90,13 @@ Bytes encodeFrame(const FrameOfData& f, const Version& v) {
     markers.close();
   }
   if (v.atLeast(2, 9)) SectionWriter(w, v, 0).close();  // force plates
-  if (v.atLeast(3, 0)) SectionWriter(w, v, 0).close();  // devices
+  if (v.atLeast(2, 11)) SectionWriter(w, v, 0).close();  // devices
   if (!v.atLeast(3, 0)) w.put<float>(f.software_latency);
   w.put<std::uint32_t>(f.timecode);
   w.put<std::uint32_t>(f.timecode_sub);
   if (v.atLeast(2, 7)) {
     w.put<double>(f.timestamp);
-  } else {
+  } else if (v.atLeast(2, 6)) {
     w.put<float>(static_cast<float>(f.timestamp));
   }
   if (v.atLeast(3, 0)) {

@@ -190,7 +190,7 @@ FrameOfData parseFrame(const std::uint8_t* payload, std::size_t size, const Vers
     for (int i = 0; i < s.count; ++i) skipChannels(r, "force plate id");
     endSection(r, s, "force plates");
   }
-  if (v.atLeast(3, 0)) {
+  if (v.atLeast(2, 11)) {
     s = section(r, v, "device count", 8);
     f.devices = s.count;
     for (int i = 0; i < s.count; ++i) skipChannels(r, "device id");
@@ -199,7 +199,12 @@ FrameOfData parseFrame(const std::uint8_t* payload, std::size_t size, const Vers
   if (!v.atLeast(3, 0)) f.software_latency = r.get<float>("software latency");
   f.timecode = r.get<std::uint32_t>("timecode");
   f.timecode_sub = r.get<std::uint32_t>("timecode subframe");
-  f.timestamp = v.atLeast(2, 7) ? r.get<double>("timestamp") : r.get<float>("timestamp");
+  // The timestamp and the frame params exist from 2.6 (f32 in 2.6, f64 from 2.7).
+  if (v.atLeast(2, 7)) {
+    f.timestamp = r.get<double>("timestamp");
+  } else if (v.atLeast(2, 6)) {
+    f.timestamp = r.get<float>("timestamp");
+  }
   if (v.atLeast(3, 0)) {
     f.mid_exposure = r.get<std::uint64_t>("mid-exposure timestamp");
     f.data_received = r.get<std::uint64_t>("data-received timestamp");
@@ -210,7 +215,8 @@ FrameOfData parseFrame(const std::uint8_t* payload, std::size_t size, const Vers
     f.precision_fraction = r.get<std::uint32_t>("precision timestamp fraction");
   }
   if (v.atLeast(2, 6)) f.params = r.get<std::int16_t>("frame params");
-  r.get<std::int32_t>("end of data");
+  const std::int32_t end = r.get<std::int32_t>("end of data");
+  if (end != 0) throw ParseError("end-of-data tag is " + std::to_string(end) + ", not 0");
   return f;
 }
 

@@ -50,6 +50,10 @@ void VrpnSession::feed(const std::uint8_t* data, std::size_t size, double arriva
       }
       p.arrival_s = arrival_s;
       p.latency_s = arrival_s - p.stamp_s;
+      if (!plausible(p)) {
+        ++counters_.degenerate;
+        continue;
+      }
       ++counters_.poses;
       if (sink) sink(p);
     } catch (const ParseError&) {

@@ -3,6 +3,8 @@
 // occluded and malformed packets counted, stamps at mid-exposure.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "prismbot/mocap/natnet_client.h"
 
 namespace prismbot {
@@ -98,6 +100,40 @@ TEST(NatNetSession, OccludedAndMalformedAreCountedNotPublished) {
   EXPECT_EQ(f.session.counters().malformed.load(), 3u);
   EXPECT_FALSE(f.session.lastError().empty());
   EXPECT_TRUE(f.poses.empty());
+}
+
+TEST(NatNetSession, ANanPositionOrAZeroQuaternionIsCountedNeverPublished) {
+  Fed f;
+  const Version v = parseVersion("4.1");
+  f.feed(encodeServerInfo(info41()), 0.0);
+  f.feed(encodeModelDefinitions(models("prismbot"), v), 0.0);
+  FrameOfData nan_position = frame(1000, 1100, true);
+  nan_position.rigid_bodies[0].position[1] = std::numeric_limits<float>::quiet_NaN();
+  FrameOfData zero_quaternion = frame(2000, 2100, true);
+  zero_quaternion.rigid_bodies[0].orientation = {{0, 0, 0, 0}};
+  FrameOfData half_quaternion = frame(3000, 3100, true);  // norm 0.5: no rotation
+  half_quaternion.rigid_bodies[0].orientation = {{0, 0, 0, 0.5f}};
+  for (const FrameOfData& bad : {nan_position, zero_quaternion, half_quaternion}) {
+    f.feed(encodeFrame(bad, v), 1.0);
+  }
+  EXPECT_TRUE(f.poses.empty());
+  EXPECT_EQ(f.session.counters().degenerate.load(), 3u);
+  EXPECT_EQ(f.session.counters().malformed.load(), 0u);  // the frames themselves are well formed
+  f.feed(encodeFrame(frame(4000, 4100, true), v), 1.1);  // a good one still goes out
+  EXPECT_EQ(f.poses.size(), 1u);
+}
+
+TEST(NatNetSession, A25FrameIsStampedOnArrival) {
+  Fed f;
+  ServerInfo s;
+  s.app_name = "Motive";
+  s.natnet_version = parseVersion("2.5");
+  f.feed(encodeServerInfo(s), 0.0);
+  f.feed(encodeModelDefinitions(models("prismbot"), parseVersion("2.5")), 0.0);
+  f.feed(encodeFrame(frame(0, 0, true), parseVersion("2.5")), 42.0);
+  ASSERT_EQ(f.poses.size(), 1u);
+  EXPECT_EQ(f.poses[0].stamp_s, 42.0);  // no timestamp in the frame: nothing to map
+  EXPECT_EQ(f.poses[0].latency_s, 0.0);
 }
 
 TEST(NatNetSession, AConfiguredVersionNeedsNoServerInfo) {

@@ -11,7 +11,7 @@ namespace mocap {
 namespace natnet {
 namespace {
 
-const char* kVersions[] = {"2.5", "2.6", "2.7", "2.9", "3.0", "3.1", "4.0", "4.1", "4.2"};
+const char* kVersions[] = {"2.5", "2.6", "2.7", "2.9", "2.11", "3.0", "3.1", "4.0", "4.1", "4.2"};
 
 FrameOfData sample() {
   FrameOfData f;
@@ -70,7 +70,7 @@ TEST_P(Versions, FrameRoundTrips) {
   EXPECT_EQ(out.labeled_markers[0].params, v.atLeast(2, 6) ? 4 : 0);
   EXPECT_FLOAT_EQ(out.labeled_markers[0].residual, v.atLeast(3, 0) ? 0.0002f : 0.0f);
   EXPECT_EQ(out.timecode, 12u);
-  EXPECT_EQ(out.timestamp, 1234.5);  // exact in f32 and f64
+  EXPECT_EQ(out.timestamp, v.atLeast(2, 6) ? 1234.5 : 0.0);  // exact in f32 and f64; none in 2.5
   EXPECT_FLOAT_EQ(out.software_latency, v.atLeast(3, 0) ? 0.0f : 3.5f);
   EXPECT_EQ(out.mid_exposure, v.atLeast(3, 0) ? 1000000u : 0u);
   EXPECT_EQ(out.transmit, v.atLeast(3, 0) ? 1005000u : 0u);
@@ -175,6 +175,107 @@ TEST(NatNet41, HandWrittenFrameWithAnAsset) {
   EXPECT_EQ(f.timestamp, 7.25);
   EXPECT_EQ(f.transmit, 300u);
   EXPECT_EQ(f.precision_fraction, 2u);
+}
+
+// A NatNet 2.5 frame (Motive 1.5) written by hand from shared/PROTOCOLS.md 4,
+// not by the encoder: no rigid-body or marker params, no timestamp, no frame
+// params; the software latency, the timecode and its sub, the end-of-data tag.
+ByteWriter frame25(bool with_old_timestamp) {
+  ByteWriter w;
+  w.put<std::int32_t>(31);  // frame
+  w.put<std::int32_t>(2);   // marker sets
+  for (const char* name : {"prismbot", "all"}) {
+    for (const char* c = name; *c; ++c) w.put<std::uint8_t>(static_cast<std::uint8_t>(*c));
+    w.put<std::uint8_t>(0);
+    w.put<std::int32_t>(3);  // markers
+    for (int k = 0; k < 9; ++k) w.put<float>(0.01f * static_cast<float>(k));
+  }
+  w.put<std::int32_t>(0);  // unlabeled markers
+  w.put<std::int32_t>(1);  // rigid bodies
+  w.put<std::int32_t>(1);  //   id
+  for (float x : {0.25f, 0.05f, -0.5f}) w.put<float>(x);
+  for (float x : {0.f, 0.70710677f, 0.f, 0.70710677f}) w.put<float>(x);
+  w.put<std::int32_t>(3);  //   markers: positions, ids, sizes
+  for (int k = 0; k < 9; ++k) w.put<float>(0.02f);
+  for (int k = 0; k < 3; ++k) w.put<std::int32_t>(k + 1);
+  for (int k = 0; k < 3; ++k) w.put<float>(0.012f);
+  w.put<float>(0.0003f);   //   mean error (no params before 2.6)
+  w.put<std::int32_t>(0);  // skeletons (2.1+)
+  w.put<std::int32_t>(3);  // labeled markers (2.3+): id, position, size; no params before 2.6
+  for (int k = 0; k < 3; ++k) {
+    w.put<std::int32_t>((1 << 16) | (k + 1));
+    for (float x : {0.1f, 0.2f, 0.3f}) w.put<float>(x);
+    w.put<float>(0.012f);
+  }
+  w.put<float>(4.5f);        // software latency (before 3.0)
+  w.put<std::uint32_t>(77);  // timecode
+  w.put<std::uint32_t>(5);   // timecode sub
+  if (with_old_timestamp) w.put<float>(812.25f);  // what the old parser wanted
+  w.put<std::int32_t>(0);  // end of data
+  return w;
+}
+
+TEST(NatNet25, HandWrittenFrameOfARealMotiveLayoutDecodes) {
+  ByteWriter w = frame25(false);
+  const FrameOfData f = parseFrame(w.data().data(), w.size(), parseVersion("2.5"));
+  EXPECT_EQ(f.frame, 31);
+  EXPECT_EQ(f.marker_sets, 2);
+  ASSERT_EQ(f.rigid_bodies.size(), 1u);
+  EXPECT_EQ(f.rigid_bodies[0].id, 1);
+  EXPECT_EQ(f.rigid_bodies[0].position[0], 0.25f);
+  EXPECT_EQ(f.rigid_bodies[0].orientation[3], 0.70710677f);
+  EXPECT_FLOAT_EQ(f.rigid_bodies[0].mean_error, 0.0003f);
+  EXPECT_TRUE(f.rigid_bodies[0].tracking_valid);  // no flag before 2.6
+  ASSERT_EQ(f.labeled_markers.size(), 3u);
+  EXPECT_EQ(f.labeled_markers[2].markerId(), 3);
+  EXPECT_FLOAT_EQ(f.software_latency, 4.5f);
+  EXPECT_EQ(f.timecode, 77u);
+  EXPECT_EQ(f.timecode_sub, 5u);
+  EXPECT_EQ(f.timestamp, 0.0);
+}
+
+TEST(NatNet25, TheOldLayoutWithATimestampIsRejected) {
+  ByteWriter w = frame25(true);
+  try {
+    parseFrame(w.data().data(), w.size(), parseVersion("2.5"));
+    FAIL() << "a 2.5 frame with a timestamp decoded";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("end-of-data"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NatNetFrame, ANonZeroEndOfDataTagIsMalformed) {
+  for (const char* version : {"2.7", "3.0", "4.1"}) {
+    const Version v = parseVersion(version);
+    Bytes packet = encodeFrame(sample(), v);
+    packet[packet.size() - 4] = 1;  // the i32 end-of-data tag, little-endian
+    EXPECT_THROW(parseFrame(packet.data() + 4, packet.size() - 4, v), ParseError) << version;
+  }
+}
+
+// 2.11 has the devices section (OptiTrack's client and python_natnet read it from 2.11).
+TEST(NatNet211, DevicesSectionIsRead) {
+  const Version v = parseVersion("2.11");
+  ByteWriter w;
+  w.put<std::int32_t>(5);  // frame
+  for (int k = 0; k < 4; ++k) w.put<std::int32_t>(0);  // marker sets .. skeletons
+  w.put<std::int32_t>(0);  // labeled markers
+  w.put<std::int32_t>(0);  // force plates
+  w.put<std::int32_t>(1);  // devices: one, id 8, one channel of two frames
+  w.put<std::int32_t>(8);
+  w.put<std::int32_t>(1);
+  w.put<std::int32_t>(2);
+  w.put<float>(1.f);
+  w.put<float>(2.f);
+  w.put<float>(0.f);         // software latency
+  w.put<std::uint32_t>(0);   // timecode
+  w.put<std::uint32_t>(0);   // timecode sub
+  w.put<double>(3.5);        // timestamp
+  w.put<std::int16_t>(0);    // params
+  w.put<std::int32_t>(0);    // end of data
+  const FrameOfData f = parseFrame(w.data().data(), w.size(), v);
+  EXPECT_EQ(f.devices, 1);
+  EXPECT_EQ(f.timestamp, 3.5);
 }
 
 TEST(NatNetHeader, LengthBeyondTheDatagramIsRejected) {

@@ -36,6 +36,21 @@ inline bool isFinite(const Pose2D& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
 }
 
+// A quaternion that can be an orientation: finite and of norm near 1. A
+// tracker's float rounding stays far inside 1 +- 0.1; a zeroed or garbage one does not.
+inline bool isOrientation(double x, double y, double z, double w) {
+  const double n2 = x * x + y * y + z * z + w * w;
+  return std::isfinite(n2) && std::abs(std::sqrt(n2) - 1.0) <= 0.1;
+}
+
+// The planar pose of a position and quaternion; its yaw is NaN (so the pose is
+// not finite, and is rejected) when the quaternion is no orientation.
+inline Pose2D planarPose(double x, double y, double qx, double qy, double qz, double qw) {
+  return Pose2D{x, y,
+                isOrientation(qx, qy, qz, qw) ? yawFromQuaternion(qx, qy, qz, qw)
+                                              : std::nan("")};
+}
+
 // A pair of raw motor PWM values as the firmware takes them.
 struct MotorPwm {
   unsigned left = 0;

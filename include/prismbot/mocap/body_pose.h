@@ -25,8 +25,13 @@ using PoseSink = std::function<void(const BodyPose&)>;
 
 struct StreamCounters {
   std::atomic<unsigned long> datagrams{0}, frames{0}, poses{0}, untracked{0}, malformed{0},
-      not_ready{0}, reconnects{0};
+      not_ready{0}, reconnects{0}, degenerate{0}, foreign{0};
 };
+
+// Finite position and a quaternion of norm near 1: a pose that may be
+// published. A NaN or a zeroed quaternion (a tracker's fault) is counted
+// instead (StreamCounters::degenerate) and never published.
+bool plausible(const BodyPose& p);
 
 // Maps a server clock onto the local one. The offset is the smallest
 // (arrival - server send time) seen in the last window: the least-delayed
