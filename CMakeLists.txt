@@ -178,6 +178,7 @@ add_dependencies(prismbot_sim_collect ${PROJECT_NAME}_generate_messages_cpp)
 foreach(tool natnet_dump natnet_test_server vrpn_test_server bench_mocap)
   prismbot_program(${tool} prismbot_mocap_core)
 endforeach()
+target_compile_definitions(bench_mocap PRIVATE PRISMBOT_SHARED_DIR="${PRISMBOT_SHARED_DIR}")
 
 set(PRISMBOT_CORES prismbot_common prismbot_sim_core prismbot_planner_core prismbot_collect_core
   prismbot_control_core prismbot_radio_core prismbot_radio_usb prismbot_mocap_core prismbot_eval_core)

@@ -6,6 +6,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -18,15 +22,24 @@ using namespace prismbot::mocap::natnet;
 
 namespace {
 
-double parseRate(const Version& v, double seconds, std::size_t& bytes) {
+Bytes oneBodyFrame(const Version& v) {
   FrameOfData f;
   RigidBody b;
   b.id = 1;
   b.position = {{0.1f, 0.02f, -0.3f}};
   f.rigid_bodies = {b};
   f.transmit = 1000;
-  const Bytes packet = encodeFrame(f, v);
-  bytes = packet.size();
+  return encodeFrame(f, v);
+}
+
+// A whole NAT_FRAMEOFDATA datagram, as a real Motive sent it.
+Bytes readPacket(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + file);
+  return Bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+double parseRate(const Bytes& packet, const Version& v, double seconds) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   long n = 0;
@@ -34,7 +47,7 @@ double parseRate(const Version& v, double seconds, std::size_t& bytes) {
   while (std::chrono::duration<double>(Clock::now() - t0).count() < seconds) {
     for (int k = 0; k < 1000; ++k) {
       const Header h = parseHeader(packet.data(), packet.size());
-      sink += parseFrame(packet.data() + 4, h.payload_bytes, v).rigid_bodies[0].id;
+      sink += parseFrame(packet.data() + 4, h.payload_bytes, v).frame;
     }
     n += 1000;
   }
@@ -47,16 +60,38 @@ double parseRate(const Version& v, double seconds, std::size_t& bytes) {
 
 int main(int argc, char** argv) {
   double seconds = 2;
+  // The shared capture of a real Motive 2.1 (NatNet 3.0) frame.
+  std::string capture =
+      std::string(PRISMBOT_SHARED_DIR) + "/testdata/natnet-3.0-motive-2.1/mocapframe_packet_v3.bin";
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::atof(argv[++i]);
+    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) {
+      seconds = std::atof(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--capture") && i + 1 < argc) {
+      capture = argv[++i];
+    } else {
+      std::printf("usage: bench_mocap [--seconds S] [--capture FRAME.bin (a NatNet 3.0 frame)]\n");
+      return std::strcmp(argv[i], "--help") ? 2 : 0;
+    }
   }
-  std::printf("NatNet parser, one rigid body per frame, one core:\n");
+  std::printf("NatNet parser, one core:\n");
   for (const char* ver : {"2.5", "3.0", "4.1"}) {
-    std::size_t bytes = 0;
-    const double rate = parseRate(parseVersion(ver), seconds, bytes);
+    const Bytes packet = oneBodyFrame(parseVersion(ver));
+    const double rate = parseRate(packet, parseVersion(ver), seconds);
     std::printf(
-        "  NatNet %s (%zu-byte frame): %.2f million frames/s, %.0f x a 360 Hz camera rate\n", ver,
-        bytes, rate / 1e6, rate / 360);
+        "  NatNet %s, one rigid body (%zu-byte frame): %.2f million frames/s, %.0f x a 360 Hz "
+        "camera rate\n",
+        ver, packet.size(), rate / 1e6, rate / 360);
+  }
+  try {
+    const Bytes real = readPacket(capture);
+    const double rate = parseRate(real, parseVersion("3.0"), seconds);
+    std::printf(
+        "  NatNet 3.0, a real Motive 2.1 frame (%zu bytes, %s): %.2f million frames/s, %.0f x a "
+        "360 Hz camera rate\n",
+        real.size(), capture.c_str(), rate / 1e6, rate / 360);
+  } catch (const std::exception& e) {
+    std::printf("  the real capture: %s\n", e.what());
+    return 1;
   }
 
   // Arrival to pose: frames to the client's command socket (unicast) on loopback.
