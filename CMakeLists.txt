@@ -242,7 +242,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_mocap test/gtest/gtest_main.cpp test/gtest/test_natnet_captures.cpp
     test/gtest/test_natnet_versions.cpp
     test/gtest/test_natnet_session.cpp
-    test/gtest/test_pose_stream_stats.cpp)
+    test/gtest/test_pose_stream_stats.cpp
+    test/gtest/test_natnet_foreign.cpp)
   target_link_libraries(test_mocap prismbot_mocap_core)
   catkin_add_gtest(test_radio test/gtest/gtest_main.cpp test/gtest/test_radio.cpp)
   target_link_libraries(test_radio prismbot_radio_core)

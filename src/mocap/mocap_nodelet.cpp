@@ -209,6 +209,8 @@ void MocapNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
                       : "no answer yet");
     add("model definitions", s.haveModels() ? "received" : "not yet");
     add("last malformed", natnet_->session().lastError());
+    add("datagrams from other hosts (dropped)", std::to_string(c.foreign.load()));
+    add("other hosts", natnet_->foreignSenders());
   } else {
     add("connected", vrpn_->connected() ? "true" : "false");
     add("last error", vrpn_->lastError());

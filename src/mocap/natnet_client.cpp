@@ -184,6 +184,27 @@ void NatNetClient::send(const Bytes& packet) {
   }
 }
 
+bool NatNetClient::fromServer(const net::Datagram& d) {
+  std::lock_guard<std::mutex> lock(server_mutex_);
+  // Frames come from the server's data port, replies from its command port:
+  // the address decides, not the port.
+  if (server_known_ && d.from.sin_addr.s_addr == server_.sin_addr.s_addr) return true;
+  ++session_.counters().foreign;
+  std::string ip = net::toString(d.from);
+  ip = ip.substr(0, ip.rfind(':'));
+  if (foreign_.size() < 16 || foreign_.count(ip)) ++foreign_[ip];
+  return false;
+}
+
+std::string NatNetClient::foreignSenders() const {
+  std::lock_guard<std::mutex> lock(server_mutex_);
+  std::string out;
+  for (const auto& [ip, n] : foreign_) {
+    out += (out.empty() ? "" : ", ") + ip + " (" + std::to_string(n) + ")";
+  }
+  return out;
+}
+
 void NatNetClient::run() {
   double last_connect = -1e9, last_models = -1e9, last_keepalive = -1e9;
   std::vector<const net::Socket*> sockets{&command_};
@@ -213,6 +234,7 @@ void NatNetClient::run() {
       server_known_ = true;
       logTo(log_, LogLevel::Info, "discovered a NatNet server at " + net::toString(server_));
     }
+    if (!fromServer(d)) continue;
     session_.handle(d.data.data(), d.data.size(), d.arrival_s, sink_);
   }
 }

@@ -74,10 +74,15 @@ class NatNetClient {
   void stop();
   NatNetSession& session() { return session_; }
   std::string serverAddress() const;
+  // Hosts whose datagrams were dropped because they are not the server this
+  // client talks to (another Motive rig on the group, any host on the
+  // network), with how many each sent: "10.0.0.7 (12)".
+  std::string foreignSenders() const;
 
  private:
   void run();
   void send(const natnet::Bytes& packet);
+  bool fromServer(const net::Datagram& d);  // false: counted as foreign, dropped
 
   const NatNetClientConfig config_;
   const PoseSink sink_;
@@ -86,6 +91,7 @@ class NatNetClient {
   net::Socket command_, data_;
   sockaddr_in server_{};
   bool server_known_ = false;
+  std::map<std::string, unsigned long> foreign_;  // sender IP -> datagrams dropped
   mutable std::mutex server_mutex_;
   std::thread thread_;
   std::atomic<bool> running_{false};
