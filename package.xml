@@ -50,6 +50,7 @@
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>umockdev</test_depend>
+  <test_depend>iproute2</test_depend>
   <!-- the tests' tools: style checks, a virtual display for rviz, the parsers' fuzzers -->
   <test_depend>python3-catkin-lint</test_depend>
   <test_depend>clang-format</test_depend>

@@ -33,7 +33,8 @@ keepalive_period: 1.0
 # --- VRPN -----------------------------------------------------------------
 vrpn_port: 3883
 # tcp: connect to server:vrpn_port; udp_callback: ask the server to connect
-# back to local_address (how the stock VRPN client connects).
+# back to local_address ("": the address of the interface that routes to the
+# server), how the stock VRPN client connects.
 vrpn_connection: tcp
 # server: stamp poses with the server's message time (keep Motive's PC on
 # NTP/chrony); mapped: map it onto this PC's clock by the least-delay offset.

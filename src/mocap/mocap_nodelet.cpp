@@ -101,15 +101,26 @@ void MocapNodelet::onInit() {
   const Logger log = ros_util::rosLogger(getName());
   try {
     params_ = readParams(pnh);
+    const std::string given = params_.bodies_file.empty() ? "rigid_body" : "bodies_file";
     try {
-      // One robot: the rigid body named rigid_body is this namespace's robot.
-      bodies_ = params_.bodies_file.empty()
-                    ? std::make_unique<BodyMap>(std::vector<BodyEntry>{
-                          BodyEntry{params_.rigid_body, -1, getNodeHandle().getNamespace()}})
-                    : std::make_unique<BodyMap>(BodyMap::loadFile(params_.bodies_file));
+      if (params_.bodies_file.empty()) {
+        // One robot: the rigid body named rigid_body is this namespace's
+        // robot; in the root namespace, the default robot's.
+        std::string robot = getNodeHandle().getNamespace();
+        if (robot.empty() || robot == "/") {
+          robot = "prismbot";
+          NODELET_INFO_STREAM("mocap: in the root namespace, rigid body '"
+                              << params_.rigid_body
+                              << "' is robot 'prismbot' (/prismbot/pose); __ns:=NAME for another");
+        }
+        bodies_ = std::make_unique<BodyMap>(
+            std::vector<BodyEntry>{BodyEntry{params_.rigid_body, -1, robot}});
+      } else {
+        bodies_ = std::make_unique<BodyMap>(BodyMap::loadFile(params_.bodies_file));
+      }
     } catch (const YamlError& e) {
-      throw ros_util::ParameterError("parameter " + pnh.getNamespace() +
-                                     "/bodies_file: " + e.what());
+      throw ros_util::ParameterError("parameter " + pnh.getNamespace() + "/" + given + ": " +
+                                     e.what());
     }
     // A robot's name resolves like any ROS name: relative ones in this
     // nodelet's namespace, so two listeners can run side by side.

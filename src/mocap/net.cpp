@@ -105,6 +105,21 @@ void sendTo(const Socket& s, const std::vector<std::uint8_t>& data, const sockad
   }
 }
 
+std::string localAddressTowards(const std::string& ip, std::uint16_t port) {
+  Socket s = udpSocket("", 0, false);
+  const sockaddr_in to = address(ip, port);
+  // connect() on a UDP socket only picks the route and the source address.
+  if (::connect(s.fd(), reinterpret_cast<const sockaddr*>(&to), sizeof to) != 0) {
+    throw std::runtime_error("no route to " + ip + ": " + std::strerror(errno) +
+                             " (set local_address)");
+  }
+  sockaddr_in me{};
+  socklen_t len = sizeof me;
+  ::getsockname(s.fd(), reinterpret_cast<sockaddr*>(&me), &len);
+  const std::string text = toString(me);
+  return text.substr(0, text.rfind(':'));
+}
+
 std::uint16_t localPort(const Socket& s) {
   sockaddr_in a{};
   socklen_t n = sizeof a;

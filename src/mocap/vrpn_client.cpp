@@ -88,7 +88,12 @@ std::string VrpnClient::lastError() const {
 net::Socket VrpnClient::connect() {
   if (!config_.udp_callback) return net::tcpConnect(config_.server, config_.port, 1000);
   // The server connects back: listen, then send the "lob" "<ip> <port>\0" by UDP.
-  const std::string me = config_.local_address.empty() ? "127.0.0.1" : config_.local_address;
+  // Without a configured address, the one of the interface that routes to
+  // the server: the address the server can reach us at (127.0.0.1 only when
+  // the server is on this machine).
+  const std::string me = config_.local_address.empty()
+                             ? net::localAddressTowards(config_.server, config_.port)
+                             : config_.local_address;
   net::Socket listener = net::tcpListen(config_.local_address, 0);
   const std::string lob = me + " " + std::to_string(net::localPort(listener));
   std::vector<std::uint8_t> datagram(lob.begin(), lob.end());
@@ -119,6 +124,10 @@ void VrpnClient::run() {
       hello.insert(hello.end(), type.begin(), type.end());
       net::sendAll(s, hello);
       connected_ = true;
+      {
+        std::lock_guard<std::mutex> lock(error_mutex_);
+        last_error_.clear();  // the error was the last connection's, not this one's
+      }
       if (!first) ++session_.counters().reconnects;
       first = false;
       logTo(log_, LogLevel::Info,

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <mutex>
 
 #include "prismbot/mocap/natnet_client.h"
@@ -61,6 +62,35 @@ TEST(NatNetClient, FramesFromAnotherHostAreCountedAndNeverPublished) {
   }
   EXPECT_EQ(client.foreignSenders(), "127.0.0.2 (" + std::to_string(n) + ")");
   client.stop();
+}
+
+// What iproute2 says the source address towards a host is; "" without a route.
+std::string ipRouteSource(const std::string& ip) {
+  FILE* p = popen(("ip -4 route get " + ip + " 2>/dev/null").c_str(), "r");
+  if (!p) return "";
+  char line[512] = {0};
+  std::string out;
+  while (fgets(line, sizeof line, p)) out += line;
+  pclose(p);
+  const std::size_t src = out.find(" src ");
+  if (src == std::string::npos) return "";
+  const std::size_t from = src + 5;
+  return out.substr(from, out.find_first_of(" \n", from) - from);
+}
+
+// VRPN's call-back tells the server where to connect: the address of the
+// interface that routes to it, as the kernel's routing table (ip route) has it.
+TEST(Net, TheLocalAddressTowardsAHostIsTheRoutesSource) {
+  EXPECT_EQ(net::localAddressTowards("127.0.0.1", 3883), "127.0.0.1");
+  for (const char* far : {"192.0.2.1", "10.1.2.3"}) {  // documentation and private ranges
+    const std::string expected = ipRouteSource(far);
+    if (expected.empty()) {
+      EXPECT_THROW(net::localAddressTowards(far, 3883), std::runtime_error) << far;
+    } else {
+      EXPECT_EQ(net::localAddressTowards(far, 3883), expected) << far;
+      EXPECT_NE(expected, "127.0.0.1");
+    }
+  }
 }
 
 }  // namespace

@@ -137,6 +137,7 @@ class MocapLoopback(unittest.TestCase):
         received, m = poses.entries[-1]
         self.assertAlmostEqual(m.header.stamp.to_sec() - received, 2000, delta=0.5)
         self.assertEqual(d["connected"], "true")
+        self.assertEqual(d["last error"], "")  # the lost connection's error went with it
 
     def test_vrpn_udp_callback(self):
         poses = TopicLog("/vrpn_callback/robot1/pose", PoseStamped)
@@ -145,6 +146,17 @@ class MocapLoopback(unittest.TestCase):
                                    "robot1"])
         try:
             poses.wait(lambda: len(poses.entries) >= 50, 30, "poses by UDP call-back")
+        finally:
+            server.terminate()
+            server.wait(10)
+
+    def test_one_rigid_body_in_the_root_namespace_is_the_default_robot(self):
+        poses = TopicLog("/prismbot/pose", PoseStamped)
+        poses.wait_connected()
+        server = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15600", "--trackers",
+                                   "prismbot"])
+        try:
+            poses.wait(lambda: len(poses.entries) >= 20, 30, "/prismbot/pose from mocap_root")
         finally:
             server.terminate()
             server.wait(10)

@@ -40,6 +40,9 @@ void setMulticastInterface(const Socket& s, const std::string& interface_ip);
 void enableBroadcast(const Socket& s);
 void sendTo(const Socket& s, const std::vector<std::uint8_t>& data, const sockaddr_in& to);
 std::uint16_t localPort(const Socket& s);
+// This machine's IPv4 address on the interface the kernel routes to ip:port
+// by (no packet is sent). Throws std::runtime_error naming ip when no route exists.
+std::string localAddressTowards(const std::string& ip, std::uint16_t port);
 
 struct Datagram {
   std::vector<std::uint8_t> data;
