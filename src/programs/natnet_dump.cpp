@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <string>
 
 #include "prismbot/mocap/natnet.h"
 #include "prismbot/mocap/pcapng.h"
@@ -62,55 +63,58 @@ void dump(const std::uint8_t* p, std::size_t n, const std::string& where, State&
   try {
     const Header h = parseHeader(p, n);
     const std::uint8_t* payload = p + 4;
-    if (s.frames_only && h.id != kFrameOfData) return;
-    std::printf("%s %s (%d), %u payload bytes\n", where.c_str(), messageName(h.id), h.id,
-                h.payload_bytes);
+    // --frames-only hides the other packets; they are still read (the
+    // version, the clock and the names come from them).
+    const bool quiet = s.frames_only && h.id != kFrameOfData;
+    const auto say = [quiet](const char* format, auto... args) {
+      if (!quiet) std::printf(format, args...);
+    };
+    say("%s %s (%d), %u payload bytes\n", where.c_str(), messageName(h.id), h.id, h.payload_bytes);
     if (h.id == kServerInfo) {
       const ServerInfo i = parseServerInfo(payload, h.payload_bytes);
-      std::printf("  app '%s' %s, NatNet %s", i.app_name.c_str(), i.app_version.str().c_str(),
-                  i.natnet_version.str().c_str());
+      say("  app '%s' %s, NatNet %s", i.app_name.c_str(), i.app_version.str().c_str(),
+          i.natnet_version.str().c_str());
       if (i.natnet_version.atLeast(3, 0)) {
-        std::printf(", clock %llu Hz, data port %u, %s %u.%u.%u.%u",
-                    static_cast<unsigned long long>(i.clock_frequency), i.data_port,
-                    i.multicast ? "multicast" : "unicast", i.multicast_group[0],
-                    i.multicast_group[1], i.multicast_group[2], i.multicast_group[3]);
+        say(", clock %llu Hz, data port %u, %s %u.%u.%u.%u",
+            static_cast<unsigned long long>(i.clock_frequency), i.data_port,
+            i.multicast ? "multicast" : "unicast", i.multicast_group[0], i.multicast_group[1],
+            i.multicast_group[2], i.multicast_group[3]);
       }
-      std::printf("\n");
+      say("\n");
       if (!s.version.known() && supported(i.natnet_version)) s.version = i.natnet_version;
       s.clock_hz = i.clock_frequency;
     } else if (h.id == kModelDef || h.id == kFrameOfData) {
       if (!s.version.known()) {
-        std::printf("  (no SERVERINFO yet: give --version)\n");
+        say("  (no SERVERINFO yet: give --version)\n");
         return;
       }
       if (h.id == kModelDef) {
         const ModelDefinitions d = parseModelDefinitions(payload, h.payload_bytes, s.version);
         for (const auto& b : d.rigid_bodies) {
           s.names[b.id] = b.name;
-          std::printf("  rigid body '%s' id %d parent %d, %zu markers\n", b.name.c_str(), b.id,
-                      b.parent_id, b.markers.size());
+          say("  rigid body '%s' id %d parent %d, %zu markers\n", b.name.c_str(), b.id, b.parent_id,
+              b.markers.size());
         }
         for (const auto& m : d.marker_sets) {
-          std::printf("  marker set '%s', %zu markers\n", m.name.c_str(), m.markers.size());
+          say("  marker set '%s', %zu markers\n", m.name.c_str(), m.markers.size());
         }
-        if (d.skipped) std::printf("  %d other descriptions\n", d.skipped);
+        if (d.skipped) say("  %d other descriptions\n", d.skipped);
       } else {
         const FrameOfData f = parseFrame(payload, h.payload_bytes, s.version);
-        std::printf("  frame %d, timestamp %.4f s", f.frame, f.timestamp);
+        say("  frame %d, timestamp %.4f s", f.frame, f.timestamp);
         if (s.clock_hz && f.transmit >= f.mid_exposure) {
-          std::printf(", latency %.3f ms",
-                      1e3 * static_cast<double>(f.transmit - f.mid_exposure) / s.clock_hz);
+          say(", latency %.3f ms",
+              1e3 * static_cast<double>(f.transmit - f.mid_exposure) / s.clock_hz);
         }
-        std::printf(", %zu labeled markers%s\n", f.labeled_markers.size(),
-                    f.modelsChanged() ? ", models changed" : "");
+        say(", %zu labeled markers%s\n", f.labeled_markers.size(),
+            f.modelsChanged() ? ", models changed" : "");
         for (const auto& b : f.rigid_bodies) {
           const auto it = s.names.find(b.id);
-          std::printf("  body %d%s%s%s pos (%.6f, %.6f, %.6f) quat (%.6f, %.6f, %.6f, %.6f)%s\n",
-                      b.id, it != s.names.end() ? " '" : "",
-                      it != s.names.end() ? it->second.c_str() : "", it != s.names.end() ? "'" : "",
-                      b.position[0], b.position[1], b.position[2], b.orientation[0],
-                      b.orientation[1], b.orientation[2], b.orientation[3],
-                      b.tracking_valid ? "" : " NOT TRACKED");
+          say("  body %d%s%s%s pos (%.6f, %.6f, %.6f) quat (%.6f, %.6f, %.6f, %.6f)%s\n", b.id,
+              it != s.names.end() ? " '" : "", it != s.names.end() ? it->second.c_str() : "",
+              it != s.names.end() ? "'" : "", b.position[0], b.position[1], b.position[2],
+              b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3],
+              b.tracking_valid ? "" : " NOT TRACKED");
         }
       }
     }
