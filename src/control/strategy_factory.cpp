@@ -9,6 +9,10 @@
 namespace prismbot {
 namespace control {
 
+bool isStrategy(const std::string& name) { return name == "diff_drive" || name == "mdp"; }
+
+std::string strategyNames() { return "diff_drive, mdp"; }
+
 std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config) {
   if (config.name == "diff_drive") return std::make_unique<DiffDriveStrategy>(config.diff_drive);
   if (config.name == "mdp") {
@@ -18,7 +22,7 @@ std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config) {
     return std::make_unique<MdpStrategy>(config.mdp, model);
   }
   throw std::invalid_argument("controller: unknown strategy '" + config.name +
-                              "' (known: diff_drive, mdp)");
+                              "' (known: " + strategyNames() + ")");
 }
 
 namespace {

@@ -1,9 +1,12 @@
 #include "prismbot/eval/eval_options.h"
 
+#include <cerrno>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+
+#include "prismbot/control/strategy_factory.h"
 
 namespace prismbot {
 namespace eval {
@@ -23,6 +26,18 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
       return argv[++i];
     };
+    // A whole number in [min, max]: "2.7" or "-1" for a count is an error, not 2 or 2^64 - 1.
+    auto whole = [&](long long min, long long max) {
+      const std::string v = value();
+      char* end = nullptr;
+      errno = 0;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end || errno == ERANGE || n < min || n > max) {
+        throw std::invalid_argument(a + ": '" + v + "' is not a whole number from " +
+                                    std::to_string(min) + " to " + std::to_string(max));
+      }
+      return n;
+    };
     auto number = [&]() {
       const std::string v = value();
       char* end = nullptr;
@@ -36,6 +51,10 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       std::exit(0);
     } else if (a == "--controller") {
       o.controller = value();
+      if (!control::isStrategy(o.controller)) {
+        throw std::invalid_argument("--controller: unknown controller '" + o.controller +
+                                    "' (known: " + control::strategyNames() + ")");
+      }
     } else if (a == "--params") {
       o.params_file = value();
     } else if (a == "--model") {
@@ -48,10 +67,9 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       o.figure8_a = number();
       o.figure8_b = number();
     } else if (a == "--seeds") {
-      o.seeds = static_cast<int>(number());
-      if (o.seeds < 1) throw std::invalid_argument("--seeds must be at least 1");
+      o.seeds = static_cast<int>(whole(1, 100000));
     } else if (a == "--first-seed") {
-      o.first_seed = static_cast<std::uint64_t>(number());
+      o.first_seed = static_cast<std::uint64_t>(whole(0, 1LL << 53));
     } else if (a == "--laps") {
       o.laps = number();
       if (!(o.laps > 0)) throw std::invalid_argument("--laps must be positive");

@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "prismbot/eval/batch.h"
+#include "prismbot/eval/eval_options.h"
 
 using namespace prismbot;
 
@@ -49,4 +54,40 @@ TEST(Eval, AStoppedRobotNeverCompletes) {
   const eval::EpisodeResult r = eval::runEpisode(s, path, 1);
   EXPECT_FALSE(r.completed);
   EXPECT_LT(r.laps, 0.01);
+}
+
+namespace {
+
+prismbot::eval::EvalOptions parse(std::vector<std::string> args) {
+  args.insert(args.begin(), "prismbot_eval");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return prismbot::eval::parseEvalOptions(static_cast<int>(argv.size()), argv.data(), "", false);
+}
+
+std::string errorOf(std::vector<std::string> args) {
+  try {
+    parse(std::move(args));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(EvalOptions, AnUnknownControllerIsNamedWithTheKnownOnes) {
+  EXPECT_EQ(errorOf({"--controller", "pid"}),
+            "--controller: unknown controller 'pid' (known: diff_drive, mdp)");
+  EXPECT_EQ(parse({"--controller", "mdp"}).controller, "mdp");
+}
+
+TEST(EvalOptions, CountsAreWholeNumbersInRange) {
+  EXPECT_NE(errorOf({"--seeds", "2.7"}).find("'2.7' is not a whole number"), std::string::npos);
+  EXPECT_NE(errorOf({"--seeds", "0"}).find("is not a whole number from 1"), std::string::npos);
+  EXPECT_NE(errorOf({"--first-seed", "-1"}).find("'-1' is not a whole number from 0"),
+            std::string::npos);
+  const prismbot::eval::EvalOptions o = parse({"--seeds", "3", "--first-seed", "101"});
+  EXPECT_EQ(o.seeds, 3);
+  EXPECT_EQ(o.first_seed, 101u);
 }

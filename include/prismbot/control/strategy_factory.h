@@ -18,6 +18,10 @@ struct StrategyConfig {
   MdpParams mdp;
 };
 
+// The strategies makeStrategy knows, and "diff_drive, mdp" for messages.
+bool isStrategy(const std::string& name);
+std::string strategyNames();
+
 // Throws std::invalid_argument naming the unknown strategy or the bad parameter.
 std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config);
 
