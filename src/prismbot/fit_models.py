@@ -32,9 +32,24 @@ def table_predictor(cells):
     return predict
 
 
+def missing_pairs(cells, too_few):
+    """The pairs of the measured levels that the table lacks, [(left, right)]."""
+    have = {(int(c.left), int(c.right)) for c in cells}
+    pairs = have | {(int(l), int(r)) for l, r, _ in too_few}
+    lefts, rights = sorted({l for l, _ in pairs}), sorted({r for _, r in pairs})
+    return [(l, r) for l in lefts for r in rights if (l, r) not in have]
+
+
 def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_samples=5,
                mlp_settings=None, plots=True, reference=None, log=print):
-    os.makedirs(out, exist_ok=True)
+    """Checks every input first, fits both models, and only then writes the
+    folder's files, so a bad input leaves no half-written folder."""
+    default_reference = default_thesis_table()
+    reference = reference or default_reference
+    ref = read_thesis_table(reference) if reference else None
+    ref_name = ("thesis Table 5.1" if reference and default_reference and
+                os.path.realpath(reference) == os.path.realpath(default_reference)
+                else os.path.basename(reference or ""))
     run = read_bags(bags, command_topic, pose_topic)
     extractor = StepExtractor(dt)
     steps = extractor.extract(run)
@@ -55,19 +70,20 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
         report.append(msg)
     if not cells:
         raise ValueError("no PWM pair has %d usable steps" % min_samples)
-    table_path = os.path.join(out, "gaussian_table.yaml")
-    write_model(table_path, table_model(cells, dt, run.sources))
-    reference = reference or default_thesis_table()
-    ref = read_thesis_table(reference) if reference else None
+    missing = missing_pairs(cells, too_few)
+    if missing:
+        msg = ("the table has %d of the %d pairs of its levels; the planner plans over those "
+               "only (missing: %s)" % (len(cells), len(cells) + len(missing),
+                                       ", ".join("%d/%d" % p for p in missing)))
+        log("warning: " + msg)
+        report.append("WARNING: " + msg)
     report += ["", "Gaussian table (mm, rad per step, robot frame)" +
-               (" beside thesis Table 5.1" if ref else ""), format_table(cells, ref)]
+               (" beside " + ref_name if ref else ""), format_table(cells, ref, ref_name)]
     if ref:
         report.append(compare_to_reference(cells, ref))
 
     settings = mlp_settings or MlpSettings()
     fit = fit_mlp(steps, settings)
-    mlp_path = os.path.join(out, "mlp.yaml")
-    write_model(mlp_path, mlp_model(fit, dt, run.sources, len(steps.t0), settings))
     mm = np.array([1e3, 1e3, 1.0])
     report += ["", "Network %s tanh, %d epochs, Adam lr %g, batch %d: %d training, %d held-out steps" % (
         "x".join(map(str, settings.hidden)), settings.epochs, settings.learning_rate, settings.batch,
@@ -76,6 +92,12 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
             np.round(fit.validation_rms * mm, 3).tolist(), np.round(fit.table_validation_rms * mm, 3).tolist()),
         "  residual spread written for the planner: %s" % np.round(fit.residual_std * mm, 3).tolist()]
 
+    # Everything is fitted: now the folder's files, together.
+    os.makedirs(out, exist_ok=True)
+    table_path = os.path.join(out, "gaussian_table.yaml")
+    mlp_path = os.path.join(out, "mlp.yaml")
+    write_model(table_path, table_model(cells, dt, run.sources))
+    write_model(mlp_path, mlp_model(fit, dt, run.sources, len(steps.t0), settings))
     written = [table_path, mlp_path]
     if plots:
         measured = np.array([(c.left, c.right) for c in cells], dtype=float)
@@ -91,6 +113,7 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
     log("\n".join(report))
     log("wrote " + ", ".join(written))
     return cells, fit, written
+
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__)
@@ -109,7 +132,7 @@ def main(argv=None):
     p.add_argument("--validation", type=float, default=0.2, help="held-out fraction [0.2]")
     p.add_argument("--seed", type=int, default=0, help="split and initialisation seed [0]")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
-    p.add_argument("--reference", help="Table 5.1 CSV to print beside the fit [shared/data]")
+    p.add_argument("--reference", help="a CSV of Table 5.1's columns to print beside the fit [shared/data's Table 5.1]")
     args = p.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
     try:
         settings = MlpSettings(hidden=[int(h) for h in args.hidden.split(",")], epochs=args.epochs,

@@ -52,15 +52,32 @@ def table_model(cells, dt, sources):
     return model
 
 
+REFERENCE_COLUMNS = ("left_pwm", "right_pwm", "dx_mean_mm", "dx_std_mm", "dy_mean_mm",
+                     "dy_std_mm", "dyaw_mean_rad", "dyaw_std_rad")
+
+
 def read_thesis_table(path):
-    """Table 5.1 as {(left, right): (mean, std)} in SI units (the CSV is in mm)."""
+    """Table 5.1 (or a table of its columns) as {(left, right): (mean, std)} in SI
+    units (the CSV is in mm). Raises ValueError naming the file and what is wrong."""
     table = {}
     with open(path) as f:
-        for row in csv.DictReader(f):
-            mm = np.array([1e-3, 1e-3, 1.0])
-            mean = np.array([float(row[k]) for k in ("dx_mean_mm", "dy_mean_mm", "dyaw_mean_rad")])
-            std = np.array([float(row[k]) for k in ("dx_std_mm", "dy_std_mm", "dyaw_std_rad")])
-            table[(int(row["left_pwm"]), int(row["right_pwm"]))] = (mean * mm, std * mm)
+        reader = csv.DictReader(f)
+        missing = [c for c in REFERENCE_COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise ValueError("%s: a reference table needs the columns %s; it lacks %s (it has %s)"
+                             % (path, ", ".join(REFERENCE_COLUMNS), ", ".join(missing),
+                                ", ".join(reader.fieldnames or []) or "none"))
+        for line, row in enumerate(reader, start=2):
+            try:
+                mm = np.array([1e-3, 1e-3, 1.0])
+                mean = np.array([float(row[k]) for k in ("dx_mean_mm", "dy_mean_mm",
+                                                         "dyaw_mean_rad")])
+                std = np.array([float(row[k]) for k in ("dx_std_mm", "dy_std_mm", "dyaw_std_rad")])
+                table[(int(row["left_pwm"]), int(row["right_pwm"]))] = (mean * mm, std * mm)
+            except (TypeError, ValueError) as e:
+                raise ValueError("%s line %d: %s" % (path, line, e))
+    if not table:
+        raise ValueError("%s: no rows" % path)
     return table
 
 
@@ -70,10 +87,11 @@ def default_thesis_table():
     return path if os.path.exists(path) else None
 
 
-def format_table(cells, reference=None):
-    """The fit in the thesis' units (mm, rad), beside Table 5.1 when given."""
+def format_table(cells, reference=None, reference_name="Table 5.1"):
+    """The fit in the thesis' units (mm, rad), beside the reference table when given."""
     lines = ["left   right    n |   dx mean    std |   dy mean    std | dyaw mean    std"
-             + ("  || Table 5.1: dx mean  std  dy mean  std  dyaw mean  std" if reference else "")]
+             + ("  || %s: dx mean  std  dy mean  std  dyaw mean  std" % reference_name
+                if reference else "")]
     for c in cells:
         m, s = c.mean * [1e3, 1e3, 1], c.std * [1e3, 1e3, 1]
         line = "%5d %6d %4d | %9.3f %6.3f | %9.3f %6.3f | %9.3f %6.3f" % (
@@ -100,6 +118,8 @@ def compare_to_reference(cells, reference):
         worst = np.maximum(worst, diff)
         worst_se = np.maximum(worst_se, diff / np.maximum(std / np.sqrt(c.n), 1e-12))
         ratios.append(c.std / np.maximum(std, 1e-12))
+    if not ratios:
+        return "the reference has none of the fitted pairs"
     ratios = np.array(ratios)
     return ("largest mean difference from the reference: dx %.3f mm, dy %.3f mm, dyaw %.3f rad "
             "(%.1f, %.1f, %.1f standard errors); spread / reference spread from %.2f to %.2f"

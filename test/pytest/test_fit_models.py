@@ -4,6 +4,7 @@ import math
 import os
 
 import numpy as np
+import pytest
 
 from bag_fixtures import write_bag
 from prismbot.fit_models import fit_models
@@ -59,3 +60,44 @@ def test_fit_models_writes_models_report_and_plots(tmp_path):
                  "fit_report.txt"):
         assert os.path.getsize(os.path.join(out, name)) > 1000, name
     assert "Table 5.1" in open(os.path.join(out, "fit_report.txt")).read()
+
+
+def grid_bag(tmp_path, order=ORDER):
+    bag = str(tmp_path / "grid.bag")
+    excitation = [(1.0 + 0.5 * k, l, r, True) for k, (l, r) in enumerate(order)]
+    write_bag(bag, [(t, l, r) for t, l, r, _ in excitation], motion_factory(), 0.5 * len(order),
+              excitation=excitation)
+    return bag
+
+
+def test_a_reference_of_other_columns_is_named_and_nothing_is_written(tmp_path):
+    bad = tmp_path / "other.csv"
+    bad.write_text("pwm,speed\n0,0.0\n")
+    out = tmp_path / "models"
+    with pytest.raises(ValueError) as e:
+        fit_models([grid_bag(tmp_path)], str(out), mlp_settings=MlpSettings(epochs=5),
+                   plots=False, reference=str(bad), log=lambda m: None)
+    assert str(bad) in str(e.value) and "dx_mean_mm" in str(e.value)
+    assert not out.exists()  # checked before anything was written
+
+
+def test_the_report_names_the_reference_it_was_given(tmp_path):
+    ref = tmp_path / "my_robot.csv"
+    ref.write_text("left_pwm,right_pwm,dx_mean_mm,dx_std_mm,dy_mean_mm,dy_std_mm,dyaw_mean_rad,"
+                   "dyaw_std_rad\n30000,30000,20.0,1.0,0.0,1.0,0.0,0.01\n")
+    out = tmp_path / "models"
+    fit_models([grid_bag(tmp_path)], str(out), mlp_settings=MlpSettings(epochs=5), plots=False,
+               reference=str(ref), log=lambda m: None)
+    report = (out / "fit_report.txt").read_text()
+    assert "beside my_robot.csv" in report and "Table 5.1" not in report
+
+
+def test_a_table_with_missing_pairs_says_so(tmp_path):
+    # Three of the four pairs of levels {0, 30000}: (30000, 0) is never commanded.
+    order = [(0, 0), (0, 30000), (30000, 30000)] * 6
+    said = []
+    out = tmp_path / "models"
+    fit_models([grid_bag(tmp_path, order)], str(out), mlp_settings=MlpSettings(epochs=5),
+               plots=False, log=said.append)
+    assert any("3 of the 4 pairs" in m and "30000/0" in m for m in said), said
+    assert "WARNING: the table has 3 of the 4 pairs" in (out / "fit_report.txt").read_text()
