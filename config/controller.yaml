@@ -16,6 +16,11 @@ stop_at_end: true
 # The path: a CSV of x,y lines in metres or YAML {closed: true, points: [...]};
 # "": the figure-8 (lemniscate of Gerono) of half-width figure8_a and height figure8_b, m.
 path_file: ""
+# Whether path_file is closed: auto (a CSV is closed when its last point repeats
+# its first; a YAML says closed:), true or false. The loaded path is printed as
+# closed or open with its length, with a warning when it looks like a closed
+# path loaded open.
+path_closed: auto
 figure8_a: 0.3
 figure8_b: 0.3
 # m between the resampled path's points.

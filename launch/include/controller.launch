@@ -10,6 +10,7 @@
   <arg name="controller_params_file" default="$(find prismbot)/config/controller.yaml" doc="the nodelet's own parameters"/>
   <arg name="model_file" default="" doc="learned model for mdp (prismbot-model/1); empty: the params file's"/>
   <arg name="path_file" default="" doc="path CSV/YAML (x, y in m); empty: the figure-8"/>
+  <arg name="path_closed" default="" doc="auto, true or false: whether path_file is closed"/>
   <arg name="figure8_a" default="" doc="figure-8 half-width, m"/>
   <arg name="figure8_b" default="" doc="figure-8 height, m"/>
   <arg name="command_period" default="" doc="s to hold each command; 0: a new one at every pose"/>
@@ -24,6 +25,7 @@
     <param name="controller" value="$(arg controller)"/>
     <param if="$(eval model_file != '')" name="mdp/model_file" value="$(arg model_file)"/>
     <param if="$(eval path_file != '')" name="path_file" value="$(arg path_file)"/>
+    <param if="$(eval path_closed != '')" name="path_closed" type="str" value="$(arg path_closed)"/>
     <param if="$(eval figure8_a != '')" name="figure8_a" value="$(arg figure8_a)"/>
     <param if="$(eval figure8_b != '')" name="figure8_b" value="$(arg figure8_b)"/>
     <param if="$(eval command_period != '')" name="command_period" value="$(arg command_period)"/>

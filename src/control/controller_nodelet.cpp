@@ -50,6 +50,10 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   c.follower.stale_timeout = p.number("stale_timeout");
   c.follower.stop_at_end = p.flag("stop_at_end");
   c.path_file = p.text("path_file");
+  c.path_closed = p.text("path_closed");
+  if (c.path_closed != "auto" && c.path_closed != "true" && c.path_closed != "false") {
+    p.fail("path_closed", "'" + c.path_closed + "' is not auto, true or false");
+  }
   c.figure8_a = p.number("figure8_a");
   c.figure8_b = p.number("figure8_b");
   c.path_spacing = p.number("path_spacing");
@@ -103,9 +107,20 @@ void ControllerNodelet::onInit() {
   ros::NodeHandle& pnh = getPrivateNodeHandle();
   try {
     params_ = readParams(nh, pnh);
+    std::optional<bool> closed;
+    if (params_.path_closed != "auto") closed = params_.path_closed == "true";
+    PathFileInfo info;
     Path path = params_.path_file.empty()
                     ? Path::figureEight(params_.figure8_a, params_.figure8_b, params_.path_spacing)
-                    : Path::loadFile(params_.path_file, params_.path_spacing);
+                    : Path::loadFile(params_.path_file, params_.path_spacing, closed, &info);
+    const std::string described = params_.path_file.empty()
+                                      ? "figure-8: " + path.summary()
+                                      : Path::describeLoaded(params_.path_file, path, info);
+    if (info.looksClosed(path.closed(), path.spacing())) {
+      NODELET_WARN_STREAM("path " << described);
+    } else {
+      NODELET_INFO_STREAM("path " << described);
+    }
     const Eigen::Vector2d offset(params_.path_offset[0], params_.path_offset[1]);
     path_ = std::make_unique<Path>(offset.isZero() ? std::move(path) : path.shifted(offset));
     std::unique_ptr<Strategy> strategy = makeStrategy(params_.strategy);
@@ -160,8 +175,7 @@ void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
   const auto& q = msg->pose.orientation;
   // A non-finite position or a quaternion that is no orientation: not finite,
   // rejected by the follower, motors stopped.
-  const Pose2D pose =
-      planarPose(msg->pose.position.x, msg->pose.position.y, q.x, q.y, q.z, q.w);
+  const Pose2D pose = planarPose(msg->pose.position.x, msg->pose.position.y, q.x, q.y, q.z, q.w);
   if (msg->header.frame_id != params_.world_frame) {
     NODELET_WARN_STREAM_THROTTLE(5.0, "pose in frame '" << msg->header.frame_id << "', expected '"
                                                         << params_.world_frame << "'");
@@ -175,7 +189,8 @@ void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
     zero_sent_ = *out.command == MotorPwm{0, 0};
   }
   if (!out.accepted) {
-    if (!isFinite(pose)) NODELET_WARN_THROTTLE(1.0, "non-finite or degenerate pose: motors stopped");
+    if (!isFinite(pose))
+      NODELET_WARN_THROTTLE(1.0, "non-finite or degenerate pose: motors stopped");
     return;
   }
   Tracking t;

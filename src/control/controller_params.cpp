@@ -12,6 +12,7 @@ const ParamTable& controllerParamTable() {
                                     {"stale_timeout", d.follower.stale_timeout, 1e-3, 5},
                                     {"stop_at_end", d.follower.stop_at_end},
                                     {"path_file", d.path_file},
+                                    {"path_closed", d.path_closed},
                                     {"figure8_a", d.figure8_a, 1e-3, 100},
                                     {"figure8_b", d.figure8_b, 1e-3, 100},
                                     {"path_spacing", d.path_spacing, 1e-4, 1},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -83,7 +84,33 @@ Path Path::figureEight(double a, double b, double spacing) {
   return Path(pts, true, spacing);
 }
 
-Path Path::loadFile(const std::string& file, double spacing) {
+bool PathFileInfo::looksClosed(bool closed, double spacing) const {
+  return !closed && !closed_decided && end_gap <= std::max(4.0 * spacing, longest_side + 1e-9);
+}
+
+std::string Path::summary() const {
+  char b[64];
+  std::snprintf(b, sizeof b, "%s, %.3f m", closed_ ? "closed" : "open", length_);
+  return b;
+}
+
+std::string Path::describeLoaded(const std::string& file, const Path& path,
+                                 const PathFileInfo& info) {
+  std::string out = file + ": " + path.summary();
+  if (info.looksClosed(path.closed(), path.spacing())) {
+    char b[256];
+    std::snprintf(b, sizeof b,
+                  "; WARNING: its ends are %.3f m apart, no farther than its own points: if it "
+                  "is a closed path, repeat the first point at the end, or say so (YAML "
+                  "closed: true, path_closed: true, --closed)",
+                  info.end_gap);
+    out += b;
+  }
+  return out;
+}
+
+Path Path::loadFile(const std::string& file, double spacing, std::optional<bool> closed_given,
+                    PathFileInfo* info) {
   const bool yaml = file.size() > 5 && (file.rfind(".yaml") == file.size() - 5 ||
                                         file.rfind(".yml") == file.size() - 4);
   std::vector<Eigen::Vector2d> pts;
@@ -91,6 +118,7 @@ Path Path::loadFile(const std::string& file, double spacing) {
   if (yaml) {
     const YamlField root = YamlField::loadFile(file);
     closed = root.getBool("closed", false);
+    if (root.has("closed") && info) info->closed_decided = true;
     const YamlField list = root["points"];
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::vector<double> xy = list.at(i).asDoubles();
@@ -120,6 +148,14 @@ Path Path::loadFile(const std::string& file, double spacing) {
     }
     // A CSV path is closed when it ends where it began.
     closed = pts.size() > 2 && (pts.front() - pts.back()).norm() < 1e-6;
+  }
+  if (closed_given) closed = *closed_given;
+  if (info) {
+    if (closed_given) info->closed_decided = true;
+    if (!pts.empty()) info->end_gap = (pts.front() - pts.back()).norm();
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      info->longest_side = std::max(info->longest_side, (pts[i] - pts[i - 1]).norm());
+    }
   }
   try {
     return Path(pts, closed, spacing);

@@ -63,6 +63,8 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       o.plant_file = value();
     } else if (a == "--path") {
       o.path_file = value();
+    } else if (a == "--closed" || a == "--open") {
+      o.path_closed = a == "--closed";
     } else if (a == "--figure8-size") {
       o.figure8_a = number();
       o.figure8_b = number();
@@ -102,7 +104,10 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
 
 control::Path loadPath(const EvalOptions& o) {
   if (o.path_file.empty()) return control::Path::figureEight(o.figure8_a, o.figure8_b);
-  return control::Path::loadFile(o.path_file);
+  control::PathFileInfo info;
+  control::Path path = control::Path::loadFile(o.path_file, 0.005, o.path_closed, &info);
+  std::cerr << "path " << control::Path::describeLoaded(o.path_file, path, info) << "\n";
+  return path;
 }
 
 EpisodeSpec makeSpec(const EvalOptions& o) {

@@ -17,6 +17,8 @@ const char* const kUsage =
     "                         <controller>_step.yaml with a command period]\n"
     "  --plant FILE           simulated robot (YAML)                [config/plant_default.yaml]\n"
     "  --path FILE            path, CSV or YAML of x, y in metres   [figure-8]\n"
+    "  --closed, --open       the path file is closed / open (a CSV: closed when it ends\n"
+    "                         where it begins)\n"
     "  --figure8-size A B     figure-8 half-width and height, m     [0.3 0.3]\n"
     "  --seeds N              number of seeds                       [10]\n"
     "  --first-seed K         first seed                            [1]\n"

@@ -7,6 +7,7 @@
 #include "prismbot/control/path.h"
 
 using prismbot::control::Path;
+using prismbot::control::PathFileInfo;
 
 namespace {
 
@@ -114,6 +115,45 @@ TEST(Path, LoadsCsvAndYamlAndNamesBadLines) {
     EXPECT_NE(std::string(e.what()).find("points[1]"), std::string::npos) << e.what();
   }
   EXPECT_THROW(Path::loadFile(dir + "missing.csv"), std::runtime_error);
+}
+
+// A 0.3 m square whose first corner is not repeated at the end: loaded as
+// written it is open and one side short, and the loader says it looks closed.
+TEST(Path, ASquareWithoutItsFirstCornerRepeatedLoadsOpenWithAWarning) {
+  const std::string file = ::testing::TempDir() + "square_open_ends.csv";
+  {
+    std::ofstream out(file);
+    out << "x,y\n0,0\n0.3,0\n0.3,0.3\n0,0.3\n";
+    ASSERT_TRUE(out.good()) << "cannot write " << file;
+  }
+  PathFileInfo info;
+  const Path open = Path::loadFile(file, 0.005, std::nullopt, &info);
+  EXPECT_FALSE(open.closed());
+  EXPECT_NEAR(open.length(), 0.9, 1e-9);
+  EXPECT_TRUE(info.looksClosed(open.closed(), open.spacing()));
+  const std::string said = Path::describeLoaded(file, open, info);
+  EXPECT_NE(said.find("open, 0.900 m"), std::string::npos) << said;
+  EXPECT_NE(said.find("WARNING: its ends are 0.300 m apart"), std::string::npos) << said;
+
+  PathFileInfo decided;
+  const Path closed = Path::loadFile(file, 0.005, true, &decided);  // --closed
+  EXPECT_TRUE(closed.closed());
+  EXPECT_NEAR(closed.length(), 1.2, 1e-9);
+  EXPECT_EQ(Path::describeLoaded(file, closed, decided), file + ": closed, 1.200 m");
+  const Path declared_open = Path::loadFile(file, 0.005, false, &decided);  // --open: no warning
+  EXPECT_EQ(Path::describeLoaded(file, declared_open, decided), file + ": open, 0.900 m");
+}
+
+TEST(Path, AnOpenPathWhoseEndsAreFarApartLoadsWithoutAWarning) {
+  const std::string file = ::testing::TempDir() + "l_shape.csv";
+  {
+    std::ofstream out(file);
+    out << "0,0\n0.5,0\n0.5,0.1\n";
+    ASSERT_TRUE(out.good());
+  }
+  PathFileInfo info;
+  const Path p = Path::loadFile(file, 0.005, std::nullopt, &info);
+  EXPECT_EQ(Path::describeLoaded(file, p, info), file + ": open, 0.600 m");
 }
 
 TEST(Path, FastCostMapSearchAgreesWithTheExactProjection) {

@@ -19,6 +19,7 @@ struct ControllerParams {
   StrategyConfig strategy;
   FollowerParams follower;
   std::string path_file;                    // empty: the figure-8 below
+  std::string path_closed = "auto";         // auto (the file says), true, false
   double figure8_a = 0.3, figure8_b = 0.3;  // m
   double path_spacing = 0.005;              // m
   std::vector<double> path_offset{0, 0};    // m, added to every path point (robots side by side)

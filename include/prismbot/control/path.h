@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,17 @@ struct PathProjection {
   double signed_distance = 0.0;                     // positive left of the direction of travel
 };
 
+// What a path file said of its own ends, for the loader's warning.
+struct PathFileInfo {
+  bool closed_decided = false;  // `closed:` in the YAML, or the caller said
+  double end_gap = 0.0;         // m, from the last point as written to the first
+  double longest_side = 0.0;    // m, the longest step between consecutive points
+  // An open path nobody declared open whose ends are no farther apart than its
+  // own points (or a few spacings): likely a closed one whose first point is
+  // not repeated at the end.
+  bool looksClosed(bool closed, double spacing) const;
+};
+
 class Path {
  public:
   // points: at least two distinct points; closed: the last joins the first.
@@ -26,13 +38,22 @@ class Path {
   // starting at the right lobe tip heading +y. Its curvature at the tips is a/b^2.
   static Path figureEight(double a, double b, double spacing = 0.005);
   // A CSV (x,y per line, optional header) or YAML ({closed: bool, points: [[x, y], ...]})
-  // file, metres. Throws with the file and line or field on bad input.
-  static Path loadFile(const std::string& file, double spacing = 0.005);
+  // file, metres. Throws with the file and line or field on bad input. A CSV
+  // path is closed when its last point repeats its first; `closed`, when
+  // given, decides instead (for both kinds). info, when given, is filled in.
+  static Path loadFile(const std::string& file, double spacing = 0.005,
+                       std::optional<bool> closed = std::nullopt, PathFileInfo* info = nullptr);
+  // "closed, 1.829 m" or "open, 0.900 m".
+  std::string summary() const;
+  // summary(), and a warning when the file looks like a closed path loaded open.
+  static std::string describeLoaded(const std::string& file, const Path& path,
+                                    const PathFileInfo& info);
 
   // The same path moved by `by` (m), e.g. to set robots side by side.
   Path shifted(const Eigen::Vector2d& by) const;
 
   double length() const { return length_; }
+  double spacing() const { return spacing_; }
   bool closed() const { return closed_; }
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
   Eigen::Vector2d pointAt(double s) const;

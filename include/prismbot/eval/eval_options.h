@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,10 +14,11 @@ namespace eval {
 
 struct EvalOptions {
   std::string controller = "diff_drive";
-  std::string params_file;  // default: config/<controller>[_step].yaml of this package
-  std::string model_file;   // --model: the mdp strategy's learned model
-  std::string plant_file;   // default: config/plant_default.yaml
-  std::string path_file;    // empty: the figure-8
+  std::string params_file;          // default: config/<controller>[_step].yaml of this package
+  std::string model_file;           // --model: the mdp strategy's learned model
+  std::string plant_file;           // default: config/plant_default.yaml
+  std::string path_file;            // empty: the figure-8
+  std::optional<bool> path_closed;  // --closed / --open: decides over the file
   double figure8_a = 0.3, figure8_b = 0.3;
   int seeds = 10;
   std::uint64_t first_seed = 1;
