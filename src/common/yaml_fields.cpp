@@ -3,10 +3,45 @@
 #include <cmath>
 #include <sstream>
 
+#include "prismbot/common/param_table.h"
+
 namespace prismbot {
 
 YamlField::YamlField(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+    : YamlField(std::move(node), std::move(file), std::move(path), std::make_shared<Asked>()) {}
+
+YamlField::YamlField(YAML::Node node, std::string file, std::string path,
+                     std::shared_ptr<Asked> asked)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      asked_(std::move(asked)) {}
+
+void YamlField::rejectUnknownKeys() const { rejectUnknownKeysBelow(node_, path_); }
+
+void YamlField::rejectUnknownKeysBelow(const YAML::Node& node, const std::string& path) const {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      rejectUnknownKeysBelow(node[i], path + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  const auto asked = asked_->find(path);
+  if (asked == asked_->end()) return;  // read as a whole, or not read: not ours to judge
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string child = path.empty() ? key : path + "." + key;
+    if (!asked->second.count(key)) {
+      const std::string near =
+          nearestName(key, std::vector<std::string>(asked->second.begin(), asked->second.end()));
+      YamlField(node, file_, child, asked_)
+          .fail("unknown key" + (near.empty() ? std::string(" (nothing here is read by that name)")
+                                              : " (did you mean '" + near + "'?)"));
+    }
+    rejectUnknownKeysBelow(kv.second, child);
+  }
+}
 
 YamlField YamlField::loadFile(const std::string& file) {
   try {
@@ -23,21 +58,23 @@ void YamlField::fail(const std::string& why) const {
 }
 
 bool YamlField::has(const std::string& key) const {
+  ask(key);
   return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
 }
 
 YamlField YamlField::operator[](const std::string& key) const {
   const std::string child = path_.empty() ? key : path_ + "." + key;
   if (!node_.IsMap()) fail("expected a mapping holding '" + key + "'");
+  ask(key);
   YAML::Node n = node_[key];
-  if (!n.IsDefined() || n.IsNull()) YamlField(node_, file_, child).fail("missing");
-  return YamlField(n, file_, child);
+  if (!n.IsDefined() || n.IsNull()) YamlField(node_, file_, child, asked_).fail("missing");
+  return YamlField(n, file_, child, asked_);
 }
 
 YamlField YamlField::at(std::size_t index) const {
   if (!node_.IsSequence()) fail("expected a list");
   if (index >= node_.size()) fail("has no entry " + std::to_string(index));
-  return YamlField(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+  return YamlField(node_[index], file_, path_ + "[" + std::to_string(index) + "]", asked_);
 }
 
 std::size_t YamlField::size() const {

@@ -125,6 +125,7 @@ Path Path::loadFile(const std::string& file, double spacing, std::optional<bool>
       if (xy.size() != 2) list.at(i).fail("expected [x, y]");
       pts.emplace_back(xy[0], xy[1]);
     }
+    root.rejectUnknownKeys();
   } else {
     std::ifstream in(file);
     if (!in) throw std::runtime_error(file + ": cannot open the path file");

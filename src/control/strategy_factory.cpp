@@ -66,6 +66,11 @@ void loadStrategyParams(const std::string& file, StrategyConfig& config) {
   if (root.has("diff_drive"))
     readDiffDriveParams(YamlSource(root["diff_drive"]), config.diff_drive);
   if (root.has("mdp")) readMdpParams(YamlSource(root["mdp"]), config.mdp);
+  root.rejectUnknownKeys();  // a misspelt gain must not leave the default in force
+  if (!root.has(config.name)) {
+    root.fail("has no '" + config.name + ":' section for the " + config.name +
+              " controller (it would run on built-in defaults)");
+  }
 }
 
 }  // namespace control

@@ -34,6 +34,7 @@ BodyMap BodyMap::loadFile(const std::string& file) {
     }
     entries.push_back(e);
   }
+  root.rejectUnknownKeys();
   try {
     return BodyMap(entries);
   } catch (const YamlError& e) {

@@ -1,6 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "prismbot/common/yaml_fields.h"
 #include "prismbot/control/diff_drive.h"
+#include "prismbot/control/strategy_factory.h"
 
 using namespace prismbot;
 using namespace prismbot::control;
@@ -67,4 +74,55 @@ TEST(DiffDrive, BadParametersAreNamed) {
   p = DiffDriveParams{};
   p.pwm_nominal = 40000;
   EXPECT_THROW(DiffDriveStrategy{p}, std::invalid_argument);
+}
+
+namespace {
+
+// A parameter file written for the test, and what loading it for `controller` says.
+std::string loadError(const std::string& name, const std::string& text,
+                      const std::string& controller = "diff_drive") {
+  const std::string file = ::testing::TempDir() + name;
+  std::ofstream out(file);
+  out << text;
+  out.close();
+  if (!out) return "cannot write " + file;
+  prismbot::control::StrategyConfig c;
+  c.name = controller;
+  try {
+    prismbot::control::loadStrategyParams(file, c);
+  } catch (const prismbot::YamlError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// The examples: `gian:` ran the built-in gain; the MDP's file with the
+// differential drive ran on defaults. Both now fail, naming what is wrong.
+TEST(StrategyParams, AMisspeltKeyOrAMissingSectionIsAnError) {
+  std::string e = loadError("gian.yaml", "diff_drive:\n  pwm_nominal: 22000\n  gian: 224000\n");
+  EXPECT_NE(e.find("gian.yaml: diff_drive.gian: unknown key (did you mean 'gain'?)"),
+            std::string::npos)
+      << e;
+  e = loadError("mdp_only.yaml", "mdp:\n  w1: 300\n");
+  EXPECT_NE(e.find("has no 'diff_drive:' section"), std::string::npos) << e;
+  e = loadError("section.yaml", "diff_driv:\n  gain: 1\n");
+  EXPECT_NE(e.find("diff_driv: unknown key (did you mean 'diff_drive'?)"), std::string::npos) << e;
+  EXPECT_EQ(loadError("good.yaml", "diff_drive:\n  gain: 1000\n"), "");
+}
+
+TEST(StrategyParams, EveryShippedParameterFileHasOnlyKnownKeys) {
+  for (const auto& [file, controller] :
+       std::vector<std::pair<std::string, std::string>>{{"diff_drive", "diff_drive"},
+                                                        {"diff_drive_step", "diff_drive"},
+                                                        {"mdp", "mdp"},
+                                                        {"mdp_step", "mdp"},
+                                                        {"mdp_step_learn", "mdp"}}) {
+    prismbot::control::StrategyConfig c;
+    c.name = controller;
+    EXPECT_NO_THROW(
+        prismbot::control::loadStrategyParams(PRISMBOT_CONFIG_DIR "/" + file + ".yaml", c))
+        << file;
+  }
 }

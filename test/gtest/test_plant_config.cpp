@@ -24,7 +24,10 @@ std::string readDefault() {
 // Writes a variant of the default plant file and returns the error it raises.
 std::string errorOf(const std::string& text) {
   const std::string file = ::testing::TempDir() + "plant_variant.yaml";
-  std::ofstream(file) << text;
+  std::ofstream out(file);
+  out << text;
+  out.close();
+  if (!out) return "cannot write " + file;
   try {
     loadPlantConfig(file);
   } catch (const YamlError& e) {
@@ -61,6 +64,27 @@ TEST(PlantConfig, ErrorsNameTheFileAndField) {
   EXPECT_NE(e.find("cells[15].mean"), std::string::npos) << e;
 
   EXPECT_THROW(loadPlantConfig("/nonexistent/plant.yaml"), YamlError);
+}
+
+// The example: `right_gian: 0.75` in a damaged plant gave an undamaged robot.
+TEST(PlantConfig, AnUnknownKeyIsNamedWithTheNearestKnownOne) {
+  std::ifstream in(std::string(PRISMBOT_CONFIG_DIR) + "/plant_damaged_leg.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  ASSERT_NE(s.str().find("right_gain: 0.75"), std::string::npos);
+  const std::string e =
+      errorOf(std::regex_replace(s.str(), std::regex("right_gain: 0\\.75"), "right_gian: 0.75"));
+  EXPECT_NE(e.find("legs.right_gian: unknown key (did you mean 'right_gain'?)"), std::string::npos)
+      << e;
+  EXPECT_NE(errorOf(s.str() + "lurchh:\n  enabled: false\n").find("lurchh: unknown key"),
+            std::string::npos);
+}
+
+TEST(PlantConfig, EveryShippedPlantHasOnlyKnownKeys) {
+  for (const char* name : {"plant_default", "plant_damaged_leg", "plant_weak_battery"}) {
+    EXPECT_NO_THROW(loadPlantConfig(std::string(PRISMBOT_CONFIG_DIR) + "/" + name + ".yaml"))
+        << name;
+  }
 }
 
 TEST(PlantConfig, DisableEffectKnowsItsNames) {
