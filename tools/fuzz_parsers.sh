@@ -21,7 +21,7 @@ if [[ -z $cxx ]]; then
   echo "fuzz_parsers: clang++ not found (tools/install_deps.sh installs clang-14)" >&2
   exit 1
 fi
-work=$(mktemp -d /tmp/prismbot_fuzz.XXXXXX)
+work=$(mktemp -d "${TMPDIR:-/tmp}/prismbot_fuzz.XXXXXX")
 flags=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
        -I"$repo/include")
 src="$repo/src/mocap"

@@ -65,5 +65,20 @@ if [[ $(id -u) -ne 0 ]]; then
 fi
 export DEBIAN_FRONTEND=noninteractive
 echo "install_deps: installing ${#missing[@]} packages: ${missing[*]}"
-"${SUDO[@]}" apt-get update -qq
-"${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+log=$(mktemp "${TMPDIR:-/tmp}/prismbot_install_deps.XXXXXX.log")
+echo "install_deps: apt-get update (full output: $log)"
+"${SUDO[@]}" apt-get update >"$log" 2>&1 || {
+  echo "install_deps: apt-get update failed; the last lines of $log:" >&2
+  tail -n 20 "$log" >&2
+  exit 1
+}
+# Progress: apt's own "Setting up" lines, counted (their dependencies come too).
+status=0
+"${SUDO[@]}" apt-get install -y --no-install-recommends "${missing[@]}" 2>&1 | tee -a "$log" |
+  awk '/^Setting up /{n++; printf "install_deps: [%d] %s\n", n, $0; fflush()}' || status=$?
+if ((status != 0)) || ! "${SUDO[@]}" dpkg-query -W "${missing[@]}" >/dev/null 2>&1; then
+  echo "install_deps: apt-get install failed; the last lines of $log:" >&2
+  tail -n 30 "$log" >&2
+  exit 1
+fi
+echo "install_deps: done"

@@ -19,7 +19,7 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # shellcheck source=tools/workspace_env.sh
 source "$repo/tools/workspace_env.sh"
 
-bash "$repo/tools/build.sh" >/dev/null
+bash "$repo/tools/build.sh"
 source_workspace
 
 out=${OUT:-$repo/output}
@@ -55,9 +55,17 @@ mkdir -p "$out/runs"
 lap() {  # label, then sim.launch args
   local label=$1
   shift
-  echo "-- $label"
+  local bag=$out/runs/$label.bag log=$out/runs/$label.log
+  echo "-- $label (roslaunch output: $log)"
+  rm -f "$bag"
   roslaunch prismbot sim.launch rviz:="${RVIZ:-false}" laps:=1 command_period:=0.5 record:=true \
-    bag:="$out/runs/$label.bag" "$@" 2>&1 | grep --line-buffered -E '^prismbot run:|\[(ERROR|FATAL)\]' || true
+    bag:="$bag" "$@" >"$log" 2>&1 || true
+  grep -E '^prismbot run:|\[(ERROR|FATAL)\]' "$log" || true
+  if [[ ! -s $bag ]]; then
+    echo "main job: the $label lap wrote no bag; roslaunch said:" >&2
+    tail -n 25 "$log" >&2
+    exit 1
+  fi
 }
 lap diff_drive controller:=diff_drive params_file:="$repo/config/diff_drive_step.yaml"
 lap mdp_gaussian controller:=mdp params_file:="$repo/config/mdp_step.yaml" \

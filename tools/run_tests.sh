@@ -10,20 +10,29 @@ source "$repo/tools/workspace_env.sh"
 bash "$repo/tools/build.sh"
 cd "$ws"
 source_workspace
+# Every run its own temporary folder (the tests' files, logs and fixtures),
+# removed at the end: no run reads another's leftovers.
+run_tmp=$(mktemp -d "${TMPDIR:-/tmp}/prismbot_tests.XXXXXX")
+export TMPDIR=$run_tmp TEST_TMPDIR=$run_tmp
+cleanup() {
+  [[ -n ${xvfb_pid:-} ]] && kill "$xvfb_pid" 2>/dev/null
+  rm -rf "$run_tmp"
+}
+trap cleanup EXIT
 results=$ws/build/test_results
 rm -rf "$results"
 mkdir -p "$results/prismbot"
 
 # rviz needs a display: give the tests a virtual one unless there is a real one.
 if [[ -z ${DISPLAY:-} ]]; then
-  start_virtual_display
-  trap 'kill $xvfb_pid 2>/dev/null || true' EXIT
+  start_virtual_display  # its Xvfb is killed by cleanup
 fi
 export LIBGL_ALWAYS_SOFTWARE=1
 
 status=0
 catkin_make run_tests -j1 || status=$?
-python3 -m pytest -q "$repo/test/pytest" --junit-xml="$results/prismbot/pytest-prismbot.xml" || true
+(cd "$run_tmp" && python3 -m pytest -q -p no:cacheprovider "$repo/test/pytest" \
+  --junit-xml="$results/prismbot/pytest-prismbot.xml") || true
 # The NatNet and VRPN parsers under libFuzzer with ASan and UBSan, a fixed number of runs.
 bash "$repo/tools/fuzz_parsers.sh" --runs "${PRISMBOT_FUZZ_RUNS:-300000}" \
   --junit "$results/prismbot/fuzz-prismbot.xml" || status=1

@@ -13,7 +13,7 @@ source "$repo/tools/workspace_env.sh"
 source_workspace
 start_virtual_display
 export LIBGL_ALWAYS_SOFTWARE=1
-roslaunch prismbot "${LAUNCH:-sim.launch}" rviz:=true "$@" >/tmp/prismbot_rviz_screenshot.log 2>&1 &
+roslaunch prismbot "${LAUNCH:-sim.launch}" rviz:=true "$@" >"${TMPDIR:-/tmp}/prismbot_rviz_screenshot.log" 2>&1 &
 launch=$!
 trap 'kill -INT $launch 2>/dev/null; wait $launch 2>/dev/null; kill $xvfb_pid 2>/dev/null' EXIT
 sleep "$seconds"  # a demo tool: let the robot draw some trail

@@ -21,3 +21,18 @@ start_virtual_display() {
   xvfb_pid=$!
   export DISPLAY=":$display"
 }
+
+# ROS reaches its own nodes by this machine's host name; a minimal image or a
+# container often cannot resolve it ("Unable to contact my own server"). Then
+# use the loopback address, and say so; a ROS_HOSTNAME or ROS_IP already set wins.
+ros_network_check() {
+  [[ -n ${ROS_HOSTNAME:-}${ROS_IP:-} ]] && return 0
+  local name
+  name=$(hostname 2>/dev/null || echo localhost)
+  if ! getent hosts "$name" >/dev/null 2>&1; then
+    export ROS_HOSTNAME=localhost
+    echo "note: this machine's host name '$name' does not resolve; ROS_HOSTNAME=localhost" \
+      "(set ROS_HOSTNAME or ROS_IP yourself to reach other machines)" >&2
+  fi
+}
+ros_network_check

@@ -4,6 +4,7 @@ checks each exits non-zero with a message naming the parameter."""
 import os
 import subprocess
 import sys
+import tempfile
 import unittest
 
 import roslib.packages
@@ -109,7 +110,7 @@ class BadParameter(unittest.TestCase):
         self.assertIn("not supported", out)
 
     def test_mocap_two_bodies_for_one_robot(self):
-        bad = "/tmp/prismbot_bad_bodies_%d.yaml" % os.getpid()
+        bad = os.path.join(tempfile.gettempdir(), "prismbot_bad_bodies_%d.yaml" % os.getpid())
         with open(bad, "w") as f:
             f.write("bodies:\n  - {name: a, robot: r}\n  - {name: b, robot: r}\n")
         try:
@@ -120,7 +121,7 @@ class BadParameter(unittest.TestCase):
         self.assertIn("robot 'r' is given two rigid bodies", out)
 
     def test_mocap_body_without_name_or_id(self):
-        bad = "/tmp/prismbot_bad_bodies2_%d.yaml" % os.getpid()
+        bad = os.path.join(tempfile.gettempdir(), "prismbot_bad_bodies2_%d.yaml" % os.getpid())
         with open(bad, "w") as f:
             f.write("bodies:\n  - {robot: r}\n")
         try:
@@ -136,7 +137,7 @@ class BadParameter(unittest.TestCase):
         self.assertIn("plant_file", out)
 
     def test_sim_bad_plant_field(self):
-        bad = "/tmp/prismbot_bad_plant_%d.yaml" % os.getpid()
+        bad = os.path.join(tempfile.gettempdir(), "prismbot_bad_plant_%d.yaml" % os.getpid())
         with open(os.path.join(CONFIG, "plant_default.yaml")) as f:
             text = f.read().replace("tau: 0.05", "tau: -1")
         with open(bad, "w") as f:
@@ -152,7 +153,7 @@ class BadParameter(unittest.TestCase):
         """Runs the MDP controller on a copy of the shipped network model changed by `edit`."""
         with open(os.path.join(CONFIG, "models", "recovered_table_5_1_mlp.yaml")) as f:
             text = edit(f.read())
-        bad = "/tmp/prismbot_bad_model_%d.yaml" % os.getpid()
+        bad = os.path.join(tempfile.gettempdir(), "prismbot_bad_model_%d.yaml" % os.getpid())
         with open(bad, "w") as f:
             f.write(text)
         try:
