@@ -124,6 +124,11 @@ void ControllerNodelet::onInit() {
     const Eigen::Vector2d offset(params_.path_offset[0], params_.path_offset[1]);
     path_ = std::make_unique<Path>(offset.isZero() ? std::move(path) : path.shifted(offset));
     std::unique_ptr<Strategy> strategy = makeStrategy(params_.strategy);
+    if (const auto* mdp = dynamic_cast<const MdpStrategy*>(strategy.get())) {
+      const std::string mismatch =
+          planner::robotMismatch(mdp->model(), ros_util::robotNameFromNamespace(nh.getNamespace()));
+      if (!mismatch.empty()) NODELET_WARN_STREAM("controller: " << mismatch);
+    }
     if (params_.strategy.name == "mdp") {
       auto async = std::make_unique<AsyncStrategy>(
           std::move(strategy), [this](const MotorPwm& a, const std::vector<Pose2D>& plan,

@@ -132,10 +132,34 @@ std::unique_ptr<MotionModel> loadMotionModel(const std::string& file, double exp
       outputs.at(2).asString() != "dyaw") {
     outputs.fail("must be [dx, dy, dyaw]");
   }
+  RobotIdentity robot;
+  if (root.has("robot")) {
+    const YamlField r = root["robot"];
+    robot.name = r["name"].asString();
+    robot.motors = static_cast<int>(r["motors"].asInt(1, 16));
+    if (robot.motors != 2) {
+      r["motors"].fail("the model is for " + std::to_string(robot.motors) +
+                       " motors; this planner drives two");
+    }
+  }
   const std::string kind = root["kind"].asString();
-  if (kind == "gaussian_table") return loadTable(root, dt, file);
-  if (kind == "mlp") return loadMlp(root, dt, file);
-  root["kind"].fail("must be gaussian_table or mlp, got '" + kind + "'");
+  std::unique_ptr<MotionModel> model;
+  if (kind == "gaussian_table") {
+    model = loadTable(root, dt, file);
+  } else if (kind == "mlp") {
+    model = loadMlp(root, dt, file);
+  } else {
+    root["kind"].fail("must be gaussian_table or mlp, got '" + kind + "'");
+  }
+  model->setRobot(robot);
+  return model;
+}
+
+std::string robotMismatch(const MotionModel& model, const std::string& robot) {
+  const std::string& fitted = model.robot().name;
+  if (fitted.empty() || fitted == robot) return "";
+  return model.file() + " was fitted on robot '" + fitted + "', not on '" + robot +
+         "': it predicts that robot's motion";
 }
 
 }  // namespace planner

@@ -42,12 +42,21 @@ def _check_finite(value, where):
         raise ValueError("model field %s is not finite (%r)" % (where, value))
 
 
+def robot_of(sources):
+    """The robot the bags recorded: the namespace of their command topics
+    ("/prismbot/cmd" -> "prismbot"); several robots are joined with "+"."""
+    names = sorted({s["command_topic"].strip("/").rsplit("/", 1)[0].rsplit("/", 1)[-1]
+                    for s in sources if "/" in s["command_topic"].strip("/")})
+    return "+".join(names)
+
+
 def new_model(kind, dt, sources, samples):
     return {
         "format": FORMAT,
         "kind": kind,
         "dt": float(dt),
         "outputs": ["dx", "dy", "dyaw"],
+        "robot": {"name": robot_of(sources), "motors": 2},
         "source": {"bags": [s["bag"] for s in sources],
                    "command_topic": sources[0]["command_topic"] if sources else "",
                    "pose_topic": sources[0]["pose_topic"] if sources else "",

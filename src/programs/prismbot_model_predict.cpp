@@ -38,7 +38,9 @@ int main(int argc, char** argv) {
       pairs.push_back(MotorPwm{static_cast<unsigned>(left), static_cast<unsigned>(right)});
     }
     if (pairs.empty()) pairs = model->measuredPairs();
-    std::printf("# %s, %s, dt %g s\n", model->file().c_str(), model->kind().c_str(), model->dt());
+    std::printf("# %s, %s, dt %g s, robot %s\n", model->file().c_str(), model->kind().c_str(),
+                model->dt(),
+                model->robot().name.empty() ? "(not recorded)" : model->robot().name.c_str());
     for (const MotorPwm& p : pairs) {
       const prismbot::planner::StepGaussian g = model->predict(p);
       std::printf("%u %u %.9g %.9g %.9g %.9g %.9g %.9g\n", p.left, p.right, g.mean[0], g.mean[1],

@@ -126,3 +126,25 @@ TEST(MotionModel, BadFilesNameTheFileAndField) {
   EXPECT_NE(e.find("kind: must be gaussian_table or mlp"), std::string::npos) << e;
   EXPECT_THROW(loadMotionModel("/nonexistent/model.yaml"), YamlError);
 }
+
+TEST(MotionModel, AModelForAnotherRobotIsNamedAndOneForOtherMotorsRefused) {
+  const auto old = loadMotionModel(writeFile("anonymous.yaml", kTinyNetwork));
+  EXPECT_EQ(robotMismatch(*old, "prismbot"), "");  // older files say nothing: no warning
+  const std::string other =
+      writeFile("other_robot.yaml", std::string(kTinyNetwork) + "robot: {name: bot7, motors: 2}\n");
+  const auto m = loadMotionModel(other);
+  EXPECT_EQ(m->robot().name, "bot7");
+  EXPECT_EQ(robotMismatch(*m, "bot7"), "");
+  EXPECT_EQ(
+      robotMismatch(*m, "prismbot"),
+      other + " was fitted on robot 'bot7', not on 'prismbot': it predicts that robot's motion");
+  try {
+    loadMotionModel(writeFile("four_motors.yaml",
+                              std::string(kTinyNetwork) + "robot: {name: quad, motors: 4}\n"));
+    FAIL() << "a four-motor model loaded";
+  } catch (const prismbot::YamlError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.motors: the model is for 4 motors"),
+              std::string::npos)
+        << e.what();
+  }
+}

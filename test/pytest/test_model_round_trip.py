@@ -73,6 +73,15 @@ def test_the_network_predicts_the_same_on_both_sides(fitted):
         np.testing.assert_allclose(std, model["residual_std"], rtol=1e-7, err_msg=str(pair))
 
 
+def test_the_model_names_the_robot_it_was_fitted_on(fitted):
+    for name in ("gaussian_table.yaml", "mlp.yaml"):
+        path = str(fitted / name)
+        assert read_model(path)["robot"] == {"name": "prismbot", "motors": 2}
+        out = subprocess.run([tool("prismbot_model_predict"), path], check=True,
+                             stdout=subprocess.PIPE, universal_newlines=True).stdout
+        assert out.splitlines()[0].endswith("robot prismbot"), out.splitlines()[0]
+
+
 def test_a_file_of_another_format_is_refused_naming_the_field(fitted, tmp_path):
     text = (fitted / "gaussian_table.yaml").read_text()
     assert "format: prismbot-model/1" in text

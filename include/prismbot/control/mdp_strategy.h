@@ -62,6 +62,7 @@ void validate(const MdpParams& p);  // throws std::invalid_argument naming the p
 class MdpStrategy : public Strategy {
  public:
   MdpStrategy(const MdpParams& params, std::shared_ptr<const planner::MotionModel> model);
+  const planner::MotionModel& model() const { return *model_; }
   MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                   const Path& path) override;
   std::string name() const override { return "mdp"; }

@@ -19,9 +19,17 @@ struct StepGaussian {
   Eigen::Vector3d stddev = Eigen::Vector3d::Zero();  // m, m, rad
 };
 
+// Which robot a model was fitted on (its file's optional `robot:`; older files have none).
+struct RobotIdentity {
+  std::string name;  // the robot namespace of the bags' topics; "" unknown
+  int motors = 2;
+};
+
 class MotionModel {
  public:
   virtual ~MotionModel() = default;
+  const RobotIdentity& robot() const { return robot_; }
+  void setRobot(RobotIdentity robot) { robot_ = std::move(robot); }
   // Throws std::out_of_range for a pair the model cannot answer (a table's unmeasured pair).
   virtual StepGaussian predict(const MotorPwm& pwm) const = 0;
   // The pairs the model was fitted on (a table's cells; a network's are not recorded).
@@ -37,7 +45,12 @@ class MotionModel {
  private:
   double dt_;
   std::string file_;
+  RobotIdentity robot_;
 };
+
+// "" when the model may drive `robot` (a namespace's last part); else what is
+// wrong: a model fitted on another robot, to warn about.
+std::string robotMismatch(const MotionModel& model, const std::string& robot);
 
 class GaussianTableModel : public MotionModel {
  public:
