@@ -41,3 +41,9 @@ error_ack_ratio: 0.5
 no_ack_error: 0.5
 # Seconds between /diagnostics reports.
 diagnostics_period: 1.0
+# s between checks that the ROS master answers (0: no check). While it does
+# not, commands are ignored, so zeros go out after command_timeout: without a
+# master nothing can restart or reach the nodes (a respawned driver, a new
+# controller, an operator's rostopic), so the robot stops rather than drive on
+# on the controller's old connection.
+master_check_period: 0.1

@@ -18,7 +18,6 @@
   <arg name="rigid_body" default="$(arg robot)" doc="the robot's rigid-body name in Motive"/>
 
   <include file="$(find prismbot)/launch/include/radio.launch">
-    <arg name="manager" value="$(arg manager)"/>
     <arg name="uri" value="$(arg radio_uri)"/>
     <arg name="firmware" value="$(arg firmware)"/>
   </include>

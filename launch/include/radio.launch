@@ -1,9 +1,12 @@
 <launch>
-  <!-- The Crazyradio driver nodelet (leaf). Loads into `manager` in the current
-       namespace; takes cmd, publishes radio_link and /diagnostics. Every
-       parameter and its default is in config/radio.yaml (params_file); an arg
-       left empty keeps the file's value. -->
-  <arg name="manager" default="manager" doc="nodelet manager to load into (in this namespace)"/>
+  <!-- The Crazyradio driver (leaf), its own process in the current namespace:
+       radio_node, respawned at once when it dies (a fresh driver sends zeros
+       the moment the dongle opens, so a killed driver stops the robot without
+       waiting for the firmware's 2 s watchdog). Takes cmd, publishes
+       radio_link and /diagnostics. Every parameter and its default is in
+       config/radio.yaml (params_file); an arg left empty keeps the file's value.
+       Several robots on one dongle share it inside one nodelet manager instead
+       (prismbot/Radio; test/rostest/two_radios.launch). -->
   <arg name="params_file" default="$(find prismbot)/config/radio.yaml" doc="the parameters"/>
   <arg name="uri" default="" doc="radio://index/channel/rate[/address]"/>
   <arg name="dongle_serial" default="" doc="pick the dongle by USB serial instead of index"/>
@@ -13,8 +16,8 @@
   <arg name="power_dbm" default="" doc="-18, -12, -6 or 0"/>
   <arg name="wait_for_dongle" default="" doc="retry a missing dongle instead of failing"/>
 
-  <node pkg="nodelet" type="nodelet" name="radio" args="load prismbot/Radio $(arg manager)"
-        output="screen" required="true">
+  <node pkg="prismbot" type="radio_node" name="radio" output="screen" respawn="true"
+        respawn_delay="0">
     <rosparam command="load" file="$(arg params_file)"/>
     <param if="$(eval uri != '')" name="uri" value="$(arg uri)"/>
     <param if="$(eval dongle_serial != '')" name="dongle_serial" type="str" value="$(arg dongle_serial)"/>

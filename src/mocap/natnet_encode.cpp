@@ -89,7 +89,7 @@ Bytes encodeFrame(const FrameOfData& f, const Version& v) {
     }
     markers.close();
   }
-  if (v.atLeast(2, 9)) SectionWriter(w, v, 0).close();  // force plates
+  if (v.atLeast(2, 9)) SectionWriter(w, v, 0).close();   // force plates
   if (v.atLeast(2, 11)) SectionWriter(w, v, 0).close();  // devices
   if (!v.atLeast(3, 0)) w.put<float>(f.software_latency);
   w.put<std::uint32_t>(f.timecode);

@@ -1,5 +1,7 @@
 #include "prismbot/radio/radio_nodelet.h"
 
+#include <ros/master.h>
+
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/RadioLink.h"
@@ -52,6 +54,7 @@ RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
   c.wait_for_dongle = p.flag("wait_for_dongle");
   c.publish_link = p.flag("publish_link");
   c.diagnostics_period = p.number("diagnostics_period");
+  c.master_check_period = p.number("master_check_period");
   if (1.0 / c.send_rate > 0.5 * l.command_timeout_s) {
     p.fail("send_rate", "must send at least twice per command_timeout");
   }
@@ -80,6 +83,7 @@ std::uint8_t diagnosticLevel(LinkLevel l) {
 RadioNodelet::~RadioNodelet() {
   running_ = false;
   if (sender_.joinable()) sender_.join();
+  if (master_watch_.joinable()) master_watch_.join();
   if (!link_) return;
   // The way out (unload, SIGINT and SIGTERM through the node shim): zeros
   // until the robot acknowledges them.
@@ -133,13 +137,33 @@ void RadioNodelet::onInit() {
                                    &RadioNodelet::publishDiagnostics, this);
   running_ = true;
   sender_ = std::thread(&RadioNodelet::sendLoop, this);
+  if (params_.master_check_period > 0)
+    master_watch_ = std::thread(&RadioNodelet::watchMaster, this);
   NODELET_INFO_STREAM("radio " << params_.uri << " on " << dongle_->describe() << ", "
                                << params_.send_rate << " Hz, zeros after "
                                << params_.link.command_timeout_s << " s without cmd");
 }
 
 void RadioNodelet::onCommand(const MotorCommand::ConstPtr& msg) {
+  // Without a master the command is not taken: it goes stale, and zeros go out.
+  if (!master_ok_) return;
   link_->setCommand(msg->left, msg->right, SteadyClock::now());
+}
+
+void RadioNodelet::watchMaster() {
+  const auto period = std::chrono::duration<double>(params_.master_check_period);
+  while (running_) {
+    const bool ok = ros::master::check();
+    if (ok != master_ok_.exchange(ok)) {
+      if (ok) {
+        NODELET_INFO("the ROS master answers again: commands are taken");
+      } else {
+        NODELET_ERROR_STREAM("the ROS master does not answer: commands are ignored, zeros after "
+                             << params_.link.command_timeout_s << " s");
+      }
+    }
+    std::this_thread::sleep_for(period);
+  }
 }
 
 void RadioNodelet::sendLoop() {
@@ -212,6 +236,9 @@ void RadioNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
   add("zeros because", toString(s.zero_reason));
   add("last usb error", s.last_error);
   add("firmware mode", params_.link.firmware == Firmware::Prism ? "prism" : "stock (NO watchdog)");
+  add("ROS master", params_.master_check_period <= 0 ? "not checked"
+                    : master_ok_                     ? "answers"
+                                                     : "does not answer: commands ignored");
   array.status.push_back(st);
   diag_pub_.publish(array);
   last_ticks_ = ticks;

@@ -26,6 +26,7 @@ const ParamTable& radioParamTable() {
           {"error_ack_ratio", l.error_ack_ratio, 0, 1},
           {"no_ack_error", l.no_ack_error_s, 0.01, 60},
           {"diagnostics_period", d.diagnostics_period, 0.1, 60},
+          {"master_check_period", d.master_check_period, 0, 10},
       });
   return table;
 }

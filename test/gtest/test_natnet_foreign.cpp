@@ -53,11 +53,13 @@ TEST(NatNetClient, FramesFromAnotherHostAreCountedAndNeverPublished) {
   }
   {
     std::unique_lock<std::mutex> lock(m);
-    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(20), [&] {
-      return poses.size() >= static_cast<std::size_t>(n) &&
-             client.session().counters().foreign.load() >= static_cast<unsigned long>(n);
-    })) << poses.size() << " poses, " << client.session().counters().foreign.load()
-        << " foreign";
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(20),
+                            [&] {
+                              return poses.size() >= static_cast<std::size_t>(n) &&
+                                     client.session().counters().foreign.load() >=
+                                         static_cast<unsigned long>(n);
+                            }))
+        << poses.size() << " poses, " << client.session().counters().foreign.load() << " foreign";
     for (const BodyPose& p : poses) EXPECT_FLOAT_EQ(p.position[0], 0.1f);
   }
   EXPECT_EQ(client.foreignSenders(), "127.0.0.2 (" + std::to_string(n) + ")");

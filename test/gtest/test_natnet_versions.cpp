@@ -207,11 +207,11 @@ ByteWriter frame25(bool with_old_timestamp) {
     for (float x : {0.1f, 0.2f, 0.3f}) w.put<float>(x);
     w.put<float>(0.012f);
   }
-  w.put<float>(4.5f);        // software latency (before 3.0)
-  w.put<std::uint32_t>(77);  // timecode
-  w.put<std::uint32_t>(5);   // timecode sub
+  w.put<float>(4.5f);                             // software latency (before 3.0)
+  w.put<std::uint32_t>(77);                       // timecode
+  w.put<std::uint32_t>(5);                        // timecode sub
   if (with_old_timestamp) w.put<float>(812.25f);  // what the old parser wanted
-  w.put<std::int32_t>(0);  // end of data
+  w.put<std::int32_t>(0);                         // end of data
   return w;
 }
 
@@ -257,22 +257,22 @@ TEST(NatNetFrame, ANonZeroEndOfDataTagIsMalformed) {
 TEST(NatNet211, DevicesSectionIsRead) {
   const Version v = parseVersion("2.11");
   ByteWriter w;
-  w.put<std::int32_t>(5);  // frame
+  w.put<std::int32_t>(5);                              // frame
   for (int k = 0; k < 4; ++k) w.put<std::int32_t>(0);  // marker sets .. skeletons
-  w.put<std::int32_t>(0);  // labeled markers
-  w.put<std::int32_t>(0);  // force plates
+  w.put<std::int32_t>(0);                              // labeled markers
+  w.put<std::int32_t>(0);                              // force plates
   w.put<std::int32_t>(1);  // devices: one, id 8, one channel of two frames
   w.put<std::int32_t>(8);
   w.put<std::int32_t>(1);
   w.put<std::int32_t>(2);
   w.put<float>(1.f);
   w.put<float>(2.f);
-  w.put<float>(0.f);         // software latency
-  w.put<std::uint32_t>(0);   // timecode
-  w.put<std::uint32_t>(0);   // timecode sub
-  w.put<double>(3.5);        // timestamp
-  w.put<std::int16_t>(0);    // params
-  w.put<std::int32_t>(0);    // end of data
+  w.put<float>(0.f);        // software latency
+  w.put<std::uint32_t>(0);  // timecode
+  w.put<std::uint32_t>(0);  // timecode sub
+  w.put<double>(3.5);       // timestamp
+  w.put<std::int16_t>(0);   // params
+  w.put<std::int32_t>(0);   // end of data
   const FrameOfData f = parseFrame(w.data().data(), w.size(), v);
   EXPECT_EQ(f.devices, 1);
   EXPECT_EQ(f.timestamp, 3.5);

@@ -47,8 +47,7 @@ inline bool isOrientation(double x, double y, double z, double w) {
 // not finite, and is rejected) when the quaternion is no orientation.
 inline Pose2D planarPose(double x, double y, double qx, double qy, double qz, double qw) {
   return Pose2D{x, y,
-                isOrientation(qx, qy, qz, qw) ? yawFromQuaternion(qx, qy, qz, qw)
-                                              : std::nan("")};
+                isOrientation(qx, qy, qz, qw) ? yawFromQuaternion(qx, qy, qz, qw) : std::nan("")};
 }
 
 // A pair of raw motor PWM values as the firmware takes them.

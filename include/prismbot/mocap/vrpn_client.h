@@ -41,7 +41,8 @@ struct VrpnClientConfig {
   std::string server = "127.0.0.1";
   std::uint16_t port = 3883;
   bool udp_callback = false;  // true: ask the server to connect back (the default VRPN client)
-  std::string local_address;  // where the server connects back to ("": the interface routing to the server)
+  std::string
+      local_address;  // where the server connects back to ("": the interface routing to the server)
   std::vector<std::string> trackers;  // described to the server (Motive's rigid-body names)
   bool use_server_clock = true;
   double retry_s = 1.0;

@@ -27,6 +27,7 @@ class RadioNodelet : public nodelet::Nodelet {
   void onInit() override;
   void onCommand(const MotorCommand::ConstPtr& msg);
   void sendLoop();
+  void watchMaster();  // master_check_period: is the ROS master there?
   void publishDiagnostics(const ros::WallTimerEvent&);
 
   RadioNodeletParams params_;
@@ -35,7 +36,8 @@ class RadioNodelet : public nodelet::Nodelet {
   ros::Subscriber cmd_sub_;
   ros::Publisher link_pub_, diag_pub_;
   ros::WallTimer diag_timer_;
-  std::thread sender_;
+  std::thread sender_, master_watch_;
+  std::atomic<bool> master_ok_{true};
   std::atomic<bool> running_{false};
   std::atomic<unsigned long> ticks_{0}, late_ticks_{0};
   unsigned long last_ticks_ = 0;

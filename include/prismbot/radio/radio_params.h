@@ -20,7 +20,8 @@ struct RadioNodeletParams {
   int stop_tries = 5;      // zero packets on the way out until one is acked
   bool wait_for_dongle = true;
   bool publish_link = true;
-  double diagnostics_period = 1.0;  // s
+  double diagnostics_period = 1.0;   // s
+  double master_check_period = 0.1;  // s between checks that the ROS master answers; 0: none
 };
 
 const ParamTable& radioParamTable();

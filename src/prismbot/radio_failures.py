@@ -1,0 +1,155 @@
+"""What the robot's motors do when a part of the PC side dies, measured on the
+emulated Crazyradio (umockdev): the radio driver killed outright (kill -9),
+and the ROS master killed while the controller keeps commanding the driver.
+
+Starts a private ROS master, runs launch/include/radio.launch (the driver,
+respawned by roslaunch) under umockdev-run in namespace /failures, drives it
+with a steady command at 50 Hz, and times, from the driver's own radio_link
+stamps (when each packet went out):
+  kill -9 of the driver -> the first packet of its respawned successor (zeros),
+  kill -9 of the master  -> the first zero packet (the driver stops taking
+                            commands when the master does not answer).
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+from prismbot.bench_radio import EMU, free_port, wait_for_master
+
+REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+LAUNCH = os.path.join(REPO, "test", "launch", "radio_failures.launch")
+DRIVE = (20000, 30000)  # the command the emulated dongle acks after 3 retries
+
+
+class Links:
+    """The radio_link messages received, with a condition to wait on."""
+
+    def __init__(self):
+        self.cond = threading.Condition()
+        self.msgs = []
+
+    def on_link(self, m):
+        with self.cond:
+            self.msgs.append(m)
+            self.cond.notify_all()
+
+    def wait_for(self, predicate, timeout, what):
+        with self.cond:
+            if not self.cond.wait_for(lambda: any(predicate(m) for m in self.msgs), timeout):
+                raise RuntimeError("timed out after %g s waiting for %s" % (timeout, what))
+            return next(m for m in self.msgs if predicate(m))
+
+
+def driver_pids():
+    out = subprocess.run(["pgrep", "-f", "radio_node.*__name:=radio"], stdout=subprocess.PIPE,
+                         universal_newlines=True).stdout.split()
+    return [int(p) for p in out]
+
+
+def driving(m, after):
+    return m.header.stamp.to_sec() > after and (m.left, m.right) == DRIVE
+
+
+def zeros(m, after):
+    return m.header.stamp.to_sec() > after and m.left == 0 and m.right == 0
+
+
+class Session:
+    """roslaunch of the radio leaf under umockdev-run with the emulated dongle.
+    Each kill gets a fresh one: umockdev's emulator keeps a URB the killed
+    driver submitted and never reaped, which can upset a second successor."""
+
+    def __init__(self, log):
+        self.proc = subprocess.Popen(
+            ["umockdev-run", "-d", os.path.join(EMU, "crazyradio.umockdev"),
+             "-i", "/dev/bus/usb/001/002=" + os.path.join(EMU, "crazyradio.ioctl"), "--",
+             "roslaunch", LAUNCH], stdout=log, stderr=subprocess.STDOUT)
+
+    def stop(self):
+        self.proc.send_signal(signal.SIGINT)
+        try:
+            self.proc.wait(30)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+        for pid in driver_pids():
+            os.kill(pid, signal.SIGKILL)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--tries", type=int, default=3, help="kill -9 of the driver this often [3]")
+    ap.add_argument("--timeout", type=float, default=30.0, help="s to wait for each event [30]")
+    args = ap.parse_args(argv)
+    port = free_port()
+    uri = "http://127.0.0.1:%d" % port
+    os.environ["ROS_MASTER_URI"] = uri
+    master = subprocess.Popen(["rosmaster", "--core", "-p", str(port)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    log = tempfile.NamedTemporaryFile(prefix="radio_failures_", suffix=".log", delete=False)
+    session = None
+    stop_publishing = threading.Event()
+    try:
+        wait_for_master(uri, 30)
+        import rospy
+        from prismbot.msg import MotorCommand, RadioLink
+        rospy.init_node("radio_failures", anonymous=True, disable_signals=True)
+        links = Links()
+        rospy.Subscriber("/failures/radio_link", RadioLink, links.on_link, tcp_nodelay=True)
+        pub = rospy.Publisher("/failures/cmd", MotorCommand, queue_size=10, tcp_nodelay=True)
+
+        def publish():  # the controller, at 50 Hz, until told to stop
+            while not stop_publishing.is_set():
+                pub.publish(MotorCommand(left=DRIVE[0], right=DRIVE[1]))
+                time.sleep(0.02)
+        threading.Thread(target=publish, daemon=True).start()
+
+        print("radio driver (launch/include/radio.launch, respawned) on the emulated Crazyradio:")
+        respawn = []
+        for k in range(args.tries):
+            session = Session(log)
+            started = time.time()
+            links.wait_for(lambda m: driving(m, started), args.timeout, "the driver to drive")
+            pids = driver_pids()
+            if len(pids) != 1:
+                raise RuntimeError("expected one radio_node, found %s (log %s)" % (pids, log.name))
+            killed = time.time()
+            os.kill(pids[0], signal.SIGKILL)
+            first = links.wait_for(lambda m: m.header.stamp.to_sec() > killed, args.timeout,
+                                   "a packet of the respawned driver")
+            if (first.left, first.right) != (0, 0):
+                raise RuntimeError("the respawned driver's first packet was %d/%d, not zeros" %
+                                   (first.left, first.right))
+            respawn.append(first.header.stamp.to_sec() - killed)
+            print("  kill -9 of the driver, try %d: first packet of its successor, zeros, after "
+                  "%.3f s" % (k + 1, respawn[-1]))
+            session.stop()
+            session = None
+        session = Session(log)
+        started = time.time()
+        links.wait_for(lambda m: driving(m, started), args.timeout, "the driver to drive")
+        killed = time.time()
+        master.send_signal(signal.SIGKILL)
+        master.wait(10)
+        first = links.wait_for(lambda m: zeros(m, killed), args.timeout,
+                               "zeros after the master died")
+        print("  kill -9 of the ROS master, the controller still commanding: first zero packet "
+              "after %.3f s (%s)" % (first.header.stamp.to_sec() - killed,
+                                     first.zero_reason or "?"))
+        if respawn:
+            print("  worst of %d driver kills: %.3f s" % (len(respawn), max(respawn)))
+        return 0
+    finally:
+        stop_publishing.set()
+        if session is not None:
+            session.stop()
+        if master.poll() is None:
+            master.kill()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
