@@ -11,7 +11,7 @@ from prismbot import fit_plots
 from prismbot.bag_steps import BagError, StepExtractor, read_bags
 from prismbot.gaussian_fit import (compare_to_reference, default_thesis_table, fit_gaussian_table,
                                    format_table, interpolate_table, read_thesis_table,
-                                   table_model)
+                                   reproduction_summary, table_model)
 from prismbot.mlp_fit import MlpSettings, fit_mlp, mlp_model
 from prismbot.model_file import write_model
 
@@ -81,6 +81,7 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
                (" beside " + ref_name if ref else ""), format_table(cells, ref, ref_name)]
     if ref:
         report.append(compare_to_reference(cells, ref))
+        report.append(reproduction_summary(cells, ref, ref_name))
 
     settings = mlp_settings or MlpSettings()
     fit = fit_mlp(steps, settings)

@@ -124,3 +124,48 @@ def compare_to_reference(cells, reference):
     return ("largest mean difference from the reference: dx %.3f mm, dy %.3f mm, dyaw %.3f rad "
             "(%.1f, %.1f, %.1f standard errors); spread / reference spread from %.2f to %.2f"
             % (worst[0] * 1e3, worst[1] * 1e3, worst[2], *worst_se, ratios.min(), ratios.max()))
+
+
+# What "reproduces the reference" means (the fidelity issue's test, the same as
+# shared/tools/plant_vs_table51): each mean within 4 standard errors of the fit
+# (sigma / sqrt(n)) or 0.1 mm / 0.003 rad where that is larger; each spread
+# within 4 standard errors of a spread (sigma / sqrt(2 (n - 1))), plus half the
+# reference's last printed digit.
+MEAN_FLOOR = np.array([1e-4, 1e-4, 0.003])
+SPREAD_ROUNDING = np.array([5e-6, 5e-6, 2e-4])
+AXES = ("dx", "dy", "dyaw")
+
+
+def reproduction(cells, reference):
+    """(figures off, figures checked, worst mean in standard errors) of a fit
+    against a reference table; a reference pair the fit lacks counts as off."""
+    fitted = {(int(c.left), int(c.right)): c for c in cells}
+    off, worst = [], 0.0
+    for key, (mean, std) in sorted(reference.items()):
+        c = fitted.get(key)
+        if c is None:
+            off.append("%d/%d missing" % key)
+            continue
+        n = max(int(c.n), 1)
+        se = std / np.sqrt(n)
+        worst = max(worst, float(np.max(np.abs(c.mean - mean) / np.maximum(se, 1e-12))))
+        for i, axis in enumerate(AXES):
+            scale, unit = (1e3, "mm") if i < 2 else (1.0, "rad")
+            if abs(c.mean[i] - mean[i]) > max(4 * se[i], MEAN_FLOOR[i]):
+                off.append("%d/%d %s mean %.3f vs %.3f %s" % (key + (axis, c.mean[i] * scale,
+                                                                   mean[i] * scale, unit)))
+            if abs(c.std[i] - std[i]) > 4 * std[i] / np.sqrt(2 * max(n - 1, 1)) + SPREAD_ROUNDING[i]:
+                off.append("%d/%d %s spread %.3f vs %.3f %s" % (key + (axis, c.std[i] * scale,
+                                                                     std[i] * scale, unit)))
+    return off, 6 * len(reference), worst
+
+
+def reproduction_summary(cells, reference, name):
+    """The fit report's verdict line: whether the fit reproduces the reference."""
+    off, checked, worst = reproduction(cells, reference)
+    if not off:
+        return ("REPRODUCES %s: every mean within 4 standard errors (or 0.1 mm / 0.003 rad) and "
+                "every spread within 4 standard errors; worst mean %.1f standard errors"
+                % (name, worst))
+    return ("DOES NOT REPRODUCE %s: %d of %d figures off (worst mean %.1f standard errors), "
+            "e.g. %s" % (name, len(off), checked, worst, "; ".join(off[:3])))

@@ -102,3 +102,36 @@ def test_network_learns_the_function_and_its_file_evaluates(tmp_path):
     np.testing.assert_allclose(pred[:, :2], truth[:, :2], atol=1e-3)
     np.testing.assert_allclose(pred[:, 2], truth[:, 2], atol=0.03)
     assert len(model["residual_std"]) == 3 and min(model["residual_std"]) > 0
+
+
+def _cells(table, n, shift=None):
+    from prismbot.gaussian_fit import Cell
+    out = []
+    for (l, r), (mean, std) in table.items():
+        m = mean.copy()
+        if shift and (l, r) == shift[0]:
+            m = m + shift[1]
+        out.append(Cell(l, r, n, m, std.copy()))
+    return out
+
+
+def test_the_reproduction_verdict_follows_the_issues_definition():
+    from prismbot.gaussian_fit import reproduction, reproduction_summary
+    # A two-pair reference, by hand: 1 mm spread on x, 100 steps a pair -> SE 0.1 mm.
+    ref = {(0, 0): (np.zeros(3), np.array([1e-3, 1e-3, 0.01])),
+           (10000, 10000): (np.array([0.01, 0.0, 0.0]), np.array([1e-3, 1e-3, 0.01]))}
+    assert reproduction(_cells(ref, 100), ref)[0] == []
+    assert reproduction_summary(_cells(ref, 100), ref, "T").startswith("REPRODUCES T")
+    # 0.39 mm off (3.9 SE): still in; 0.41 mm (4.1 SE): off, and named.
+    assert reproduction(_cells(ref, 100, ((0, 0), np.array([3.9e-4, 0, 0]))), ref)[0] == []
+    off, checked, worst = reproduction(_cells(ref, 100, ((0, 0), np.array([4.1e-4, 0, 0]))), ref)
+    assert checked == 12 and len(off) == 1 and off[0].startswith("0/0 dx mean 0.410 vs 0.000 mm")
+    assert abs(worst - 4.1) < 1e-9
+    # Below the 0.1 mm floor a mean passes however small its standard error.
+    tight = {(0, 0): (np.zeros(3), np.array([1e-5, 1e-5, 1e-4]))}
+    assert reproduction(_cells(tight, 100, ((0, 0), np.array([9e-5, 0, 0]))), tight)[0] == []
+    # Spreads 50 % too large on all three axes with 100 steps (a spread's SE is 7 %): 3 off.
+    wide = _cells(ref, 100)
+    wide[0] = wide[0]._replace(std=wide[0].std * 1.5)
+    assert any("spread" in o for o in reproduction(wide, ref)[0])
+    assert "DOES NOT REPRODUCE T: 3 of 12" in reproduction_summary(wide, ref, "T")
