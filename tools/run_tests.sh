@@ -6,6 +6,7 @@ set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # shellcheck source=tools/workspace_env.sh
 source "$repo/tools/workspace_env.sh"
+ros_network_check || exit 1
 
 bash "$repo/tools/build.sh"
 cd "$ws"

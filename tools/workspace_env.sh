@@ -23,21 +23,22 @@ start_virtual_display() {
 }
 
 # ROS reaches its own nodes by this machine's host name; a minimal image or a
-# container often cannot resolve it ("Unable to contact my own server"), nor
-# even "localhost" when it has no /etc/hosts. Then use the loopback address
-# itself, and say so; a ROS_HOSTNAME or ROS_IP already set wins.
+# container often cannot resolve it ("Unable to contact my own server"). Then
+# use the loopback address, and say so; a ROS_HOSTNAME or ROS_IP already set
+# wins. roslaunch itself needs "localhost" to resolve (its local machine is
+# named so); where even that fails (a debootstrapped system has no
+# /etc/hosts), say how to fix it and return 1: nothing can work around it.
 ros_network_check() {
+  if ! getent hosts localhost >/dev/null 2>&1; then
+    echo "error: 'localhost' does not resolve (no /etc/hosts entry?), and roslaunch cannot" \
+      "start without it. As root: echo '127.0.0.1 localhost' >> /etc/hosts" >&2
+    return 1
+  fi
   [[ -n ${ROS_HOSTNAME:-}${ROS_IP:-} ]] && return 0
   local name
   name=$(hostname 2>/dev/null || echo localhost)
   getent hosts "$name" >/dev/null 2>&1 && return 0
-  export ROS_IP=127.0.0.1
-  local say="this machine's host name '$name' does not resolve; ROS_IP=127.0.0.1"
-  if ! getent hosts localhost >/dev/null 2>&1; then
-    local uri=${ROS_MASTER_URI:-http://localhost:11311}
-    export ROS_MASTER_URI=${uri/\/\/localhost:/\/\/127.0.0.1:}
-    say+=", ROS_MASTER_URI=$ROS_MASTER_URI (not even localhost resolves)"
-  fi
-  echo "note: $say (set ROS_HOSTNAME or ROS_IP yourself to reach other machines)" >&2
+  export ROS_HOSTNAME=localhost
+  echo "note: this machine's host name '$name' does not resolve; ROS_HOSTNAME=localhost" \
+    "(set ROS_HOSTNAME or ROS_IP yourself to reach other machines)" >&2
 }
-ros_network_check
