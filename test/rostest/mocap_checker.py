@@ -139,28 +139,24 @@ class MocapLoopback(unittest.TestCase):
         self.assertEqual(d["connected"], "true")
         self.assertEqual(d["last error"], "")  # the lost connection's error went with it
 
-    def test_vrpn_udp_callback(self):
-        poses = TopicLog("/vrpn_callback/robot1/pose", PoseStamped)
+    def vrpn_poses(self, topic, port, tracker, count, what):
+        """Starts a VRPN test server on port with one tracker and waits for count poses."""
+        poses = TopicLog(topic, PoseStamped)
         poses.wait_connected()
-        server = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15500", "--trackers",
-                                   "robot1"])
+        server = subprocess.Popen([built_tool("vrpn_test_server"), "--port", str(port),
+                                   "--trackers", tracker])
         try:
-            poses.wait(lambda: len(poses.entries) >= 50, 30, "poses by UDP call-back")
+            poses.wait(lambda: len(poses.entries) >= count, 30, what)
         finally:
             server.terminate()
             server.wait(10)
+
+    def test_vrpn_udp_callback(self):
+        self.vrpn_poses("/vrpn_callback/robot1/pose", 15500, "robot1", 50,
+                        "poses by UDP call-back")
 
     def test_one_rigid_body_in_the_root_namespace_is_the_default_robot(self):
-        poses = TopicLog("/prismbot/pose", PoseStamped)
-        poses.wait_connected()
-        server = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15600", "--trackers",
-                                   "prismbot"])
-        try:
-            poses.wait(lambda: len(poses.entries) >= 20, 30, "/prismbot/pose from mocap_root")
-        finally:
-            server.terminate()
-            server.wait(10)
-
+        self.vrpn_poses("/prismbot/pose", 15600, "prismbot", 20, "/prismbot/pose from mocap_root")
 
 if __name__ == "__main__":
     rospy.init_node("mocap_checker")
