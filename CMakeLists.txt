@@ -46,6 +46,7 @@ target_link_libraries(prismbot_common yaml-cpp)
 add_library(prismbot_sim_core
   src/sim/motion_table.cpp
   src/sim/plant_config.cpp
+  src/sim/plant_solver.cpp
   src/sim/prism_plant.cpp
   src/sim/sim_rig.cpp
   src/sim/sim_bot_params.cpp)
@@ -172,6 +173,7 @@ prismbot_program(prismbot_bench_mdp prismbot_eval_core)
 target_compile_definitions(prismbot_bench_mdp PRIVATE
   PRISMBOT_SCRIPTS_DIR="${PRISMBOT_REAL_SOURCE_DIR}/scripts")
 prismbot_program(prismbot_model_predict prismbot_planner_core)
+prismbot_program(prismbot_solve_plant prismbot_sim_core)
 prismbot_program(prismbot_sim_collect prismbot_eval_core prismbot_collect_core ${catkin_LIBRARIES})
 target_include_directories(prismbot_sim_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(prismbot_sim_collect ${PROJECT_NAME}_generate_messages_cpp)
@@ -215,7 +217,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_motion_table.cpp
     test/gtest/test_plant_reproduces_table.cpp
     test/gtest/test_plant_effects.cpp
-    test/gtest/test_plant_config.cpp)
+    test/gtest/test_plant_config.cpp
+    test/gtest/test_plant_solver.cpp)
   target_link_libraries(test_sim_core prismbot_sim_core)
   catkin_add_gtest(test_planner_core
     test/gtest/gtest_main.cpp

@@ -1,13 +1,23 @@
 # The simulated Prism bot: the robot of the thesis (shared/seed), as measured.
-# Every field is documented here; a different robot (a replaced leg, another
-# build) is a different file. SI units: m, rad, s; PWM is the raw firmware value.
+# The plant is its observations. `table` is what was observed: one step per PWM
+# pair measured the thesis' way (a collection holding each pair for one step in
+# shuffled order, poses at the step's ends, then the Gaussian fit). The steady
+# response and the noise the simulator runs on are hidden and solved from it
+# (prismbot_solve_plant), so that the same measurement of the simulated robot
+# gives this table back whatever the effects below do to it. Each effect's size
+# comes from an observation, named beside it; what no observation pins is a
+# range in config/plant_family.yaml, and this file holds its nominal member.
+# A different robot (a replaced leg, another build) is a different file;
+# scripts/fit_plant writes one from a recorded collection.
+# SI units: m, rad, s; PWM is the raw firmware value.
 name: prismbot_thesis
 
-# One control step of the real robot, thesis Table 5.1
+# Observed: one control step of the real robot, thesis Table 5.1
 # (shared/data/prism_bot_gaussian_table_5_1.csv, mm converted to m): for each
 # PWM pair, the mean and spread of (dx, dy, dyaw) in the robot frame at the
-# step's start. Between pairs the plant interpolates bilinearly; beyond the last
-# level (30000) it holds the last level's motion.
+# step's start, as motion capture measured them. Between pairs the plant
+# interpolates bilinearly; beyond the last level (30000) it holds the last
+# level's motion.
 table:
   dt: 0.5  # s per step: the thesis' top speed ~0.04 m/s against 21.55 mm at 30000/30000
   pwm_levels: [0, 10000, 20000, 30000]
@@ -31,66 +41,79 @@ table:
 
 physics_dt: 0.001  # s, integration step of the body
 
-# Velocity disturbance: an Ornstein-Uhlenbeck process per body axis, scaled so
-# that one table step's displacement has the table's spread.
+# Velocity disturbance: an Ornstein-Uhlenbeck process per body axis, its size
+# solved so that each step has the table's spread. Its correlation time is not
+# in the table (the gain keeps a step's spread whatever tau is). Section 5.1:
+# "the current velocity had very little significance to the change in
+# velocity", so a disturbance does not outlive a step: tau below the 0.5 s step.
+# Figure 5.2 (the same command from the same start is predictable for ~100 mm,
+# 0-2 s) holds for any tau in the family's range [0.05, 0.5] s.
 noise:
   enabled: true
-  tau: 0.5    # s, how long a disturbance persists (about one step)
-  scale: 1.0  # multiplies the table's spread
+  tau: 0.25   # s, nominal
+  scale: 1.0  # multiplies the solved spread (1: the table's)
 
-# Eccentric-mass motors do not reach speed at once: first-order lag on PWM,
-# slower down than up since nothing brakes a coasting motor.
+# Carry-over of the previous command into a step: the command latency plus the
+# motors' spin-down. The 0/0 rows bound it: a 0/0 step follows a moving one
+# about 15 times in 16, yet Table 5.1 has it at 0.000 +- 0.042 mm. Solved and
+# measured (prismbot_solve_plant), 2 ms each reproduces the table; 4 ms latency
+# with 3 ms spin-down already makes the 0/0 spread 3.7 times what the criterion
+# allows. Figure 5.1 agrees: the robot reaches full speed "almost instantaneously".
 spin_up:
   enabled: true
-  tau: 0.05       # s, speeding up
-  tau_down: 0.08  # s, slowing down
-
-# Command latency (host -> radio -> firmware) and motion-capture latency
-# (exposure -> pose on the host; poses stay stamped with the exposure time).
+  tau: 0.002       # s, first-order lag of the motors speeding up
+  tau_down: 0.002  # s, slowing down
 latency:
   enabled: true
-  command: 0.025  # s (ROS, radio at 100 Hz with acks, firmware loop)
-  mocap: 0.020    # s (Motive solve, VRPN streaming, ROS)
+  command: 0.002  # s, host to motors: one radio packet with its ack, then the firmware
+  # s, exposure to pose on the host. Not in the table (poses are stamped at
+  # exposure, so a step's ends shift together); nominal of the family's
+  # [0, 0.016] s, which spans Motive's solve and a ROS hop at 120 Hz.
+  mocap: 0.008
 
-# A 250 mAh cell runs the robot about 20 minutes. As it drains, the motors get
-# less voltage: the PWM the table sees is scaled down linearly with charge used.
 # Per-side strength of the drive, each motor's PWM scaled before the table is
-# read (plant_damaged_leg.yaml weakens the right side).
+# read: 1 for the robot that was measured (plant_damaged_leg.yaml weakens one).
 legs:
   left_gain: 1.0
   right_gain: 1.0
+
+# Effects no observation of the thesis shows; off in the nominal robot, ranges
+# in config/plant_family.yaml. When on, the solve still returns the table: the
+# table then is their average over the collection.
+# Battery: a 250 mAh cell runs the robot about 20 minutes; the PWM the table
+# sees is scaled down linearly with the charge used.
 battery:
-  enabled: true
+  enabled: false
   capacity: 1200       # s of running at full duty on one charge
   initial_used: 0.3    # fraction of the charge used when the run starts
   end_pwm_factor: 0.8  # effective PWM factor of an empty battery
   full_duty_pwm: 30000 # mean PWM counted as full duty for the drain
-
-# The floor's grip varies from place to place: the motion is scaled by a smooth
-# random field 1 + amplitude * (sum of plane waves), and uneven grip under the
-# two sides bends the path by a second such field (turn_bias, curvature). The
-# same floor for every run unless `seed` changes.
+# Floor: grip varying over the floor (a smooth random field) and the curvature
+# uneven grip under the two sides adds. The same floor every run unless `seed` changes.
 floor:
-  enabled: true
-  amplitude: 0.2    # relative spread of the grip
-  turn_bias: 1.0    # 1/m, spread of the added curvature (radius 1 m at one sigma)
+  enabled: false
+  amplitude: 0.05   # relative spread of the grip; Table 5.1's spreads allow about 0.05
+  turn_bias: 0.3    # 1/m, spread of the added curvature
   wavelength: 0.12  # m
   waves: 6
   seed: 7
-
-# High-speed video showed the robot barely moving for a few motor cycles and
-# then lurching: the motion is concentrated in raised-cosine pulses, same mean.
+# Lurch: the motion concentrated in raised-cosine pulses within a step, same mean.
 lurch:
-  enabled: true
+  enabled: false
   period: 0.3     # s between lurches
-  depth: 0.7      # 0 = steady, 1 = all motion in the lurch
+  depth: 0.2      # 0 = steady, 1 = all motion in the lurch; Table 5.1's spreads allow about 0.2
   sharpness: 4    # exponent of the pulse (higher = shorter lurch)
+
+# What changed since the collection session (zero: the session the table was
+# measured in). The family's hard members set these; see plant_family.yaml.
+session:
+  yaw_offset: 0.0  # rad, Motive's rigid-body x axis less the robot's forward direction
+  grip: 1.0        # motion scale against the collection's floor
 
 # Motion capture as the host sees it. OptiTrack's "0.5 mm per marker" is its
 # accuracy: a smooth error over the volume (calibration), not frame-to-frame
-# jitter; Table 5.1's spread at 0/0 (0.042 mm, 0.002 rad per step) bounds the
-# jitter to a few hundredths of a mm (the plant injects the table's spread less
-# what this jitter adds back, so the measured spreads stay Table 5.1's).
+# jitter. The 0/0 rows (0.042 mm, 0.002 rad per step, which hold two frames'
+# jitter) bound the jitter to a few hundredths of a mm: 0.02 mm and 1 mrad.
 mocap:
   rate: 120                    # Hz
   position_noise: 0.00002      # m, jitter per axis and frame

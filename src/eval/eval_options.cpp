@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "prismbot/control/strategy_factory.h"
+#include "prismbot/sim/plant_solver.h"
 
 namespace prismbot {
 namespace eval {
@@ -112,8 +113,7 @@ control::Path loadPath(const EvalOptions& o) {
 
 EpisodeSpec makeSpec(const EvalOptions& o) {
   EpisodeSpec spec;
-  spec.plant = sim::loadPlantConfig(o.plant_file);
-  for (const std::string& e : o.disabled) sim::disableEffect(spec.plant, e);
+  spec.plant = sim::loadSolvedPlant(o.plant_file, o.disabled);
   spec.strategy.name = o.controller;
   control::loadStrategyParams(o.params_file, spec.strategy);
   if (!o.model_file.empty()) spec.strategy.mdp.model_file = o.model_file;

@@ -137,10 +137,12 @@ AXES = ("dx", "dy", "dyaw")
 
 
 def reproduction(cells, reference):
-    """(figures off, figures checked, worst mean in standard errors) of a fit
-    against a reference table; a reference pair the fit lacks counts as off."""
+    """(figures off, figures checked, worst figure) of a fit against a reference
+    table; a reference pair the fit lacks counts as off. The worst figure is the
+    largest difference of a mean or a spread over what the criterion allows it
+    (1 is at the limit), with its pair and axis."""
     fitted = {(int(c.left), int(c.right)): c for c in cells}
-    off, worst = [], 0.0
+    off, worst = [], (0.0, "")
     for key, (mean, std) in sorted(reference.items()):
         c = fitted.get(key)
         if c is None:
@@ -148,13 +150,18 @@ def reproduction(cells, reference):
             continue
         n = max(int(c.n), 1)
         se = std / np.sqrt(n)
-        worst = max(worst, float(np.max(np.abs(c.mean - mean) / np.maximum(se, 1e-12))))
         for i, axis in enumerate(AXES):
             scale, unit = (1e3, "mm") if i < 2 else (1.0, "rad")
-            if abs(c.mean[i] - mean[i]) > max(4 * se[i], MEAN_FLOOR[i]):
+            mean_limit = max(4 * se[i], MEAN_FLOOR[i])
+            spread_limit = 4 * std[i] / np.sqrt(2 * max(n - 1, 1)) + SPREAD_ROUNDING[i]
+            for what, ratio in (("mean", abs(c.mean[i] - mean[i]) / mean_limit),
+                                ("spread", abs(c.std[i] - std[i]) / spread_limit)):
+                if ratio > worst[0]:
+                    worst = (float(ratio), "%d/%d %s %s" % (key + (axis, what)))
+            if abs(c.mean[i] - mean[i]) > mean_limit:
                 off.append("%d/%d %s mean %.3f vs %.3f %s" % (key + (axis, c.mean[i] * scale,
                                                                    mean[i] * scale, unit)))
-            if abs(c.std[i] - std[i]) > 4 * std[i] / np.sqrt(2 * max(n - 1, 1)) + SPREAD_ROUNDING[i]:
+            if abs(c.std[i] - std[i]) > spread_limit:
                 off.append("%d/%d %s spread %.3f vs %.3f %s" % (key + (axis, c.std[i] * scale,
                                                                      std[i] * scale, unit)))
     return off, 6 * len(reference), worst
@@ -165,7 +172,7 @@ def reproduction_summary(cells, reference, name):
     off, checked, worst = reproduction(cells, reference)
     if not off:
         return ("REPRODUCES %s: every mean within 4 standard errors (or 0.1 mm / 0.003 rad) and "
-                "every spread within 4 standard errors; worst mean %.1f standard errors"
-                % (name, worst))
-    return ("DOES NOT REPRODUCE %s: %d of %d figures off (worst mean %.1f standard errors), "
-            "e.g. %s" % (name, len(off), checked, worst, "; ".join(off[:3])))
+                "every spread within 4 standard errors; the closest, %s, at %.2f of its limit"
+                % (name, worst[1], worst[0]))
+    return ("DOES NOT REPRODUCE %s: %d of %d figures off (the worst, %s, at %.1f times its "
+            "limit), e.g. %s" % (name, len(off), checked, worst[1], worst[0], "; ".join(off[:3])))

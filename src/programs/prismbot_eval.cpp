@@ -4,6 +4,7 @@
 
 #include "prismbot/eval/batch.h"
 #include "prismbot/eval/eval_options.h"
+#include "prismbot/sim/plant_solver.h"
 
 namespace {
 
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
       for (const char* const* e = sim::effectNames(); *e; ++e) {
         eval::EpisodeSpec off = spec;
         sim::disableEffect(off.plant, *e);
+        sim::solvePlant(off.plant);
         batches.push_back(eval::runBatch(off, path, seeds, o.controller + " -" + *e));
       }
     }

@@ -16,6 +16,7 @@
 #include "prismbot/collect/excitation_schedule.h"
 #include "prismbot/common/ros_pose.h"
 #include "prismbot/eval/eval_options.h"
+#include "prismbot/sim/plant_solver.h"
 #include "prismbot/sim/sim_rig.h"
 
 namespace {
@@ -100,8 +101,7 @@ int main(int argc, char** argv) {
       }
     }
     if (out.empty()) throw std::invalid_argument("--out FILE.bag is required");
-    sim::PlantConfig plant = sim::loadPlantConfig(plant_file);
-    for (const std::string& e : disabled) sim::disableEffect(plant, e);
+    const sim::PlantConfig plant = sim::loadSolvedPlant(plant_file, disabled);
     collect::ExcitationSchedule schedule(ex);
 
     const double base = 1.0;  // s: ROS time of the run's start (0 means unset to ROS)

@@ -112,6 +112,11 @@ PlantConfig loadPlantConfig(const std::string& file) {
         f.getDouble("calibration_wavelength", c.mocap.calibration_wavelength, 1e-3, 100.0);
     c.mocap.drop_probability = f.getDouble("drop_probability", c.mocap.drop_probability, 0.0, 0.99);
   }
+  if (root.has("session")) {
+    const YamlField f = root["session"];
+    c.session.yaw_offset = f.getDouble("yaw_offset", c.session.yaw_offset, -M_PI, M_PI);
+    c.session.grip = f.getDouble("grip", c.session.grip, 0.1, 3.0);
+  }
   if (root.has("firmware")) {
     const YamlField f = root["firmware"];
     c.firmware.min_pwm = f.getDouble("min_pwm", c.firmware.min_pwm, 0.0, 65535);
@@ -129,6 +134,7 @@ const char* const* effectNames() {
 }
 
 void disableEffect(PlantConfig& c, const std::string& effect) {
+  c.solve = SolveSummary();
   if (effect == "noise") {
     c.noise.enabled = false;
   } else if (effect == "spin_up") {

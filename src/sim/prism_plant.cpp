@@ -90,7 +90,15 @@ PrismPlant::PrismPlant(const PlantConfig& config, std::uint64_t seed, const Pose
   const double T = config_.table.stepDt(), tau = config_.noise.tau;
   const double unit_gain = 1.0 / std::sqrt(2.0 * tau * tau * (T / tau - 1.0 + std::exp(-T / tau)));
   noise_gain_ = config_.noise.scale * unit_gain;
-  injected_noise_ = injectedNoise(config_.table, noise_gain_, tau, config_.mocap);
+  // A solved plant runs on its hidden table; an unsolved one on the observation,
+  // with the noise corrected analytically for jitter and yaw's lateral share.
+  if (config_.solve.solved) {
+    steady_ = config_.steady;
+    injected_noise_ = config_.steady;
+  } else {
+    steady_ = config_.table;
+    injected_noise_ = injectedNoise(config_.table, noise_gain_, tau, config_.mocap);
+  }
   for (int i = 0; i < 3; ++i) disturbance_[i] = normal_(rng_);
 
   battery_used_ = config_.battery.initial_used;
@@ -124,7 +132,9 @@ void PrismPlant::setMotors(const MotorPwm& pwm) {
 
 double PrismPlant::batteryFactor() const {
   if (!config_.battery.enabled) return 1.0;
-  return 1.0 - (1.0 - config_.battery.end_pwm_factor) * std::min(battery_used_, 1.0);
+  // Relative to the charge a run starts with: the table is the robot at that charge.
+  const double k = 1.0 - config_.battery.end_pwm_factor;
+  return (1.0 - k * std::min(battery_used_, 1.0)) / (1.0 - k * config_.battery.initial_used);
 }
 
 Eigen::Vector2d PrismPlant::effectivePwm() const {
@@ -172,10 +182,8 @@ void PrismPlant::step() {
     motor_pwm_ = target_pwm_;
   }
   const Eigen::Vector2d pwm = effectivePwm();
-  const MotionTable& table = config_.table;
-
-  Eigen::Vector3d twist = twistForStep(table.mean(pwm.x(), pwm.y()), table.stepDt());
-  twist *= floorGrip(pose_.x, pose_.y) * lurchFactor(time_);
+  Eigen::Vector3d twist = twistForStep(steady_.mean(pwm.x(), pwm.y()), steady_.stepDt());
+  twist *= floorGrip(pose_.x, pose_.y) * lurchFactor(time_) * config_.session.grip;
   twist.z() += floorTurnBias(pose_.x, pose_.y) * std::hypot(twist.x(), twist.y());
   if (config_.noise.enabled) {
     const double a = std::exp(-h / config_.noise.tau);

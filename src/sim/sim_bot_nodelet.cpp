@@ -9,6 +9,7 @@
 
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_pose.h"
+#include "prismbot/sim/plant_solver.h"
 
 namespace prismbot {
 namespace sim {
@@ -43,7 +44,7 @@ void SimBotNodelet::onInit() {
     if (!params_.publish_clock && params_.speedup != 1.0) {
       p.fail("speedup", "must be 1 when publish_clock is false (the sim then runs on wall time)");
     }
-    plant = loadPlantConfig(params_.plant_file);
+    plant = loadSolvedPlant(params_.plant_file);
   } catch (const std::exception& e) {
     NODELET_FATAL_STREAM("sim bot not started: " << e.what());
     throw;

@@ -59,7 +59,7 @@ std::vector<MocapSample> SimRig::step() {
       const Eigen::Vector2d bias = calibrationError(s.pose.x, s.pose.y);
       s.pose.x += bias.x() + c.mocap.position_noise * normal_(rng_);
       s.pose.y += bias.y() + c.mocap.position_noise * normal_(rng_);
-      s.pose.yaw = wrapAngle(s.pose.yaw + c.mocap.yaw_noise * normal_(rng_));
+      s.pose.yaw = wrapAngle(s.pose.yaw + c.session.yaw_offset + c.mocap.yaw_noise * normal_(rng_));
       in_flight_.push_back(s);
     }
     ++frame_index_;

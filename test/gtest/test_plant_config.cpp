@@ -38,17 +38,20 @@ std::string errorOf(const std::string& text) {
 
 }  // namespace
 
-TEST(PlantConfig, DefaultFileHasEveryEffectOn) {
+TEST(PlantConfig, DefaultFileHasTheObservedEffectsOnAndTheUnobservedOff) {
   const auto c = loadPlantConfig(defaultPlantFile());
-  EXPECT_TRUE(c.noise.enabled && c.spin_up.enabled && c.latency.enabled && c.battery.enabled &&
-              c.floor.enabled && c.lurch.enabled);
+  EXPECT_TRUE(c.noise.enabled && c.spin_up.enabled && c.latency.enabled);
+  EXPECT_FALSE(c.battery.enabled || c.floor.enabled || c.lurch.enabled);
+  // The carry-over the 0/0 rows allow: a few ms (plant_solver's test measures the bound).
+  EXPECT_LE(c.latency.command + c.spin_up.tau_down, 0.005);
+  EXPECT_DOUBLE_EQ(c.session.yaw_offset, 0.0);
   EXPECT_DOUBLE_EQ(c.mocap.rate, 120.0);
   EXPECT_DOUBLE_EQ(c.mocap.calibration_error, 0.0005);
 }
 
 TEST(PlantConfig, ErrorsNameTheFileAndField) {
   const std::string text = readDefault();
-  std::string e = errorOf(std::regex_replace(text, std::regex("tau: 0\\.05"), "tau: -1"));
+  std::string e = errorOf(std::regex_replace(text, std::regex("tau: 0\\.002 "), "tau: -1 "));
   EXPECT_NE(e.find("plant_variant.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("spin_up.tau"), std::string::npos) << e;
 

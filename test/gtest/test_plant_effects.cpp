@@ -11,11 +11,16 @@ using namespace prismbot::sim;
 
 namespace {
 
+// The default plant with one effect on (the nominal robot has battery, floor
+// and lurch off; their sizes in the file are what a family member uses).
 PlantConfig only(const std::string& keep) {
   PlantConfig c = loadPlantConfig(defaultPlantFile());
   for (const char* const* e = effectNames(); *e; ++e) {
     if (keep != *e) disableEffect(c, *e);
   }
+  c.battery.enabled |= keep == "battery";
+  c.floor.enabled |= keep == "floor";
+  c.lurch.enabled |= keep == "lurch";
   return c;
 }
 

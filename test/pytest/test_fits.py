@@ -126,7 +126,8 @@ def test_the_reproduction_verdict_follows_the_issues_definition():
     assert reproduction(_cells(ref, 100, ((0, 0), np.array([3.9e-4, 0, 0]))), ref)[0] == []
     off, checked, worst = reproduction(_cells(ref, 100, ((0, 0), np.array([4.1e-4, 0, 0]))), ref)
     assert checked == 12 and len(off) == 1 and off[0].startswith("0/0 dx mean 0.410 vs 0.000 mm")
-    assert abs(worst - 4.1) < 1e-9
+    # 0.41 mm against a 0.4 mm limit: 1.025 of it, at the pair and axis named.
+    assert abs(worst[0] - 1.025) < 1e-9 and worst[1] == "0/0 dx mean"
     # Below the 0.1 mm floor a mean passes however small its standard error.
     tight = {(0, 0): (np.zeros(3), np.array([1e-5, 1e-5, 1e-4]))}
     assert reproduction(_cells(tight, 100, ((0, 0), np.array([9e-5, 0, 0]))), tight)[0] == []

@@ -74,9 +74,37 @@ struct FirmwareConfig {
   double watchdog_stop = 2.0;  // s without a setpoint before the firmware stops the motors
 };
 
+// What changed between the collection session, in which the table was
+// measured, and the session the plant now runs in. The solver solves with
+// these at zero (the table was measured without them); a collection run with
+// them set is a later session's collection and shows them.
+struct SessionConfig {
+  // rad: Motive's rigid-body x axis less the robot's forward direction. A user
+  // defines the rigid body by hand from the markers; redefined (or a marker
+  // re-glued) between sessions, the reported heading is off by this.
+  double yaw_offset = 0.0;
+  double grip = 1.0;  // motion scale against the collection's floor (another surface, worn legs)
+};
+
+// Set by solvePlant: how well the solved plant, measured the thesis' way,
+// gives the observed table back (units: the criterion's limit at n steps).
+struct SolveSummary {
+  bool solved = false;
+  int repeats = 0;            // steps per pair of the final check
+  double worst_mean = 0.0;    // at the check's own n; <= 1 holds
+  double worst_spread = 0.0;
+};
+
 struct PlantConfig {
   std::string name = "prismbot";
+  // The observation: one step per PWM pair as measured by collection + fit.
   MotionTable table;
+  // Hidden: what the simulator runs on (steady response, injected noise),
+  // solved from the observation by solvePlant(). Unsolved, the plant runs on
+  // the observation itself with the noise's analytic correction.
+  MotionTable steady;
+  SolveSummary solve;
+  SessionConfig session;
   double physics_dt = 0.001;  // s
   NoiseConfig noise;
   SpinUpConfig spin_up;
@@ -94,6 +122,7 @@ PlantConfig loadPlantConfig(const std::string& file);
 
 // Switches one realism effect off by name (noise, spin_up, latency, battery,
 // floor, lurch); throws std::invalid_argument naming the effects on a bad name.
+// Leaves the plant unsolved: call solvePlant() again before running it.
 void disableEffect(PlantConfig& config, const std::string& effect);
 const char* const* effectNames();  // null-terminated
 

@@ -41,6 +41,7 @@ class PrismPlant {
 
  private:
   PlantConfig config_;
+  MotionTable steady_;  // the mean step the motors drive at each PWM pair
   // The table's spreads less the lateral spread that yaw noise already makes by
   // turning the forward motion within a step: what the disturbance must add.
   MotionTable injected_noise_;

@@ -1,0 +1,70 @@
+// prismbot_solve_plant: solves a plant file's hidden table from its observed
+// one and says whether the solved plant, measured the thesis' way, gives the
+// observation back; --print shows the hidden table beside the observed one.
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "prismbot/sim/plant_solver.h"
+
+namespace {
+
+const char* const kUsage =
+    "usage: prismbot_solve_plant PLANT.yaml [--disable EFFECT]... [--print]\n"
+    "Solves the plant's hidden steady table and noise so that a collection measured the\n"
+    "thesis' way reproduces its observed table; exits 1 when it cannot.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace prismbot::sim;
+  try {
+    std::string file;
+    std::vector<std::string> disabled;
+    bool print = false;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "-h" || a == "--help") {
+        std::cout << kUsage;
+        return 0;
+      } else if (a == "--disable" && i + 1 < argc) {
+        disabled.push_back(argv[++i]);
+      } else if (a == "--print") {
+        print = true;
+      } else if (!a.empty() && a[0] != '-' && file.empty()) {
+        file = a;
+      } else {
+        throw std::invalid_argument("unknown option '" + a + "' (see --help)");
+      }
+    }
+    if (file.empty()) throw std::invalid_argument("a plant file is required (see --help)");
+    const PlantConfig c = loadSolvedPlant(file, disabled);
+    if (print) {
+      std::cout << "left right   observed dx dy (mm) dyaw (rad)  ->  hidden dx dy dyaw | "
+                   "observed spread -> injected spread\n"
+                << std::fixed;
+      for (double l : c.table.levels()) {
+        for (double r : c.table.levels()) {
+          const auto m = c.table.mean(l, r), h = c.steady.mean(l, r);
+          const auto s = c.table.stddev(l, r), q = c.steady.stddev(l, r);
+          std::cout << std::setprecision(0) << std::setw(5) << l << " " << std::setw(5) << r
+                    << std::setprecision(3) << "  " << m.x() * 1e3 << " " << m.y() * 1e3 << " "
+                    << m.z() << "  ->  " << h.x() * 1e3 << " " << h.y() * 1e3 << " " << h.z()
+                    << " | " << s.x() * 1e3 << " " << s.y() * 1e3 << " " << s.z() << " -> "
+                    << q.x() * 1e3 << " " << q.y() * 1e3 << " " << q.z() << "\n";
+        }
+      }
+    }
+    const bool holds = c.solve.worst_mean <= 1.0 && c.solve.worst_spread <= 1.0;
+    std::cout << c.name << ": solved; measured the thesis' way on fresh draws, held to the criterion of a\n  collection of "
+              << c.solve.repeats << " steps per pair, it " << (holds ? "REPRODUCES" : "DOES NOT REPRODUCE")
+              << " its observed table (worst mean " << std::setprecision(2)
+              << c.solve.worst_mean << ", worst spread " << c.solve.worst_spread
+              << " of the allowed difference)\n";
+    return holds ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "prismbot_solve_plant: " << e.what() << "\n";
+    return 2;
+  }
+}

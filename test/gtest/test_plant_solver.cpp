@@ -1,0 +1,97 @@
+// The plant is its observations: solved, the simulated robot measured the
+// thesis' way gives Table 5.1 back (read from shared/data, not from the plant
+// file), and a plant whose carry-over the 0/0 rows rule out cannot be solved.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "prismbot/sim/plant_solver.h"
+#include "thesis_table.h"
+
+using namespace prismbot;
+using namespace prismbot::sim;
+
+namespace {
+
+// The criterion against the CSV, written out here: each mean within
+// max(4 sigma/sqrt(n), 0.1 mm / 0.003 rad), each spread within 4 sigma/sqrt(2(n-1)).
+int figuresOff(const std::vector<MeasuredCell>& measured, int n, std::string* first) {
+  int off = 0;
+  const double floor[3] = {1e-4, 1e-4, 3e-3};
+  for (const ThesisCell& t : loadThesisTable()) {
+    for (const MeasuredCell& m : measured) {
+      if (m.left != t.left || m.right != t.right) continue;
+      for (int a = 0; a < 3; ++a) {
+        const bool mean_off =
+            std::abs(m.mean[a] - t.mean[a]) > std::max(4 * t.std[a] / std::sqrt(n), floor[a]);
+        const bool spread_off =
+            std::abs(m.std[a] - t.std[a]) > 4 * t.std[a] / std::sqrt(2.0 * (n - 1));
+        if ((mean_off || spread_off) && off++ == 0 && first) {
+          *first = std::to_string(t.left) + "/" + std::to_string(t.right) + " axis " +
+                   std::to_string(a) + (mean_off ? " mean " : " spread ") +
+                   std::to_string(mean_off ? m.mean[a] : m.std[a]) + " vs " +
+                   std::to_string(mean_off ? t.mean[a] : t.std[a]);
+        }
+      }
+    }
+  }
+  return off;
+}
+
+}  // namespace
+
+TEST(PlantSolver, TheDefaultPlantMeasuredTheThesisWayIsTable51) {
+  const PlantConfig c = loadSolvedPlant(defaultPlantFile());
+  for (int repeats : {20, 100}) {
+    // Draws the solve never saw.
+    const auto measured = measureThesisWay(c, repeats, 777 + repeats);
+    std::string first;
+    EXPECT_EQ(figuresOff(measured, repeats, &first), 0) << repeats << " repeats: " << first;
+  }
+}
+
+TEST(PlantSolver, EveryEffectIsSolvedAwayFromTheMeasuredTable) {
+  // A family member with the effects no observation shows switched on: its
+  // hidden table differs from the observation, its measurement does not.
+  PlantConfig c = loadPlantConfig(defaultPlantFile());
+  // (At sizes Table 5.1's spreads allow: a lurch of depth 0.7 makes a step's
+  // length depend on where in the lurch it starts, far beyond those spreads.)
+  c.lurch.enabled = true;
+  c.lurch.depth = 0.2;
+  c.floor.enabled = true;
+  c.floor.amplitude = 0.05;
+  c.floor.turn_bias = 0.3;
+  c.latency.command = 0.001;
+  solvePlant(c);
+  EXPECT_GT((c.steady.mean(30000, 30000) - c.table.mean(30000, 30000)).norm(), 1e-5);
+  std::string first;
+  EXPECT_EQ(figuresOff(measureThesisWay(c, 100, 4242), 100, &first), 0) << first;
+}
+
+TEST(PlantSolver, ACarryOverThe00RowsRuleOutCannotBeSolved) {
+  // 25 ms of latency and 80 ms of spin-down (the first plant's guesses): the
+  // 0/0 step after a moving one moves, which Table 5.1 says it does not.
+  PlantConfig c = loadPlantConfig(defaultPlantFile());
+  c.latency.command = 0.025;
+  c.spin_up.tau = 0.05;
+  c.spin_up.tau_down = 0.08;
+  solvePlant(c);
+  EXPECT_GT(std::max(c.solve.worst_mean, c.solve.worst_spread), 1.0);
+  const auto measured = measureThesisWay(c, 100, 99);
+  EXPECT_GT(figuresOff(measured, 100, nullptr), 0);
+  EXPECT_GT(std::abs(measured[0].mean.x()), 1e-4);  // 0/0 moves by carry-over
+}
+
+TEST(PlantSolver, ARedefinedRigidBodyRotatesWhatTheNextSessionMeasures) {
+  PlantConfig c = loadSolvedPlant(defaultPlantFile());
+  const double offset = 0.2;  // rad
+  c.session.yaw_offset = offset;
+  // Measured in a frame turned by +offset, the forward step of 30000/30000
+  // shows a sideways part -dx sin(offset) (the solve ignores the session).
+  const auto measured = measureThesisWay(c, 60, 5);
+  const Eigen::Vector3d t = c.table.mean(30000, 30000);
+  const Eigen::Vector3d m = measured.back().mean;
+  const double expect_dy = -std::sin(offset) * t.x() + std::cos(offset) * t.y();
+  EXPECT_NEAR(m.y(), expect_dy, 4e-4);
+  EXPECT_NEAR(m.z(), t.z(), 0.01);  // turning is the same
+}
