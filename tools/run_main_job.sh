@@ -47,9 +47,18 @@ mkdir -p "$out/eval"
   --model "$out/models/gaussian_table.yaml" --json >"$out/eval/mdp_gaussian.json"
 "$prismbot_eval" --seeds 10 --command-period 0.5 --controller mdp \
   --model "$out/models/mlp.yaml" --json >"$out/eval/mdp_network.json"
+echo "== the same on the plant family (config/plant_family.yaml, 8 members, 5 seeds each): mean and worst member"
+family=(--plant-family "$repo/config/plant_family.yaml" --members 8 --seeds 5 --command-period 0.5 --json)
+"$prismbot_eval" "${family[@]}" >"$out/eval/family_diff_drive.json"
+"$prismbot_eval" "${family[@]}" --controller mdp --model "$out/models/gaussian_table.yaml" \
+  >"$out/eval/family_mdp_gaussian.json"
+"$prismbot_eval" "${family[@]}" --controller mdp --model "$out/models/mlp.yaml" \
+  >"$out/eval/family_mdp_network.json"
 python3 "$repo/scripts/thesis_table" --thesis "$repo/../shared/data/README.md" \
   --diff-drive "$out/eval/diff_drive.json" --mdp-gaussian "$out/eval/mdp_gaussian.json" \
-  --mdp-network "$out/eval/mdp_network.json" | tee "$out/table_5_2.md"
+  --mdp-network "$out/eval/mdp_network.json" \
+  --family "$out/eval/family_diff_drive.json" "$out/eval/family_mdp_gaussian.json" \
+  "$out/eval/family_mdp_network.json" | tee "$out/table_5_2.md"
 echo
 echo "== one lap of each through the nodelets (sim + controller on /clock, recorded; rviz=${RVIZ:-false})"
 mkdir -p "$out/runs"

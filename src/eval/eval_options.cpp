@@ -62,6 +62,10 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       o.model_file = value();
     } else if (a == "--plant") {
       o.plant_file = value();
+    } else if (a == "--plant-family") {
+      o.family_file = value();
+    } else if (a == "--members") {
+      o.members = static_cast<int>(whole(1, 1000));
     } else if (a == "--path") {
       o.path_file = value();
     } else if (a == "--closed" || a == "--open") {
@@ -92,6 +96,11 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       throw std::invalid_argument("unknown option '" + a + "' (see --help)");
     }
   }
+  if (o.members > 0 && o.family_file.empty())
+    throw std::invalid_argument("--members needs --plant-family FILE");
+  if (!o.family_file.empty() && !o.disabled.empty())
+    throw std::invalid_argument("--disable: a family's members are drawn with their effects; "
+                                "narrow the family file instead");
   if (o.params_file.empty()) {
     // The controller's own tuned file for the command regime: <controller>_step.yaml
     // when each command is held, else <controller>.yaml.

@@ -1,6 +1,8 @@
 """The main job's results in the layout of the thesis' Table 5.2 (figure-8,
 RMS cross-track and orientation error per method), with the thesis' numbers
-(read from shared/data/README.md) beside ours (from prismbot_eval --json)."""
+(read from shared/data/README.md) beside ours (from prismbot_eval --json), and,
+given family runs (prismbot_eval --plant-family ... --json), the mean and the
+worst member of the plant family beside the nominal robot's."""
 import argparse
 import json
 import re
@@ -37,17 +39,46 @@ def ours_from_eval(path):
             len(run["per_seed"]))
 
 
-def render(thesis, ours, regime):
-    lines = ["Figure-8, %s. Ours: simulated Prism bot, mean over %d seeds "
-             "(prismbot_eval); thesis: the real robot, Table 5.2." % (regime, ours["diff_drive"][3]),
-             "",
-             "| method | RMS cross-track error (mm) | RMS orientation error (rad) | mean speed (mm/s) "
-             "| thesis: cross-track (mm) | thesis: orientation (rad) |",
-             "|---|---|---|---|---|---|"]
+def family_from_eval(path):
+    """(mean of members, worst member) cross-track mm and orientation rad, members
+    counted, from one prismbot_eval --plant-family --json file."""
+    with open(path) as f:
+        runs = json.load(f)["runs"]
+    by = {}
+    for r in runs:
+        kind = "mean" if r["label"].endswith("mean of members") else (
+            "worst" if " worst member" in r["label"] else None)
+        if kind:
+            by[kind] = (1e3 * r["mean"]["rms_cross_track_m"], r["mean"]["rms_heading_rad"])
+    if set(by) != {"mean", "worst"}:
+        raise ValueError("%s: not a --plant-family run (no mean and worst member rows)" % path)
+    members = sum(1 for r in runs if " member " in r["label"] and "worst" not in r["label"]
+                  and not r["label"].endswith("mean of members"))
+    return by["mean"], by["worst"], members
+
+
+def render(thesis, ours, regime, family=None):
+    head = ("Figure-8, %s. Ours: simulated Prism bot, mean over %d seeds "
+            "(prismbot_eval); thesis: the real robot, Table 5.2." % (regime, ours["diff_drive"][3]))
+    cols = "| method | RMS cross-track error (mm) | RMS orientation error (rad) | mean speed (mm/s) "
+    rule = "|---|---|---|---|"
+    if family:
+        members = family["diff_drive"][2]
+        head += (" Family: %d members of config/plant_family.yaml, each the mean over its seeds; "
+                 "worst = the member with the largest cross-track error." % members)
+        cols += "| family mean: cross-track (mm) | family worst: cross-track (mm) | family worst: orientation (rad) "
+        rule += "---|---|---|"
+    cols += "| thesis: cross-track (mm) | thesis: orientation (rad) |"
+    rule += "---|---|"
+    lines = [head, "", cols, rule]
     for key, name in METHODS:
         cte, hdg, speed, _ = ours[key]
         t_cte, t_hdg = thesis[name]
-        lines.append("| %s | %.2f | %.3f | %.1f | %.2f | %.2f |" % (name, cte, hdg, speed, t_cte, t_hdg))
+        row = "| %s | %.2f | %.3f | %.1f " % (name, cte, hdg, speed)
+        if family:
+            (m_cte, _), (w_cte, w_hdg), _ = family[key]
+            row += "| %.2f | %.2f | %.3f " % (m_cte, w_cte, w_hdg)
+        lines.append(row + "| %.2f | %.2f |" % (t_cte, t_hdg))
     base = ours["diff_drive"]
     lines.append("")
     for key, name in METHODS[1:]:
@@ -65,15 +96,20 @@ def main(argv=None):
     p.add_argument("--mdp-gaussian", required=True, help="... of the MDP on the Gaussian table")
     p.add_argument("--mdp-network", required=True, help="... of the MDP on the network")
     p.add_argument("--regime", default="one command per 0.5 s model step")
+    p.add_argument("--family", nargs=3, metavar=("DIFF_DRIVE", "MDP_GAUSSIAN", "MDP_NETWORK"),
+                   help="prismbot_eval --plant-family --json of the three, for the family columns")
     args = p.parse_args(argv)
     try:
         thesis = read_thesis_table(args.thesis)
         ours = {"diff_drive": ours_from_eval(args.diff_drive),
                 "mdp_gaussian": ours_from_eval(args.mdp_gaussian),
                 "mdp_network": ours_from_eval(args.mdp_network)}
+        family = None
+        if args.family:
+            family = {key: family_from_eval(f) for (key, _), f in zip(METHODS, args.family)}
     except (OSError, ValueError, KeyError) as e:
         sys.exit("thesis_table: %s" % e)
-    print(render(thesis, ours, args.regime))
+    print(render(thesis, ours, args.regime, family))
 
 
 if __name__ == "__main__":

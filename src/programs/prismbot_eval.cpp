@@ -4,6 +4,7 @@
 
 #include "prismbot/eval/batch.h"
 #include "prismbot/eval/eval_options.h"
+#include "prismbot/sim/plant_family.h"
 #include "prismbot/sim/plant_solver.h"
 
 namespace {
@@ -28,7 +29,65 @@ const char* const kUsage =
     "  --disable EFFECT       switch a plant effect off (noise, spin_up, latency, battery,\n"
     "                         floor, lurch); repeatable\n"
     "  --ablation             also run with each effect switched off alone\n"
+    "  --plant-family FILE    run on K members of a plant family (config/plant_family.yaml)\n"
+    "                         and report each, their mean and the worst member\n"
+    "  --members K            members of the family to run      [the family file's]\n"
     "  --json                 print JSON instead of a table\n";
+
+// Each member of the family, then their mean and the worst member (by RMS
+// cross-track error): a controller that wins only on one guessed robot shows.
+int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::EpisodeSpec& spec,
+              const prismbot::control::Path& path, const std::vector<std::uint64_t>& seeds) {
+  using namespace prismbot;
+  const sim::PlantFamily family = sim::loadPlantFamily(o.family_file);
+  const int k = o.members > 0 ? o.members : family.members;
+  std::vector<eval::BatchSummary> members;
+  int rejected = 0;
+  for (int i = 0; i < k; ++i) {
+    eval::EpisodeSpec s = spec;
+    const sim::FamilyMember m = sim::drawMember(family, i);
+    rejected += m.rejected;
+    s.plant = m.plant;
+    members.push_back(eval::runBatch(s, path, seeds, o.controller + " member " + std::to_string(i)));
+    if (!o.json) {
+      std::cerr << "member " << i << ":";
+      for (std::size_t r = 0; r < family.ranges.size(); ++r)
+        std::cerr << " " << family.ranges[r].name << "=" << m.values[r];
+      std::cerr << "\n";
+    }
+  }
+  eval::BatchSummary mean, worst = members.front();
+  mean.label = o.controller + " mean of members";
+  for (const eval::BatchSummary& b : members) {
+    const double w = 1.0 / members.size();
+    mean.mean_rms_cross_track += w * b.mean_rms_cross_track;
+    mean.sd_rms_cross_track += w * b.sd_rms_cross_track;
+    mean.mean_rms_heading += w * b.mean_rms_heading;
+    mean.mean_speed += w * b.mean_speed;
+    mean.mean_laps += w * b.mean_laps;
+    mean.sim_time += b.sim_time;
+    mean.wall_time += b.wall_time;
+    mean.completed += b.completed;
+    mean.runs.insert(mean.runs.end(), b.runs.begin(), b.runs.end());
+    if (b.mean_rms_cross_track > worst.mean_rms_cross_track) worst = b;
+  }
+  worst.label = o.controller + " worst member (" + worst.label.substr(worst.label.rfind(' ') + 1) + ")";
+  std::vector<eval::BatchSummary> all = members;
+  all.push_back(mean);
+  all.push_back(worst);
+  if (o.json) {
+    eval::printJson(std::cout, all);
+    return 0;
+  }
+  std::cout << "plant family " << o.family_file << ": " << k << " members (" << rejected
+            << " draws rejected for not reproducing the observed table), path "
+            << (o.path_file.empty() ? "figure-8" : o.path_file) << ", command period "
+            << o.command_period << " s\n";
+  eval::printTableHeader(std::cout);
+  for (const eval::BatchSummary& b : all) eval::printSummaryRow(std::cout, b);
+  std::cout << "simulated " << mean.sim_time << " s in " << mean.wall_time << " s\n";
+  return 0;
+}
 
 }  // namespace
 
@@ -41,6 +100,7 @@ int main(int argc, char** argv) {
     const std::vector<std::uint64_t> seeds = eval::seedList(o);
 
     std::vector<eval::BatchSummary> batches;
+    if (!o.family_file.empty()) return runFamily(o, spec, path, seeds);
     batches.push_back(eval::runBatch(spec, path, seeds, o.controller));
     if (o.ablation) {
       for (const char* const* e = sim::effectNames(); *e; ++e) {

@@ -123,6 +123,8 @@ PlantConfig loadPlantConfig(const std::string& file) {
     c.firmware.max_pwm = f.getDouble("max_pwm", c.firmware.max_pwm, 0.0, 65535);
     c.firmware.watchdog_stop = f.getDouble("watchdog_stop", c.firmware.watchdog_stop, 0.01, 60.0);
   }
+  // scripts/fit_plant's estimates and their standard errors: documentation only.
+  (void)root.has("identified");
   root.rejectUnknownKeys();  // a misspelt effect must not leave the robot undamaged
   return c;
 }

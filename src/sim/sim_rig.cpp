@@ -1,5 +1,7 @@
 #include "prismbot/sim/sim_rig.h"
 
+#include <algorithm>
+
 namespace prismbot {
 namespace sim {
 
@@ -44,6 +46,8 @@ std::vector<MocapSample> SimRig::step() {
   if (plant_.time() - last_setpoint_ > plant_.config().firmware.watchdog_stop) {
     plant_.setMotors(MotorPwm{0, 0});
   }
+  const Pose2D before = plant_.pose();
+  const double then = plant_.time();
   plant_.step();
   const double now = plant_.time();
   const PlantConfig& c = plant_.config();
@@ -55,7 +59,13 @@ std::vector<MocapSample> SimRig::step() {
     if (tracked_ && !dropped) {
       MocapSample s;
       s.stamp = next_frame_;
-      s.pose = plant_.pose();
+      // The pose at the exposure itself, between the physics steps around it
+      // (frames at 120 Hz fall between 1 ms steps).
+      const double u = std::clamp((next_frame_ - then) / std::max(now - then, 1e-12), 0.0, 1.0);
+      const Pose2D& after = plant_.pose();
+      s.pose.x = before.x + u * (after.x - before.x);
+      s.pose.y = before.y + u * (after.y - before.y);
+      s.pose.yaw = wrapAngle(before.yaw + u * wrapAngle(after.yaw - before.yaw));
       const Eigen::Vector2d bias = calibrationError(s.pose.x, s.pose.y);
       s.pose.x += bias.x() + c.mocap.position_noise * normal_(rng_);
       s.pose.y += bias.y() + c.mocap.position_noise * normal_(rng_);

@@ -1,0 +1,412 @@
+"""Identifies a simulated Prism bot from collection bags (real or simulated):
+writes a plant file (the format of config/plant_default.yaml) whose observed
+table is the bags' Gaussian table, and whose effects are what the motion at
+the motion-capture rate tells: the command-to-motion delay and the stop delay,
+the motion-capture jitter, the disturbance's correlation time, a periodic
+lurch, and the drift over the run, each with its standard error. What the data
+cannot tell is taken from a base plant file and said so. Reads bags offline:
+no ROS master."""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+import yaml
+
+from prismbot.bag_steps import BagError, StepExtractor, read_bags, wrap_angle
+from prismbot.gaussian_fit import fit_gaussian_table
+
+MOVING = 0.010  # m/s: a pair moving faster than this carries the delay estimates
+
+
+class Estimate:
+    """A value with its standard error (None: the data cannot tell) and how it was found."""
+
+    def __init__(self, value, se, how, n=0):
+        self.value, self.se, self.how, self.n = value, se, how, n
+
+    def known(self):
+        return self.value is not None and self.se is not None and np.isfinite(self.se)
+
+    def text(self, unit, scale=1.0):
+        if not self.known():
+            return "not identifiable: %s" % self.how
+        return "%.4g +- %.2g %s (%s, n %d)" % (self.value * scale, self.se * scale, unit, self.how,
+                                                self.n)
+
+
+def frames_of(run, t0, t1):
+    """Pose stamps and values in [t0, t1]."""
+    t = run.poses.t
+    a, b = np.searchsorted(t, t0), np.searchsorted(t, t1, side="right")
+    return t[a:b], run.poses.values[a:b]
+
+
+def along(values, yaw0, origin):
+    """Positions in the robot frame of the step's start (x forward, y left)."""
+    d = values[:, :2] - origin[:2]
+    c, s = math.cos(yaw0), math.sin(yaw0)
+    return np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1)
+
+
+def step_sequence(run, dt):
+    """Every commanded step in order: (t0, left, right, usable), with the one before it."""
+    ex = StepExtractor(dt)
+    return ex.candidate_steps(run)
+
+
+def speed_of(cells, dt):
+    return {(c.left, c.right): float(np.hypot(c.mean[0], c.mean[1]) / dt) for c in cells}
+
+
+def mocap_jitter(run, seq, dt):
+    """Frame-to-frame jitter from still steps (0/0, from 0.15 s on, when the
+    previous command's carry-over is over): the residual of a straight line
+    through each step's frames, per axis and in yaw."""
+    pos, yaw, n = [], [], 0
+    for t0, l, r, _ in seq:
+        if l or r:
+            continue
+        # After the previous command's carry-over has died out.
+        t, v = frames_of(run, t0 + 0.15, t0 + dt - 0.01)
+        if len(t) < 8:
+            continue
+        for axis in (0, 1):
+            fit = np.polyfit(t - t0, v[:, axis], 1)
+            pos.append(v[:, axis] - np.polyval(fit, t - t0))
+        fit = np.polyfit(t - t0, np.unwrap(v[:, 2]), 1)
+        yaw.append(np.unwrap(v[:, 2]) - np.polyval(fit, t - t0))
+        n += 1
+    if n < 2:
+        none = Estimate(None, None, "no 0/0 step in the bags")
+        return none, none
+    p, y = np.concatenate(pos), np.concatenate(yaw)
+    # Two fitted parameters per line: correct the variance for them.
+    dof_p = len(p) - 2 * len(pos)
+    dof_y = len(y) - 2 * len(yaw)
+    sp, sy = math.sqrt(np.sum(p * p) / dof_p), math.sqrt(np.sum(y * y) / dof_y)
+    how = "straight-line residual of still steps"
+    return (Estimate(sp, sp / math.sqrt(2 * dof_p), how, n),
+            Estimate(sy, sy / math.sqrt(2 * dof_y), how, n))
+
+
+def onset_and_stop(run, seq, cells, dt):
+    """Delay from a command to motion (still -> moving steps: where the straight
+    line through the step's motion crosses zero) and from a stop command to
+    standing still (moving -> 0/0 steps: the distance still covered over the
+    speed before), in s."""
+    speed = speed_of(cells, dt)
+    onsets, stops = [], []
+    for k in range(1, len(seq) - 1):
+        t0, l, r, usable = seq[k]
+        _, pl, pr, _ = seq[k - 1]
+        if not usable:
+            continue
+        if pl == 0 and pr == 0 and speed.get((l, r), 0.0) > MOVING:
+            t, v = frames_of(run, t0 - 0.05, t0 + dt)
+            if len(t) < 10:
+                continue
+            i0 = np.searchsorted(t, t0)
+            x = along(v, v[i0, 2], v[i0])
+            dist = np.hypot(x[:, 0], x[:, 1])
+            late = (t > t0 + 0.1) & (t < t0 + dt - 0.02)
+            if late.sum() < 5:
+                continue
+            slope, icpt = np.polyfit(t[late] - t0, dist[late], 1)
+            if slope > MOVING / 2:
+                onsets.append(-icpt / slope)
+        if l == 0 and r == 0 and speed.get((pl, pr), 0.0) > MOVING:
+            t_prev, v_prev = frames_of(run, t0 - dt + 0.1, t0)
+            t, v = frames_of(run, t0, t0 + dt)
+            if len(t_prev) < 5 or len(t) < 10:
+                continue
+            x_prev = along(v_prev, v[0, 2], v[0])
+            slope = np.polyfit(t_prev - t0, x_prev[:, 0], 1)[0]  # m/s along the robot's x
+            x = along(v, v[0, 2], v[0])
+            if slope > MOVING / 2:
+                stops.append(np.median(x[len(x) // 2:, 0]) / slope)
+    out = []
+    for vals, how in ((onsets, "line through still-to-moving steps"),
+                      (stops, "distance covered after a stop command / speed before")):
+        vals = np.array(vals)
+        if len(vals) < 3:
+            out.append(Estimate(None, None, "fewer than 3 such steps"))
+            continue
+        # A robust centre: the steps' own noise has heavy tails.
+        med = float(np.median(vals))
+        mad = 1.4826 * float(np.median(np.abs(vals - med)))
+        out.append(Estimate(med, 1.25 * max(mad, 1e-4) / math.sqrt(len(vals)), how, len(vals)))
+    return out[0], out[1]
+
+
+def velocity_residuals(run, seq, cells, dt, rate):
+    """Forward velocity inside moving steps (after their first 0.1 s), less the
+    step's own mean: (list of residual series, frame period)."""
+    speed = speed_of(cells, dt)
+    series = []
+    for t0, l, r, usable in seq:
+        if not usable or speed.get((l, r), 0.0) <= 2 * MOVING:
+            continue
+        t, v = frames_of(run, t0 + 0.1, t0 + dt)
+        if len(t) < 20 or np.diff(t).max() > 1.5 / rate:
+            continue
+        x = along(v, v[0, 2], v[0])[:, 0]
+        vel = np.diff(x) / np.diff(t)
+        series.append(vel - vel.mean())
+    return series
+
+
+def window_displacements(run, seq, cells, dt, windows, start=0.1):
+    """Per moving pair, each step's forward displacement over [t0 + start,
+    t0 + start + w] for each window w (robot frame at the window's start)."""
+    speed = speed_of(cells, dt)
+    out = {}
+    for t0, l, r, usable in seq:
+        if not usable or speed.get((l, r), 0.0) <= 2 * MOVING:
+            continue
+        t, v = frames_of(run, t0 + start - 0.02, t0 + start + max(windows) + 0.02)
+        if len(t) < 10:
+            continue
+        a = t0 + start
+        p0 = np.array([np.interp(a, t, v[:, 0]), np.interp(a, t, v[:, 1])])
+        yaw0 = float(np.interp(a, t, np.unwrap(v[:, 2])))
+        row = []
+        for w in windows:
+            p1 = np.array([np.interp(a + w, t, v[:, 0]), np.interp(a + w, t, v[:, 1])])
+            d = p1 - p0
+            row.append(math.cos(yaw0) * d[0] + math.sin(yaw0) * d[1])
+        out.setdefault((l, r), []).append(row)
+    return {k: np.array(v) for k, v in out.items() if len(v) >= 5}
+
+
+def ou_shape(w, tau):
+    """Variance of an Ornstein-Uhlenbeck velocity's integral over w, up to scale."""
+    return w / tau - 1.0 + np.exp(-w / tau)
+
+
+def fit_tau(groups, windows):
+    """The tau whose OU variance growth over the windows best matches every
+    pair's (pairs weighted equally; each pair's own spread cancels)."""
+    w = np.asarray(windows)
+    ratios = []
+    for d in groups.values():
+        var = d.var(axis=0)
+        if var[-1] > 0:
+            ratios.append(var / var[-1])
+    if not ratios:
+        return None
+    r = np.mean(ratios, axis=0)
+    grid = np.exp(np.linspace(np.log(0.01), np.log(5.0), 400))
+    err = [np.sum((np.log(np.maximum(r[:-1], 1e-12)) -
+                   np.log(ou_shape(w[:-1], t) / ou_shape(w[-1], t))) ** 2) for t in grid]
+    return float(grid[int(np.argmin(err))])
+
+
+def correlation_time(run, seq, cells, dt, rng_seed=0):
+    """The disturbance's correlation time from how the spread of the forward
+    displacement grows with the window inside steps (0.05 to 0.35 s after the
+    step's first 0.1 s): linear growth for a long tau, square-root for a short
+    one. Standard error by resampling the steps."""
+    windows = [0.05, 0.1, 0.2, 0.35]
+    groups = window_displacements(run, seq, cells, dt, windows)
+    if len(groups) < 2:
+        return Estimate(None, None, "fewer than two moving pairs with 5 steps")
+    tau = fit_tau(groups, windows)
+    rng = np.random.default_rng(rng_seed)
+    boot = []
+    for _ in range(30):
+        g = {k: v[rng.integers(0, len(v), len(v))] for k, v in groups.items()}
+        t = fit_tau(g, windows)
+        if t is not None:
+            boot.append(t)
+    n = sum(len(v) for v in groups.values())
+    return Estimate(tau, float(np.std(boot)) if boot else None,
+                    "growth of the displacement spread within steps", n)
+
+
+def lurch(series, rate):
+    """A periodic lurch from the pooled spectrum of the velocity residuals: the
+    strongest peak between 1.5 Hz and a third of the frame rate, if it stands
+    out 8 times above the spectrum's median. Returns (period, depth) estimates;
+    depth is the peak's velocity amplitude over the mean forward speed."""
+    if len(series) < 10:
+        none = Estimate(None, None, "fewer than 10 moving steps")
+        return none, none
+    n = min(len(s) for s in series)
+    win = np.hanning(n)
+    f = np.fft.rfftfreq(n, 1.0 / rate)
+    power = np.mean([np.abs(np.fft.rfft(s[:n] * win)) ** 2 for s in series], axis=0)
+    band = (f >= 1.5) & (f <= rate / 3)
+    if not band.any():
+        none = Estimate(None, None, "steps too short for a spectrum")
+        return none, none
+    i = np.argmax(np.where(band, power, 0))
+    ratio = power[i] / np.median(power[band])
+    if ratio < 8:
+        return (Estimate(0.0, 0.0, "no peak 8 x above the spectrum's median (best %.1f x at "
+                         "%.1f Hz)" % (ratio, f[i]), len(series)), Estimate(0.0, 0.0, "no lurch",
+                                                                           len(series)))
+    period = 1.0 / f[i]
+    amp = 2 * math.sqrt(power[i]) / np.sum(win)
+    return (Estimate(period, period * (f[1] - f[0]) / f[i] / 2, "spectrum peak", len(series)),
+            Estimate(amp, amp / math.sqrt(len(series)), "velocity amplitude at the peak (m/s)",
+                     len(series)))
+
+
+def drift(steps, cells, dt):
+    """Relative change of the step length per minute over the run (a draining
+    battery): each moving step's length over its pair's mean, against time."""
+    mean = {(c.left, c.right): c.mean for c in cells}
+    t, rel = [], []
+    for t0, l, r, d in zip(steps.t0, steps.left, steps.right, steps.delta):
+        m = mean.get((l, r))
+        if m is None or np.hypot(m[0], m[1]) / dt <= 2 * MOVING:
+            continue
+        t.append(t0)
+        rel.append(np.hypot(d[0], d[1]) / np.hypot(m[0], m[1]) - 1.0)
+    if len(t) < 20:
+        return Estimate(None, None, "fewer than 20 moving steps")
+    t = (np.array(t) - np.min(t)) / 60.0
+    rel = np.array(rel)
+    a = np.vstack([t, np.ones_like(t)]).T
+    coef, res, _, _ = np.linalg.lstsq(a, rel, rcond=None)
+    resid = rel - a @ coef
+    s2 = np.sum(resid ** 2) / (len(t) - 2)
+    se = math.sqrt(s2 / np.sum((t - t.mean()) ** 2))
+    return Estimate(float(coef[0]), se, "step length over its pair's mean against time (per min)",
+                    len(t))
+
+
+def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose"):
+    """Everything fit_plant finds in the bags: a dict of Estimates plus the table cells."""
+    run = read_bags(bags, command_topic, pose_topic)
+    extractor = StepExtractor(dt)
+    steps = extractor.extract(run)
+    if len(steps.t0) == 0:
+        raise ValueError("no usable steps in %s" % ", ".join(bags))
+    cells, too_few = fit_gaussian_table(steps)
+    if too_few:
+        raise ValueError("pairs with fewer than 5 steps: %s; a plant needs every pair" %
+                         ", ".join("%d/%d (%d)" % p for p in too_few))
+    rate = 1.0 / float(np.median(np.diff(run.poses.t)))
+    seq = step_sequence(run, dt)
+    jit_pos, jit_yaw = mocap_jitter(run, seq, dt)
+    onset, stop = onset_and_stop(run, seq, cells, dt)
+    series = velocity_residuals(run, seq, cells, dt, rate)
+    tau = correlation_time(run, seq, cells, dt)
+    period, depth = lurch(series, rate)
+    found = {"rate": rate, "onset": onset, "stop": stop, "jitter_position": jit_pos,
+             "jitter_yaw": jit_yaw, "noise_tau": tau, "lurch_period": period,
+             "lurch_amplitude": depth, "drift": drift(steps, cells, dt)}
+    return cells, found, steps, run
+
+
+def plant_document(cells, found, base, name, dt, sources):
+    """The plant file as a dict: the base plant's fields, overwritten by what was found."""
+    doc = dict(base)
+    doc["name"] = name
+    levels = sorted({float(c.left) for c in cells} | {float(c.right) for c in cells})
+    doc["table"] = {"dt": dt, "pwm_levels": levels, "cells": [
+        {"left": float(c.left), "right": float(c.right),
+         "mean": [float(v) for v in c.mean], "std": [float(v) for v in c.std]} for c in cells]}
+    doc["mocap"] = dict(base.get("mocap", {}))
+    doc["mocap"]["rate"] = float(round(found["rate"], 3))
+    if found["jitter_position"].known():
+        doc["mocap"]["position_noise"] = float(found["jitter_position"].value)
+        doc["mocap"]["yaw_noise"] = float(found["jitter_yaw"].value)
+    onset, stop = found["onset"], found["stop"]
+    doc["latency"] = dict(base.get("latency", {}))
+    doc["spin_up"] = dict(base.get("spin_up", {}))
+    if onset.known() and stop.known():
+        # The frames give the sums (latency + spin-up, latency + spin-down) only;
+        # the latency is taken as half the shorter one.
+        on, off = max(onset.value, 0.0), max(stop.value, 0.0)
+        lat = 0.5 * min(on, off)
+        doc["latency"].update(enabled=True, command=float(lat))
+        doc["spin_up"].update(enabled=True, tau=float(max(on - lat, 1e-4)),
+                              tau_down=float(max(off - lat, 1e-4)))
+    if found["noise_tau"].known() and np.isfinite(found["noise_tau"].value):
+        doc["noise"] = dict(base.get("noise", {}))
+        doc["noise"].update(enabled=True, tau=float(np.clip(found["noise_tau"].value, 0.01, 5.0)))
+    doc["lurch"] = dict(base.get("lurch", {}))
+    p, a = found["lurch_period"], found["lurch_amplitude"]
+    if p.known() and p.value > 0:
+        top = max(float(np.hypot(c.mean[0], c.mean[1]) / dt) for c in cells)
+        doc["lurch"].update(enabled=True, period=float(p.value),
+                            depth=float(np.clip(2 * a.value / max(top, 1e-6), 0.0, 1.0)))
+    else:
+        doc["lurch"]["enabled"] = False
+    doc["battery"] = dict(base.get("battery", {}))
+    d = found["drift"]
+    if d.known() and d.value < 0 and abs(d.value) > 3 * d.se:
+        # Speed falls by |drift| per minute; the plant's PWM factor falls by
+        # (1 - end) * duty / capacity per s, the step length about as fast.
+        b = doc["battery"]
+        duty = 0.5
+        b.update(enabled=True, initial_used=0.0,
+                 capacity=float((1 - b.get("end_pwm_factor", 0.8)) * duty / (abs(d.value) / 60)))
+    else:
+        doc["battery"]["enabled"] = False
+    doc["identified"] = {"from": list(sources), "estimates": {
+        k: ({"value": None, "why": v.how} if not v.known() else
+            {"value": float(v.value), "standard_error": float(v.se), "how": v.how, "n": int(v.n)})
+        for k, v in found.items() if isinstance(v, Estimate)}}
+    return doc
+
+
+def write_plant(doc, path, base_file):
+    header = ("# A plant identified by scripts/fit_plant from %s.\n"
+              "# table: what the bags measured (collection + Gaussian fit); the effects below\n"
+              "# are what the motion at the motion-capture rate told, with the estimates and\n"
+              "# standard errors under `identified`; every field the data cannot tell is\n"
+              "# %s's. Field meanings: config/plant_default.yaml.\n"
+              % (", ".join(doc["identified"]["from"]), base_file))
+    with open(path, "w") as f:
+        f.write(header)
+        yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None, width=100)
+
+
+def summary(found):
+    f = found
+    return "\n".join([
+        "motion capture: %.1f Hz; jitter %s, yaw %s" % (
+            f["rate"], f["jitter_position"].text("mm", 1e3), f["jitter_yaw"].text("mrad", 1e3)),
+        "command to motion (latency + spin-up): %s" % f["onset"].text("ms", 1e3),
+        "stop command to still (latency + spin-down): %s" % f["stop"].text("ms", 1e3),
+        "disturbance correlation time: %s" % f["noise_tau"].text("s"),
+        "lurch period: %s; amplitude %s" % (f["lurch_period"].text("s"),
+                                             f["lurch_amplitude"].text("mm/s", 1e3)),
+        "drift of the step length: %s" % f["drift"].text("per min", 1.0),
+    ])
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("bags", nargs="+", help="collection bags (collect.launch or prismbot_sim_collect)")
+    p.add_argument("--out", required=True, help="plant file to write (YAML)")
+    p.add_argument("--base", help="plant file for what the data cannot tell "
+                   "[config/plant_default.yaml]")
+    p.add_argument("--name", help="the plant's name [the output file's name]")
+    p.add_argument("--dt", type=float, default=0.5, help="seconds per step [0.5]")
+    p.add_argument("--command-topic", default="cmd")
+    p.add_argument("--pose-topic", default="pose")
+    args = p.parse_args(argv)
+    here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    base_file = args.base or os.path.join(here, "config", "plant_default.yaml")
+    try:
+        with open(base_file) as f:
+            base = yaml.safe_load(f)
+        cells, found, _, _ = identify(args.bags, args.dt, args.command_topic, args.pose_topic)
+    except (BagError, ValueError, OSError, yaml.YAMLError) as e:
+        sys.exit("fit_plant: %s" % e)
+    name = args.name or os.path.splitext(os.path.basename(args.out))[0]
+    doc = plant_document(cells, found, base, name, args.dt, args.bags)
+    write_plant(doc, args.out, base_file)
+    print(summary(found))
+    print("wrote %s (%d pairs)" % (args.out, len(cells)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
