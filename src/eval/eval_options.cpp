@@ -99,8 +99,9 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
   if (o.members > 0 && o.family_file.empty())
     throw std::invalid_argument("--members needs --plant-family FILE");
   if (!o.family_file.empty() && !o.disabled.empty())
-    throw std::invalid_argument("--disable: a family's members are drawn with their effects; "
-                                "narrow the family file instead");
+    throw std::invalid_argument(
+        "--disable: a family's members are drawn with their effects; "
+        "narrow the family file instead");
   if (o.params_file.empty()) {
     // The controller's own tuned file for the command regime: <controller>_step.yaml
     // when each command is held, else <controller>.yaml.

@@ -185,13 +185,16 @@ def ou_shape(w, tau):
     return w / tau - 1.0 + np.exp(-w / tau)
 
 
-def fit_tau(groups, windows):
+def fit_tau(groups, windows, jitter=0.0):
     """The tau whose OU variance growth over the windows best matches every
-    pair's (pairs weighted equally; each pair's own spread cancels)."""
+    pair's (pairs weighted equally; each pair's own spread cancels). The two
+    frames bounding a window add 2 jitter^2 to its variance whatever its length."""
     w = np.asarray(windows)
     ratios = []
     for d in groups.values():
-        var = d.var(axis=0)
+        var = d.var(axis=0) - 2 * jitter ** 2
+        if var.min() <= 0:
+            continue
         if var[-1] > 0:
             ratios.append(var / var[-1])
     if not ratios:
@@ -203,7 +206,7 @@ def fit_tau(groups, windows):
     return float(grid[int(np.argmin(err))])
 
 
-def correlation_time(run, seq, cells, dt, rng_seed=0):
+def correlation_time(run, seq, cells, dt, jitter, rng_seed=0):
     """The disturbance's correlation time from how the spread of the forward
     displacement grows with the window inside steps (0.05 to 0.35 s after the
     step's first 0.1 s): linear growth for a long tau, square-root for a short
@@ -212,12 +215,13 @@ def correlation_time(run, seq, cells, dt, rng_seed=0):
     groups = window_displacements(run, seq, cells, dt, windows)
     if len(groups) < 2:
         return Estimate(None, None, "fewer than two moving pairs with 5 steps")
-    tau = fit_tau(groups, windows)
+    j = jitter.value if jitter.known() else 0.0
+    tau = fit_tau(groups, windows, j)
     rng = np.random.default_rng(rng_seed)
     boot = []
     for _ in range(30):
         g = {k: v[rng.integers(0, len(v), len(v))] for k, v in groups.items()}
-        t = fit_tau(g, windows)
+        t = fit_tau(g, windows, j)
         if t is not None:
             boot.append(t)
     n = sum(len(v) for v in groups.values())
@@ -294,7 +298,7 @@ def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose"):
     jit_pos, jit_yaw = mocap_jitter(run, seq, dt)
     onset, stop = onset_and_stop(run, seq, cells, dt)
     series = velocity_residuals(run, seq, cells, dt, rate)
-    tau = correlation_time(run, seq, cells, dt)
+    tau = correlation_time(run, seq, cells, dt, jit_pos)
     period, depth = lurch(series, rate)
     found = {"rate": rate, "onset": onset, "stop": stop, "jitter_position": jit_pos,
              "jitter_yaw": jit_yaw, "noise_tau": tau, "lurch_period": period,

@@ -48,7 +48,8 @@ int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::Episod
     const sim::FamilyMember m = sim::drawMember(family, i);
     rejected += m.rejected;
     s.plant = m.plant;
-    members.push_back(eval::runBatch(s, path, seeds, o.controller + " member " + std::to_string(i)));
+    members.push_back(
+        eval::runBatch(s, path, seeds, o.controller + " member " + std::to_string(i)));
     if (!o.json) {
       std::cerr << "member " << i << ":";
       for (std::size_t r = 0; r < family.ranges.size(); ++r)
@@ -71,7 +72,8 @@ int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::Episod
     mean.runs.insert(mean.runs.end(), b.runs.begin(), b.runs.end());
     if (b.mean_rms_cross_track > worst.mean_rms_cross_track) worst = b;
   }
-  worst.label = o.controller + " worst member (" + worst.label.substr(worst.label.rfind(' ') + 1) + ")";
+  worst.label =
+      o.controller + " worst member (" + worst.label.substr(worst.label.rfind(' ') + 1) + ")";
   std::vector<eval::BatchSummary> all = members;
   all.push_back(mean);
   all.push_back(worst);

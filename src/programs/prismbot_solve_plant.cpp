@@ -57,11 +57,13 @@ int main(int argc, char** argv) {
       }
     }
     const bool holds = c.solve.worst_mean <= 1.0 && c.solve.worst_spread <= 1.0;
-    std::cout << c.name << ": solved; measured the thesis' way on fresh draws, held to the criterion of a\n  collection of "
-              << c.solve.repeats << " steps per pair, it " << (holds ? "REPRODUCES" : "DOES NOT REPRODUCE")
-              << " its observed table (worst mean " << std::setprecision(2)
-              << c.solve.worst_mean << ", worst spread " << c.solve.worst_spread
-              << " of the allowed difference)\n";
+    std::cout << c.name
+              << ": solved; measured the thesis' way on fresh draws, held to the criterion of a\n  "
+                 "collection of "
+              << c.solve.repeats << " steps per pair, it "
+              << (holds ? "REPRODUCES" : "DOES NOT REPRODUCE") << " its observed table (worst mean "
+              << std::setprecision(2) << c.solve.worst_mean << ", worst spread "
+              << c.solve.worst_spread << " of the allowed difference)\n";
     return holds ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "prismbot_solve_plant: " << e.what() << "\n";

@@ -18,9 +18,9 @@ struct Field {
   bool* (*effect)(PlantConfig&);  // the effect the field belongs to, or null
 };
 
-#define PRISMBOT_FIELD(path, effect)                              \
-  Field {                                                         \
-    #path, [](PlantConfig& c) { return &c.path; }, effect         \
+#define PRISMBOT_FIELD(path, effect)                       \
+  Field {                                                  \
+#path, [](PlantConfig & c) { return &c.path; }, effect \
   }
 
 bool* noEffect(PlantConfig&) { return nullptr; }

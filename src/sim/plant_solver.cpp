@@ -96,8 +96,8 @@ std::vector<MeasuredCell> measureThesisWay(const PlantConfig& config, int repeat
   return out;
 }
 
-Reproduction compareWithTable(const MotionTable& observed, const std::vector<MeasuredCell>& measured,
-                              int n) {
+Reproduction compareWithTable(const MotionTable& observed,
+                              const std::vector<MeasuredCell>& measured, int n) {
   Reproduction r;
   const Eigen::Vector3d floor(1e-4, 1e-4, 3e-3);  // m, m, rad: what a mean may be off regardless
   for (const MeasuredCell& c : measured) {
@@ -146,7 +146,8 @@ void solvePlant(PlantConfig& config, const SolveOptions& options) {
     install();
     quiet_work = work;
     quiet_work.noise.enabled = false;
-    const std::vector<MeasuredCell> m = measureThesisWay(quiet_work, options.mean_repeats, options.seed);
+    const std::vector<MeasuredCell> m =
+        measureThesisWay(quiet_work, options.mean_repeats, options.seed);
     for (std::size_t p = 0; p < pairs; ++p) {
       if (still(p) || m[p].n < 2) continue;
       mean[p] += observed.mean(m[p].left, m[p].right) - m[p].mean;

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
+#include "prismbot/sim/plant_family.h"
 #include "prismbot/sim/plant_solver.h"
 #include "thesis_table.h"
 
@@ -94,4 +96,32 @@ TEST(PlantSolver, ARedefinedRigidBodyRotatesWhatTheNextSessionMeasures) {
   const double expect_dy = -std::sin(offset) * t.x() + std::cos(offset) * t.y();
   EXPECT_NEAR(m.y(), expect_dy, 4e-4);
   EXPECT_NEAR(m.z(), t.z(), 0.01);  // turning is the same
+}
+
+TEST(PlantFamily, EveryMemberReproducesTheTableAndBadRangesAreNamed) {
+  const PlantFamily family =
+      loadPlantFamily(std::string(PRISMBOT_CONFIG_DIR) + "/plant_family.yaml");
+  ASSERT_GE(family.ranges.size(), 5u);
+  for (int k = 0; k < 2; ++k) {
+    const FamilyMember m = drawMember(family, k);
+    EXPECT_LE(m.plant.solve.worst_mean, 1.0);
+    EXPECT_LE(m.plant.solve.worst_spread, 1.0);
+    for (std::size_t r = 0; r < family.ranges.size(); ++r) {
+      EXPECT_GE(m.values[r], family.ranges[r].low);
+      EXPECT_LE(m.values[r], family.ranges[r].high);
+    }
+  }
+  const std::string file = testing::TempDir() + "/bad_family.yaml";
+  {
+    std::ofstream out(file);
+    out << "base: " << PRISMBOT_CONFIG_DIR << "/plant_default.yaml\n"
+        << "ranges:\n  latency.comand: [0, 0.002]\n";
+  }
+  try {
+    loadPlantFamily(file);
+    FAIL() << "a misspelt parameter was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'latency.command'"), std::string::npos)
+        << e.what();
+  }
 }

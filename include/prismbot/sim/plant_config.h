@@ -90,8 +90,8 @@ struct SessionConfig {
 // gives the observed table back (units: the criterion's limit at n steps).
 struct SolveSummary {
   bool solved = false;
-  int repeats = 0;            // steps per pair of the final check
-  double worst_mean = 0.0;    // at the check's own n; <= 1 holds
+  int repeats = 0;          // steps per pair of the final check
+  double worst_mean = 0.0;  // at the check's own n; <= 1 holds
   double worst_spread = 0.0;
 };
 

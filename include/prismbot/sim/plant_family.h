@@ -35,9 +35,9 @@ struct PlantFamily {
 PlantFamily loadPlantFamily(const std::string& file);
 
 struct FamilyMember {
-  PlantConfig plant;  // solved
+  PlantConfig plant;           // solved
   std::vector<double> values;  // per range, as drawn
-  int rejected = 0;  // draws before this one that did not reproduce the table
+  int rejected = 0;            // draws before this one that did not reproduce the table
 };
 
 // Member k (0-based) of the family, deterministic in (family seed, k).

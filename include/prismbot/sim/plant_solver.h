@@ -25,14 +25,16 @@ struct MeasuredCell {
 };
 
 struct SolveOptions {
-  int mean_repeats = 60;     // steps per pair while solving the means (noise off: exact up to carry-over)
+  int mean_repeats =
+      60;  // steps per pair while solving the means (noise off: exact up to carry-over)
   int spread_repeats = 200;  // steps per pair while solving the spreads (noise on)
   int mean_iterations = 4;
   int spread_iterations = 3;
   // The check holds the solved plant to the criterion of a long collection
   // (100 steps per pair, the fidelity issue's), measured on spread_repeats fresh draws.
   int criterion_repeats = 100;
-  std::uint64_t seed = 0x736f6c7665ull;  // the same draws every iteration: a fixed point, not a random walk
+  std::uint64_t seed =
+      0x736f6c7665ull;  // the same draws every iteration: a fixed point, not a random walk
 };
 
 // Collects `repeats` steps per pair of the table's levels in shuffled order,
@@ -49,8 +51,7 @@ void solvePlant(PlantConfig& config, const SolveOptions& options = SolveOptions(
 
 // A plant file with the named effects switched off, solved: what every
 // program that runs the simulated robot loads.
-PlantConfig loadSolvedPlant(const std::string& file,
-                            const std::vector<std::string>& disabled = {});
+PlantConfig loadSolvedPlant(const std::string& file, const std::vector<std::string>& disabled = {});
 
 // How far a measurement is from the observed table: the largest difference of a
 // mean and of a spread over every pair and axis, each divided by what the
@@ -63,8 +64,8 @@ struct Reproduction {
 // The thesis-way criterion for a collection of n steps per pair: each mean
 // within max(4 sigma/sqrt(n), 0.1 mm or 0.003 rad), each spread within
 // 4 sigma/sqrt(2(n-1)).
-Reproduction compareWithTable(const MotionTable& observed, const std::vector<MeasuredCell>& measured,
-                              int n);
+Reproduction compareWithTable(const MotionTable& observed,
+                              const std::vector<MeasuredCell>& measured, int n);
 
 }  // namespace sim
 }  // namespace prismbot

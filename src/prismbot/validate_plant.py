@@ -1,0 +1,206 @@
+"""Puts a plant (an identified one, or any plant file) beside the collection
+bags it should describe: collects the same design (the bags' PWM levels and
+steps per pair) from the plant with prismbot_sim_collect, and compares the two
+the way fit_plant reads them: per-pair step distributions (mean, spread and
+the Wasserstein distance per axis), the velocity autocorrelation inside steps,
+the command-to-motion and stop delays, and open-loop prediction (the spread of
+where the robot is after 1 to 10 steps about where the table's means put it).
+Writes validate_report.md and plots to one folder. Offline: no ROS master."""
+import argparse
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+from prismbot.bag_steps import BagError
+from prismbot.fit_plant import identify, onset_and_stop, step_sequence, velocity_residuals
+
+HORIZON = 10
+
+
+def wasserstein(a, b):
+    """1-D Wasserstein-1 distance between two samples (the area between their CDFs)."""
+    a, b = np.sort(a), np.sort(b)
+    grid = np.sort(np.concatenate([a, b]))
+    ca = np.searchsorted(a, grid[:-1], side="right") / len(a)
+    cb = np.searchsorted(b, grid[:-1], side="right") / len(b)
+    return float(np.sum(np.abs(ca - cb) * np.diff(grid)))
+
+
+def autocorrelation(series, lags=30):
+    n = min(len(s) for s in series)
+    lags = min(lags, n - 1)
+    ac = np.mean([[np.dot(s[:n - k], s[k:n]) / n for k in range(lags + 1)] for s in series], axis=0)
+    return ac / ac[0]
+
+
+def compose(a, d):
+    """Pose a (x, y, yaw) moved by robot-frame step d."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return np.array([a[0] + c * d[0] - s * d[1], a[1] + s * d[0] + c * d[1], a[2] + d[2]])
+
+
+def open_loop_spread(steps, cells, dt):
+    """RMS distance (m) between where the robot is after k consecutive usable
+    steps and where the table's means put it from the same start, k = 1..10."""
+    mean = {(c.left, c.right): c.mean for c in cells}
+    t0 = steps.t0
+    out = []
+    for k in range(1, HORIZON + 1):
+        err = []
+        for i in range(len(t0) - k):
+            # k steps back to back: each starts where the previous one ended.
+            if not np.allclose(np.diff(t0[i:i + k + 1]), dt, atol=1e-3 * dt):
+                continue
+            actual = np.zeros(3)
+            predicted = np.zeros(3)
+            for j in range(i, i + k):
+                actual = compose(actual, steps.delta[j])
+                predicted = compose(predicted, mean[(steps.left[j], steps.right[j])])
+            err.append(np.hypot(*(actual[:2] - predicted[:2])))
+        out.append((k, float(np.sqrt(np.mean(np.square(err)))) if err else float("nan"), len(err)))
+    return out
+
+
+def collect_like(bag_cells, plant, sim_collect, folder, repeats, dt, seed):
+    levels = sorted({int(c.left) for c in bag_cells} | {int(c.right) for c in bag_cells})
+    out = os.path.join(folder, "plant_collection.bag")
+    subprocess.run([sim_collect, "--out", out, "--plant", plant, "--repeats", str(repeats),
+                    "--levels", ",".join(str(v) for v in levels), "--step", str(dt),
+                    "--seed", str(seed), "--quiet"], check=True, stdout=subprocess.DEVNULL)
+    return out
+
+
+def describe(found):
+    def ms(e):
+        return "%.1f +- %.1f ms" % (1e3 * e.value, 1e3 * e.se) if e.known() else "n/a"
+    return ms(found["onset"]), ms(found["stop"])
+
+
+def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True):
+    os.makedirs(out, exist_ok=True)
+    cells, found, steps, run = identify(bags, dt)
+    repeats = int(np.median([c.n for c in cells]))
+    sim_bag = collect_like(cells, plant, sim_collect, out, repeats, dt, seed)
+    s_cells, s_found, s_steps, s_run = identify([sim_bag], dt)
+    s_by = {(c.left, c.right): c for c in s_cells}
+    lines = ["# %s beside %s" % (plant, ", ".join(bags)), "",
+             "The plant collected the bags' design (%d steps per pair, seed %d) with "
+             "prismbot_sim_collect; both read by fit_plant's code." % (repeats, seed), "",
+             "## Steps per pair (robot frame): mean and spread, bags vs plant, and the "
+             "Wasserstein distance in units of the bags' spread", "",
+             "| left | right | n | dx mm | dy mm | dyaw rad | W1/spread dx, dy, dyaw |",
+             "|---|---|---|---|---|---|---|"]
+    worst = 0.0
+    for c in cells:
+        s = s_by.get((c.left, c.right))
+        if s is None:
+            lines.append("| %d | %d | %d | plant has no steps |||" % (c.left, c.right, c.n))
+            continue
+        a = steps.delta[(steps.left == c.left) & (steps.right == c.right)]
+        b = s_steps.delta[(s_steps.left == c.left) & (s_steps.right == c.right)]
+        w = [wasserstein(a[:, i], b[:, i]) / max(c.std[i], 1e-12) for i in range(3)]
+        worst = max(worst, max(w))
+        lines.append("| %d | %d | %d | %.3f+-%.3f vs %.3f+-%.3f | %.3f+-%.3f vs %.3f+-%.3f | "
+                     "%.3f+-%.3f vs %.3f+-%.3f | %.2f, %.2f, %.2f |" % (
+                         c.left, c.right, c.n, 1e3 * c.mean[0], 1e3 * c.std[0], 1e3 * s.mean[0],
+                         1e3 * s.std[0], 1e3 * c.mean[1], 1e3 * c.std[1], 1e3 * s.mean[1],
+                         1e3 * s.std[1], c.mean[2], c.std[2], s.mean[2], s.std[2], *w))
+    lines += ["", "Largest Wasserstein distance: %.2f of the bags' spread." % worst, ""]
+    on, stop = describe(found)
+    s_on, s_stop = describe(s_found)
+    lines += ["## Delays", "",
+              "| | bags | plant |", "|---|---|---|",
+              "| command to motion | %s | %s |" % (on, s_on),
+              "| stop command to still | %s | %s |" % (stop, s_stop),
+              "| disturbance correlation time | %s | %s |" % (
+                  found["noise_tau"].text("s"), s_found["noise_tau"].text("s")), ""]
+    ac = autocorrelation(velocity_residuals(run, step_sequence(run, dt), cells, dt, found["rate"]))
+    s_ac = autocorrelation(velocity_residuals(s_run, step_sequence(s_run, dt), s_cells, dt,
+                                              s_found["rate"]))
+    lines += ["## Forward-velocity autocorrelation inside steps (frame lags 1-6)", "",
+              "bags:  " + ", ".join("%.2f" % v for v in ac[1:7]),
+              "plant: " + ", ".join("%.2f" % v for v in s_ac[1:7]), ""]
+    ol, s_ol = open_loop_spread(steps, cells, dt), open_loop_spread(s_steps, s_cells, dt)
+    lines += ["## Open loop: RMS distance from the table's prediction after k steps (mm)", "",
+              "| k | bags | plant | windows (bags, plant) |", "|---|---|---|---|"]
+    for (k, e, n), (_, se, sn) in zip(ol, s_ol):
+        lines.append("| %d | %.2f | %.2f | %d, %d |" % (k, 1e3 * e, 1e3 * se, n, sn))
+    report = os.path.join(out, "validate_report.md")
+    with open(report, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    if plots:
+        draw(out, cells, steps, s_steps, ac, s_ac, ol, s_ol)
+    return report, lines
+
+
+def draw(out, cells, steps, s_steps, ac, s_ac, ol, s_ol):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    levels = sorted({c.left for c in cells})
+    n = len(levels)
+    fig, axes = plt.subplots(n, n, figsize=(3 * n, 2.4 * n), squeeze=False)
+    for c in cells:
+        ax = axes[n - 1 - levels.index(c.left)][levels.index(c.right)]
+        a = steps.delta[(steps.left == c.left) & (steps.right == c.right)][:, 0] * 1e3
+        b = s_steps.delta[(s_steps.left == c.left) & (s_steps.right == c.right)][:, 0] * 1e3
+        bins = np.linspace(min(a.min(), b.min()), max(a.max(), b.max()) + 1e-9, 15)
+        ax.hist(a, bins=bins, alpha=0.5, density=True, label="bags")
+        ax.hist(b, bins=bins, alpha=0.5, density=True, label="plant")
+        ax.set_title("L %d, R %d: dx (mm)" % (c.left, c.right), fontsize=8)
+        ax.tick_params(labelsize=7)
+    axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "steps_dx.png"), dpi=80)
+    plt.close(fig)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.6))
+    a1.plot(ac, "o-", label="bags")
+    a1.plot(s_ac, "s--", label="plant")
+    a1.set_xlabel("lag (frames)")
+    a1.set_ylabel("forward-velocity autocorrelation")
+    a1.legend()
+    a2.plot([k for k, _, _ in ol], [1e3 * e for _, e, _ in ol], "o-", label="bags")
+    a2.plot([k for k, _, _ in s_ol], [1e3 * e for _, e, _ in s_ol], "s--", label="plant")
+    a2.set_xlabel("steps ahead")
+    a2.set_ylabel("RMS distance from the table's prediction (mm)")
+    a2.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "dynamics.png"), dpi=80)
+    plt.close(fig)
+
+
+def default_sim_collect():
+    here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    for d in [os.environ.get("PRISMBOT_LIB", ""), os.path.join(here, ".ws", "devel", "lib", "prismbot")]:
+        p = os.path.join(d, "prismbot_sim_collect")
+        if d and os.access(p, os.X_OK):
+            return p
+    return "prismbot_sim_collect"
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("bags", nargs="+", help="collection bags the plant should describe")
+    p.add_argument("--plant", required=True, help="plant file (e.g. from fit_plant)")
+    p.add_argument("--out", required=True, help="folder for the report and plots")
+    p.add_argument("--sim-collect", default=default_sim_collect(), help="prismbot_sim_collect binary")
+    p.add_argument("--seed", type=int, default=2, help="seed of the plant's collection [2]")
+    p.add_argument("--dt", type=float, default=0.5)
+    p.add_argument("--no-plots", action="store_true")
+    args = p.parse_args(argv)
+    try:
+        report, lines = validate(args.bags, args.plant, args.sim_collect, args.out, args.dt,
+                                 args.seed, not args.no_plots)
+    except (BagError, ValueError, OSError, subprocess.CalledProcessError) as e:
+        sys.exit("validate_plant: %s" % e)
+    print("\n".join(lines))
+    print("wrote %s" % report)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
