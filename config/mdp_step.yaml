@@ -4,8 +4,10 @@
 #       --command-period 0.5 --seeds 3 --w1 50,100,200,300 --w2 10000,20000,30000 \
 #       --cell 0.003,0.006 --n 41 --nh 36,72
 # on the tuning peanut (turns both ways), tuning seeds 101-103, never the
-# figure-8 or the evaluation seeds: margin +0.40 over the tuned diff drive
-# there (1.73 mm at 30.9 mm/s against 1.96 mm at 22.1 mm/s). The network's
+# figure-8 or the evaluation seeds. Re-run on the corrected plant (issue 16,
+# the model of its main-job collection): the same candidate wins, margin
+# +0.65 over the re-tuned diff drive there (1.33 mm at 37.4 mm/s against
+# 1.40 mm at 22.7 mm/s; on the first plant +0.40). The network's
 # levels (steps of 5000, 49 pairs) were chosen on the same path and seeds
 # (1.69 mm against 1.85 mm with the 16 pairs it was trained on). Every field
 # is described in config/mdp.yaml.
