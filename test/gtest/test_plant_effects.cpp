@@ -147,7 +147,8 @@ TEST(PlantEffects, FloorGripVariesFromPlaceToPlaceWithItsAmplitude) {
 }
 
 TEST(PlantEffects, LurchConcentratesMotionButKeepsTheMeanStep) {
-  const PlantConfig c = only("lurch");
+  PlantConfig c = only("lurch");
+  c.lurch.depth = 0.7;  // deep, so the pulse shows (the family allows 0.2)
   PrismPlant plant(c, 1, Pose2D{});
   double mean = 0, lo = 1e9, hi = 0;
   const int n = 3000;
