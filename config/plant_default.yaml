@@ -56,16 +56,16 @@ noise:
 # Carry-over of the previous command into a step: the command latency plus the
 # motors' spin-down. The 0/0 rows bound it: a 0/0 step follows a moving one
 # about 15 times in 16, yet Table 5.1 has it at 0.000 +- 0.042 mm. Solved and
-# measured (prismbot_solve_plant), 2 ms each reproduces the table; 4 ms latency
+# measured (prismbot_solve_plant), 1 ms latency and 1.5 ms spin-up reproduce the table with margin (2 ms each is at the edge of a 100-step collection); 4 ms latency
 # with 3 ms spin-down already makes the 0/0 spread 3.7 times what the criterion
 # allows. Figure 5.1 agrees: the robot reaches full speed "almost instantaneously".
 spin_up:
   enabled: true
-  tau: 0.002       # s, first-order lag of the motors speeding up
-  tau_down: 0.002  # s, slowing down
+  tau: 0.0015      # s, first-order lag of the motors speeding up
+  tau_down: 0.0015 # s, slowing down
 latency:
   enabled: true
-  command: 0.002  # s, host to motors: one radio packet with its ack, then the firmware
+  command: 0.001  # s, host to motors: one radio packet with its ack, then the firmware
   # s, exposure to pose on the host. Not in the table (poses are stamped at
   # exposure, so a step's ends shift together); nominal of the family's
   # [0, 0.016] s, which spans Motive's solve and a ROS hop at 120 Hz.

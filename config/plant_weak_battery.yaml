@@ -54,11 +54,11 @@ noise:
 # allows. Figure 5.1 agrees: the robot reaches full speed "almost instantaneously".
 spin_up:
   enabled: true
-  tau: 0.002       # s, first-order lag of the motors speeding up
-  tau_down: 0.002  # s, slowing down
+  tau: 0.0015      # s, first-order lag of the motors speeding up
+  tau_down: 0.0015 # s, slowing down
 latency:
   enabled: true
-  command: 0.002  # s, host to motors: one radio packet with its ack, then the firmware
+  command: 0.001  # s, host to motors: one radio packet with its ack, then the firmware
   # s, exposure to pose on the host. Not in the table (poses are stamped at
   # exposure, so a step's ends shift together); nominal of the family's
   # [0, 0.016] s, which spans Motive's solve and a ROS hop at 120 Hz.

@@ -51,7 +51,7 @@ TEST(PlantConfig, DefaultFileHasTheObservedEffectsOnAndTheUnobservedOff) {
 
 TEST(PlantConfig, ErrorsNameTheFileAndField) {
   const std::string text = readDefault();
-  std::string e = errorOf(std::regex_replace(text, std::regex("tau: 0\\.002 "), "tau: -1 "));
+  std::string e = errorOf(std::regex_replace(text, std::regex("tau: 0\\.0015 "), "tau: -1 "));
   EXPECT_NE(e.find("plant_variant.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("spin_up.tau"), std::string::npos) << e;
 

@@ -45,7 +45,9 @@ Eigen::Vector3d tableMean(double l, double r) {
 }  // namespace
 
 TEST(PlantEffects, SpinUpIsAFirstOrderLagOfItsTimeConstant) {
-  const PlantConfig c = only("spin_up");
+  PlantConfig c = only("spin_up");
+  c.spin_up.tau = 0.05;  // whole physics steps, so the lag can be read at tau
+  c.spin_up.tau_down = 0.08;
   PrismPlant plant(c, 1, Pose2D{});
   plant.setMotors(MotorPwm{30000, 20000});
   const int n = static_cast<int>(std::lround(c.spin_up.tau / c.physics_dt));

@@ -139,7 +139,7 @@ class BadParameter(unittest.TestCase):
     def test_sim_bad_plant_field(self):
         bad = os.path.join(tempfile.gettempdir(), "prismbot_bad_plant_%d.yaml" % os.getpid())
         with open(os.path.join(CONFIG, "plant_default.yaml")) as f:
-            text = f.read().replace("  tau: 0.002 ", "  tau: -1 ")
+            text = f.read().replace("  tau: 0.0015 ", "  tau: -1 ")
         with open(bad, "w") as f:
             f.write(text)
         try:
