@@ -7,6 +7,7 @@
 #include "prismbot/common/param_table.h"
 #include "prismbot/common/yaml_fields.h"
 #include "prismbot/sim/plant_solver.h"
+#include "prismbot/sim/seed_mix.h"
 
 namespace prismbot {
 namespace sim {
@@ -58,13 +59,6 @@ const std::vector<Field>& fields() {
 std::string directoryOf(const std::string& file) {
   const auto slash = file.find_last_of('/');
   return slash == std::string::npos ? std::string(".") : file.substr(0, slash);
-}
-
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
 }
 
 }  // namespace
@@ -120,8 +114,8 @@ PlantFamily loadPlantFamily(const std::string& file) {
 FamilyMember drawMember(const PlantFamily& family, int k) {
   FamilyMember m;
   for (int attempt = 0; attempt < 50; ++attempt) {
-    std::mt19937_64 rng(mix(family.seed * 1000003ull + static_cast<std::uint64_t>(k) * 101ull +
-                            static_cast<std::uint64_t>(attempt)));
+    std::mt19937_64 rng(splitmix(family.seed * 1000003ull + static_cast<std::uint64_t>(k) * 101ull +
+                                 static_cast<std::uint64_t>(attempt)));
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     m.plant = family.base;
     m.values.clear();

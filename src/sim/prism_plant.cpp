@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "prismbot/sim/seed_mix.h"
+
 namespace prismbot {
 namespace sim {
 namespace {
@@ -16,13 +18,6 @@ void arcFactors(double t, double& s, double& c) {
     s = std::sin(t) / t;
     c = (1.0 - std::cos(t)) / t;
   }
-}
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
 }
 
 // A table whose spreads, injected as the OU velocity disturbance, give each step
