@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
         }
       }
     }
-    const bool holds = c.solve.worst_mean <= 1.0 && c.solve.worst_spread <= 1.0;
+    const bool holds = c.solve.holds();
     std::cout << c.name
               << ": solved; measured the thesis' way on fresh draws, held to the criterion of a\n  "
                  "collection of "

@@ -126,7 +126,7 @@ FamilyMember drawMember(const PlantFamily& family, int k) {
     }
     m.plant.name = family.base.name + " member " + std::to_string(k);
     solvePlant(m.plant);
-    if (m.plant.solve.worst_mean <= 1.0 && m.plant.solve.worst_spread <= 1.0) return m;
+    if (m.plant.solve.holds()) return m;
     ++m.rejected;
   }
   throw std::runtime_error(family.file + ": member " + std::to_string(k) +

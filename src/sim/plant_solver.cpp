@@ -175,8 +175,7 @@ void solvePlant(PlantConfig& config, const SolveOptions& options) {
   config.steady = work.steady;
   config.solve.solved = true;
   config.solve.repeats = options.criterion_repeats;
-  config.solve.worst_mean = r.worst_mean;
-  config.solve.worst_spread = r.worst_spread;
+  static_cast<Reproduction&>(config.solve) = r;
 }
 
 PlantConfig loadSolvedPlant(const std::string& file, const std::vector<std::string>& disabled) {

@@ -86,13 +86,21 @@ struct SessionConfig {
   double grip = 1.0;  // motion scale against the collection's floor (another surface, worn legs)
 };
 
-// Set by solvePlant: how well the solved plant, measured the thesis' way,
-// gives the observed table back (units: the criterion's limit at n steps).
-struct SolveSummary {
-  bool solved = false;
-  int repeats = 0;          // steps per pair of the final check
-  double worst_mean = 0.0;  // at the check's own n; <= 1 holds
+// How far a measurement is from the observed table: the largest difference of a
+// mean and of a spread over every pair and axis, each divided by what the
+// thesis-way criterion allows it (1 = at the limit).
+struct Reproduction {
+  double worst_mean = 0.0;
   double worst_spread = 0.0;
+  bool holds() const { return worst_mean <= 1.0 && worst_spread <= 1.0; }
+};
+
+// Set by solvePlant: how well the solved plant, measured the thesis' way on
+// fresh draws, gives the observed table back, held to the criterion of a
+// collection of `repeats` steps per pair.
+struct SolveSummary : Reproduction {
+  bool solved = false;
+  int repeats = 0;
 };
 
 struct PlantConfig {

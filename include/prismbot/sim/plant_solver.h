@@ -53,14 +53,6 @@ void solvePlant(PlantConfig& config, const SolveOptions& options = SolveOptions(
 // program that runs the simulated robot loads.
 PlantConfig loadSolvedPlant(const std::string& file, const std::vector<std::string>& disabled = {});
 
-// How far a measurement is from the observed table: the largest difference of a
-// mean and of a spread over every pair and axis, each divided by what the
-// thesis-way criterion allows it (1 = at the limit).
-struct Reproduction {
-  double worst_mean = 0.0;
-  double worst_spread = 0.0;
-  bool holds() const { return worst_mean <= 1.0 && worst_spread <= 1.0; }
-};
 // The thesis-way criterion for a collection of n steps per pair: each mean
 // within max(4 sigma/sqrt(n), 0.1 mm or 0.003 rad), each spread within
 // 4 sigma/sqrt(2(n-1)).
