@@ -62,9 +62,9 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       o.model_file = value();
     } else if (a == "--plant") {
       o.plant_file = value();
-    } else if (a == "--plant-family") {
+    } else if (a == "--plant-family" && !tuner) {
       o.family_file = value();
-    } else if (a == "--members") {
+    } else if (a == "--members" && !tuner) {
       o.members = static_cast<int>(whole(1, 1000));
     } else if (a == "--path") {
       o.path_file = value();
@@ -123,7 +123,9 @@ control::Path loadPath(const EvalOptions& o) {
 
 EpisodeSpec makeSpec(const EvalOptions& o) {
   EpisodeSpec spec;
-  spec.plant = sim::loadSolvedPlant(o.plant_file, o.disabled);
+  // With a family, every member brings its own solved plant: solving the
+  // plant file too would only cost start-up time (a solve is ~3 s).
+  if (o.family_file.empty()) spec.plant = sim::loadSolvedPlant(o.plant_file, o.disabled);
   spec.strategy.name = o.controller;
   control::loadStrategyParams(o.params_file, spec.strategy);
   if (!o.model_file.empty()) spec.strategy.mdp.model_file = o.model_file;
