@@ -6,6 +6,7 @@
 
 #include "prismbot/ExcitationStep.h"
 #include "prismbot/MotorCommand.h"
+#include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
 
 namespace prismbot {
@@ -70,13 +71,11 @@ void CollectorNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   pose_stamp_ = msg->header.stamp;
 }
 
-void CollectorNodelet::publishCommand(const MotorPwm& pwm, const ros::Time& now) {
-  MotorCommand cmd;
-  cmd.header.stamp = now;
-  cmd.left = static_cast<std::uint16_t>(pwm.left);
-  cmd.right = static_cast<std::uint16_t>(pwm.right);
+MotorCommand CollectorNodelet::publishCommand(const MotorPwm& pwm, const ros::Time& now) {
+  const MotorCommand cmd = ros_util::motorCommand(pwm, now);
   cmd_pub_.publish(cmd);
   current_ = pwm;
+  return cmd;
 }
 
 void CollectorNodelet::onKeepAlive(const ros::TimerEvent&) {
@@ -86,10 +85,7 @@ void CollectorNodelet::onKeepAlive(const ros::TimerEvent&) {
 
 void CollectorNodelet::send(const MotorPwm& pwm, bool usable) {
   const ros::Time now = ros::Time::now();
-  publishCommand(pwm, now);
-  MotorCommand cmd;
-  cmd.left = static_cast<std::uint16_t>(pwm.left);
-  cmd.right = static_cast<std::uint16_t>(pwm.right);
+  const MotorCommand cmd = publishCommand(pwm, now);
   prismbot::ExcitationStep step;
   step.header.stamp = now;
   step.index = schedule_

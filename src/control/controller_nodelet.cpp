@@ -8,6 +8,7 @@
 #include "prismbot/MotorCommand.h"
 #include "prismbot/Tracking.h"
 #include "prismbot/common/ros_diagnostics.h"
+#include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_pose.h"
 #include "prismbot/control/strategy_params.h"
@@ -167,11 +168,7 @@ void ControllerNodelet::onInit() {
 }
 
 void ControllerNodelet::sendCommand(const MotorPwm& pwm, const ros::Time& stamp) {
-  MotorCommand cmd;
-  cmd.header.stamp = stamp;
-  cmd.left = static_cast<std::uint16_t>(pwm.left);
-  cmd.right = static_cast<std::uint16_t>(pwm.right);
-  cmd_pub_.publish(cmd);
+  cmd_pub_.publish(ros_util::motorCommand(pwm, stamp));
   last_command_ = pwm;
   last_command_time_ = stamp;
 }

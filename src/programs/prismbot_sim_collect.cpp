@@ -14,6 +14,7 @@
 #include "prismbot/ExcitationStep.h"
 #include "prismbot/MotorCommand.h"
 #include "prismbot/collect/excitation_schedule.h"
+#include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_pose.h"
 #include "prismbot/eval/eval_options.h"
 #include "prismbot/sim/plant_solver.h"
@@ -122,10 +123,7 @@ int main(int argc, char** argv) {
         const collect::ExcitationStep s = schedule.next(latest);
         rig.sendCommand(now, s.pwm);
         const ros::Time stamp(base + now);
-        MotorCommand cmd;
-        cmd.header.stamp = stamp;
-        cmd.left = static_cast<std::uint16_t>(s.pwm.left);
-        cmd.right = static_cast<std::uint16_t>(s.pwm.right);
+        const MotorCommand cmd = ros_util::motorCommand(s.pwm, stamp);
         bag.write(ns + "cmd", stamp, cmd);
         prismbot::ExcitationStep step;
         step.header.stamp = stamp;

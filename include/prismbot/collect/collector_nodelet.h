@@ -12,6 +12,7 @@
 #include <mutex>
 #include <optional>
 
+#include "prismbot/MotorCommand.h"
 #include "prismbot/collect/collector_params.h"
 
 namespace prismbot {
@@ -26,7 +27,8 @@ class CollectorNodelet : public nodelet::Nodelet {
   void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void onStep(const ros::TimerEvent&);
   void send(const MotorPwm& pwm, bool usable);
-  void publishCommand(const MotorPwm& pwm, const ros::Time& now);
+  // Publishes the command and returns it as sent.
+  MotorCommand publishCommand(const MotorPwm& pwm, const ros::Time& now);
   void onKeepAlive(const ros::TimerEvent&);
   void logProgress() const;
 
