@@ -59,6 +59,7 @@ add_library(prismbot_planner_core
   src/planner/mdp_grid.cpp
   src/planner/grid_kernels.cpp
   src/planner/grid_solver.cpp
+  src/planner/two_scale_solver.cpp
   src/planner/online_steps.cpp)
 target_link_libraries(prismbot_planner_core prismbot_common)
 # The planner's inner loops (src/planner/grid_kernels.cpp: plain loops on
@@ -122,7 +123,8 @@ target_link_libraries(prismbot_mocap_core prismbot_common Threads::Threads)
 add_library(prismbot_eval_core
   src/eval/episode.cpp
   src/eval/batch.cpp
-  src/eval/eval_options.cpp)
+  src/eval/eval_options.cpp
+  src/eval/charged_planner.cpp)
 target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core Threads::Threads)
 target_compile_definitions(prismbot_eval_core PRIVATE
   PRISMBOT_CONFIG_DIR="${PRISMBOT_REAL_SOURCE_DIR}/config")
@@ -227,6 +229,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_motion_model.cpp
     test/gtest/test_mdp_solver.cpp
     test/gtest/test_grid_solver.cpp
+    test/gtest/test_two_scale_solver.cpp
     test/gtest/test_online_steps.cpp)
   target_link_libraries(test_planner_core prismbot_planner_core)
   catkin_add_gtest(test_control_core
@@ -242,7 +245,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_param_defaults test/gtest/gtest_main.cpp test/gtest/test_param_defaults.cpp)
   target_link_libraries(test_param_defaults prismbot_sim_core prismbot_collect_core
     prismbot_control_core prismbot_radio_core prismbot_mocap_core)
-  catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp)
+  catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp
+    test/gtest/test_charged_planner.cpp)
   target_link_libraries(test_eval prismbot_eval_core)
   catkin_add_gtest(test_mocap test/gtest/gtest_main.cpp test/gtest/test_natnet_captures.cpp
     test/gtest/test_natnet_versions.cpp

@@ -32,5 +32,15 @@ mdp:
   ny: 41  # ... and y
   nh: 36  # heading bins over a full turn
   cell: 0.0025  # m per grid cell
+  # The horizon's steps from coarse_from on are solved on a grid
+  # coarse_cell_factor times coarser in x-y and coarse_heading_factor times in
+  # heading (0: the exact solve of every step on the grid above). 3/2/2 took
+  # the controller's solve from 2.2-2.6 ms to 0.8-0.9 ms (this file) and from
+  # 3.2/8.2 ms to 1.2/2.3 ms (mdp_step.yaml, table/network) with the same
+  # path error on the tuning peanut, seeds 101-104, with the solve time
+  # charged (prismbot_eval --planner-time measured; see README "Planner speed").
+  coarse_from: 3  # steps; in [0, horizon - 1]
+  coarse_cell_factor: 2  # in [1, 8]
+  coarse_heading_factor: 2  # divides nh
   lookahead: 0.5  # centre the grid this fraction of half the horizon's travel ahead of the robot
   levels: [0, 10000, 20000, 30000]  # PWM levels whose pairs a network plans over (a table: its measured pairs)

@@ -26,6 +26,9 @@ mdp:
   ny: 41
   nh: 72
   cell: 0.003
+  coarse_from: 3
+  coarse_cell_factor: 2
+  coarse_heading_factor: 2
   lookahead: 0.5
   levels: [0, 5000, 10000, 15000, 20000, 25000, 30000]
   # --- learning while it runs (one command per step only) -------------------

@@ -130,7 +130,7 @@ void ControllerNodelet::onInit() {
           planner::robotMismatch(mdp->model(), ros_util::robotNameFromNamespace(nh.getNamespace()));
       if (!mismatch.empty()) NODELET_WARN_STREAM("controller: " << mismatch);
     }
-    if (params_.strategy.name == "mdp") {
+    if (plansAsynchronously(params_.strategy.name)) {
       auto async = std::make_unique<AsyncStrategy>(
           std::move(strategy), [this](const MotorPwm& a, const std::vector<Pose2D>& plan,
                                       double seconds) { onPlan(a, plan, seconds); });

@@ -41,6 +41,13 @@ void validate(const MdpParams& p) {
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
   for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
   if (p.learn.enabled) validate(p.learn);
+  try {
+    planner::validate(p.coarse, p.grid, p.horizon);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("mdp/") + e.what());
+  }
+  check(!p.coarse.enabled() || p.solver == "backward_induction", "coarse_from",
+        "must be 0 for policy_iteration (it has no horizon to split)");
 }
 
 MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner::MotionModel> model)
@@ -82,7 +89,7 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
   }
   problem_.discount = params_.discount;
   problem_.horizon = params_.horizon;
-  solver_ = std::make_unique<planner::GridSolver>(problem_);
+  solver_ = std::make_unique<planner::TwoScaleSolver>(problem_, steps_, params_.coarse);
   if (params_.learn.enabled)
     online_ = std::make_unique<planner::OnlineSteps>(steps_, params_.learn);
 }
@@ -101,7 +108,7 @@ void MdpStrategy::learnFrom(double t, const Pose2D& pose) {
       static_cast<unsigned long>(params_.learn.rebuild_every)) {
     steps_ = online_->all();
     problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
-    solver_ = std::make_unique<planner::GridSolver>(problem_);
+    solver_ = std::make_unique<planner::TwoScaleSolver>(problem_, steps_, params_.coarse);
     accepted_at_rebuild_ = online_->accepted();
   }
 }
@@ -178,24 +185,35 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
   const double ox = pose.x - g.cell * (c * robot_x - s * robot_y);
   const double oy = pose.y - g.cell * (s * robot_x + c * robot_y);
   const double reach = std::hypot(g.nx * g.cell, g.ny * g.cell);
+  // Per cell: the path's distance cost and its heading in the planning frame
+  // (one path query a cell); then per heading plane, the cells in memory order.
+  const std::size_t cells = static_cast<std::size_t>(g.nx) * g.ny;
+  cell_off_path_.resize(cells), cell_heading_.resize(cells), cell_progress_.resize(cells);
   for (int iy = 0; iy < g.ny; ++iy) {
     for (int ix = 0; ix < g.nx; ++ix) {
       const Eigen::Vector2d p(ox + g.cell * (c * ix - s * iy), oy + g.cell * (s * ix + c * iy));
       double distance = 0, heading = 0, along = 0;
       path.distanceAndHeadingInRange(p, error.path_position - reach, error.path_position + reach,
                                      distance, heading, along);
-      const double local = wrapAngle(heading - rot);  // the path's heading in the planning frame
       // Progress from the robot's path position, m (wrapped on a closed path).
       double progress = along - error.path_position;
       if (path.closed()) progress -= path.length() * std::round(progress / path.length());
-      const double off_path = params_.w1 * std::abs(distance + bias_);
-      for (int ih = 0; ih < g.nh; ++ih) {
-        const std::size_t k = static_cast<std::size_t>(g.index(ix, iy, ih));
-        const double stage = off_path + std::abs(wrapNear(g.headingOf(ih) - local));
-        problem_.state_cost[k] = stage;
-        if (!problem_.terminal.empty()) {
-          problem_.terminal[k] = params_.w_terminal * stage - params_.w_progress * progress;
-        }
+      const std::size_t k = static_cast<std::size_t>(iy) * g.nx + ix;
+      cell_off_path_[k] = params_.w1 * std::abs(distance + bias_);
+      cell_heading_[k] = wrapAngle(heading - rot);  // the path's heading in the planning frame
+      cell_progress_[k] = progress;
+    }
+  }
+  for (int ih = 0; ih < g.nh; ++ih) {
+    const double h = g.headingOf(ih);
+    double* stage = &problem_.state_cost[static_cast<std::size_t>(ih) * cells];
+    for (std::size_t k = 0; k < cells; ++k) {
+      stage[k] = cell_off_path_[k] + std::abs(wrapNear(h - cell_heading_[k]));
+    }
+    if (!problem_.terminal.empty()) {
+      double* end = &problem_.terminal[static_cast<std::size_t>(ih) * cells];
+      for (std::size_t k = 0; k < cells; ++k) {
+        end[k] = params_.w_terminal * stage[k] - params_.w_progress * cell_progress_[k];
       }
     }
   }

@@ -255,9 +255,19 @@ void Path::distanceAndHeadingInRange(const Eigen::Vector2d& p, double s_from, do
   constexpr long kStride = 4;
   double best = INFINITY, f = 0.0, best_f = 0.0;
   long best_k = first;
+  // The index walks with k, wrapping (closed) or held at the ends (open),
+  // without a division per point: the planner asks this once per grid cell.
+  long i = index(first);
   for (long k = first; k <= last; k += kStride) {
-    const double d2 = (points_[static_cast<std::size_t>(index(k))] - p).squaredNorm();
+    const Eigen::Vector2d& q = points_[static_cast<std::size_t>(i)];
+    const double d2 = (q - p).squaredNorm();
     if (d2 < best) best = d2, best_k = k;
+    if (closed_) {
+      i += kStride;
+      if (i >= n) i -= n * (i / n);
+    } else {
+      i = std::clamp(k + kStride, 0L, n - 1);
+    }
   }
   best = INFINITY;
   long best_i = index(best_k);

@@ -13,6 +13,8 @@ bool isStrategy(const std::string& name) { return name == "diff_drive" || name =
 
 std::string strategyNames() { return "diff_drive, mdp"; }
 
+bool plansAsynchronously(const std::string& name) { return name == "mdp"; }
+
 std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config) {
   if (config.name == "diff_drive") return std::make_unique<DiffDriveStrategy>(config.diff_drive);
   if (config.name == "mdp") {

@@ -11,6 +11,24 @@
 namespace prismbot {
 namespace eval {
 
+void summarisePlanner(BatchSummary& s, const std::string& time_charged) {
+  s.solves = s.overruns = s.dropped = 0;
+  std::vector<double> solves;
+  for (const EpisodeResult& r : s.runs) {
+    s.solves += r.planner.solves;
+    s.overruns += r.planner.overruns;
+    s.dropped += r.planner.dropped;
+    solves.insert(solves.end(), r.planner.solve_s.begin(), r.planner.solve_s.end());
+  }
+  if (solves.empty()) return;
+  s.planner_time = time_charged;
+  std::sort(solves.begin(), solves.end());
+  auto at = [&](double q) {
+    return solves[std::min(solves.size() - 1, static_cast<std::size_t>(q * solves.size()))];
+  };
+  s.solve_median = at(0.5), s.solve_p95 = at(0.95), s.solve_max = solves.back();
+}
+
 BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
                       const std::vector<std::uint64_t>& seeds, const std::string& label) {
   BatchSummary s;
@@ -49,6 +67,7 @@ BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
     var += std::pow(r.rms_cross_track - s.mean_rms_cross_track, 2) / std::max(1.0, n - 1.0);
   }
   s.sd_rms_cross_track = std::sqrt(var);
+  summarisePlanner(s, spec.planner_time.describe());
   return s;
 }
 
@@ -78,6 +97,15 @@ void printSummaryRow(std::ostream& out, const BatchSummary& s) {
       << " completed)\n";
 }
 
+void printPlannerRow(std::ostream& out, const BatchSummary& s) {
+  if (s.solves == 0) return;
+  out << std::left << std::setw(28) << ""
+      << "  planner: " << s.solves << " solves, median " << std::fixed << std::setprecision(3)
+      << s.solve_median * 1e3 << " ms, p95 " << s.solve_p95 * 1e3 << " ms, max "
+      << s.solve_max * 1e3 << " ms; " << s.overruns << " overruns (" << s.dropped
+      << " poses never solved); time charged: " << s.planner_time << "\n";
+}
+
 void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
   out << std::setprecision(9) << "{\"runs\": [";
   for (std::size_t b = 0; b < batches.size(); ++b) {
@@ -97,7 +125,14 @@ void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
         << ", \"rms_heading_rad\": " << s.mean_rms_heading
         << ", \"mean_speed_mps\": " << s.mean_speed << ", \"laps\": " << s.mean_laps
         << ", \"sd_rms_cross_track_m\": " << s.sd_rms_cross_track << "}"
-        << ", \"sim_time_s\": " << s.sim_time << ", \"wall_time_s\": " << s.wall_time << "}";
+        << ", \"sim_time_s\": " << s.sim_time << ", \"wall_time_s\": " << s.wall_time;
+    if (s.solves > 0) {
+      out << ", \"planner\": {\"time_charged\": \"" << s.planner_time
+          << "\", \"solves\": " << s.solves << ", \"overruns\": " << s.overruns
+          << ", \"dropped\": " << s.dropped << ", \"solve_median_s\": " << s.solve_median
+          << ", \"solve_p95_s\": " << s.solve_p95 << ", \"solve_max_s\": " << s.solve_max << "}";
+    }
+    out << "}";
   }
   out << "]}\n";
 }

@@ -22,7 +22,14 @@ Pose2D startPose(const control::Path& path, const EpisodeSpec& spec, std::uint64
 
 EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std::uint64_t seed) {
   sim::SimRig rig(spec.plant, seed, startPose(path, spec, seed));
-  control::PathFollower follower(path, control::makeStrategy(spec.strategy), spec.follower);
+  std::unique_ptr<control::Strategy> strategy = control::makeStrategy(spec.strategy);
+  ChargedPlanner* planner = nullptr;  // owned by the follower
+  if (control::plansAsynchronously(spec.strategy.name)) {
+    auto charged = std::make_unique<ChargedPlanner>(std::move(strategy), spec.planner_time);
+    planner = charged.get();
+    strategy = std::move(charged);
+  }
+  control::PathFollower follower(path, std::move(strategy), spec.follower);
 
   const double goal = spec.laps * path.length();
   const double max_time = spec.max_time_per_lap * spec.laps;
@@ -34,7 +41,15 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
   while (rig.time() < max_time && !r.completed) {
     const std::vector<sim::MocapSample> frames = rig.step();
     const double now = rig.time();
+    if (planner) {
+      // Solves that ended by now send their action when they ended (as the
+      // controller's onPlan: not to a robot stopped meanwhile).
+      for (const auto& [at, action] : planner->due(now)) {
+        if (!follower.stopped()) rig.sendCommand(at, action);
+      }
+    }
     for (const sim::MocapSample& f : frames) {
+      if (planner) planner->setNow(now);
       const control::FollowerOutput out = follower.onPose(f.stamp, now, f.pose);
       if (out.command) rig.sendCommand(now, *out.command);
       if (!out.accepted) continue;
@@ -54,6 +69,7 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
     }
   }
   r.sim_time = rig.time();
+  if (planner) r.planner = planner->timing();
   r.mean_cross_track = samples > 0 ? signed_sum / static_cast<double>(samples) : 0.0;
   r.rms_cross_track = cte.value();
   r.rms_heading = heading.value();

@@ -82,6 +82,9 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       if (!(o.laps > 0)) throw std::invalid_argument("--laps must be positive");
     } else if (a == "--command-period") {
       o.command_period = number();
+    } else if (a == "--planner-time") {
+      o.planner_time = value();
+      parsePlannerTime(o.planner_time);  // a bad value stops here, named
     } else if (a == "--disable") {
       o.disabled.push_back(value());
     } else if (a == "--ablation" && !tuner) {
@@ -138,6 +141,7 @@ EpisodeSpec makeSpec(const EvalOptions& o) {
                                 " s; hold commands for that step or use 0");
   }
   spec.laps = o.laps;
+  spec.planner_time = parsePlannerTime(o.planner_time);
   control::makeStrategy(spec.strategy);  // fail here, with its message, on bad parameters
   return spec;
 }

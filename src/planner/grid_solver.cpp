@@ -10,7 +10,8 @@
 namespace prismbot {
 namespace planner {
 
-GridSolver::GridSolver(const GridProblem& p) : p_(p) {
+GridSolver::GridSolver(const GridProblem& p, int horizon)
+    : p_(p), horizon_(horizon > 0 ? horizon : p.horizon) {
   const GridSpec& g = p.grid;
   if (p.actions < 1) throw std::invalid_argument("planner: the action set is empty");
   if (p.actions > 255) throw std::invalid_argument("planner: more than 255 actions");
@@ -21,7 +22,7 @@ GridSolver::GridSolver(const GridProblem& p) : p_(p) {
       (!p.terminal.empty() && p.terminal.size() != static_cast<std::size_t>(g.states()))) {
     throw std::invalid_argument("planner: problem sizes do not fit the grid");
   }
-  if (p.horizon < 1) throw std::invalid_argument("planner: the horizon must be at least 1 step");
+  if (horizon_ < 1) throw std::invalid_argument("planner: the horizon must be at least 1 step");
   for (const auto& s : p.stencils.plane) {
     for (const PlaneEntry& e : s) m_ = std::max({m_, std::abs(e.dx), std::abs(e.dy)});
   }
@@ -75,7 +76,7 @@ GridSolver::GridSolver(const GridProblem& p) : p_(p) {
   for (auto& v : values_) v.assign(volume_ + kernels::slack(), 0.0f);
   mixed_.assign(kFront + plane_stride_, 0.0f);
   best_.assign(plane_stride_, 0.0f);
-  policy_.assign(volume_ * static_cast<std::size_t>(p.horizon) + kernels::slack(), 0);
+  policy_.assign(volume_ * static_cast<std::size_t>(horizon_) + kernels::slack(), 0);
   costsChanged();
 }
 
@@ -98,18 +99,33 @@ std::size_t GridSolver::paddedIndex(int state) const {
          static_cast<std::size_t>(ix + m_);
 }
 
-void GridSolver::toPadded(const std::vector<double>& in, AlignedBuffer<float>& out) const {
+void GridSolver::setTerminal(int y_lo, int y_hi, int h_first, int h_count,
+                             const std::function<void(int iy, int ih, float* row)>& fill) {
+  const GridSpec& g = p_.grid;
+  const StageRange r{std::max(0, y_lo), std::min(g.ny - 1, y_hi),
+                     h_count >= g.nh ? 0 : (h_first % g.nh + g.nh) % g.nh, std::min(h_count, g.nh)};
+  for (int n = 0; n < r.h_count; ++n) {
+    const int ih = (r.h_first + n) % g.nh;
+    for (int iy = r.y_lo; iy <= r.y_hi; ++iy) {
+      fill(iy, ih, terminal_.data() + paddedIndex(g.index(0, iy, ih)));
+    }
+  }
+  fillPad(terminal_.data(), r);
+}
+
+template <class T>
+void GridSolver::toPadded(const std::vector<T>& in, AlignedBuffer<float>& out) const {
   const GridSpec& g = p_.grid;
   // Every cell of every row is written: only the first call allocates.
   if (out.size() != volume_ + kernels::slack()) out.assign(volume_ + kernels::slack(), 0.0f);
   for (int ih = 0; ih < g.nh; ++ih) {
     for (int y = 0; y < py_; ++y) {
       const int iy = std::clamp(y - m_, 0, g.ny - 1);  // edges clamp
-      const double* src = &in[static_cast<std::size_t>(g.index(0, iy, ih))];
+      const T* src = &in[static_cast<std::size_t>(g.index(0, iy, ih))];
       float* dst =
           &out[static_cast<std::size_t>(ih) * plane_stride_ + static_cast<std::size_t>(y) * px_];
       std::fill(dst, dst + m_, static_cast<float>(src[0]));
-      std::transform(src, src + g.nx, dst + m_, [](double x) { return static_cast<float>(x); });
+      std::transform(src, src + g.nx, dst + m_, [](T x) { return static_cast<float>(x); });
       std::fill(dst + m_ + g.nx, dst + px_, static_cast<float>(src[g.nx - 1]));
     }
   }
@@ -147,20 +163,22 @@ void GridSolver::extractValue(const float* v, const StageRange& r) {
 
 void GridSolver::solve() {
   const GridSpec& g = p_.grid;
-  std::vector<StageRange> all(static_cast<std::size_t>(p_.horizon), {0, g.ny - 1, 0, g.nh});
+  std::vector<StageRange> all(static_cast<std::size_t>(horizon_), {0, g.ny - 1, 0, g.nh});
   run(all);
 }
 
-void GridSolver::solveFrom(int start, int margin) {
+void GridSolver::solveFrom(int start, int margin, int heading_margin) {
   const GridSpec& g = p_.grid;
+  if (heading_margin < 0) heading_margin = margin;
   const int ih0 = start / (g.nx * g.ny), iy0 = (start / g.nx) % g.ny;
   std::vector<StageRange> ranges;
-  for (int k = 0; k < p_.horizon; ++k) {
+  for (int k = 0; k < horizon_; ++k) {
     StageRange r;
     r.y_lo = std::max(0, iy0 - k * reach_xy_ - margin);
     r.y_hi = std::min(g.ny - 1, iy0 + k * reach_xy_ + margin);
-    r.h_count = std::min(g.nh, k * (turn_hi_ - turn_lo_) + 1 + 2 * margin);
-    r.h_first = r.h_count == g.nh ? 0 : ((ih0 + k * turn_lo_ - margin) % g.nh + g.nh) % g.nh;
+    r.h_count = std::min(g.nh, k * (turn_hi_ - turn_lo_) + 1 + 2 * heading_margin);
+    r.h_first =
+        r.h_count == g.nh ? 0 : ((ih0 + k * turn_lo_ - heading_margin) % g.nh + g.nh) % g.nh;
     ranges.push_back(r);
   }
   run(ranges);
@@ -224,7 +242,7 @@ int GridSolver::solvePolicyIteration(double tolerance, int max_rounds, int max_s
 void GridSolver::run(const std::vector<StageRange>& ranges) {
   backups_ = 0;
   const float* in = terminal_.data();
-  for (int stage = p_.horizon - 1; stage >= 0; --stage) {
+  for (int stage = horizon_ - 1; stage >= 0; --stage) {
     // Stage 0 ends in values_[0], where policy iteration starts.
     float* out = values_[stage % 2].data();
     const StageRange& r = ranges[static_cast<std::size_t>(stage)];

@@ -26,6 +26,9 @@ const char* const kUsage =
     "  --first-seed K         first seed                            [1]\n"
     "  --laps L               path lengths to cover per run         [1]\n"
     "  --command-period S     hold each command S seconds (0: a new one at every pose) [0]\n"
+    "  --planner-time T       charge the MDP planner's solves: measured (each solve's wall time\n"
+    "                         on this machine, sent when it ends, as the live controller's\n"
+    "                         worker), SECONDS per solve, or 0 (instant) [measured]\n"
     "  --disable EFFECT       switch a plant effect off (noise, spin_up, latency, battery,\n"
     "                         floor, lurch); repeatable\n"
     "  --ablation             also run with each effect switched off alone\n"
@@ -72,6 +75,7 @@ int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::Episod
     mean.runs.insert(mean.runs.end(), b.runs.begin(), b.runs.end());
     if (b.mean_rms_cross_track > worst.mean_rms_cross_track) worst = b;
   }
+  eval::summarisePlanner(mean, spec.planner_time.describe());
   worst.label =
       o.controller + " worst member (" + worst.label.substr(worst.label.rfind(' ') + 1) + ")";
   std::vector<eval::BatchSummary> all = members;
@@ -86,7 +90,10 @@ int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::Episod
             << (o.path_file.empty() ? "figure-8" : o.path_file) << ", command period "
             << o.command_period << " s\n";
   eval::printTableHeader(std::cout);
-  for (const eval::BatchSummary& b : all) eval::printSummaryRow(std::cout, b);
+  for (const eval::BatchSummary& b : all) {
+    eval::printSummaryRow(std::cout, b);
+    eval::printPlannerRow(std::cout, b);
+  }
   std::cout << "simulated " << mean.sim_time << " s in " << mean.wall_time << " s\n";
   return 0;
 }
@@ -121,7 +128,10 @@ int main(int argc, char** argv) {
               << " m), command period " << o.command_period << " s\n";
     eval::printTableHeader(std::cout);
     eval::printSeedRows(std::cout, batches.front());
-    for (const eval::BatchSummary& b : batches) eval::printSummaryRow(std::cout, b);
+    for (const eval::BatchSummary& b : batches) {
+      eval::printSummaryRow(std::cout, b);
+      eval::printPlannerRow(std::cout, b);
+    }
     double sim = 0, wall = 0;
     for (const eval::BatchSummary& b : batches) sim += b.sim_time, wall += b.wall_time;
     std::cout << "simulated " << sim << " s in " << wall << " s: " << sim / std::max(wall, 1e-9)

@@ -14,6 +14,7 @@
 #include "prismbot/planner/grid_solver.h"
 #include "prismbot/planner/motion_model.h"
 #include "prismbot/planner/online_steps.h"
+#include "prismbot/planner/two_scale_solver.h"
 
 namespace prismbot {
 namespace control {
@@ -50,7 +51,10 @@ struct MdpParams {
   // curvature) of the stage-0 values at the robot (the short-step limit of the
   // same backup, taken from the grid by differences).
   std::string decision = "held";
-  planner::GridSpec grid;         // nx, ny, nh, cell; placed at each solve
+  planner::GridSpec grid;  // nx, ny, nh, cell; placed at each solve
+  // The steps from coarse.from on solved on a coarser grid (see
+  // two_scale_solver.h); from 0: the exact solve of the whole horizon.
+  planner::CoarseStages coarse;
   double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
   std::vector<double> levels = {0, 10000, 20000, 30000};  // every pair of these (a network)
@@ -76,9 +80,11 @@ class MdpStrategy : public Strategy {
   std::shared_ptr<const planner::MotionModel> model_;
   std::vector<planner::StepGaussian> steps_;
   planner::GridProblem problem_;
-  std::unique_ptr<planner::GridSolver> solver_;
+  std::unique_ptr<planner::TwoScaleSolver> solver_;
   double mean_travel_ = 0.0;  // m per step of the fastest action
   std::vector<Pose2D> plan_;
+  // Per grid cell at the last decision: path cost, path heading, progress.
+  std::vector<double> cell_off_path_, cell_heading_, cell_progress_;
   double bias_ = 0.0;  // m, the integrated cross-track error: the aim's shift
   double last_t_ = NAN;
   // Learning while it runs: the last decision's time, pose and action.

@@ -22,6 +22,12 @@ struct StrategyConfig {
 bool isStrategy(const std::string& name);
 std::string strategyNames();
 
+// Whether the controller runs the strategy on a worker thread (AsyncStrategy):
+// a planner whose solve takes longer than a pose's interval may, so the pose
+// callback answers with the held action and the solve's action follows. The
+// evaluator charges such a strategy's solve time in simulated time.
+bool plansAsynchronously(const std::string& name);
+
 // Throws std::invalid_argument naming the unknown strategy or the bad parameter.
 std::unique_ptr<Strategy> makeStrategy(const StrategyConfig& config);
 

@@ -41,6 +41,9 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.grid.cell = s.getDouble("cell", p.grid.cell, 1e-4, 1.0);
   p.lookahead = s.getDouble("lookahead", p.lookahead, 0, 1);
   p.levels = s.getDoubles("levels", p.levels, 0, 65535);
+  p.coarse.from = s.getInt("coarse_from", p.coarse.from, 0, 99);
+  p.coarse.cell_factor = s.getInt("coarse_cell_factor", p.coarse.cell_factor, 1, 8);
+  p.coarse.heading_factor = s.getInt("coarse_heading_factor", p.coarse.heading_factor, 1, 8);
   planner::OnlineLearningParams& l = p.learn;
   l.enabled = s.getBool("learn_online", l.enabled);
   l.memory = s.getDouble("learn_memory", l.memory, 1, 1e6);

@@ -22,14 +22,23 @@ struct BatchSummary {
   double sim_time = 0.0;   // s, summed
   double wall_time = 0.0;  // s
   int completed = 0;
+  // The planner's solves over every run (none for a strategy answered in the pose callback).
+  std::string planner_time;  // how its time was charged
+  unsigned long solves = 0, overruns = 0, dropped = 0;
+  double solve_median = 0.0, solve_p95 = 0.0, solve_max = 0.0;  // s, measured wall time
 };
 
 BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
                       const std::vector<std::uint64_t>& seeds, const std::string& label);
 
+// The planner's figures of s from its runs' solves (runBatch does this).
+void summarisePlanner(BatchSummary& s, const std::string& time_charged);
+
 void printTableHeader(std::ostream& out);
 void printSeedRows(std::ostream& out, const BatchSummary& s);
 void printSummaryRow(std::ostream& out, const BatchSummary& s);
+// The planner's line under a summary row (nothing without a planner).
+void printPlannerRow(std::ostream& out, const BatchSummary& s);
 void printJson(std::ostream& out, const std::vector<BatchSummary>& batches);
 
 }  // namespace eval

@@ -8,6 +8,7 @@
 #include "prismbot/control/path.h"
 #include "prismbot/control/path_follower.h"
 #include "prismbot/control/strategy_factory.h"
+#include "prismbot/eval/charged_planner.h"
 #include "prismbot/sim/plant_config.h"
 
 namespace prismbot {
@@ -22,6 +23,8 @@ struct EpisodeSpec {
   double start_lateral_sd = 0.005;  // m, spread of the start pose across the path
   double start_heading_sd = 0.1;    // rad
   double tick_period = 0.02;        // s, the staleness check's period
+  // A planner's solve time (control::plansAsynchronously) is charged so.
+  PlannerTime planner_time;
 };
 
 struct EpisodeResult {
@@ -33,6 +36,7 @@ struct EpisodeResult {
   double laps = 0.0;              // path lengths covered
   double sim_time = 0.0;          // s
   bool completed = false;
+  PlannerTiming planner;  // empty for a strategy answered in the pose callback
 };
 
 // The start pose for a seed: the path's start, offset across it and turned a

@@ -27,6 +27,7 @@ struct EvalOptions {
   double laps = 1.0;
   double command_period = 0.0;
   std::vector<std::string> disabled;
+  std::string planner_time = "measured";  // --planner-time: measured | 0 | seconds per solve
   bool ablation = false;
   bool json = false;
   std::string write_file;   // tuner: where to write the tuned parameters

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "prismbot/planner/aligned_buffer.h"
@@ -32,7 +33,10 @@ struct GridProblem {
 class GridSolver {
  public:
   // Throws std::invalid_argument for an empty action set or sizes that do not fit.
-  explicit GridSolver(const GridProblem& problem);
+  // horizon > 0 solves that many of the problem's first steps instead of its
+  // whole horizon (the fine stages of a TwoScaleSolver; their terminal comes
+  // from setTerminal()).
+  explicit GridSolver(const GridProblem& problem, int horizon = 0);
   // Every state at every stage (the benchmark's full solve).
   void solve();
   // Only the states `start` can reach at each stage (a box of rows and a range
@@ -40,7 +44,8 @@ class GridSolver {
   // `margin` rows and headings (at stage 0: the start's neighbours, for a
   // value gradient): the same values and actions there, fewer backups. Other
   // states hold stale numbers.
-  void solveFrom(int start, int margin = 0);
+  // heading_margin < 0: the same as margin.
+  void solveFrom(int start, int margin = 0, int heading_margin = -1);
   // Policy iteration, the thesis' solver, on the infinite-horizon discounted
   // problem (discount < 1; horizon and terminal cost unused): from the last
   // policy iteration's policy (greedy on zero at first), evaluate the policy by
@@ -52,6 +57,17 @@ class GridSolver {
   int solvePolicyIteration(double tolerance = 1e-4, int max_rounds = 50, int max_sweeps = 500);
   // Call after the problem's state or terminal costs changed.
   void costsChanged();
+  // The cost after the last stage solved, in place of the problem's terminal
+  // (until the next costsChanged()): rows y_lo..y_hi of the headings h_first,
+  // h_first + 1, ... (h_count of them, wrapping), each row's nx values written
+  // by fill(iy, ih, row). The other states keep the terminal they had.
+  void setTerminal(int y_lo, int y_hi, int h_first, int h_count,
+                   const std::function<void(int iy, int ih, float* row)>& fill);
+  int horizon() const { return horizon_; }
+  // The per-step reach of the kernels: cells along x or y, heading bins each way.
+  int reachCells() const { return reach_xy_; }
+  int turnBelow() const { return -turn_lo_; }
+  int turnAbove() const { return turn_hi_; }
 
   // Stage 0's values, grid.index order: every state after solve() and policy
   // iteration, the rows and headings of stage 0's range after solveFrom().
@@ -85,10 +101,12 @@ class GridSolver {
   // Fills the pad of r's rows and headings in a padded volume: edge columns
   // and, at the grid's edges, the edge rows (the edge clamp).
   void fillPad(float* v, const StageRange& r) const;
-  void toPadded(const std::vector<double>& in, AlignedBuffer<float>& out) const;
+  template <class T>
+  void toPadded(const std::vector<T>& in, AlignedBuffer<float>& out) const;
   void extractValue(const float* v, const StageRange& r);
 
   const GridProblem& p_;
+  int horizon_ = 0;
   std::size_t states_ = 0, backups_ = 0;
   int m_ = 0, px_ = 0, py_ = 0;
   int reach_xy_ = 0, turn_lo_ = 0, turn_hi_ = 0;  // per-step kernel reach, cells and bins
