@@ -124,7 +124,8 @@ add_library(prismbot_eval_core
   src/eval/episode.cpp
   src/eval/batch.cpp
   src/eval/eval_options.cpp
-  src/eval/charged_planner.cpp)
+  src/eval/charged_planner.cpp
+  src/eval/planner_bench.cpp)
 target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core Threads::Threads)
 target_compile_definitions(prismbot_eval_core PRIVATE
   PRISMBOT_CONFIG_DIR="${PRISMBOT_REAL_SOURCE_DIR}/config")
