@@ -18,7 +18,8 @@ pkg_check_modules(LIBUSB REQUIRED libusb-1.0)
 
 # Before generate_messages: src/prismbot and the generated messages share one Python package.
 catkin_python_setup()
-add_message_files(FILES ExcitationStep.msg MotorCommand.msg RadioLink.msg Tracking.msg)
+add_message_files(FILES ExcitationStep.msg MotorCommand.msg PlannerAnswer.msg RadioLink.msg
+  Tracking.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(

@@ -23,3 +23,14 @@ world_frame: world
 # "": <robot name>/base_link, the robot name being the namespace's last part.
 base_frame: ""
 publish_tf: true
+# Faster than real time (speedup != 1): wait for the controller's planner to
+# answer each pose (its planner_answer topic, published by the MDP's worker)
+# and apply the planned command after the solve's own wall time in sim time,
+# so the planner never falls behind a sped-up robot; overruns (a pose that
+# came while the previous solve would still run) are counted in the sim's
+# diagnostics. Without a planner (diff_drive) nothing answers and the sim
+# runs free.
+lockstep: true
+# s of wall time without an answer before the sim stops waiting (and runs
+# free until answers come again).
+lockstep_timeout: 0.5

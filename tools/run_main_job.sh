@@ -70,7 +70,7 @@ lap() {  # label, then sim.launch args
   rm -f "$bag"
   roslaunch prismbot sim.launch rviz:="${RVIZ:-false}" laps:=1 command_period:=0.5 record:=true \
     bag:="$bag" "$@" >"$log" 2>&1 || true
-  grep -E '^prismbot run:|\[(ERROR|FATAL)\]' "$log" || true
+  grep -E '^prismbot (run|planner):|\[(ERROR|FATAL)\]' "$log" || true
   if [[ ! -s $bag ]]; then
     echo "main job: the $label lap wrote no bag; roslaunch said:" >&2
     tail -n 25 "$log" >&2

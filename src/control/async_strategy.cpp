@@ -62,7 +62,7 @@ void AsyncStrategy::work() {
     held_ = action;
     if (on_result_) {
       lock.unlock();  // the callback may take the caller's locks
-      on_result_(action, plan, seconds);
+      on_result_(action, plan, seconds, r.t);
       lock.lock();
     }
   }

@@ -6,6 +6,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/MotorCommand.h"
+#include "prismbot/PlannerAnswer.h"
 #include "prismbot/Tracking.h"
 #include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/common/ros_motor_command.h"
@@ -132,8 +133,9 @@ void ControllerNodelet::onInit() {
     }
     if (plansAsynchronously(params_.strategy.name)) {
       auto async = std::make_unique<AsyncStrategy>(
-          std::move(strategy), [this](const MotorPwm& a, const std::vector<Pose2D>& plan,
-                                      double seconds) { onPlan(a, plan, seconds); });
+          std::move(strategy),
+          [this](const MotorPwm& a, const std::vector<Pose2D>& plan, double seconds,
+                 double pose_time) { onPlan(a, plan, seconds, pose_time); });
       planner_ = async.get();
       strategy = std::move(async);
     }
@@ -149,6 +151,7 @@ void ControllerNodelet::onInit() {
   trail_pub_ = nh.advertise<nav_msgs::Path>("trail", 1);
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("robot_marker", 1, true);
   plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1);
+  if (planner_) answer_pub_ = nh.advertise<PlannerAnswer>("planner_answer", 50);
   diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   diag_timer_ = nh.createTimer(ros::Duration(params_.diagnostics_period),
                                &ControllerNodelet::publishDiagnostics, this);
@@ -190,6 +193,8 @@ void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
     sendCommand(*out.command, now);
     zero_sent_ = *out.command == MotorPwm{0, 0};
   }
+  // A pose that started no solve is answered at once (a solve's answer comes from onPlan).
+  if (planner_ && !out.decided) publishAnswer(msg->header.stamp, nullptr, 0.0, false);
   if (!out.accepted) {
     if (!isFinite(pose))
       NODELET_WARN_THROTTLE(1.0, "non-finite or degenerate pose: motors stopped");
@@ -236,14 +241,32 @@ void ControllerNodelet::onTick(const ros::TimerEvent&) {
   }
 }
 
+void ControllerNodelet::publishAnswer(const ros::Time& pose_stamp, const MotorPwm* action,
+                                      double solve_seconds, bool sent) {
+  PlannerAnswer a;
+  a.header.stamp = pose_stamp;
+  a.header.frame_id = params_.world_frame;
+  a.solved = action != nullptr;
+  a.sent = sent;
+  if (action)
+    a.left = static_cast<std::uint16_t>(action->left),
+    a.right = static_cast<std::uint16_t>(action->right);
+  a.solve_time = solve_seconds;
+  answer_pub_.publish(a);
+}
+
 void ControllerNodelet::onPlan(const MotorPwm& action, const std::vector<Pose2D>& plan,
-                               double solve_seconds) {
+                               double solve_seconds, double pose_time) {
   const ros::Time now = ros::Time::now();
   std::lock_guard<std::mutex> lock(mutex_);
   // A solve that finishes after the pose went stale must not restart the motors.
-  if (shutting_down_ || follower_->stopped()) return;
-  sendCommand(action, now);
-  zero_sent_ = action == MotorPwm{0, 0};
+  const bool send = !shutting_down_ && !follower_->stopped();
+  if (send) {
+    sendCommand(action, now);
+    zero_sent_ = action == MotorPwm{0, 0};
+  }
+  if (!shutting_down_) publishAnswer(ros::Time(pose_time), &action, solve_seconds, send);
+  if (!send) return;
   if (solve_seconds > 0.5 * params_.follower.stale_timeout) {
     NODELET_WARN_THROTTLE(5.0, "planner solve took %.1f ms", 1e3 * solve_seconds);
   }

@@ -41,6 +41,7 @@ FollowerOutput PathFollower::onPose(double stamp, double now, const Pose2D& pose
   }
   if (params_.command_period <= 0.0 || stopped_ || now >= next_command_) {
     out.command = strategy_->decide(stamp, pose, out.tracking, path_);
+    out.decided = true;
     // Hold on a fixed grid so the period does not drift with pose arrival times.
     if (params_.command_period > 0.0) {
       next_command_ =

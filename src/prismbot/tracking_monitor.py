@@ -61,6 +61,36 @@ class TrackingSummary:
                    self.mean_speed * 1e3, self.lap))
 
 
+class PlannerReport:
+    """The planner's figures from /diagnostics: the controller's solves and
+    overruns (wall time), and the simulated robot's lockstep (sim time)."""
+
+    def __init__(self):
+        self.controller = {}
+        self.lockstep = {}
+
+    def add_status(self, status):
+        values = {kv.key: kv.value for kv in status.values}
+        if status.name.endswith(": controller") and "planner solves" in values:
+            self.controller = values
+        elif status.name.endswith(": sim bot lockstep"):
+            self.lockstep = values
+
+    def report(self):
+        """One line, or None without a planner."""
+        if not self.controller:
+            return None
+        c = self.controller
+        text = ("%s solves, max %s ms; %s overruns (poses during a solve, wall time)"
+                % (c.get("planner solves"), c.get("planner max solve ms"),
+                   c.get("planner overruns")))
+        if self.lockstep:
+            s = self.lockstep
+            text += ("; sim lockstep %s: %s overruns in sim time, %s answer timeouts"
+                     % (s.get("lockstep"), s.get("planner overruns"), s.get("answer timeouts")))
+        return text
+
+
 def run_node(laps, timeout):
     """Listens on `tracking` until `laps` laps are done (0: until shutdown), then reports.
 
@@ -69,9 +99,11 @@ def run_node(laps, timeout):
     import time
 
     import rospy
+    from diagnostic_msgs.msg import DiagnosticArray
     from prismbot.msg import Tracking
 
     summary = TrackingSummary()
+    planner = PlannerReport()
     done = threading.Event()
     lock = threading.Lock()
 
@@ -81,7 +113,13 @@ def run_node(laps, timeout):
             if laps and msg.lap >= laps:
                 done.set()
 
+    def on_diagnostics(msg):
+        with lock:
+            for status in msg.status:
+                planner.add_status(status)
+
     rospy.Subscriber("tracking", Tracking, on_tracking, queue_size=100)
+    rospy.Subscriber("/diagnostics", DiagnosticArray, on_diagnostics, queue_size=20)
     rospy.loginfo("tracking monitor on %s, waiting for %s", rospy.resolve_name("tracking"),
                   "%d laps" % laps if laps else "shutdown")
     deadline = time.monotonic() + timeout if timeout else None
@@ -91,7 +129,10 @@ def run_node(laps, timeout):
         done.wait(0.2)
     with lock:
         text = summary.report()
+        planned = planner.report()
     print("prismbot run: " + text, flush=True)
+    if planned:
+        print("prismbot planner: " + planned, flush=True)
     return 0 if (not laps or done.is_set()) else 1
 
 def main(argv=None):

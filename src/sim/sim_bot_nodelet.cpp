@@ -1,5 +1,6 @@
 #include "prismbot/sim/sim_bot_nodelet.h"
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <rosgraph_msgs/Clock.h>
@@ -7,6 +8,7 @@
 #include <chrono>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_pose.h"
 #include "prismbot/sim/plant_solver.h"
@@ -41,6 +43,8 @@ void SimBotNodelet::onInit() {
       params_.base_frame = ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link";
     }
     params_.publish_tf = p.flag("publish_tf");
+    params_.lockstep = p.flag("lockstep");
+    params_.lockstep_timeout = p.number("lockstep_timeout");
     if (!params_.publish_clock && params_.speedup != 1.0) {
       p.fail("speedup", "must be 1 when publish_clock is false (the sim then runs on wall time)");
     }
@@ -59,6 +63,14 @@ void SimBotNodelet::onInit() {
   cmd_sub_ =
       nh.subscribe("cmd", 10, &SimBotNodelet::onCommand, this, ros::TransportHints().tcpNoDelay());
   tracked_sub_ = pnh.subscribe("tracked", 1, &SimBotNodelet::onTracked, this);
+  lockstep_ = params_.lockstep && params_.publish_clock && params_.speedup != 1.0;
+  if (lockstep_) {
+    answer_sub_ = nh.subscribe("planner_answer", 100, &SimBotNodelet::onAnswer, this,
+                               ros::TransportHints().tcpNoDelay());
+  }
+  diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  diag_timer_ =
+      nh.createWallTimer(ros::WallDuration(1.0), &SimBotNodelet::publishDiagnostics, this);
 
   NODELET_INFO_STREAM("sim bot '" << plant.name << "' from " << params_.plant_file << ", seed "
                                   << params_.seed << ", speed-up " << params_.speedup << ", "
@@ -68,6 +80,10 @@ void SimBotNodelet::onInit() {
 }
 
 void SimBotNodelet::onCommand(const MotorCommand::ConstPtr& msg) {
+  // In lockstep the planner's commands come from its answers, each at the end
+  // of its solve; on cmd they would arrive early. What else comes on cmd while
+  // a planner answers repeats the held command, except the stops: applied now.
+  if (answering_ && (msg->left != 0 || msg->right != 0)) return;
   std::lock_guard<std::mutex> lock(rig_mutex_);
   // The command reaches the robot from the sim's present, whatever its stamp says.
   rig_->sendCommand(rig_->time(), MotorPwm{msg->left, msg->right});
@@ -77,6 +93,89 @@ void SimBotNodelet::onTracked(const std_msgs::Bool::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(rig_mutex_);
   rig_->setTracking(msg->data);
   NODELET_INFO("sim bot: motion capture %s", msg->data ? "tracking" : "occluded");
+}
+
+void SimBotNodelet::onAnswer(const PlannerAnswer::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(answer_mutex_);
+    answers_.push_back(*msg);
+    newest_answered_ = std::max(newest_answered_, msg->header.stamp.toSec() - base_time_);
+    if (!answering_) NODELET_INFO("sim bot: the planner answers: lockstep on");
+    answering_ = true;
+  }
+  answered_.notify_all();
+}
+
+void SimBotNodelet::awaitAnswer(double newest_stamp) {
+  std::unique_lock<std::mutex> lock(answer_mutex_);
+  const bool answered =
+      answered_.wait_for(lock, std::chrono::duration<double>(params_.lockstep_timeout),
+                         [&] { return !running_ || newest_answered_ >= newest_stamp - 1e-6; });
+  if (!answered && running_) {
+    answering_ = false;
+    ++stats_.timeouts;
+    NODELET_WARN(
+        "sim bot: no planner answer for %.1f s of wall time: running free until the "
+        "planner answers again",
+        params_.lockstep_timeout);
+  }
+}
+
+void SimBotNodelet::applyAnswers() {
+  std::lock_guard<std::mutex> lock(answer_mutex_);
+  while (!answers_.empty()) {
+    const PlannerAnswer a = answers_.front();
+    answers_.pop_front();
+    ++stats_.answers;
+    const double stamp = a.header.stamp.toSec() - base_time_;
+    // The frame it answers (older ones were answered too, or replaced).
+    double arrival = -1.0;
+    while (!waiting_.empty() && waiting_.front().first <= stamp + 1e-6) {
+      arrival = waiting_.front().second;
+      waiting_.pop_front();
+    }
+    if (!a.solved || arrival < 0) continue;
+    ++stats_.solves;
+    stats_.max_solve = std::max(stats_.max_solve, a.solve_time);
+    // The live worker starts a pose's solve when it arrives, or when the last
+    // solve ends if that is later (an overrun: the pose waited).
+    if (arrival < planner_free_at_ - 1e-9) ++stats_.overruns;
+    const double end = std::max(arrival, planner_free_at_) + a.solve_time;
+    planner_free_at_ = end;
+    if (a.sent) {
+      std::lock_guard<std::mutex> rig_lock(rig_mutex_);
+      rig_->sendCommand(end, MotorPwm{a.left, a.right});
+    }
+  }
+}
+
+void SimBotNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = ros::Time::now();
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = getName() + ": sim bot lockstep";
+  st.hardware_id = ros_util::robotNameFromNamespace(getNodeHandle().getNamespace());
+  LockstepStats now;
+  {
+    std::lock_guard<std::mutex> lock(answer_mutex_);
+    now = stats_;
+  }
+  auto add = [&st](const std::string& key, const std::string& value) {
+    ros_util::addValue(st, key, value);
+  };
+  add("lockstep", !lockstep_ ? "off" : (answering_ ? "on" : "waiting for a planner"));
+  add("planner answers", std::to_string(now.answers));
+  add("planner solves", std::to_string(now.solves));
+  add("planner overruns", std::to_string(now.overruns));
+  add("answer timeouts", std::to_string(now.timeouts));
+  add("max solve ms", ros_util::formatNumber(1e3 * now.max_solve, "%.3f"));
+  st.level = now.overruns > 0 ? diagnostic_msgs::DiagnosticStatus::WARN
+                              : diagnostic_msgs::DiagnosticStatus::OK;
+  st.message = now.overruns > 0 ? std::to_string(now.overruns) +
+                                      " poses came while the planner's last solve still ran"
+                                : (lockstep_ ? "in step with the planner" : "lockstep off");
+  array.status.push_back(st);
+  diag_pub_.publish(array);
 }
 
 void SimBotNodelet::publish(const MocapSample& s) {
@@ -115,7 +214,17 @@ void SimBotNodelet::run() {
       clock_pub_.publish(c);
       next_clock = now + clock_period;
     }
+    if (lockstep_ && !frames.empty()) {
+      std::lock_guard<std::mutex> lock(answer_mutex_);
+      for (const MocapSample& f : frames) waiting_.emplace_back(f.stamp, now);
+      // Unanswered frames from before the planner answered are not waited for.
+      while (waiting_.size() > 1000) waiting_.pop_front();
+    }
     for (const MocapSample& f : frames) publish(f);
+    if (lockstep_) {
+      if (answering_ && !frames.empty()) awaitAnswer(frames.back().stamp);
+      applyAnswers();
+    }
     if (params_.speedup > 0.0) {
       const auto due = wall_start + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(now / params_.speedup));

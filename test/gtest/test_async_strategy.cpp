@@ -64,8 +64,8 @@ struct GatedPlanner : public ::testing::Test {
   const Path path = Path::figureEight(0.3, 0.3);
   explicit GatedPlanner(std::unique_ptr<GatedStrategy> gated = std::make_unique<GatedStrategy>())
       : inner(gated.get()),
-        async(std::move(gated),
-              [this](const MotorPwm& a, const std::vector<Pose2D>&, double) { results.add(a); }) {}
+        async(std::move(gated), [this](const MotorPwm& a, const std::vector<Pose2D>&, double,
+                                       double) { results.add(a); }) {}
 };
 
 }  // namespace

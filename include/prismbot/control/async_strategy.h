@@ -28,9 +28,9 @@ struct PlannerStats {
 
 class AsyncStrategy : public Strategy {
  public:
-  // solve_seconds: wall time of the solve.
+  // solve_seconds: wall time of the solve; pose_time: the t of the decide() it answers.
   using ResultCallback = std::function<void(const MotorPwm& action, const std::vector<Pose2D>& plan,
-                                            double solve_seconds)>;
+                                            double solve_seconds, double pose_time)>;
   AsyncStrategy(std::unique_ptr<Strategy> inner, ResultCallback on_result);
   ~AsyncStrategy() override;  // finishes the running solve and stops the worker
 

@@ -33,7 +33,12 @@ class ControllerNodelet : public nodelet::Nodelet {
   void onInit() override;
   void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void onTick(const ros::TimerEvent&);
-  void onPlan(const MotorPwm& action, const std::vector<Pose2D>& plan, double solve_seconds);
+  void onPlan(const MotorPwm& action, const std::vector<Pose2D>& plan, double solve_seconds,
+              double pose_time);
+  // planner_answer for the pose stamped pose_stamp: the solve's action (null:
+  // no solve) and whether it was sent. Called with mutex_ held.
+  void publishAnswer(const ros::Time& pose_stamp, const MotorPwm* action, double solve_seconds,
+                     bool sent);
   void publishDiagnostics(const ros::TimerEvent&);
   void sendCommand(const MotorPwm& pwm, const ros::Time& stamp);
   void publishReferencePath();
@@ -44,7 +49,8 @@ class ControllerNodelet : public nodelet::Nodelet {
   std::unique_ptr<PathFollower> follower_;
   std::mutex mutex_;
   AsyncStrategy* planner_ = nullptr;  // owned by follower_; set for the MDP
-  ros::Publisher cmd_pub_, tracking_pub_, path_pub_, trail_pub_, marker_pub_, plan_pub_, diag_pub_;
+  ros::Publisher cmd_pub_, tracking_pub_, path_pub_, trail_pub_, marker_pub_, plan_pub_, diag_pub_,
+      answer_pub_;
   ros::Subscriber pose_sub_;
   ros::Timer tick_timer_, diag_timer_;
   bool shutting_down_ = false;  // under mutex_: late plans are dropped

@@ -25,6 +25,7 @@ void validate(const FollowerParams& p);  // throws std::invalid_argument naming 
 struct FollowerOutput {
   std::optional<MotorPwm> command;  // set when a command is due
   bool accepted = false;            // the pose was new and valid; tracking is set
+  bool decided = false;             // the strategy was asked (command is its answer)
   TrackingError tracking;
 };
 

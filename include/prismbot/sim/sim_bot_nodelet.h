@@ -7,11 +7,15 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "prismbot/MotorCommand.h"
+#include "prismbot/PlannerAnswer.h"
 #include "prismbot/sim/sim_bot_params.h"
 #include "prismbot/sim/sim_rig.h"
 #include "std_msgs/Bool.h"
@@ -29,6 +33,13 @@ class SimBotNodelet : public nodelet::Nodelet {
   void onCommand(const MotorCommand::ConstPtr& msg);
   void onTracked(const std_msgs::Bool::ConstPtr& msg);
   void publish(const MocapSample& sample);
+  // Lockstep with the controller's planner (sim_bot_params.h, lockstep).
+  void onAnswer(const PlannerAnswer::ConstPtr& msg);
+  // After frames went out: wait (wall time) until the planner answered the newest.
+  void awaitAnswer(double newest_stamp);
+  // The answers received: each solve's command at the sim time its solve ends.
+  void applyAnswers();
+  void publishDiagnostics(const ros::WallTimerEvent&);
   ros::Time toRos(double t) const { return ros::Time(base_time_ + t); }
 
   SimBotParams params_;
@@ -40,6 +51,22 @@ class SimBotNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
   std::thread thread_;
   std::atomic<bool> running_{false};
+
+  bool lockstep_ = false;  // configured: lockstep and faster (or slower) than real time
+  std::mutex answer_mutex_;
+  std::condition_variable answered_;
+  std::deque<PlannerAnswer> answers_;              // received, not yet applied
+  std::deque<std::pair<double, double>> waiting_;  // frames out: (stamp, arrival), sim s
+  double newest_answered_ = -1.0;                  // sim s: the newest pose stamp answered
+  std::atomic<bool> answering_{false};             // a planner answers: wait for it
+  double planner_free_at_ = 0.0;                   // sim s: when the planner's last solve ends
+  struct LockstepStats {
+    unsigned long answers = 0, solves = 0, overruns = 0, timeouts = 0;
+    double max_solve = 0.0;  // s
+  } stats_;                  // under answer_mutex_
+  ros::Subscriber answer_sub_;
+  ros::Publisher diag_pub_;
+  ros::WallTimer diag_timer_;
 };
 
 }  // namespace sim

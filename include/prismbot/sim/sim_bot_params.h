@@ -22,6 +22,11 @@ struct SimBotParams {
   std::string world_frame = "world";
   std::string base_frame;  // "": <robot name>/base_link
   bool publish_tf = true;
+  // Faster than real time (speedup != 1), wait for the planner's answer to
+  // each pose (planner_answer) and apply its command after the solve's own
+  // time, so a fast run is honest about the planner's time.
+  bool lockstep = true;
+  double lockstep_timeout = 0.5;  // s of wall time without an answer: stop waiting (free run)
 };
 
 const ParamTable& simBotParamTable();
