@@ -84,7 +84,10 @@ void GridSolver::costsChanged() {
   action_cost_.assign(p_.action_cost.begin(), p_.action_cost.end());
   toPadded(p_.state_cost, state_cost_);
   // Called at every pose: without a terminal cost the volume is zeroed in
-  // place, not padded from a vector of zeros made for the call.
+  // place, not padded from a vector of zeros made for the call; when the
+  // horizon is cut short (a TwoScaleSolver's fine stages) setTerminal() sets
+  // the terminal before every solve, so it is left alone.
+  if (horizon_ != p_.horizon && !terminal_.empty()) return;
   if (p_.terminal.empty()) {
     terminal_.assign(volume_ + kernels::slack(), 0.0f);
   } else {

@@ -26,6 +26,12 @@ LAUNCH = os.path.join(REPO, "test", "launch", "radio_failures.launch")
 DRIVE = (20000, 30000)  # the command the emulated dongle acks after 3 retries
 
 
+class EmulatorDied(RuntimeError):
+    """umockdev-run ended: its ioctl replay asserts when a killed driver left a
+    submitted URB unreaped and the successor submits another (a real kernel
+    reaps a dead process's URBs). The emulated hardware died, not the driver."""
+
+
 class Links:
     """The radio_link messages received, with a condition to wait on."""
 
@@ -38,15 +44,32 @@ class Links:
             self.msgs.append(m)
             self.cond.notify_all()
 
-    def wait_for(self, predicate, timeout, what):
+    def wait_for(self, predicate, timeout, what, session=None):
+        """The first message that satisfies predicate; raises EmulatorDied as soon as
+        the session's emulator is gone (it is polled every 0.1 s), else on timeout."""
+        deadline = time.monotonic() + timeout
         with self.cond:
-            if not self.cond.wait_for(lambda: any(predicate(m) for m in self.msgs), timeout):
-                raise RuntimeError("timed out after %g s waiting for %s" % (timeout, what))
-            return next(m for m in self.msgs if predicate(m))
+            while True:
+                found = next((m for m in self.msgs if predicate(m)), None)
+                if found is not None:
+                    return found
+                if session is not None and session.proc.poll() is not None:
+                    raise EmulatorDied("the emulated dongle's umockdev-run exited while waiting "
+                                       "for %s" % what)
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    raise RuntimeError("timed out after %g s waiting for %s" % (timeout, what))
+                self.cond.wait(min(left, 0.1))
 
 
 def driver_pids():
     out = subprocess.run(["pgrep", "-f", "radio_node.*__name:=radio"], stdout=subprocess.PIPE,
+                         universal_newlines=True).stdout.split()
+    return [int(p) for p in out]
+
+
+def launcher_pids():
+    out = subprocess.run(["pgrep", "-f", "roslaunch " + LAUNCH], stdout=subprocess.PIPE,
                          universal_newlines=True).stdout.split()
     return [int(p) for p in out]
 
@@ -76,6 +99,9 @@ class Session:
             self.proc.wait(30)
         except subprocess.TimeoutExpired:
             self.proc.kill()
+        # An emulator that died leaves its roslaunch behind, respawning drivers.
+        for pid in launcher_pids():
+            os.kill(pid, signal.SIGKILL)
         for pid in driver_pids():
             os.kill(pid, signal.SIGKILL)
 
@@ -110,17 +136,32 @@ def main(argv=None):
 
         print("radio driver (launch/include/radio.launch, respawned) on the emulated Crazyradio:")
         respawn = []
-        for k in range(args.tries):
+        emulator_deaths = 0
+        k = 0
+        while k < args.tries:
             session = Session(log)
             started = time.time()
-            links.wait_for(lambda m: driving(m, started), args.timeout, "the driver to drive")
+            links.wait_for(lambda m: driving(m, started), args.timeout, "the driver to drive",
+                           session)
             pids = driver_pids()
             if len(pids) != 1:
                 raise RuntimeError("expected one radio_node, found %s (log %s)" % (pids, log.name))
             killed = time.time()
             os.kill(pids[0], signal.SIGKILL)
-            first = links.wait_for(lambda m: m.header.stamp.to_sec() > killed, args.timeout,
-                                   "a packet of the respawned driver")
+            try:
+                first = links.wait_for(lambda m: m.header.stamp.to_sec() > killed, args.timeout,
+                                       "a packet of the respawned driver", session)
+            except EmulatorDied as e:
+                # Not the driver's failure: the try is repeated on a fresh
+                # emulator, a bounded number of times.
+                emulator_deaths += 1
+                print("  kill -9 of the driver, try %d: %s (umockdev's replay of the killed "
+                      "driver's unreaped URB; log %s); repeated" % (k + 1, e, log.name))
+                session.stop()
+                session = None
+                if emulator_deaths > args.tries:
+                    raise RuntimeError("the emulator died %d times" % emulator_deaths)
+                continue
             if (first.left, first.right) != (0, 0):
                 raise RuntimeError("the respawned driver's first packet was %d/%d, not zeros" %
                                    (first.left, first.right))
@@ -129,9 +170,10 @@ def main(argv=None):
                   "%.3f s" % (k + 1, respawn[-1]))
             session.stop()
             session = None
+            k += 1
         session = Session(log)
         started = time.time()
-        links.wait_for(lambda m: driving(m, started), args.timeout, "the driver to drive")
+        links.wait_for(lambda m: driving(m, started), args.timeout, "the driver to drive", session)
         killed = time.time()
         master.send_signal(signal.SIGKILL)
         master.wait(10)

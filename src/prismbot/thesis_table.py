@@ -31,12 +31,13 @@ def read_thesis_table(readme):
 
 
 def ours_from_eval(path):
-    """(cross-track mm, heading rad, speed mm/s, seeds): the mean of one prismbot_eval --json file."""
+    """(cross-track mm, heading rad, speed mm/s, seeds, planner): the mean of one
+    prismbot_eval --json file; planner: its solves' figures, or None (no planner)."""
     with open(path) as f:
         run = json.load(f)["runs"][0]
     m = run["mean"]
     return (1e3 * m["rms_cross_track_m"], m["rms_heading_rad"], 1e3 * m["mean_speed_mps"],
-            len(run["per_seed"]))
+            len(run["per_seed"]), run.get("planner"))
 
 
 def family_from_eval(path):
@@ -72,7 +73,7 @@ def render(thesis, ours, regime, family=None):
     rule += "---|---|"
     lines = [head, "", cols, rule]
     for key, name in METHODS:
-        cte, hdg, speed, _ = ours[key]
+        cte, hdg, speed = ours[key][:3]
         t_cte, t_hdg = thesis[name]
         row = "| %s | %.2f | %.3f | %.1f " % (name, cte, hdg, speed)
         if family:
@@ -82,10 +83,18 @@ def render(thesis, ours, regime, family=None):
     base = ours["diff_drive"]
     lines.append("")
     for key, name in METHODS[1:]:
-        cte, _, speed, _ = ours[key]
+        cte, _, speed = ours[key][:3]
         lines.append("%s: %.0f %% %s cross-track error than the baseline at %.0f %% %s speed." %
                      (name, abs(100 * (1 - cte / base[0])), "less" if cte < base[0] else "more",
                       abs(100 * (speed / base[2] - 1)), "more" if speed >= base[2] else "less"))
+    for key, name in METHODS:
+        planner = ours[key][4]
+        if planner:
+            lines.append("%s, the planner (time charged: %s): %d solves, median %.2f ms, p95 %.2f "
+                         "ms, max %.2f ms; %d overruns (poses during a solve)."
+                         % (name, planner["time_charged"], planner["solves"],
+                            1e3 * planner["solve_median_s"], 1e3 * planner["solve_p95_s"],
+                            1e3 * planner["solve_max_s"], planner["overruns"]))
     return "\n".join(lines)
 
 
