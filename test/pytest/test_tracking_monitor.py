@@ -21,3 +21,32 @@ def test_empty_and_nonfinite():
     assert math.isnan(s.rms_cross_track)
     with pytest.raises(ValueError, match="non-finite"):
         s.add(1.0, float("nan"), 0.0, 0.0, 0)
+
+
+class _KV:
+    def __init__(self, key, value):
+        self.key, self.value = key, value
+
+
+class _Status:
+    def __init__(self, name, values):
+        self.name, self.values = name, [_KV(k, v) for k, v in values.items()]
+
+
+def test_planner_report_from_the_controllers_and_the_sims_diagnostics():
+    from prismbot.tracking_monitor import PlannerReport
+    r = PlannerReport()
+    assert r.report() is None  # no planner: no line
+    r.add_status(_Status("/prismbot/radio: radio", {"ack ratio": "1.0"}))
+    r.add_status(_Status("/prismbot/controller: controller",
+                         {"strategy": "mdp", "planner solves": "110",
+                          "planner max solve ms": "4.485", "planner overruns": "0"}))
+    r.add_status(_Status("/prismbot/sim_bot: sim bot lockstep",
+                         {"lockstep": "on", "planner overruns": "2", "answer timeouts": "0"}))
+    text = r.report()
+    assert text.startswith("110 solves, max 4.485 ms; 0 overruns")
+    assert "sim lockstep on: 2 overruns in sim time, 0 answer timeouts" in text
+    # A diff drive's controller status has no planner keys: still no line.
+    d = PlannerReport()
+    d.add_status(_Status("/prismbot/controller: controller", {"strategy": "diff_drive"}))
+    assert d.report() is None
