@@ -1,0 +1,296 @@
+"""A simulated Prism bot for any placement of its motors, predicted from the
+thesis robot's Table 5.1 (the only measurement of a real robot there is).
+
+The model, and what it assumes:
+
+1. Each motor on its own moves the robot as the thesis motor it is built
+   like (`like: left` or `like: right`, the same motor, mass and legs) moves the
+   thesis robot, less the robot's step at rest, with its push turned by the
+   angle between its spin axis and that motor's (axis_i vs the thesis motor's
+   axis). Its turn is the moment of its push about the robot's centre times
+   one constant of the body, k (p x f), plus a torque of its own that moves
+   with the motor. k comes from the thesis motors' difference in turn against
+   their difference in moment, least squares over the levels (their own
+   torques taken to cancel on average); each motor's own torque at each level
+   is what k leaves of its row. Placing a motor elsewhere changes its moment
+   and keeps its torque. (The thesis gives no dimensions: the thesis robot's
+   file states the motors' positions it assumes.)
+2. Two motors running together add a pair term: the thesis' interaction
+   (its two-motor row less its two single-motor rows, plus the rest row),
+   turned by the angle between the pair's baseline and the thesis pair's
+   (left motor to right motor). The turn's part does not depend on the
+   distance. Pairs interact only two at a time (three or four motors: the sum
+   over pairs). Two motors built alike use the interaction averaged over both
+   orders.
+3. Spreads: variances add the same way (rest, each motor's extra, each pair's
+   extra, turned with their motor or pair), floored at the rest variance.
+
+For the thesis placement every term is the table's own, so it gives Table 5.1
+back to the digit; any other placement is this model's prediction. The robot
+file (config/robots/*.yaml, format prismbot-robot/1) gives the placement;
+the thesis robot's file gives the reference. Writes a plant file (the format
+of config/plant_default.yaml) for two motors, or prints the table for any
+count (--print)."""
+import argparse
+import itertools
+import math
+import os
+import sys
+
+import numpy as np
+import yaml
+
+HERE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+CONFIG = os.path.join(HERE, "config")
+OUTPUTS = ("M1", "M2", "M3", "M4")
+
+
+class RobotError(ValueError):
+    pass
+
+
+def load_robot(path):
+    """The validated robot description: {name, firmware, pwm_max, motors: [...]}. Raises
+    RobotError naming the file and the field."""
+    try:
+        with open(path) as f:
+            doc = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as e:
+        raise RobotError("%s: %s" % (path, e))
+
+    def fail(field, why):
+        raise RobotError("%s: %s: %s" % (path, field, why))
+
+    if not isinstance(doc, dict) or doc.get("format") != "prismbot-robot/1":
+        fail("format", "must be prismbot-robot/1")
+    known = {"format", "name", "firmware", "pwm_max", "motors", "notes"}
+    for key in doc:
+        if key not in known:
+            fail(key, "unknown field (known: %s)" % ", ".join(sorted(known)))
+    if doc.get("firmware", "prism") not in ("prism", "stock"):
+        fail("firmware", "must be prism or stock")
+    motors = doc.get("motors")
+    if not isinstance(motors, list) or not 2 <= len(motors) <= 4:
+        fail("motors", "must list 2 to 4 motors")
+    if doc.get("firmware", "prism") == "prism" and len(motors) != 2:
+        fail("firmware", "the Prism firmware's packet carries 2 motors; use stock for %d"
+             % len(motors))
+    seen = set()
+    for i, m in enumerate(motors):
+        where = "motors[%d]" % i
+        for key in m:
+            if key not in ("name", "output", "position", "axis", "like"):
+                fail("%s/%s" % (where, key), "unknown field")
+        if m.get("output") not in OUTPUTS:
+            fail(where + "/output", "must be one of %s" % ", ".join(OUTPUTS))
+        if m["output"] in seen:
+            fail(where + "/output", "%s is wired twice" % m["output"])
+        seen.add(m["output"])
+        for key in ("position", "axis"):
+            v = m.get(key)
+            if not (isinstance(v, list) and len(v) == 2 and all(
+                    isinstance(x, (int, float)) and math.isfinite(x) for x in v)):
+                fail("%s/%s" % (where, key), "must be [x, y] (finite numbers)")
+        if math.hypot(*m["axis"]) < 1e-9:
+            fail(where + "/axis", "must not be zero")
+        if m.get("like") not in ("left", "right"):
+            fail(where + "/like", "must be left or right (the thesis motor it is built like)")
+    pwm_max = doc.get("pwm_max", 30000)
+    if not (isinstance(pwm_max, (int, float)) and 0 < pwm_max <= 65535):
+        fail("pwm_max", "must be in (0, 65535]")
+    return doc
+
+
+class ThesisTable:
+    """The observed table of a plant file (the thesis robot's): per (left, right)
+    PWM level pair, the mean and variance of one step (dx, dy m; dyaw rad)."""
+
+    def __init__(self, plant):
+        t = plant["table"]
+        self.levels = [int(v) for v in t["pwm_levels"]]
+        self.dt = t["dt"]
+        self.mean, self.var = {}, {}
+        for c in t["cells"]:
+            key = (int(c["left"]), int(c["right"]))
+            self.mean[key] = np.array(c["mean"], float)
+            self.var[key] = np.array(c["std"], float) ** 2
+
+    def rest(self):
+        return self.mean[(0, 0)], self.var[(0, 0)]
+
+
+def rotation(angle):
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, -s], [s, c]])
+
+
+def turned(v, angle):
+    """A step (dx, dy, dyaw) with its translation turned by angle."""
+    out = v.copy()
+    out[:2] = rotation(angle) @ v[:2]
+    return out
+
+
+def turned_var(var, angle):
+    """The diagonal of a (dx, dy) covariance diag(var) turned by angle; dyaw's as is."""
+    r = rotation(angle)
+    cov = r @ np.diag(var[:2]) @ r.T
+    return np.array([cov[0, 0], cov[1, 1], var[2]])
+
+
+def cross(p, f):
+    return p[0] * f[1] - p[1] * f[0]
+
+
+class PlacementModel:
+    """Steps of a robot from its motors' placement (module docstring)."""
+
+    def __init__(self, thesis_table, thesis_robot, robot):
+        self.t = thesis_table
+        ref = {m["like"]: m for m in thesis_robot["motors"]}
+        if set(ref) != {"left", "right"}:
+            raise RobotError("the thesis robot needs one motor like left and one like right")
+        self.ref = ref
+        self.motors = robot["motors"]
+        self.levels = self.t.levels
+        # k (turn per unit moment, 1/m^2): the two thesis motors' difference in
+        # turn against their difference in moment, least squares over the levels
+        # (their own torques taken to cancel on average; their sum is too close
+        # to zero to tell k by). Each motor's own torque per level is the rest.
+        pl, pr = np.array(ref["left"]["position"], float), np.array(ref["right"]["position"], float)
+        rest = self.t.mean[(0, 0)]
+        single = {u: (self.t.mean[(u, 0)] - rest, self.t.mean[(0, u)] - rest) for u in self.levels}
+        moments = {u: (cross(pl, fl[:2]), cross(pr, fr[:2])) for u, (fl, fr) in single.items()}
+        num = sum((fr[2] - fl[2]) * (moments[u][1] - moments[u][0])
+                  for u, (fl, fr) in single.items())
+        den = sum((moments[u][1] - moments[u][0]) ** 2 for u in self.levels)
+        if den <= 0:
+            raise RobotError("the thesis motors' placement gives them no moment (positions?)")
+        self.k = num / den
+        self.torque = {u: {"left": fl[2] - self.k * moments[u][0],
+                           "right": fr[2] - self.k * moments[u][1]}
+                       for u, (fl, fr) in single.items()}
+        self.baseline = pr - pl  # the thesis pair's, left motor to right motor
+
+    def _axis_angle(self, m):
+        ref = self.ref[m["like"]]["axis"]
+        return math.atan2(m["axis"][1], m["axis"][0]) - math.atan2(ref[1], ref[0])
+
+    def _single(self, m, u):
+        """Motor m alone at level u: its step and variance beyond the rest's."""
+        rest_mean, rest_var = self.t.rest()
+        key = (u, 0) if m["like"] == "left" else (0, u)
+        f = self.t.mean[key] - rest_mean
+        v = self.t.var[key] - rest_var
+        angle = self._axis_angle(m)
+        step = turned(f, angle)
+        step[2] = self.k * cross(np.array(m["position"], float), step[:2]) + self.torque[u][m["like"]]
+        return step, turned_var(v, angle)
+
+    def _interaction(self, ul, ur):
+        """The thesis pair's interaction at (left ul, right ur): mean and variance."""
+        t = self.t
+        mean = t.mean[(ul, ur)] - t.mean[(ul, 0)] - t.mean[(0, ur)] + t.mean[(0, 0)]
+        var = t.var[(ul, ur)] - t.var[(ul, 0)] - t.var[(0, ur)] + t.var[(0, 0)]
+        return mean, var
+
+    def _pair(self, a, ua, b, ub):
+        pa, pb = np.array(a["position"], float), np.array(b["position"], float)
+        if a["like"] == b["like"]:
+            m1, v1 = self._interaction(ua, ub)
+            m2, v2 = self._interaction(ub, ua)
+            mean, var = 0.5 * (m1 + m2), 0.5 * (v1 + v2)
+            base = pb - pa
+        else:
+            (l, ul), (r, ur) = ((a, ua), (b, ub)) if a["like"] == "left" else ((b, ub), (a, ua))
+            mean, var = self._interaction(ul, ur)
+            base = np.array(r["position"], float) - np.array(l["position"], float)
+        angle = math.atan2(base[1], base[0]) - math.atan2(self.baseline[1], self.baseline[0])
+        return turned(mean, angle), turned_var(var, angle)
+
+    def step(self, pwm):
+        """(mean, std) of one step for the motors' PWM levels (each one of the table's levels)."""
+        if len(pwm) != len(self.motors):
+            raise ValueError("%d PWM values for %d motors" % (len(pwm), len(self.motors)))
+        for u in pwm:
+            if u not in self.levels:
+                raise ValueError("PWM %s is not one of the table's levels %s" % (u, self.levels))
+        mean, var = self.t.rest()
+        mean, var = mean.copy(), var.copy()
+        for m, u in zip(self.motors, pwm):
+            s, v = self._single(m, u)
+            mean += s
+            var += v
+        for (i, a), (j, b) in itertools.combinations(enumerate(self.motors), 2):
+            s, v = self._pair(a, pwm[i], b, pwm[j])
+            mean += s
+            var += v
+        rest_var = self.t.rest()[1]
+        return mean, np.sqrt(np.maximum(var, rest_var))
+
+    def table(self):
+        """Every combination of the levels: [(pwm tuple, mean, std)]."""
+        return [(pwm,) + self.step(list(pwm))
+                for pwm in itertools.product(self.levels, repeat=len(self.motors))]
+
+
+def plant_document(base, model, robot, robot_file):
+    """A plant file: the base plant's effects with this robot's predicted table."""
+    if len(model.motors) != 2:
+        raise RobotError("the simulator runs two-motor plants; print the table of %d motors "
+                         "with --print" % len(model.motors))
+    doc = dict(base)
+    doc["name"] = robot["name"]
+    cells = []
+    for pwm, mean, std in model.table():
+        cells.append({"left": int(pwm[0]), "right": int(pwm[1]),
+                      "mean": [round(float(x), 7) for x in mean],
+                      "std": [round(float(x), 7) for x in std]})
+    doc["table"] = {"dt": base["table"]["dt"], "pwm_levels": list(model.levels), "cells": cells}
+    doc.pop("identified", None)
+    return doc
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("robot", help="the robot description (config/robots/*.yaml)")
+    p.add_argument("--out", help="plant file to write (two motors)")
+    p.add_argument("--base", default=os.path.join(CONFIG, "plant_default.yaml"),
+                   help="the thesis robot's plant: its observed table and the effects to keep "
+                   "[config/plant_default.yaml]")
+    p.add_argument("--reference", default=os.path.join(CONFIG, "robots", "prism_thesis.yaml"),
+                   help="the thesis robot's description [config/robots/prism_thesis.yaml]")
+    p.add_argument("--print", action="store_true", help="print the predicted table")
+    args = p.parse_args(argv)
+    try:
+        robot, reference = load_robot(args.robot), load_robot(args.reference)
+        with open(args.base) as f:
+            base = yaml.safe_load(f)
+        model = PlacementModel(ThesisTable(base), reference, robot)
+        if args.print or not args.out:
+            names = [m["name"] for m in robot["motors"]]
+            print(" ".join("%8s" % n for n in names) + "   dx_mm  dy_mm dyaw_rad  sd: dx  dy  dyaw")
+            for pwm, mean, std in model.table():
+                print(" ".join("%8d" % u for u in pwm) + "  %6.2f %6.2f %8.3f  %5.2f %5.2f %6.3f"
+                      % (mean[0] * 1e3, mean[1] * 1e3, mean[2], std[0] * 1e3, std[1] * 1e3, std[2]))
+        if args.out:
+            doc = plant_document(base, model, robot, args.robot)
+            with open(args.out, "w") as f:
+                f.write("# A Prism bot predicted from its motors' placement: scripts/plant_from_placement\n"
+                        "# %s (the model and its assumptions: src/prismbot/plant_from_placement.py),\n"
+                        "# from %s's observed table (the thesis robot,\n"
+                        "# Table 5.1) and %s.\n"
+                        "# Every effect other than the table is the base plant's; field meanings:\n"
+                        "# config/plant_default.yaml.\n"
+                        % tuple(os.path.relpath(os.path.realpath(f), HERE)
+                                for f in (args.robot, args.base, args.reference)))
+                yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None, width=100)
+            print("wrote %s (%s, %d motors)" % (args.out, robot["name"], len(robot["motors"])))
+    except (RobotError, ValueError, OSError, yaml.YAMLError) as e:
+        sys.exit("plant_from_placement: %s" % e)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
