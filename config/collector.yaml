@@ -24,6 +24,13 @@ area:
 # Steering back: PWM of both motors, and PWM per rad of heading error towards the centre.
 return_pwm: 22000.0
 return_gain: 12000.0
+# How: steer (the differential drive above: the thesis robot, its left motor
+# on the left) or seen (the pair whose mean step seen so far in the run brings
+# the robot closest to the centre, facing it, of the pairs that move it at
+# least 1 mm: any placement of the motors).
+return_mode: steer
+# m per rad: how much seen weighs the heading error towards the centre after the step.
+return_facing: 0.1
 # s without a fresh pose before the motors stop.
 stale_timeout: 0.2
 # Exit (and so end the launch) when the schedule is complete.

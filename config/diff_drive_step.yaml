@@ -11,6 +11,7 @@ diff_drive:
   scale_factor: 48  # rad of steering per m of cross-track error
   pwm_min: 0  # clamp, PWM
   pwm_max: 30000  # clamp, PWM (the learned range ends at 30000)
+  steer_sign: 1  # 1: Algorithm 1; -1: the motors' sides swapped
 # best gains for each nominal PWM on the tuning seeds (the error-speed front):
 # pwm_nominal, gain, scale_factor, rms_cross_track_mm, rms_heading_rad, speed_mm_s
 #   16000, 56000, 72, 1.45062, 0.0851543, 12.26

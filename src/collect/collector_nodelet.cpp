@@ -34,6 +34,8 @@ void CollectorNodelet::onInit() {
     ex.area.margin = p.number("area/margin");
     ex.return_pwm = p.number("return_pwm");
     ex.return_gain = p.number("return_gain");
+    ex.return_mode = p.text("return_mode");
+    ex.return_facing = p.number("return_facing");
     params_.stale_timeout = p.number("stale_timeout");
     params_.shutdown_when_done = p.flag("shutdown_when_done");
     params_.min_subscribers = p.whole("min_subscribers");

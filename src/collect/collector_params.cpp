@@ -19,6 +19,8 @@ const ParamTable& collectorParamTable() {
                                     {"area/margin", e.area.margin, 0, 10},
                                     {"return_pwm", e.return_pwm, 0, 65535},
                                     {"return_gain", e.return_gain, 0, 1e7},
+                                    {"return_mode", e.return_mode},
+                                    {"return_facing", e.return_facing, 0, 10},
                                     {"stale_timeout", d.stale_timeout, 0.01, 5},
                                     {"shutdown_when_done", d.shutdown_when_done},
                                     {"min_subscribers", d.min_subscribers, 0, 100},

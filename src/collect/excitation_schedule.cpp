@@ -22,6 +22,12 @@ void validate(const ExcitationParams& p) {
   }
   if (!(p.return_pwm >= 0 && p.return_pwm <= 65535)) fail("return_pwm: must be in [0, 65535]");
   if (!(p.return_gain >= 0 && std::isfinite(p.return_gain))) fail("return_gain: must be >= 0");
+  if (p.return_mode != "steer" && p.return_mode != "seen") {
+    fail("return_mode: must be steer or seen, is '" + p.return_mode + "'");
+  }
+  if (!(p.return_facing >= 0 && std::isfinite(p.return_facing))) {
+    fail("return_facing: must be >= 0");
+  }
 }
 
 ExcitationSchedule::ExcitationSchedule(const ExcitationParams& params) : params_(params) {
@@ -29,6 +35,8 @@ ExcitationSchedule::ExcitationSchedule(const ExcitationParams& params) : params_
   std::mt19937_64 rng(params_.seed);
   const std::size_t n = pairs();
   counts_.assign(n, 0);
+  seen_sum_.assign(n, Eigen::Vector3d::Zero());
+  seen_n_.assign(n, 0);
   std::vector<std::size_t> round(n);
   for (int r = 0; r < params_.repeats; ++r) {
     for (std::size_t i = 0; i < n; ++i) round[i] = i;
@@ -54,8 +62,40 @@ MotorPwm ExcitationSchedule::steerToCentre(const Pose2D& pose) const {
                   clampPwm(params_.return_pwm + params_.return_gain * e)};
 }
 
+void ExcitationSchedule::recordStep(const Pose2D& pose) {
+  if (last_pose_ && last_pair_ >= 0) {
+    const Pose2D& q = *last_pose_;
+    const double c = std::cos(q.yaw), s = std::sin(q.yaw);
+    const double wx = pose.x - q.x, wy = pose.y - q.y;
+    const std::size_t k = static_cast<std::size_t>(last_pair_);
+    seen_sum_[k] += Eigen::Vector3d(c * wx + s * wy, -s * wx + c * wy, wrapAngle(pose.yaw - q.yaw));
+    ++seen_n_[k];
+  }
+  last_pose_ = pose;
+}
+
+std::optional<MotorPwm> ExcitationSchedule::bestSeenToCentre(const Pose2D& pose) const {
+  const TrackedArea& a = params_.area;
+  const double cx = 0.5 * (a.x_min + a.x_max), cy = 0.5 * (a.y_min + a.y_max);
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  std::optional<MotorPwm> best;
+  double best_score = INFINITY;
+  for (std::size_t k = 0; k < seen_n_.size(); ++k) {
+    if (seen_n_[k] == 0) continue;
+    const Eigen::Vector3d m = seen_sum_[k] / seen_n_[k];
+    if (std::hypot(m.x(), m.y()) < 0.001) continue;  // m: a pair that hardly moves cannot return
+    const double x = pose.x + c * m.x() - s * m.y(), y = pose.y + s * m.x() + c * m.y();
+    const double facing = wrapAngle(std::atan2(cy - y, cx - x) - (pose.yaw + m.z()));
+    const double score = std::hypot(cx - x, cy - y) + params_.return_facing * std::abs(facing);
+    if (score < best_score) best_score = score, best = pairPwm(k);
+  }
+  return best;
+}
+
 ExcitationStep ExcitationSchedule::next(const Pose2D& pose) {
   const TrackedArea& a = params_.area;
+  recordStep(pose);
+  last_pair_ = -1;
   // Hysteresis: start returning at the margin, stop once twice as far inside.
   const double inside =
       std::min({pose.x - a.x_min, a.x_max - pose.x, pose.y - a.y_min, a.y_max - pose.y});
@@ -64,13 +104,16 @@ ExcitationStep ExcitationSchedule::next(const Pose2D& pose) {
   ExcitationStep s;
   s.index = index_++;
   if (returning_ || done()) {
-    s.pwm = done() ? MotorPwm{0, 0} : steerToCentre(pose);
+    std::optional<MotorPwm> seen;
+    if (!done() && params_.return_mode == "seen") seen = bestSeenToCentre(pose);
+    s.pwm = done() ? MotorPwm{0, 0} : (seen ? *seen : steerToCentre(pose));
     s.usable = false;
     if (!done()) ++returns_;
     return s;
   }
   const std::size_t pair = order_[cursor_++];
   ++counts_[pair];
+  last_pair_ = static_cast<long>(pair);
   s.pwm = pairPwm(pair);
   s.usable = true;
   return s;

@@ -20,6 +20,7 @@ void validate(const DiffDriveParams& p) {
   check(std::isfinite(p.gain) && p.gain >= 0, "gain", "must be a finite number >= 0");
   check(std::isfinite(p.scale_factor) && p.scale_factor >= 0, "scale_factor",
         "must be a finite number >= 0");
+  check(p.steer_sign == 1 || p.steer_sign == -1, "steer_sign", "must be 1 or -1");
 }
 
 DiffDriveStrategy::DiffDriveStrategy(const DiffDriveParams& params) : params_(params) {
@@ -27,7 +28,7 @@ DiffDriveStrategy::DiffDriveStrategy(const DiffDriveParams& params) : params_(pa
 }
 
 MotorPwm DiffDriveStrategy::decide(double, const Pose2D&, const TrackingError& error, const Path&) {
-  const double e = -params_.scale_factor * error.cross_track - error.heading;
+  const double e = params_.steer_sign * (-params_.scale_factor * error.cross_track - error.heading);
   auto clampPwm = [&](double v) {
     return static_cast<unsigned>(std::lround(std::clamp(v, params_.pwm_min, params_.pwm_max)));
   };

@@ -29,6 +29,8 @@ const char* const kUsage =
     "  --plant FILE        simulated robot (YAML)            [config/plant_default.yaml]\n"
     "  --seed N            plant and schedule seed           [1]\n"
     "  --repeats N         usable steps per PWM pair         [20]\n"
+    "  --return MODE       steering back: steer (the thesis robot) or seen (any\n"
+    "                      placement: the pair seen to bring it closest) [steer]\n"
     "  --levels A,B,...    PWM levels on each motor          [0,10000,20000,30000]\n"
     "  --step S            seconds each command is held      [0.5]\n"
     "  --robot NAME        namespace of the topics           [prismbot]\n"
@@ -85,6 +87,8 @@ int main(int argc, char** argv) {
         plant_file = value();
       } else if (a == "--seed") {
         ex.seed = static_cast<std::uint64_t>(parseList(value(), a).at(0));
+      } else if (a == "--return") {
+        ex.return_mode = value();
       } else if (a == "--repeats") {
         ex.repeats = static_cast<int>(parseList(value(), a).at(0));
       } else if (a == "--levels") {

@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
           << "  pwm_min: " << best.params.pwm_min << "  # clamp, PWM\n"
           << "  pwm_max: " << best.params.pwm_max
           << "  # clamp, PWM (the learned range ends at 30000)\n"
+          << "  steer_sign: " << best.params.steer_sign
+          << "  # 1: Algorithm 1; -1: the motors' sides swapped\n"
           << "# best gains for each nominal PWM on the tuning seeds (the error-speed front):\n"
           << "# pwm_nominal, gain, scale_factor, rms_cross_track_mm, rms_heading_rad, speed_mm_s\n";
       for (const Candidate& c : front) {

@@ -53,6 +53,26 @@ TEST(DiffDrive, HandComputedSteering) {
   EXPECT_EQ(m.right, 20000u);
 }
 
+TEST(DiffDrive, ANegativeSteerSignSwapsTheSides) {
+  // The same errors as above with the motors' sides swapped: 5 mm left of the
+  // path, heading straight, the first motor (now on the right) slows.
+  DiffDriveParams p;
+  p.pwm_nominal = 20000;
+  p.gain = 10000;
+  p.scale_factor = 20;
+  p.steer_sign = -1;
+  const MotorPwm m = decide(p, 0.005, 0.0);
+  EXPECT_EQ(m.left, 19000u);
+  EXPECT_EQ(m.right, 21000u);
+  p.steer_sign = 0.5;
+  try {
+    DiffDriveStrategy s(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("diff_drive/steer_sign"), std::string::npos);
+  }
+}
+
 TEST(DiffDrive, ClampsToTheValidRange) {
   DiffDriveParams p;
   p.pwm_nominal = 25000;

@@ -4,9 +4,11 @@
 // not for fitting, and retries the pair it skipped later.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "prismbot/common/pose2d.h"
@@ -27,6 +29,13 @@ struct ExcitationParams {
   TrackedArea area;
   double return_pwm = 22000;   // PWM of both motors while steering back
   double return_gain = 12000;  // PWM per rad of heading error towards the centre
+  // How the robot is steered back: "steer", the differential drive above (the
+  // thesis robot: its left motor on the left); "seen", whichever pair's mean
+  // step seen so far in this run brings it closest to the centre, facing it
+  // (of the pairs that move it at least 1 mm: standing still never helps):
+  // for a robot whose motors are placed anyhow (config/robots/).
+  std::string return_mode = "steer";
+  double return_facing = 0.1;  // m per rad: "seen" weighs the heading error after the step so
 };
 
 void validate(const ExcitationParams& p);  // throws std::invalid_argument naming the field
@@ -58,6 +67,9 @@ class ExcitationSchedule {
 
  private:
   MotorPwm steerToCentre(const Pose2D& pose) const;
+  // return_mode "seen": the observed pair that brings the robot closest; none before any is seen.
+  std::optional<MotorPwm> bestSeenToCentre(const Pose2D& pose) const;
+  void recordStep(const Pose2D& pose);
 
   ExcitationParams params_;
   std::vector<std::size_t> order_;  // pair per usable step
@@ -66,6 +78,11 @@ class ExcitationSchedule {
   std::size_t returns_ = 0;
   std::uint32_t index_ = 0;
   bool returning_ = false;
+  // The steps seen: per pair the sum of the robot-frame (dx, dy, dyaw) and their count.
+  std::vector<Eigen::Vector3d> seen_sum_;
+  std::vector<int> seen_n_;
+  std::optional<Pose2D> last_pose_;
+  long last_pair_ = -1;  // the pair of the last step sent (-1: a return or nothing)
 };
 
 }  // namespace collect

@@ -3,7 +3,9 @@
 // positive means turn left), and left = nominal - gain * e, right = nominal +
 // gain * e, clamped. Algorithm 1 writes the sign of the angle term by which side
 // of the path the robot is on; with both errors signed left-positive that is
-// this one formula.
+// this one formula. steer_sign -1 swaps which motor speeds up (a robot whose
+// first motor in command order turns it left, config/robots/prism_mirrored.yaml);
+// with two motors that is also every other assignment of motors to sides.
 #pragma once
 
 #include "prismbot/control/strategy.h"
@@ -17,6 +19,7 @@ struct DiffDriveParams {
   double scale_factor = 20;    // rad of steering per metre of cross-track error
   double pwm_min = 0;
   double pwm_max = 30000;
+  double steer_sign = 1;  // +1: the thesis' Algorithm 1; -1: the motors' sides swapped
 };
 
 // Throws std::invalid_argument naming the parameter and why.

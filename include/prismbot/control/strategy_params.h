@@ -19,6 +19,7 @@ void readDiffDriveParams(const Source& s, DiffDriveParams& p) {
   p.scale_factor = s.getDouble("scale_factor", p.scale_factor, 0, 1e5);
   p.pwm_min = s.getDouble("pwm_min", p.pwm_min, 0, 65535);
   p.pwm_max = s.getDouble("pwm_max", p.pwm_max, 0, 65535);
+  p.steer_sign = s.getDouble("steer_sign", p.steer_sign, -1, 1);
 }
 
 template <class Source>

@@ -1,0 +1,79 @@
+// The collection's schedule on a robot stood in for by a kinematic model of
+// its own (not the simulator): each pair moves it forward by the sum of its
+// PWM and turns it by their difference, with the sign of the thesis robot or
+// of one whose wires are crossed. Steering back by the steps seen keeps
+// either inside the tracked area and finishes the schedule; the thesis'
+// differential-drive return does that for the thesis robot only.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "prismbot/collect/excitation_schedule.h"
+
+using namespace prismbot;
+using namespace prismbot::collect;
+
+namespace {
+
+struct Outcome {
+  bool finished = false;
+  std::size_t returns = 0;
+  double worst_outside = 0.0;  // m beyond the tracked area's edge, at worst
+};
+
+// turn_sign +1: the right motor faster turns left (the thesis robot); -1: crossed wires.
+Outcome run(const std::string& mode, double turn_sign) {
+  ExcitationParams p;
+  p.return_mode = mode;
+  p.repeats = 20;
+  ExcitationSchedule s(p);
+  Pose2D pose{0.0, 0.0, 0.3};
+  Outcome o;
+  for (int k = 0; k < 20000 && !s.done(); ++k) {
+    const ExcitationStep st = s.next(pose);
+    // Below 12000 a motor does nothing; above, 20 mm per step at 30000 each.
+    auto drive = [](unsigned u) { return std::max(0.0, (u - 12000.0) / 18000.0); };
+    const double l = drive(st.pwm.left), r = drive(st.pwm.right);
+    const double forward = 0.010 * (l + r), turn = turn_sign * 0.24 * (r - l);
+    const double heading = pose.yaw + 0.5 * turn;
+    pose.x += forward * std::cos(heading);
+    pose.y += forward * std::sin(heading);
+    pose.yaw = wrapAngle(pose.yaw + turn);
+    const TrackedArea& a = p.area;
+    o.worst_outside = std::max(
+        {o.worst_outside, a.x_min - pose.x, pose.x - a.x_max, a.y_min - pose.y, pose.y - a.y_max});
+  }
+  o.finished = s.done();
+  o.returns = s.returnSteps();
+  return o;
+}
+
+}  // namespace
+
+TEST(ExcitationSchedule, StepsSeenBringAnyRobotBack) {
+  for (double sign : {1.0, -1.0}) {
+    const Outcome o = run("seen", sign);
+    EXPECT_TRUE(o.finished) << "turn sign " << sign;
+    EXPECT_LT(o.returns, 320u) << "turn sign " << sign;  // fewer returns than usable steps
+    EXPECT_LE(o.worst_outside, 0.0) << "turn sign " << sign;
+  }
+}
+
+TEST(ExcitationSchedule, TheDifferentialDriveReturnFailsWithCrossedWires) {
+  const Outcome thesis = run("steer", 1.0);
+  EXPECT_TRUE(thesis.finished);
+  EXPECT_LE(thesis.worst_outside, 0.0);
+  const Outcome crossed = run("steer", -1.0);
+  EXPECT_TRUE(!crossed.finished || crossed.worst_outside > 0.0 || crossed.returns > 1000u);
+}
+
+TEST(ExcitationSchedule, AnUnknownReturnModeIsNamed) {
+  ExcitationParams p;
+  p.return_mode = "hope";
+  try {
+    ExcitationSchedule s(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("return_mode"), std::string::npos);
+  }
+}
