@@ -6,7 +6,7 @@
 # fit, the differential drive tuned on the robot with the thesis' sides and
 # with them swapped, and the MDP on both models; one table in
 # output/morphology/morphology.md.
-#   bash tools/morphology_experiment.sh   (about 15 minutes here)
+#   bash tools/morphology_experiment.sh   (about 25 minutes here)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # shellcheck source=tools/workspace_env.sh
