@@ -11,6 +11,17 @@
 namespace prismbot {
 namespace eval {
 
+Percentiles percentiles(std::vector<double> v) {
+  Percentiles p;
+  if (v.empty()) return p;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+  };
+  p.median = at(0.5), p.p95 = at(0.95), p.max = v.back(), p.count = v.size();
+  return p;
+}
+
 void summarisePlanner(BatchSummary& s, const std::string& time_charged) {
   s.solves = s.overruns = s.dropped = 0;
   std::vector<double> solves;
@@ -22,11 +33,7 @@ void summarisePlanner(BatchSummary& s, const std::string& time_charged) {
   }
   if (solves.empty()) return;
   s.planner_time = time_charged;
-  std::sort(solves.begin(), solves.end());
-  auto at = [&](double q) {
-    return solves[std::min(solves.size() - 1, static_cast<std::size_t>(q * solves.size()))];
-  };
-  s.solve_median = at(0.5), s.solve_p95 = at(0.95), s.solve_max = solves.back();
+  s.solve_time = percentiles(std::move(solves));
 }
 
 BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
@@ -101,8 +108,8 @@ void printPlannerRow(std::ostream& out, const BatchSummary& s) {
   if (s.solves == 0) return;
   out << std::left << std::setw(28) << ""
       << "  planner: " << s.solves << " solves, median " << std::fixed << std::setprecision(3)
-      << s.solve_median * 1e3 << " ms, p95 " << s.solve_p95 * 1e3 << " ms, max "
-      << s.solve_max * 1e3 << " ms; " << s.overruns << " overruns (" << s.dropped
+      << s.solve_time.median * 1e3 << " ms, p95 " << s.solve_time.p95 * 1e3 << " ms, max "
+      << s.solve_time.max * 1e3 << " ms; " << s.overruns << " overruns (" << s.dropped
       << " poses never solved); time charged: " << s.planner_time << "\n";
 }
 
@@ -129,8 +136,9 @@ void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
     if (s.solves > 0) {
       out << ", \"planner\": {\"time_charged\": \"" << s.planner_time
           << "\", \"solves\": " << s.solves << ", \"overruns\": " << s.overruns
-          << ", \"dropped\": " << s.dropped << ", \"solve_median_s\": " << s.solve_median
-          << ", \"solve_p95_s\": " << s.solve_p95 << ", \"solve_max_s\": " << s.solve_max << "}";
+          << ", \"dropped\": " << s.dropped << ", \"solve_median_s\": " << s.solve_time.median
+          << ", \"solve_p95_s\": " << s.solve_time.p95 << ", \"solve_max_s\": " << s.solve_time.max
+          << "}";
     }
     out << "}";
   }

@@ -1,23 +1,11 @@
 #include "prismbot/eval/planner_bench.h"
 
-#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <stdexcept>
 
 namespace prismbot {
 namespace eval {
-
-Percentiles percentiles(std::vector<double> v) {
-  Percentiles p;
-  if (v.empty()) return p;
-  std::sort(v.begin(), v.end());
-  auto at = [&](double q) {
-    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-  };
-  p.median = at(0.5), p.p95 = at(0.95), p.max = v.back(), p.count = v.size();
-  return p;
-}
 
 EpisodeSpec controllerSpec(const std::string& params_file, const std::string& model_file,
                            const sim::PlantConfig& plant) {
@@ -40,19 +28,14 @@ Percentiles timeController(EpisodeSpec spec, double seconds) {
   return percentiles(r.planner.solve_s);
 }
 
-PlannerSnapshot snapshot(const EpisodeSpec& spec) {
+planner::GridProblem controllerProblem(const EpisodeSpec& spec) {
   control::MdpStrategy mdp(spec.strategy.mdp, planner::loadMotionModel(spec.strategy.mdp.model_file,
                                                                        spec.strategy.mdp.step));
   const control::Path path = control::Path::figureEight(0.3, 0.3);
   control::PathTracker tracker(path);
   const Pose2D pose = startPose(path, spec, 1);
   mdp.decide(0.0, pose, tracker.update(pose), path);
-  PlannerSnapshot s;
-  s.problem = mdp.problem();
-  for (const MotorPwm& a : mdp.params().actions) s.steps.push_back(mdp.model().predict(a));
-  const planner::GridSpec& g = s.problem.grid;
-  s.start = g.index(g.nx / 2, g.ny / 2, g.binOf(pose.yaw));
-  return s;
+  return mdp.problem();
 }
 
 std::vector<double> plainLoopSolve(const planner::GridProblem& p) {

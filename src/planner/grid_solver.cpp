@@ -116,19 +116,18 @@ void GridSolver::setTerminal(int y_lo, int y_hi, int h_first, int h_count,
   fillPad(terminal_.data(), r);
 }
 
-template <class T>
-void GridSolver::toPadded(const std::vector<T>& in, AlignedBuffer<float>& out) const {
+void GridSolver::toPadded(const std::vector<double>& in, AlignedBuffer<float>& out) const {
   const GridSpec& g = p_.grid;
   // Every cell of every row is written: only the first call allocates.
   if (out.size() != volume_ + kernels::slack()) out.assign(volume_ + kernels::slack(), 0.0f);
   for (int ih = 0; ih < g.nh; ++ih) {
     for (int y = 0; y < py_; ++y) {
       const int iy = std::clamp(y - m_, 0, g.ny - 1);  // edges clamp
-      const T* src = &in[static_cast<std::size_t>(g.index(0, iy, ih))];
+      const double* src = &in[static_cast<std::size_t>(g.index(0, iy, ih))];
       float* dst =
           &out[static_cast<std::size_t>(ih) * plane_stride_ + static_cast<std::size_t>(y) * px_];
       std::fill(dst, dst + m_, static_cast<float>(src[0]));
-      std::transform(src, src + g.nx, dst + m_, [](T x) { return static_cast<float>(x); });
+      std::transform(src, src + g.nx, dst + m_, [](double x) { return static_cast<float>(x); });
       std::fill(dst + m_ + g.nx, dst + px_, static_cast<float>(src[g.nx - 1]));
     }
   }

@@ -125,16 +125,16 @@ void TwoScaleSolver::interpolateTerminal(int y_lo, int y_hi, int h_first, int h_
   fine_->setTerminal(y_lo, y_hi, h_first, h_count, [&](int iy, int ih, float* out) {
     const Axis &y = y_axis_[static_cast<std::size_t>(iy)],
                &h = h_axis_[static_cast<std::size_t>(ih)];
-    const float *a0 = row(h.lo, y.lo), *a1 = row(h.lo, y.lo + 1), *b0 = row(h.hi, y.lo),
-                *b1 = row(h.hi, y.lo + 1);
+    const float *a0 = row(h.lo, y.lo), *a1 = row(h.lo, y.hi), *b0 = row(h.hi, y.lo),
+                *b1 = row(h.hi, y.hi);
     // (1 - t) a + t b: exact at t = 0 and t = 1, so a coarse grid as fine as
     // the grid hands over its values unchanged.
     auto lerp = [](float a, float b, float t) { return (1.0f - t) * a + t * b; };
     for (std::size_t ix = 0; ix < x_axis_.size(); ++ix) {
-      const int x0 = x_axis_[ix].lo;
+      const int x0 = x_axis_[ix].lo, x1 = x_axis_[ix].hi;
       const float tx = x_axis_[ix].t;
       auto bilinear = [&](const float* r0, const float* r1) {
-        return lerp(lerp(r0[x0], r0[x0 + 1], tx), lerp(r1[x0], r1[x0 + 1], tx), y.t);
+        return lerp(lerp(r0[x0], r0[x1], tx), lerp(r1[x0], r1[x1], tx), y.t);
       };
       out[ix] = lerp(bilinear(a0, a1), bilinear(b0, b1), h.t);
     }

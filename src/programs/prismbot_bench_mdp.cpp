@@ -205,7 +205,7 @@ int main(int argc, char** argv) {
         const control::MdpParams& m = spec.strategy.mdp;
         const bool every_pose = spec.follower.command_period == 0;
         const double run_s = every_pose ? every_pose_seconds : step_seconds;
-        const eval::PlannerSnapshot snap = eval::snapshot(spec);
+        const planner::GridProblem problem = eval::controllerProblem(spec);
         Row row;
         row.label = std::string(file) + ", " + kind;
         std::printf("== config/%s, %s (%s): %s\n", file, kind, model.c_str(),
@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
         std::printf(
             "  grid %d x %d x %d at %.1f mm, %d actions, horizon %d; coarse from step %d "
             "(cells x%d, headings x%d)\n",
-            m.grid.nx, m.grid.ny, m.grid.nh, m.grid.cell * 1e3, snap.problem.actions, m.horizon,
+            m.grid.nx, m.grid.ny, m.grid.nh, m.grid.cell * 1e3, problem.actions, m.horizon,
             m.coarse.from, m.coarse.cell_factor, m.coarse.heading_factor);
         row.runs = eval::timeController(spec, run_s);
         eval::EpisodeSpec exact = spec;
@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
             ms(row.exact.median).c_str(), ms(row.exact.p95).c_str(), ms(row.exact.max).c_str(),
             row.exact.median / row.runs.median);
         if (baselines) {
-          const Baselines b = runBaselines(snap.problem, repeats, numpy_repeats);
+          const Baselines b = runBaselines(problem, repeats, numpy_repeats);
           printBaselines(b, row.runs.median);
           row.ratio = b.numpy.at(b.best).first / row.runs.median;
         }

@@ -69,7 +69,6 @@ class MdpStrategy : public Strategy {
   const planner::MotionModel& model() const { return *model_; }
   // The planning problem of the last decision (its grid, kernels and costs).
   const planner::GridProblem& problem() const { return problem_; }
-  const MdpParams& params() const { return params_; }
   MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                   const Path& path) override;
   std::string name() const override { return "mdp"; }

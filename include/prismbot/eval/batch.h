@@ -11,6 +11,13 @@
 namespace prismbot {
 namespace eval {
 
+// Median, 95th percentile and maximum of a sample (s), and its size; zeros when empty.
+struct Percentiles {
+  double median = 0, p95 = 0, max = 0;
+  std::size_t count = 0;
+};
+Percentiles percentiles(std::vector<double> seconds);
+
 struct BatchSummary {
   std::string label;
   std::vector<EpisodeResult> runs;
@@ -25,7 +32,7 @@ struct BatchSummary {
   // The planner's solves over every run (none for a strategy answered in the pose callback).
   std::string planner_time;  // how its time was charged
   unsigned long solves = 0, overruns = 0, dropped = 0;
-  double solve_median = 0.0, solve_p95 = 0.0, solve_max = 0.0;  // s, measured wall time
+  Percentiles solve_time;  // s, measured wall time
 };
 
 BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,

@@ -6,16 +6,11 @@
 #include <vector>
 
 #include "prismbot/control/mdp_strategy.h"
+#include "prismbot/eval/batch.h"
 #include "prismbot/eval/episode.h"
 
 namespace prismbot {
 namespace eval {
-
-struct Percentiles {
-  double median = 0, p95 = 0, max = 0;  // s
-  std::size_t count = 0;
-};
-Percentiles percentiles(std::vector<double> seconds);
 
 // The MDP controller of a parameter file on a model, in the regime the file
 // is for: decision instant -> a new command at every pose, held -> one per step.
@@ -27,13 +22,8 @@ EpisodeSpec controllerSpec(const std::string& params_file, const std::string& mo
 Percentiles timeController(EpisodeSpec spec, double seconds);
 
 // The controller's planning problem at a pose near the figure-8's start: its
-// grid, kernels, costs and step Gaussians, as its first decision fills them.
-struct PlannerSnapshot {
-  planner::GridProblem problem;
-  std::vector<planner::StepGaussian> steps;
-  int start = 0;  // the robot's state in the grid
-};
-PlannerSnapshot snapshot(const EpisodeSpec& spec);
+// grid, kernels and costs, as its first decision fills them.
+planner::GridProblem controllerProblem(const EpisodeSpec& spec);
 
 // The finite-horizon solve of every state in plain loops: per state, action
 // and merged stencil entry (with the edge clamp), in double precision; no

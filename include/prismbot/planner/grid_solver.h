@@ -63,7 +63,6 @@ class GridSolver {
   // by fill(iy, ih, row). The other states keep the terminal they had.
   void setTerminal(int y_lo, int y_hi, int h_first, int h_count,
                    const std::function<void(int iy, int ih, float* row)>& fill);
-  int horizon() const { return horizon_; }
   // The per-step reach of the kernels: cells along x or y, heading bins each way.
   int reachCells() const { return reach_xy_; }
   int turnBelow() const { return -turn_lo_; }
@@ -101,8 +100,7 @@ class GridSolver {
   // Fills the pad of r's rows and headings in a padded volume: edge columns
   // and, at the grid's edges, the edge rows (the edge clamp).
   void fillPad(float* v, const StageRange& r) const;
-  template <class T>
-  void toPadded(const std::vector<T>& in, AlignedBuffer<float>& out) const;
+  void toPadded(const std::vector<double>& in, AlignedBuffer<float>& out) const;
   void extractValue(const float* v, const StageRange& r);
 
   const GridProblem& p_;

@@ -54,7 +54,6 @@ class TwoScaleSolver {
   int action(int stage, int state) const;
   int firstAction(int state) const { return fine_->firstAction(state); }
   std::size_t backups() const;
-  const CoarseStages& coarse() const { return coarse_; }
 
  private:
   int coarseState(int fine_state) const;
