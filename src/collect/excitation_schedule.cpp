@@ -64,11 +64,9 @@ MotorPwm ExcitationSchedule::steerToCentre(const Pose2D& pose) const {
 
 void ExcitationSchedule::recordStep(const Pose2D& pose) {
   if (last_pose_ && last_pair_ >= 0) {
-    const Pose2D& q = *last_pose_;
-    const double c = std::cos(q.yaw), s = std::sin(q.yaw);
-    const double wx = pose.x - q.x, wy = pose.y - q.y;
+    const Pose2D d = stepBetween(*last_pose_, pose);
     const std::size_t k = static_cast<std::size_t>(last_pair_);
-    seen_sum_[k] += Eigen::Vector3d(c * wx + s * wy, -s * wx + c * wy, wrapAngle(pose.yaw - q.yaw));
+    seen_sum_[k] += Eigen::Vector3d(d.x, d.y, d.yaw);
     ++seen_n_[k];
   }
   last_pose_ = pose;
@@ -77,16 +75,16 @@ void ExcitationSchedule::recordStep(const Pose2D& pose) {
 std::optional<MotorPwm> ExcitationSchedule::bestSeenToCentre(const Pose2D& pose) const {
   const TrackedArea& a = params_.area;
   const double cx = 0.5 * (a.x_min + a.x_max), cy = 0.5 * (a.y_min + a.y_max);
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   std::optional<MotorPwm> best;
   double best_score = INFINITY;
   for (std::size_t k = 0; k < seen_n_.size(); ++k) {
     if (seen_n_[k] == 0) continue;
     const Eigen::Vector3d m = seen_sum_[k] / seen_n_[k];
     if (std::hypot(m.x(), m.y()) < 0.001) continue;  // m: a pair that hardly moves cannot return
-    const double x = pose.x + c * m.x() - s * m.y(), y = pose.y + s * m.x() + c * m.y();
-    const double facing = wrapAngle(std::atan2(cy - y, cx - x) - (pose.yaw + m.z()));
-    const double score = std::hypot(cx - x, cy - y) + params_.return_facing * std::abs(facing);
+    const Pose2D after = afterStep(pose, m.x(), m.y(), m.z());
+    const double facing = wrapAngle(std::atan2(cy - after.y, cx - after.x) - after.yaw);
+    const double score =
+        std::hypot(cx - after.x, cy - after.y) + params_.return_facing * std::abs(facing);
     if (score < best_score) best_score = score, best = pairPwm(k);
   }
   return best;

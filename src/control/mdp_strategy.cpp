@@ -99,10 +99,8 @@ void MdpStrategy::learnFrom(double t, const Pose2D& pose) {
   const double tol = params_.learn.timing_tolerance * params_.step;
   if (last_action_ >= 0 && std::abs(interval - params_.step) <= tol) {
     // The step the robot made under the last action, in its frame at the start.
-    const double c = std::cos(last_pose_.yaw), s = std::sin(last_pose_.yaw);
-    const double wx = pose.x - last_pose_.x, wy = pose.y - last_pose_.y;
-    online_->observe(last_action_, Eigen::Vector3d(c * wx + s * wy, -s * wx + c * wy,
-                                                   wrapAngle(pose.yaw - last_pose_.yaw)));
+    const Pose2D d = stepBetween(last_pose_, pose);
+    online_->observe(last_action_, Eigen::Vector3d(d.x, d.y, d.yaw));
   }
   if (online_->accepted() - accepted_at_rebuild_ >=
       static_cast<unsigned long>(params_.learn.rebuild_every)) {

@@ -32,6 +32,14 @@ inline Pose2D afterStep(const Pose2D& p, double dx, double dy, double dyaw) {
   return Pose2D{p.x + c * dx - s * dy, p.y + s * dx + c * dy, wrapAngle(p.yaw + dyaw)};
 }
 
+// The step from `from` to `to` in the robot's frame at `from` (afterStep's
+// inverse): x forward and y left (m), yaw the turn counter-clockwise (rad).
+inline Pose2D stepBetween(const Pose2D& from, const Pose2D& to) {
+  const double c = std::cos(from.yaw), s = std::sin(from.yaw);
+  const double wx = to.x - from.x, wy = to.y - from.y;
+  return Pose2D{c * wx + s * wy, -s * wx + c * wy, wrapAngle(to.yaw - from.yaw)};
+}
+
 inline bool isFinite(const Pose2D& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
 }
