@@ -47,9 +47,9 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
       for (const auto& [at, action] : planner->due(now)) {
         if (!follower.stopped()) rig.sendCommand(at, action);
       }
+      planner->setNow(now);  // the host clock of this step's poses
     }
     for (const sim::MocapSample& f : frames) {
-      if (planner) planner->setNow(now);
       const control::FollowerOutput out = follower.onPose(f.stamp, now, f.pose);
       if (out.command) rig.sendCommand(now, *out.command);
       if (!out.accepted) continue;
