@@ -7,7 +7,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(PRISMBOT_ROS_DEPS roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs
+set(PRISMBOT_ROS_DEPS roscpp roslib nodelet pluginlib std_msgs geometry_msgs nav_msgs
     visualization_msgs diagnostic_msgs rosgraph_msgs tf2_ros tf2_msgs rosbag_storage)
 find_package(catkin REQUIRED COMPONENTS ${PRISMBOT_ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
@@ -41,7 +41,8 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 # --- ROS-free cores: Eigen, yaml-cpp and the standard library only ----------
 # Layers: common <- sim, planner, collect, radio, mocap; planner <- control;
 # control, sim <- eval. Nothing includes a layer above its own.
-add_library(prismbot_common src/common/yaml_fields.cpp src/common/param_table.cpp)
+add_library(prismbot_common src/common/yaml_fields.cpp src/common/param_table.cpp
+                            src/common/robot_description.cpp)
 target_link_libraries(prismbot_common yaml-cpp)
 
 add_library(prismbot_sim_core
@@ -132,7 +133,8 @@ target_compile_definitions(prismbot_eval_core PRIVATE
   PRISMBOT_CONFIG_DIR="${PRISMBOT_REAL_SOURCE_DIR}/config")
 
 # --- nodelets: the thin ROS wrappers ------------------------------------------
-add_library(prismbot_ros_util src/common/ros_params.cpp src/common/ros_diagnostics.cpp)
+add_library(prismbot_ros_util src/common/ros_params.cpp src/common/ros_diagnostics.cpp
+                              src/common/ros_robot.cpp)
 target_link_libraries(prismbot_ros_util prismbot_common ${catkin_LIBRARIES})
 
 set(PRISMBOT_NODELETS)
@@ -241,7 +243,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_diff_drive.cpp
     test/gtest/test_path_follower.cpp
     test/gtest/test_mdp_strategy.cpp
-    test/gtest/test_async_strategy.cpp)
+    test/gtest/test_async_strategy.cpp
+    test/gtest/test_robot_description.cpp)
   target_link_libraries(test_control_core prismbot_control_core)
   # Each nodelet's parameter table against its documented yaml in config/.
   catkin_add_gtest(test_param_defaults test/gtest/gtest_main.cpp test/gtest/test_param_defaults.cpp)

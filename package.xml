@@ -19,6 +19,7 @@
   <depend>libusb-1.0-dev</depend>
 
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>std_msgs</depend>

@@ -5,6 +5,9 @@
 # nodelet with the parameter's name, an unknown one is warned about. These
 # are the defaults (src/collect/collector_params.cpp; a test keeps the two equal).
 
+# The robot file (config/robots/*.yaml) whose motors are excited: the grid is
+# every motor at every level, levels^motors commands. "": the thesis robot.
+robot: ""
 # PWM levels on each motor (raw firmware PWM, 0..65535).
 levels: [0, 10000, 20000, 30000]
 # Usable steps per PWM pair (20: 320 steps, about 3.6 minutes of robot time).

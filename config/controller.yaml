@@ -7,6 +7,9 @@
 
 # The strategy: diff_drive (thesis Algorithm 1) or mdp (the planner on a learned model).
 controller: diff_drive
+# The robot file (config/robots/*.yaml): its motor count is every command's;
+# an mdp model of another count is refused. "": the thesis robot.
+robot: ""
 # s each command is held; 0: a new command at every pose. With mdp: 0 or mdp/step.
 command_period: 0.0
 # s without a fresh pose before the motors stop.

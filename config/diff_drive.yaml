@@ -12,6 +12,8 @@ diff_drive:
   pwm_min: 0  # clamp, PWM
   pwm_max: 30000  # clamp, PWM (the learned range ends at 30000)
   steer_sign: 1  # 1: Algorithm 1; -1: the motors' sides swapped
+  left_motor: 0  # the motor (robot file's order) on the left side
+  right_motor: 1  # the motor on the right side (a robot's other motors stay off)
 # best gains for each nominal PWM on the tuning seeds (the error-speed front):
 # pwm_nominal, gain, scale_factor, rms_cross_track_mm, rms_heading_rad, speed_mm_s
 #   16000, 224000, 90, 1.11859, 0.0804854, 12.916

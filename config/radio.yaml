@@ -7,12 +7,19 @@
 uri: radio://0/80/2M/E7E7E7E7E7
 # Choose the dongle by its USB serial instead of the URI's index ("" = by index).
 dongle_serial: ""
-# prism: the Prism bot firmware fork (legacy commander packet; its watchdog
-#        stops the motors 2 s after the last packet).
-# stock: stock Crazyflie firmware through the motorPowerSet parameters. IT HAS
-#        NO WATCHDOG: if the driver, radio or dongle dies the motors keep the
-#        last PWM until the robot is switched off. The driver warns at start.
-firmware: prism
+# The robot file (config/robots/*.yaml): its motors in command order, the
+# Crazyflie output (M1-M4) each is wired to, and its firmware. "": the thesis
+# robot (left on M4, right on M1, Prism firmware).
+robot: ""
+# The firmware the robot runs; "": the robot file's.
+# prism: the Prism bot firmware fork (legacy commander packet: M4's PWM in
+#        thrust, M1's in yaw; 2 motors only; its watchdog stops the motors 2 s
+#        after the last packet).
+# stock: stock Crazyflie firmware through the motorPowerSet parameters, any of
+#        M1-M4 (one packet per motor per send). IT HAS NO WATCHDOG: if the
+#        driver, radio or dongle dies the motors keep the last PWM until the
+#        robot is switched off. The driver warns at start.
+firmware: ""
 # Packets per second to the robot; the latest command is repeated (Hz, 10..1000).
 send_rate: 100.0
 # Zeros replace a command older than this (s, at most 1; at least 2 sends per timeout).

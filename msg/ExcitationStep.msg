@@ -2,8 +2,7 @@
 # header.stamp: when the step's command was sent (the step's start).
 Header header
 uint32 index       # steps sent so far in this run
-uint16 left        # PWM held for the step
-uint16 right
+uint16[] pwm       # PWM held for the step, one per motor (MotorCommand's order)
 float64 duration   # s the command is held
 # False when the step steers the robot back from the edge of the tracked area:
 # such steps are not for fitting.

@@ -6,6 +6,5 @@
 Header header        # stamp: the exposure time of the pose answered
 bool solved          # false: the pose started no solve (a held command period, a rejected pose)
 bool sent            # the planned command went out on cmd (not after a stop)
-uint16 left          # the planned PWM pair, when solved
-uint16 right
+uint16[] pwm         # the planned PWM per motor (MotorCommand's order), when solved
 float64 solve_time   # s, wall time of the solve, when solved

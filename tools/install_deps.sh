@@ -16,6 +16,7 @@ declare -A DEBIAN=(
   [yaml-cpp]="libyaml-cpp-dev"
   [libusb-1.0-dev]="libusb-1.0-0-dev"
   [roscpp]="libroscpp-dev"
+  [roslib]="libroslib-dev python3-rospkg"
   [nodelet]="libnodeletlib-dev libnodelet-dev libnodeletlib-tools"
   [pluginlib]="pluginlib-dev"
   [std_msgs]="ros-std-msgs libstd-msgs-dev python3-std-msgs"

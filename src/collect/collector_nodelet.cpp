@@ -8,12 +8,13 @@
 #include "prismbot/MotorCommand.h"
 #include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
+#include "prismbot/common/ros_robot.h"
 
 namespace prismbot {
 namespace collect {
 
 CollectorNodelet::~CollectorNodelet() {
-  if (cmd_pub_ && ros::ok()) send(MotorPwm{0, 0}, false);
+  if (cmd_pub_ && ros::ok()) send(MotorPwm::zeros(params_.excitation.motors), false);
 }
 
 void CollectorNodelet::onInit() {
@@ -23,6 +24,8 @@ void CollectorNodelet::onInit() {
     const ros_util::ParamReader p(pnh, collectorParamTable());
     for (const std::string& w : p.unknown()) NODELET_WARN_STREAM("collector: " << w);
     ExcitationParams& ex = params_.excitation;
+    params_.robot = p.text("robot");
+    ex.motors = ros_util::loadRobot(pnh.resolveName("robot"), params_.robot).motorCount();
     ex.levels = p.numbers("levels");
     ex.repeats = p.whole("repeats");
     ex.step = p.number("step");
@@ -57,11 +60,11 @@ void CollectorNodelet::onInit() {
   // The step's command again every 50 ms, so the radio's command timeout
   // (0.2 s) only fires when the collector is gone.
   keepalive_timer_ = nh.createTimer(ros::Duration(0.05), &CollectorNodelet::onKeepAlive, this);
-  NODELET_INFO_STREAM("collector: " << schedule_->pairs() << " PWM pairs x "
-                                    << params_.excitation.repeats << " steps of "
-                                    << params_.excitation.step
-                                    << " s = " << schedule_->plannedDuration() / 60.0
-                                    << " min of robot time, plus returns from the edge");
+  NODELET_INFO_STREAM("collector: "
+                      << schedule_->commands() << " commands of " << params_.excitation.motors
+                      << " motors x " << params_.excitation.repeats << " steps of "
+                      << params_.excitation.step << " s = " << schedule_->plannedDuration() / 60.0
+                      << " min of robot time, plus returns from the edge");
 }
 
 void CollectorNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
@@ -93,8 +96,7 @@ void CollectorNodelet::send(const MotorPwm& pwm, bool usable) {
   step.index = schedule_
                    ? static_cast<std::uint32_t>(schedule_->usableSteps() + schedule_->returnSteps())
                    : 0;
-  step.left = cmd.left;
-  step.right = cmd.right;
+  step.pwm = cmd.pwm;
   step.duration = schedule_ ? schedule_->params().step : 0.0;
   step.usable = usable;
   step_pub_.publish(step);
@@ -104,10 +106,12 @@ void CollectorNodelet::logProgress() const {
   const std::vector<int>& c = schedule_->usableCounts();
   std::ostringstream s;
   s << "collector: " << schedule_->usableSteps() << "/" << schedule_->totalUsableSteps()
-    << " usable steps, " << schedule_->returnSteps() << " returns; per pair:";
+    << " usable steps, " << schedule_->returnSteps() << " returns; per command (kPWM):";
   for (std::size_t i = 0; i < c.size(); ++i) {
-    const MotorPwm p = schedule_->pairPwm(i);
-    s << " " << p.left / 1000 << "k/" << p.right / 1000 << "k:" << c[i];
+    s << " ";
+    const MotorPwm p = schedule_->commandPwm(i);
+    for (int m = 0; m < p.motors(); ++m) s << (m ? "/" : "") << p[m] / 1000;
+    s << ":" << c[i];
   }
   NODELET_INFO_STREAM(s.str());
 }
@@ -120,7 +124,7 @@ void CollectorNodelet::onStep(const ros::TimerEvent&) {
     // No pose, no data and no safe way to keep the robot inside: stop and wait.
     if (!paused_) NODELET_WARN("collector: no fresh pose, motors stopped, schedule paused");
     paused_ = true;
-    send(MotorPwm{0, 0}, false);
+    send(MotorPwm::zeros(params_.excitation.motors), false);
     return;
   }
   if (paused_) NODELET_INFO("collector: pose back, schedule resumed");
@@ -132,11 +136,11 @@ void CollectorNodelet::onStep(const ros::TimerEvent&) {
     NODELET_INFO_THROTTLE(5.0, "collector: waiting for the robot on %s and %d recorder(s) on %s",
                           cmd_pub_.getTopic().c_str(), params_.min_subscribers,
                           step_pub_.getTopic().c_str());
-    send(MotorPwm{0, 0}, false);
+    send(MotorPwm::zeros(params_.excitation.motors), false);
     return;
   }
   if (schedule_->done()) {
-    send(MotorPwm{0, 0}, false);
+    send(MotorPwm::zeros(params_.excitation.motors), false);
     finished_ = true;
     logProgress();
     NODELET_INFO("collector: schedule complete, motors stopped");

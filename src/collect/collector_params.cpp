@@ -8,6 +8,7 @@ const ParamTable& collectorParamTable() {
   static const ExcitationParams& e = d.excitation;
   static const ParamTable table("prismbot/Collector",
                                 {
+                                    {"robot", d.robot},
                                     {"levels", e.levels, 0, 65535},
                                     {"repeats", e.repeats, 1, 100000},
                                     {"step", e.step, 0.01, 10},

@@ -25,6 +25,11 @@ void validate(const ExcitationParams& p) {
   if (p.return_mode != "steer" && p.return_mode != "seen") {
     fail("return_mode: must be steer or seen, is '" + p.return_mode + "'");
   }
+  if (p.motors < kMinMotors || p.motors > kMaxMotors) fail("motors: a Prism bot has 2 to 4");
+  if (p.return_mode == "steer" && p.motors != 2) {
+    fail("return_mode: steer drives a left and a right motor; a robot of " +
+         std::to_string(p.motors) + " motors returns by seen");
+  }
   if (!(p.return_facing >= 0 && std::isfinite(p.return_facing))) {
     fail("return_facing: must be >= 0");
   }
@@ -32,8 +37,9 @@ void validate(const ExcitationParams& p) {
 
 ExcitationSchedule::ExcitationSchedule(const ExcitationParams& params) : params_(params) {
   validate(params_);
+  grid_ = levelGrid(params_.levels, params_.motors);
   std::mt19937_64 rng(params_.seed);
-  const std::size_t n = pairs();
+  const std::size_t n = commands();
   counts_.assign(n, 0);
   seen_sum_.assign(n, Eigen::Vector3d::Zero());
   seen_n_.assign(n, 0);
@@ -43,12 +49,6 @@ ExcitationSchedule::ExcitationSchedule(const ExcitationParams& params) : params_
     std::shuffle(round.begin(), round.end(), rng);
     order_.insert(order_.end(), round.begin(), round.end());
   }
-}
-
-MotorPwm ExcitationSchedule::pairPwm(std::size_t pair) const {
-  const std::size_t n = params_.levels.size();
-  return MotorPwm{static_cast<unsigned>(params_.levels[pair / n]),
-                  static_cast<unsigned>(params_.levels[pair % n])};
 }
 
 MotorPwm ExcitationSchedule::steerToCentre(const Pose2D& pose) const {
@@ -85,7 +85,7 @@ std::optional<MotorPwm> ExcitationSchedule::bestSeenToCentre(const Pose2D& pose)
     const double facing = wrapAngle(std::atan2(cy - after.y, cx - after.x) - after.yaw);
     const double score =
         std::hypot(cx - after.x, cy - after.y) + params_.return_facing * std::abs(facing);
-    if (score < best_score) best_score = score, best = pairPwm(k);
+    if (score < best_score) best_score = score, best = commandPwm(k);
   }
   return best;
 }
@@ -104,7 +104,17 @@ ExcitationStep ExcitationSchedule::next(const Pose2D& pose) {
   if (returning_ || done()) {
     std::optional<MotorPwm> seen;
     if (!done() && params_.return_mode == "seen") seen = bestSeenToCentre(pose);
-    s.pwm = done() ? MotorPwm{0, 0} : (seen ? *seen : steerToCentre(pose));
+    if (done()) {
+      s.pwm = MotorPwm::zeros(params_.motors);
+    } else if (seen) {
+      s.pwm = *seen;
+    } else if (params_.motors == 2) {
+      s.pwm = steerToCentre(pose);
+    } else {
+      // Nothing seen yet and no left and right to steer by: one grid cell at
+      // random, which also teaches the return what each command does.
+      s.pwm = commandPwm(order_[(cursor_ + returns_) % order_.size()]);
+    }
     s.usable = false;
     if (!done()) ++returns_;
     return s;
@@ -112,7 +122,7 @@ ExcitationStep ExcitationSchedule::next(const Pose2D& pose) {
   const std::size_t pair = order_[cursor_++];
   ++counts_[pair];
   last_pair_ = static_cast<long>(pair);
-  s.pwm = pairPwm(pair);
+  s.pwm = commandPwm(pair);
   s.usable = true;
   return s;
 }

@@ -31,7 +31,7 @@ MotorPwm AsyncStrategy::decide(double t, const Pose2D& pose, const TrackingError
 void AsyncStrategy::reset() {
   std::lock_guard<std::mutex> lock(mutex_);
   waiting_.reset();
-  held_ = MotorPwm{0, 0};
+  held_ = MotorPwm::zeros(inner_->motors());
 }
 
 PlannerStats AsyncStrategy::stats() const {

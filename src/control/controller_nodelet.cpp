@@ -12,6 +12,7 @@
 #include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_pose.h"
+#include "prismbot/common/ros_robot.h"
 #include "prismbot/control/strategy_params.h"
 
 namespace prismbot {
@@ -45,6 +46,9 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   for (const std::string& w : p.unknown()) ROS_WARN_STREAM("controller: " << w);
   ControllerParams c;
   c.strategy.name = p.text("controller");
+  c.robot = p.text("robot");
+  c.motors = ros_util::loadRobot(pnh.resolveName("robot"), c.robot).motorCount();
+  c.strategy.diff_drive.motors = c.motors;
   readDiffDriveParams(Prefixed{p, "diff_drive/"}, c.strategy.diff_drive);
   readMdpParams(Prefixed{p, "mdp/"}, c.strategy.mdp);
   const MdpParams& m = c.strategy.mdp;
@@ -101,7 +105,7 @@ ControllerNodelet::~ControllerNodelet() {
   follower_.reset();  // stops the planner's worker first
   // Leave the robot stopped when the controller goes away (the radio's own
   // command timeout covers a controller that dies without getting here).
-  if (cmd_pub_ && ros::ok()) sendCommand(MotorPwm{0, 0}, ros::Time::now());
+  if (cmd_pub_ && ros::ok()) sendCommand(MotorPwm::zeros(params_.motors), ros::Time::now());
 }
 
 void ControllerNodelet::onInit() {
@@ -127,6 +131,11 @@ void ControllerNodelet::onInit() {
     path_ = std::make_unique<Path>(offset.isZero() ? std::move(path) : path.shifted(offset));
     std::unique_ptr<Strategy> strategy = makeStrategy(params_.strategy);
     if (const auto* mdp = dynamic_cast<const MdpStrategy*>(strategy.get())) {
+      const std::string wrong = planner::motorCountMismatch(mdp->model(), params_.motors);
+      if (!wrong.empty()) {
+        throw ros_util::ParameterError("parameter " + pnh.resolveName("mdp/model_file") + ": " +
+                                       wrong + " (robot file " + pnh.resolveName("robot") + ")");
+      }
       const std::string mismatch =
           planner::robotMismatch(mdp->model(), ros_util::robotNameFromNamespace(nh.getNamespace()));
       if (!mismatch.empty()) NODELET_WARN_STREAM("controller: " << mismatch);
@@ -191,7 +200,7 @@ void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
   const FollowerOutput out = follower_->onPose(msg->header.stamp.toSec(), now.toSec(), pose);
   if (out.command) {
     sendCommand(*out.command, now);
-    zero_sent_ = *out.command == MotorPwm{0, 0};
+    zero_sent_ = out.command->isZero();
   }
   // A pose that started no solve is answered at once (a solve's answer comes from onPlan).
   if (planner_ && !out.decided) publishAnswer(msg->header.stamp, nullptr, 0.0, false);
@@ -248,9 +257,7 @@ void ControllerNodelet::publishAnswer(const ros::Time& pose_stamp, const MotorPw
   a.header.frame_id = params_.world_frame;
   a.solved = action != nullptr;
   a.sent = sent;
-  if (action)
-    a.left = static_cast<std::uint16_t>(action->left),
-    a.right = static_cast<std::uint16_t>(action->right);
+  if (action) a.pwm = ros_util::pwmField(*action);
   a.solve_time = solve_seconds;
   answer_pub_.publish(a);
 }
@@ -263,7 +270,7 @@ void ControllerNodelet::onPlan(const MotorPwm& action, const std::vector<Pose2D>
   const bool send = !shutting_down_ && !follower_->stopped();
   if (send) {
     sendCommand(action, now);
-    zero_sent_ = action == MotorPwm{0, 0};
+    zero_sent_ = action.isZero();
   }
   if (!shutting_down_) publishAnswer(ros::Time(pose_time), &action, solve_seconds, send);
   if (!send) return;

@@ -21,6 +21,11 @@ void validate(const DiffDriveParams& p) {
   check(std::isfinite(p.scale_factor) && p.scale_factor >= 0, "scale_factor",
         "must be a finite number >= 0");
   check(p.steer_sign == 1 || p.steer_sign == -1, "steer_sign", "must be 1 or -1");
+  MotorPwm::checkCount(p.motors);
+  check(p.left_motor >= 0 && p.left_motor < p.motors, "left_motor",
+        "must be a motor of the robot (0 to its motor count - 1)");
+  check(p.right_motor >= 0 && p.right_motor < p.motors && p.right_motor != p.left_motor,
+        "right_motor", "must be a motor of the robot other than left_motor");
 }
 
 DiffDriveStrategy::DiffDriveStrategy(const DiffDriveParams& params) : params_(params) {
@@ -32,8 +37,10 @@ MotorPwm DiffDriveStrategy::decide(double, const Pose2D&, const TrackingError& e
   auto clampPwm = [&](double v) {
     return static_cast<unsigned>(std::lround(std::clamp(v, params_.pwm_min, params_.pwm_max)));
   };
-  return MotorPwm{clampPwm(params_.pwm_nominal - params_.gain * e),
-                  clampPwm(params_.pwm_nominal + params_.gain * e)};
+  MotorPwm pwm = MotorPwm::zeros(params_.motors);
+  pwm[params_.left_motor] = clampPwm(params_.pwm_nominal - params_.gain * e);
+  pwm[params_.right_motor] = clampPwm(params_.pwm_nominal + params_.gain * e);
+  return pwm;
 }
 
 }  // namespace control

@@ -60,17 +60,18 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
                                 " describes steps of dt " + std::to_string(model_->dt()) + " s");
   }
   if (params_.actions.empty()) params_.actions = model_->measuredPairs();
-  if (params_.actions.empty()) {  // a network answers any pair: plan over the levels' grid
-    for (double l : params_.levels) {
-      for (double r : params_.levels) {
-        params_.actions.push_back(MotorPwm{static_cast<unsigned>(l), static_cast<unsigned>(r)});
-      }
-    }
+  if (params_.actions.empty()) {  // a network answers any command: plan over the levels' grid
+    params_.actions = levelGrid(params_.levels, model_->robot().motors);
   }
   if (params_.actions.empty()) {
     throw std::invalid_argument("mdp/levels: the action set is empty (no PWM levels to plan over)");
   }
   for (const MotorPwm& a : params_.actions) {
+    if (a.motors() != model_->robot().motors) {
+      throw std::invalid_argument("mdp/actions: " + a.toString() + " is a command for " +
+                                  std::to_string(a.motors()) + " motors; " + model_->file() +
+                                  " models a robot of " + std::to_string(model_->robot().motors));
+    }
     steps_.push_back(model_->predict(a));  // throws for a pair a table does not hold
     mean_travel_ = std::max(mean_travel_, steps_.back().mean.head<2>().norm());
   }
@@ -79,7 +80,7 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
   problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
   problem_.state_cost.assign(static_cast<std::size_t>(problem_.grid.states()), 0.0);
   for (const MotorPwm& a : params_.actions) {
-    const double sum = static_cast<double>(a.left) + static_cast<double>(a.right);
+    const double sum = a.total();
     // The thesis' speed term; standing still (sum 0) costs as much as a double can hold sensibly.
     problem_.action_cost.push_back(sum > 0 ? std::exp(std::min(params_.w2 / sum, 50.0))
                                            : std::exp(50.0));

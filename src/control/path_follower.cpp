@@ -27,7 +27,7 @@ FollowerOutput PathFollower::onPose(double stamp, double now, const Pose2D& pose
   if (!isFinite(pose) || !std::isfinite(stamp)) {
     ++rejected_;
     stopped_ = true;
-    out.command = MotorPwm{0, 0};
+    out.command = MotorPwm::zeros(strategy_->motors());
     return out;
   }
   if (last_stamp_ && stamp <= *last_stamp_) return out;  // old or repeated frame
@@ -36,7 +36,7 @@ FollowerOutput PathFollower::onPose(double stamp, double now, const Pose2D& pose
   out.tracking = tracker_.update(pose);
   if (out.tracking.finished && params_.stop_at_end) {
     stopped_ = true;
-    out.command = MotorPwm{0, 0};
+    out.command = MotorPwm::zeros(strategy_->motors());
     return out;
   }
   if (params_.command_period <= 0.0 || stopped_ || now >= next_command_) {
@@ -57,7 +57,7 @@ std::optional<MotorPwm> PathFollower::onTick(double now) {
   const bool stale = !last_stamp_ || now - *last_stamp_ > params_.stale_timeout;
   if (!stale) return std::nullopt;
   stopped_ = true;
-  return MotorPwm{0, 0};
+  return MotorPwm::zeros(strategy_->motors());
 }
 
 }  // namespace control

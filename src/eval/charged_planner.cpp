@@ -40,6 +40,7 @@ PlannerTime parsePlannerTime(const std::string& text) {
 ChargedPlanner::ChargedPlanner(std::unique_ptr<control::Strategy> inner, const PlannerTime& time)
     : inner_(std::move(inner)), time_(time) {
   if (!inner_) throw std::invalid_argument("charged planner: no strategy");
+  held_ = MotorPwm::zeros(inner_->motors());
 }
 
 MotorPwm ChargedPlanner::solve(const Request& r, double start) {
@@ -88,7 +89,7 @@ std::vector<std::pair<double, MotorPwm>> ChargedPlanner::due(double now) {
 
 void ChargedPlanner::reset() {
   waiting_.reset();
-  held_ = MotorPwm{0, 0};  // as AsyncStrategy::reset
+  held_ = MotorPwm::zeros(inner_->motors());  // as AsyncStrategy::reset
 }
 
 }  // namespace eval

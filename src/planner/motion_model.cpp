@@ -12,33 +12,51 @@ namespace {
 
 unsigned pwmValue(const YamlField& f) { return static_cast<unsigned>(f.asInt(0, 65535)); }
 
-std::unique_ptr<MotionModel> loadTable(const YamlField& root, double dt, const std::string& file) {
+// A cell's PWM: `pwm: [m0, m1, ...]`, one per motor, or (two-motor files
+// written before the N-motor message) `left:` and `right:`.
+MotorPwm cellPwm(const YamlField& c, int motors) {
+  if (!c.has("pwm") && motors == 2 && c.has("left")) {
+    return MotorPwm{pwmValue(c["left"]), pwmValue(c["right"])};
+  }
+  const YamlField f = c["pwm"];
+  if (f.size() != static_cast<std::size_t>(motors)) {
+    f.fail("has " + std::to_string(f.size()) + " values; the model's robot has " +
+           std::to_string(motors) + " motors");
+  }
+  MotorPwm pwm = MotorPwm::zeros(motors);
+  for (int i = 0; i < motors; ++i) pwm[i] = pwmValue(f.at(static_cast<std::size_t>(i)));
+  return pwm;
+}
+
+std::unique_ptr<MotionModel> loadTable(const YamlField& root, double dt, const std::string& file,
+                                       int motors) {
   const YamlField cells = root["cells"];
   if (cells.size() == 0) cells.fail("has no cells");
   std::vector<GaussianTableModel::Cell> out;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const YamlField c = cells.at(i);
     GaussianTableModel::Cell cell;
-    cell.pwm = MotorPwm{pwmValue(c["left"]), pwmValue(c["right"])};
+    cell.pwm = cellPwm(c, motors);
     cell.n = c.has("n") ? static_cast<int>(c["n"].asInt(1, 1L << 30)) : 1;
     cell.step.mean = c["mean"].asVector3();
     cell.step.stddev = c["std"].asVector3();
     if ((cell.step.stddev.array() < 0).any()) c["std"].fail("spreads must not be negative");
     for (const auto& other : out) {
-      if (other.pwm == cell.pwm) c.fail("a second cell for the same (left, right) pair");
+      if (other.pwm == cell.pwm) c.fail("a second cell for the same PWM " + cell.pwm.toString());
     }
     out.push_back(cell);
   }
   return std::make_unique<GaussianTableModel>(dt, file, out);
 }
 
-std::unique_ptr<MotionModel> loadMlp(const YamlField& root, double dt, const std::string& file) {
+std::unique_ptr<MotionModel> loadMlp(const YamlField& root, double dt, const std::string& file,
+                                     int motors) {
   const double input_scale = root["input_scale"].asDouble();
   if (!(input_scale > 0)) root["input_scale"].fail("must be positive");
   const YamlField layers = root["layers"];
   if (layers.size() == 0) layers.fail("has no layers");
   std::vector<MlpModel::Layer> out;
-  long inputs = 2;  // left, right
+  long inputs = motors;  // one PWM per motor
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const YamlField l = layers.at(i);
     MlpModel::Layer layer;
@@ -74,7 +92,7 @@ std::unique_ptr<MotionModel> loadMlp(const YamlField& root, double dt, const std
     layers.at(out.size() - 1)["activation"].fail("the last layer must be linear");
   const Eigen::Vector3d residual = root["residual_std"].asVector3();
   if ((residual.array() < 0).any()) root["residual_std"].fail("spreads must not be negative");
-  return std::make_unique<MlpModel>(dt, file, input_scale, out, residual);
+  return std::make_unique<MlpModel>(dt, file, motors, input_scale, out, residual);
 }
 
 }  // namespace
@@ -86,8 +104,7 @@ StepGaussian GaussianTableModel::predict(const MotorPwm& pwm) const {
   for (const Cell& c : cells_) {
     if (c.pwm == pwm) return c.step;
   }
-  throw std::out_of_range(this->file() + ": the table has no cell for left " +
-                          std::to_string(pwm.left) + ", right " + std::to_string(pwm.right));
+  throw std::out_of_range(this->file() + ": the table has no cell for PWM " + pwm.toString());
 }
 
 std::vector<MotorPwm> GaussianTableModel::measuredPairs() const {
@@ -96,16 +113,21 @@ std::vector<MotorPwm> GaussianTableModel::measuredPairs() const {
   return out;
 }
 
-MlpModel::MlpModel(double dt, std::string file, double input_scale, std::vector<Layer> layers,
-                   const Eigen::Vector3d& residual_std)
+MlpModel::MlpModel(double dt, std::string file, int motors, double input_scale,
+                   std::vector<Layer> layers, const Eigen::Vector3d& residual_std)
     : MotionModel(dt, std::move(file)),
+      motors_(motors),
       input_scale_(input_scale),
       layers_(std::move(layers)),
       residual_std_(residual_std) {}
 
 StepGaussian MlpModel::predict(const MotorPwm& pwm) const {
-  Eigen::VectorXd x(2);
-  x << pwm.left * input_scale_, pwm.right * input_scale_;
+  if (pwm.motors() != motors_) {
+    throw std::out_of_range(file() + ": the network takes " + std::to_string(motors_) +
+                            " motors' PWM, not " + std::to_string(pwm.motors()));
+  }
+  Eigen::VectorXd x(motors_);
+  for (int i = 0; i < motors_; ++i) x[i] = pwm[i] * input_scale_;
   for (const Layer& l : layers_) {
     x = l.weights * x + l.bias;
     if (l.tanh) x = x.array().tanh();
@@ -136,23 +158,25 @@ std::unique_ptr<MotionModel> loadMotionModel(const std::string& file, double exp
   if (root.has("robot")) {
     const YamlField r = root["robot"];
     robot.name = r["name"].asString();
-    robot.motors = static_cast<int>(r["motors"].asInt(1, 16));
-    if (robot.motors != 2) {
-      r["motors"].fail("the model is for " + std::to_string(robot.motors) +
-                       " motors; this planner drives two");
-    }
+    robot.motors = static_cast<int>(r["motors"].asInt(kMinMotors, kMaxMotors));
   }
   const std::string kind = root["kind"].asString();
   std::unique_ptr<MotionModel> model;
   if (kind == "gaussian_table") {
-    model = loadTable(root, dt, file);
+    model = loadTable(root, dt, file, robot.motors);
   } else if (kind == "mlp") {
-    model = loadMlp(root, dt, file);
+    model = loadMlp(root, dt, file, robot.motors);
   } else {
     root["kind"].fail("must be gaussian_table or mlp, got '" + kind + "'");
   }
   model->setRobot(robot);
   return model;
+}
+
+std::string motorCountMismatch(const MotionModel& model, int motors) {
+  if (model.robot().motors == motors) return "";
+  return model.file() + " is a model of a " + std::to_string(model.robot().motors) +
+         "-motor robot; this robot has " + std::to_string(motors) + " motors";
 }
 
 std::string robotMismatch(const MotionModel& model, const std::string& robot) {

@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from prismbot.motor_command import pwm_of
+
 
 class BagError(Exception):
     """A bag that cannot be used, with the reason in words."""
@@ -36,9 +38,9 @@ class RecordedRun:
     """The streams of one or more bags, as arrays."""
 
     def __init__(self, commands, poses, excitation, sources):
-        self.commands = commands      # t, (left, right)
+        self.commands = commands      # t, PWM per motor
         self.poses = poses            # t, (x, y, yaw)
-        self.excitation = excitation  # t, (left, right, duration, usable) or None
+        self.excitation = excitation  # t, (PWM per motor..., duration, usable) or None
         self.sources = sources        # dicts: bag, command_topic, pose_topic
 
 
@@ -90,7 +92,7 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                     stamp = msg.header.stamp.to_sec() or t.to_sec()
                     if topic == cmd:
                         cmd_t.append(stamp)
-                        cmd_v.append((msg.left, msg.right))
+                        cmd_v.append(pwm_of(msg))
                     elif topic == pose:
                         q = msg.pose.orientation
                         pose_t.append(stamp)
@@ -98,19 +100,38 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                                        float(quaternion_to_yaw(q.x, q.y, q.z, q.w))))
                     else:
                         ex_t.append(stamp)
-                        ex_v.append((msg.left, msg.right, msg.duration, msg.usable))
+                        ex_v.append(pwm_of(msg) + (msg.duration, msg.usable))
             except rosbag.ROSBagException as e:
                 raise BagError("%s: the bag is damaged: %s" % (path, e))
             sources.append({"bag": path, "command_topic": cmd, "pose_topic": pose,
                             "excitation_topic": ex})
     if not cmd_t or not pose_t:
         raise BagError("%s: no %s messages" % (", ".join(paths), "command" if not cmd_t else "pose"))
+    counts = sorted({len(v) for v in cmd_v} | {len(v) - 2 for v in ex_v})
+    if len(counts) != 1:
+        raise BagError("%s: commands for robots of %s motors mixed; read one robot's bags"
+                       % (", ".join(paths), " and ".join(str(c) for c in counts)))
     excitation = Stream(np.array(ex_t), np.array(ex_v, dtype=float)) if ex_t else None
     return RecordedRun(Stream(np.array(cmd_t), np.array(cmd_v, dtype=float)),
                        Stream(np.array(pose_t), np.array(pose_v, dtype=float)), excitation, sources)
 
 
-Steps = collections.namedtuple("Steps", "t0 left right delta world_delta yaw0")
+class Steps(collections.namedtuple("Steps", "t0 pwm delta world_delta yaw0")):
+    """The measured steps: start time (s), PWM per motor (n x motors), the step
+    in the robot frame at its start and in the world (n x 3: m, m, rad), and the
+    start yaw. left and right: the first and second motor's PWM (the thesis robot's)."""
+
+    @property
+    def motors(self):
+        return self.pwm.shape[1]
+
+    @property
+    def left(self):
+        return self.pwm[:, 0]
+
+    @property
+    def right(self):
+        return self.pwm[:, 1]
 
 
 class StepExtractor:
@@ -140,11 +161,11 @@ class StepExtractor:
         return [(pt[a:b], pv[a:b]) for a, b in zip(cuts[:-1], cuts[1:]) if b - a > 1]
 
     def candidate_steps(self, run, segments=None):
-        """(start, left, right, usable) of each step the commands define."""
+        """(start, PWM tuple, usable) of each step the commands define."""
         segments = segments if segments is not None else self._segments(run)
         if run.excitation is not None:
             ex = run.excitation
-            return [(t, v[0], v[1], bool(v[3])) for t, v in zip(ex.t, ex.values)]
+            return [(t, tuple(v[:-2]), bool(v[-1])) for t, v in zip(ex.t, ex.values)]
         # No collector: every run of a constant command is cut into steps of dt.
         order = np.argsort(run.commands.t, kind="stable")
         t, v = run.commands.t[order], run.commands.values[order]
@@ -162,7 +183,7 @@ class StepExtractor:
                 self.dropped["time jump"] += 1
             k = 0
             while t[i] + (k + 1) * self.dt <= end + self.tolerance:
-                steps.append((t[i] + k * self.dt, v[i][0], v[i][1], True))
+                steps.append((t[i] + k * self.dt, tuple(v[i]), True))
                 k += 1
             if k == 0 and j + 1 < len(t):
                 self.dropped["command change inside the step"] += 1
@@ -175,14 +196,15 @@ class StepExtractor:
         ct = np.sort(run.commands.t)
         cv = run.commands.values[np.argsort(run.commands.t, kind="stable")]
         out = {k: [] for k in Steps._fields}
-        for t0, left, right, usable in self.candidate_steps(run, segments):
+        motors = run.commands.values.shape[1]
+        for t0, pwm, usable in self.candidate_steps(run, segments):
             t1 = t0 + self.dt
             if not usable:
                 self.dropped["not for fitting"] += 1
                 continue
             # Another command inside (t0, t1) that differs from this step's.
             inside = (ct > t0 + self.tolerance) & (ct < t1 - self.tolerance)
-            if inside.any() and (cv[inside] != (left, right)).any():
+            if inside.any() and (cv[inside] != pwm).any():
                 self.dropped["command change inside the step"] += 1
                 continue
             seg = next(((st, sv) for st, sv in segments if st[0] <= t0 and t1 <= st[-1]), None)
@@ -205,12 +227,12 @@ class StepExtractor:
             c, s = math.cos(p0[2]), math.sin(p0[2])
             dyaw = float(wrap_angle(p1[2] - p0[2]))
             out["t0"].append(t0)
-            out["left"].append(left)
-            out["right"].append(right)
+            out["pwm"].append(pwm)
             out["delta"].append((c * world[0] + s * world[1], -s * world[0] + c * world[1], dyaw))
             out["world_delta"].append((world[0], world[1], dyaw))
             out["yaw0"].append(p0[2])
-        return Steps(*(np.array(out[k], dtype=float).reshape((-1, 3) if "delta" in k else (-1,))
+        shape = {"pwm": (-1, motors), "delta": (-1, 3), "world_delta": (-1, 3)}
+        return Steps(*(np.array(out[k], dtype=float).reshape(shape.get(k, (-1,)))
                        for k in Steps._fields))
 
     @staticmethod

@@ -83,12 +83,12 @@ def main(argv=None):
                                  text=True).stdout.split()[0])
         rate = rospy.Rate(50)
         for _ in range(50):  # warm up: driving
-            pub.publish(MotorCommand(left=20000, right=30000))
+            pub.publish(MotorCommand(pwm=[20000, 30000]))
             rate.sleep()
         cpu0, cpu_emu0, t0 = cpu_seconds(pid), cpu_seconds(radio.pid), time.monotonic()
         measuring.set()
         while time.monotonic() - t0 < args.seconds:
-            pub.publish(MotorCommand(left=20000, right=30000))
+            pub.publish(MotorCommand(pwm=[20000, 30000]))
             rate.sleep()
         measuring.clear()
         elapsed = time.monotonic() - t0

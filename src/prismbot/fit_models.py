@@ -57,6 +57,9 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
                                            extractor.report() or "none"))
     if len(steps.t0) == 0:
         raise ValueError("no usable steps in %s" % ", ".join(bags))
+    if steps.motors != 2:
+        raise ValueError("%s: commands of %d motors; fit_models fits two-motor robots' grids "
+                         "(the N-motor fit is issue 18's next step)" % (", ".join(bags), steps.motors))
     report = ["prismbot fit of %s" % ", ".join(bags),
               "%d usable steps (dt %.3f s), %.1f min of robot time; dropped: %s" % (
                   len(steps.t0), dt, (run.commands.t.max() - run.commands.t.min()) / 60.0,

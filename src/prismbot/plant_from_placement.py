@@ -40,67 +40,10 @@ import sys
 import numpy as np
 import yaml
 
+from prismbot.robot_description import RobotError, load_robot
+
 HERE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 CONFIG = os.path.join(HERE, "config")
-OUTPUTS = ("M1", "M2", "M3", "M4")
-
-
-class RobotError(ValueError):
-    pass
-
-
-def load_robot(path):
-    """The validated robot description: {name, firmware, pwm_max, motors: [...]}. Raises
-    RobotError naming the file and the field."""
-    try:
-        with open(path) as f:
-            doc = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError) as e:
-        raise RobotError("%s: %s" % (path, e))
-
-    def fail(field, why):
-        raise RobotError("%s: %s: %s" % (path, field, why))
-
-    if not isinstance(doc, dict) or doc.get("format") != "prismbot-robot/1":
-        fail("format", "must be prismbot-robot/1")
-    known = {"format", "name", "firmware", "pwm_max", "motors", "notes"}
-    for key in doc:
-        if key not in known:
-            fail(key, "unknown field (known: %s)" % ", ".join(sorted(known)))
-    if doc.get("firmware", "prism") not in ("prism", "stock"):
-        fail("firmware", "must be prism or stock")
-    motors = doc.get("motors")
-    if not isinstance(motors, list) or not 2 <= len(motors) <= 4:
-        fail("motors", "must list 2 to 4 motors")
-    if doc.get("firmware", "prism") == "prism" and len(motors) != 2:
-        fail("firmware", "the Prism firmware's packet carries 2 motors; use stock for %d"
-             % len(motors))
-    seen = set()
-    for i, m in enumerate(motors):
-        where = "motors[%d]" % i
-        for key in m:
-            if key not in ("name", "output", "position", "axis", "like"):
-                fail("%s/%s" % (where, key), "unknown field")
-        if m.get("output") not in OUTPUTS:
-            fail(where + "/output", "must be one of %s" % ", ".join(OUTPUTS))
-        if m["output"] in seen:
-            fail(where + "/output", "%s is wired twice" % m["output"])
-        seen.add(m["output"])
-        for key in ("position", "axis"):
-            v = m.get(key)
-            if not (isinstance(v, list) and len(v) == 2 and all(
-                    isinstance(x, (int, float)) and math.isfinite(x) for x in v)):
-                fail("%s/%s" % (where, key), "must be [x, y] (finite numbers)")
-        if math.hypot(*m["axis"]) < 1e-9:
-            fail(where + "/axis", "must not be zero")
-        if m.get("like") not in ("left", "right"):
-            fail(where + "/like", "must be left or right (the thesis motor it is built like)")
-    pwm_max = doc.get("pwm_max", 30000)
-    if not (isinstance(pwm_max, (int, float)) and 0 < pwm_max <= 65535):
-        fail("pwm_max", "must be in (0, 65535]")
-    return doc
-
-
 class ThesisTable:
     """The observed table of a plant file (the thesis robot's): per (left, right)
     PWM level pair, the mean and variance of one step (dx, dy m; dyaw rad)."""

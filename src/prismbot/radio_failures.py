@@ -75,11 +75,11 @@ def launcher_pids():
 
 
 def driving(m, after):
-    return m.header.stamp.to_sec() > after and (m.left, m.right) == DRIVE
+    return m.header.stamp.to_sec() > after and tuple(m.pwm) == DRIVE
 
 
 def zeros(m, after):
-    return m.header.stamp.to_sec() > after and m.left == 0 and m.right == 0
+    return m.header.stamp.to_sec() > after and tuple(m.pwm) == (0, 0)
 
 
 class Session:
@@ -130,7 +130,7 @@ def main(argv=None):
 
         def publish():  # the controller, at 50 Hz, until told to stop
             while not stop_publishing.is_set():
-                pub.publish(MotorCommand(left=DRIVE[0], right=DRIVE[1]))
+                pub.publish(MotorCommand(pwm=list(DRIVE)))
                 time.sleep(0.02)
         threading.Thread(target=publish, daemon=True).start()
 
@@ -162,9 +162,9 @@ def main(argv=None):
                 if emulator_deaths > args.tries:
                     raise RuntimeError("the emulator died %d times" % emulator_deaths)
                 continue
-            if (first.left, first.right) != (0, 0):
+            if tuple(first.pwm) != (0, 0):
                 raise RuntimeError("the respawned driver's first packet was %d/%d, not zeros" %
-                                   (first.left, first.right))
+                                   tuple(first.pwm))
             respawn.append(first.header.stamp.to_sec() - killed)
             print("  kill -9 of the driver, try %d: first packet of its successor, zeros, after "
                   "%.3f s" % (k + 1, respawn[-1]))

@@ -265,7 +265,7 @@ int main(int argc, char** argv) {
         }
       }
       for (const MotorPwm& a : model->measuredPairs()) {
-        const double sum = static_cast<double>(a.left) + a.right;
+        const double sum = a.total();
         p.action_cost.push_back(std::exp(sum > 0 ? std::min(20000.0 / sum, 50.0) : 50.0));
       }
       planner::GridSolver solver(p);

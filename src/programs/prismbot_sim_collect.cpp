@@ -132,8 +132,7 @@ int main(int argc, char** argv) {
         prismbot::ExcitationStep step;
         step.header.stamp = stamp;
         step.index = s.index;
-        step.left = cmd.left;
-        step.right = cmd.right;
+        step.pwm = cmd.pwm;
         step.duration = ex.step;
         step.usable = s.usable;
         bag.write(ns + "excitation", stamp, step);
@@ -159,13 +158,13 @@ int main(int argc, char** argv) {
       }
     }
     // Leave the robot stopped, as the live collector does.
-    MotorCommand stop;
-    stop.header.stamp = ros::Time(base + rig.time());
+    const MotorCommand stop =
+        ros_util::motorCommand(MotorPwm::zeros(ex.motors), ros::Time(base + rig.time()));
     bag.write(ns + "cmd", stop.header.stamp, stop);
     bag.close();
     if (!quiet) progress(schedule, rig.time()), std::cerr << "\n";
     std::cout << "wrote " << out << ": " << schedule.totalUsableSteps() << " usable steps ("
-              << schedule.pairs() << " pairs x " << ex.repeats << "), " << schedule.returnSteps()
+              << schedule.commands() << " pairs x " << ex.repeats << "), " << schedule.returnSteps()
               << " return steps, " << rig.time() << " s (" << rig.time() / 60.0
               << " min) of robot time\n";
   } catch (const std::exception& e) {

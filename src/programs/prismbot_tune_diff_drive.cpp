@@ -117,6 +117,10 @@ int main(int argc, char** argv) {
           << "  # clamp, PWM (the learned range ends at 30000)\n"
           << "  steer_sign: " << best.params.steer_sign
           << "  # 1: Algorithm 1; -1: the motors' sides swapped\n"
+          << "  left_motor: " << best.params.left_motor
+          << "  # the motor (robot file's order) on the left side\n"
+          << "  right_motor: " << best.params.right_motor
+          << "  # the motor on the right side (a robot's other motors stay off)\n"
           << "# best gains for each nominal PWM on the tuning seeds (the error-speed front):\n"
           << "# pwm_nominal, gain, scale_factor, rms_cross_track_mm, rms_heading_rad, speed_mm_s\n";
       for (const Candidate& c : front) {

@@ -6,7 +6,9 @@
 
 #include "prismbot/RadioLink.h"
 #include "prismbot/common/ros_diagnostics.h"
+#include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
+#include "prismbot/common/ros_robot.h"
 
 namespace prismbot {
 namespace radio {
@@ -27,13 +29,17 @@ RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
   c.dongle.serial = p.text("dongle_serial");
   RobotLinkConfig& l = c.link;
   l.radio = uri.settings;
+  c.robot = p.text("robot");
+  const RobotDescription robot = ros_util::loadRobot(pnh.resolveName("robot"), c.robot);
+  l.outputs.clear();
+  for (const MotorPlacement& m : robot.motors) l.outputs.push_back(m.output);
   const std::string firmware = p.text("firmware");
-  if (firmware == "prism") {
+  if (firmware == "prism" || (firmware.empty() && robot.firmware == RobotFirmware::Prism)) {
     l.firmware = Firmware::Prism;
-  } else if (firmware == "stock") {
+  } else if (firmware == "stock" || firmware.empty()) {
     l.firmware = Firmware::Stock;
   } else {
-    p.fail("firmware", "'" + firmware + "' is not 'prism' or 'stock'");
+    p.fail("firmware", "'" + firmware + "' is not '' (the robot file's), 'prism' or 'stock'");
   }
   const int dbm = p.whole("power_dbm");
   if (dbm != -18 && dbm != -12 && dbm != -6 && dbm != 0) {
@@ -147,7 +153,13 @@ void RadioNodelet::onInit() {
 void RadioNodelet::onCommand(const MotorCommand::ConstPtr& msg) {
   // Without a master the command is not taken: it goes stale, and zeros go out.
   if (!master_ok_) return;
-  link_->setCommand(msg->left, msg->right, SteadyClock::now());
+  try {
+    link_->setCommand(ros_util::fromPwmField(msg->pwm, link_->motors()), SteadyClock::now());
+  } catch (const std::invalid_argument& e) {
+    // Not this robot's command: dropped and counted; the last good one ages out.
+    const unsigned long n = ++bad_commands_;
+    NODELET_WARN_THROTTLE(1.0, "radio: command dropped (%lu so far): %s", n, e.what());
+  }
 }
 
 void RadioNodelet::watchMaster() {
@@ -177,8 +189,7 @@ void RadioNodelet::sendLoop() {
     if (params_.publish_link) {
       RadioLink m;
       m.header.stamp = ros::Time::now();
-      m.left = t.left;
-      m.right = t.right;
+      m.pwm = ros_util::pwmField(t.pwm);
       m.sent = t.last.outcome == ExchangeResult::Outcome::Sent;
       m.acked = m.sent && t.last.reply.ack.acked;
       m.retries = static_cast<std::uint8_t>(t.last.reply.ack.retransmits);
@@ -232,6 +243,10 @@ void RadioNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
   add("ticks without dongle", std::to_string(s.not_connected));
   add("reconnects", std::to_string(s.reconnects));
   add("clamped commands", std::to_string(s.clamped_commands));
+  add("dropped commands (wrong motor count)", std::to_string(bad_commands_.load()));
+  std::string outputs;
+  for (int o : params_.link.outputs) outputs += (outputs.empty() ? "M" : ", M") + std::to_string(o);
+  add("motor outputs", outputs);
   add("command age s", s.command_age_s < 0 ? "none" : number(s.command_age_s, "%.3f"));
   add("zeros because", toString(s.zero_reason));
   add("last usb error", s.last_error);

@@ -11,7 +11,8 @@ const ParamTable& radioParamTable() {
       {
           {"uri", d.uri},
           {"dongle_serial", d.dongle.serial},
-          {"firmware", std::string(l.firmware == Firmware::Prism ? "prism" : "stock")},
+          {"robot", d.robot},
+          {"firmware", d.firmware},
           {"send_rate", d.send_rate, 10, 1000},
           {"command_timeout", l.command_timeout_s, 0.01, 1.0},
           {"max_pwm", int{l.max_pwm}, 1000, 60000},

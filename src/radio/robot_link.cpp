@@ -23,6 +23,23 @@ void validate(const RobotLinkConfig& c) {
   check(c.error_ack_ratio >= 0 && c.error_ack_ratio <= c.warn_ack_ratio && c.warn_ack_ratio <= 1,
         "need 0 <= error_ack_ratio <= warn_ack_ratio <= 1");
   check(c.no_ack_error_s > 0, "no_ack_error must be positive");
+  check(static_cast<int>(c.outputs.size()) >= kMinMotors &&
+            static_cast<int>(c.outputs.size()) <= kMaxMotors,
+        "outputs: a Prism bot has 2 to 4 motors");
+  for (std::size_t i = 0; i < c.outputs.size(); ++i) {
+    check(c.outputs[i] >= 1 && c.outputs[i] <= 4, "outputs: each must be M1..M4 (1..4)");
+    for (std::size_t j = 0; j < i; ++j) {
+      check(c.outputs[i] != c.outputs[j],
+            "outputs: M" + std::to_string(c.outputs[i]) + " is wired twice");
+    }
+  }
+  if (c.firmware == Firmware::Prism) {
+    const bool m4_m1 = c.outputs.size() == 2 && ((c.outputs[0] == 4 && c.outputs[1] == 1) ||
+                                                 (c.outputs[0] == 1 && c.outputs[1] == 4));
+    check(m4_m1,
+          "firmware: the Prism firmware's packet drives exactly M4 and M1; a robot of other "
+          "outputs or more motors needs the stock firmware");
+  }
 }
 
 const char* toString(ZeroReason r) {
@@ -44,13 +61,22 @@ const char* toString(ZeroReason r) {
 RobotLink::RobotLink(RobotLinkConfig config, std::shared_ptr<SharedDongle> dongle, Logger log)
     : config_(std::move(config)), dongle_(std::move(dongle)), log_(std::move(log)) {
   validate(config_);
+  command_ = MotorPwm::zeros(motors());
 }
 
-void RobotLink::setCommand(std::uint16_t left, std::uint16_t right, SteadyClock::time_point now) {
+void RobotLink::setCommand(const MotorPwm& pwm, SteadyClock::time_point now) {
+  if (pwm.motors() != motors()) {
+    throw std::invalid_argument("a command of " + std::to_string(pwm.motors()) +
+                                " PWM values for a robot of " + std::to_string(motors()) +
+                                " motors");
+  }
   std::lock_guard<std::mutex> lock(mutex_);
-  if (left > config_.max_pwm || right > config_.max_pwm) ++totals_.clamped_commands;
-  left_ = std::min(left, config_.max_pwm);
-  right_ = std::min(right, config_.max_pwm);
+  bool clamped = false;
+  for (int i = 0; i < motors(); ++i) {
+    clamped = clamped || pwm[i] > config_.max_pwm;
+    command_[i] = std::min<unsigned>(pwm[i], config_.max_pwm);
+  }
+  if (clamped) ++totals_.clamped_commands;
   command_time_ = now;
   command_generation_ = dongle_->generation();
   have_command_ = true;
@@ -94,8 +120,7 @@ void RobotLink::choose(SteadyClock::time_point now, unsigned long generation, Li
   } else if (command_generation_ != generation) {
     reason = ZeroReason::AfterReconnect;
   }
-  t.left = reason == ZeroReason::None ? left_ : 0;
-  t.right = reason == ZeroReason::None ? right_ : 0;
+  t.pwm = reason == ZeroReason::None ? command_ : MotorPwm::zeros(motors());
   t.zero_reason = reason;
 }
 
@@ -103,6 +128,7 @@ LinkTick RobotLink::tick(SteadyClock::time_point now) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (started_ == SteadyClock::time_point{}) started_ = now;
   LinkTick t;
+  t.pwm = MotorPwm::zeros(motors());
   unsigned long chosen_on = 0;
   // Chosen once the dongle is open, so the first packet after a reconnect is
   // zeros; a later packet of the same tick on a newer connection is zeros too.
@@ -111,14 +137,16 @@ LinkTick RobotLink::tick(SteadyClock::time_point now) {
       chosen_on = g;
       choose(now, g, t);
     } else if (g != chosen_on) {
-      t.left = t.right = 0;
+      t.pwm = MotorPwm::zeros(motors());
       t.zero_reason = ZeroReason::AfterReconnect;
     }
   };
-  auto stockMotor = [&](int motor) {
-    return [&, motor](unsigned long g) {
+  // Motor i of the command (command order) on its output.
+  auto stockMotor = [&](int i) {
+    return [&, i](unsigned long g) {
       pick(g);
-      return stockMotorPower(motor, motor == 4 ? t.left : t.right);
+      return stockMotorPower(config_.outputs[static_cast<std::size_t>(i)],
+                             static_cast<std::uint16_t>(t.pwm[i]));
     };
   };
   if (config_.firmware == Firmware::Prism) {
@@ -126,34 +154,34 @@ LinkTick RobotLink::tick(SteadyClock::time_point now) {
     t.last = exchange(
         [&](unsigned long g) {
           pick(g);
-          return motorPacket(t.left, t.right);
+          return prismPacket(t.pwm);
         },
         now);
   } else {
-    // motorPowerSet.enable once per connection, then M4 (left) and M1 (right).
+    // motorPowerSet.enable once per connection, then every motor in command
+    // order (the thesis robot: M4, its left, then M1, its right).
     bool enabling = false;
     t.last = exchange(
         [&](unsigned long g) {
           enabling = stock_enabled_generation_ != g;
-          if (!enabling) return stockMotor(4)(g);
+          if (!enabling) return stockMotor(0)(g);
           pick(g);
           return stockMotorsEnable(true);
         },
         now);
     t.packets = 1;
+    int next = enabling ? 0 : 1;
     if (t.last.outcome == ExchangeResult::Outcome::Sent && enabling) {
       stock_enabled_generation_ = t.last.generation;
-      t.last = exchange(stockMotor(4), now);
-      ++t.packets;
     }
-    if (t.last.outcome == ExchangeResult::Outcome::Sent) {
-      t.last = exchange(stockMotor(1), now);
+    for (; next < motors() && t.last.outcome == ExchangeResult::Outcome::Sent; ++next) {
+      t.last = exchange(stockMotor(next), now);
       ++t.packets;
     }
   }
   if (t.last.outcome == ExchangeResult::Outcome::NotConnected) {
     t.zero_reason = ZeroReason::AfterReconnect;  // nothing went out; resume only when fresh
-    t.left = t.right = 0;
+    t.pwm = MotorPwm::zeros(motors());
     t.packets = 0;
   }
   if (t.zero_reason != zero_reason_ && t.zero_reason != ZeroReason::None) {
@@ -174,12 +202,18 @@ bool RobotLink::stopMotors(SteadyClock::time_point now, int tries) {
   for (int i = 0; i < tries; ++i) {
     if (config_.firmware == Firmware::Prism) {
       if (acked(motorPacket(0, 0))) return true;
-    } else if (acked(stockMotorPower(4, 0)) && acked(stockMotorPower(1, 0)) &&
-               acked(stockMotorsEnable(false))) {
-      return true;
+      continue;
     }
+    bool all = true;
+    for (int output : config_.outputs) all = all && acked(stockMotorPower(output, 0));
+    if (all && acked(stockMotorsEnable(false))) return true;
   }
   return false;
+}
+
+Bytes RobotLink::prismPacket(const MotorPwm& pwm) const {
+  const int m4 = config_.outputs[0] == 4 ? 0 : 1;
+  return motorPacket(static_cast<std::uint16_t>(pwm[m4]), static_cast<std::uint16_t>(pwm[1 - m4]));
 }
 
 LinkSummary RobotLink::summary(SteadyClock::time_point now) const {

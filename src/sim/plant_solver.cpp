@@ -5,6 +5,7 @@
 #include <numeric>
 #include <random>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/sim/sim_rig.h"
 
 namespace prismbot {

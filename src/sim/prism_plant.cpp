@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "prismbot/sim/seed_mix.h"
 
@@ -122,7 +123,11 @@ void PrismPlant::setMotors(const MotorPwm& pwm) {
     if (v < config_.firmware.min_pwm) return 0.0;
     return std::min(v, config_.firmware.max_pwm);
   };
-  target_pwm_ = Eigen::Vector2d(firmware(pwm.left), firmware(pwm.right));
+  if (pwm.motors() != 2) {
+    throw std::invalid_argument("a command for " + std::to_string(pwm.motors()) +
+                                " motors; this plant is a two-motor robot's");
+  }
+  target_pwm_ = Eigen::Vector2d(firmware(pwm[0]), firmware(pwm[1]));
 }
 
 double PrismPlant::batteryFactor() const {

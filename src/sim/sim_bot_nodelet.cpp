@@ -9,6 +9,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/common/ros_diagnostics.h"
+#include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_pose.h"
 #include "prismbot/sim/plant_solver.h"
@@ -83,10 +84,21 @@ void SimBotNodelet::onCommand(const MotorCommand::ConstPtr& msg) {
   // In lockstep the planner's commands come from its answers, each at the end
   // of its solve; on cmd they would arrive early. What else comes on cmd while
   // a planner answers repeats the held command, except the stops: applied now.
-  if (answering_ && (msg->left != 0 || msg->right != 0)) return;
+  const std::optional<MotorPwm> pwm = commandOf(msg->pwm);
+  if (!pwm || (answering_ && !pwm->isZero())) return;
   std::lock_guard<std::mutex> lock(rig_mutex_);
   // The command reaches the robot from the sim's present, whatever its stamp says.
-  rig_->sendCommand(rig_->time(), MotorPwm{msg->left, msg->right});
+  rig_->sendCommand(rig_->time(), *pwm);
+}
+
+std::optional<MotorPwm> SimBotNodelet::commandOf(const std::vector<std::uint16_t>& pwm) {
+  try {
+    return ros_util::fromPwmField(pwm, kPlantMotors);
+  } catch (const std::invalid_argument& e) {
+    const unsigned long n = ++rejected_commands_;
+    NODELET_WARN_THROTTLE(1.0, "sim bot: command dropped (%lu so far): %s", n, e.what());
+    return std::nullopt;
+  }
 }
 
 void SimBotNodelet::onTracked(const std_msgs::Bool::ConstPtr& msg) {
@@ -142,9 +154,10 @@ void SimBotNodelet::applyAnswers() {
     if (arrival < planner_free_at_ - 1e-9) ++stats_.overruns;
     const double end = std::max(arrival, planner_free_at_) + a.solve_time;
     planner_free_at_ = end;
-    if (a.sent) {
+    const std::optional<MotorPwm> pwm = commandOf(a.pwm);
+    if (a.sent && pwm) {
       std::lock_guard<std::mutex> rig_lock(rig_mutex_);
-      rig_->sendCommand(end, MotorPwm{a.left, a.right});
+      rig_->sendCommand(end, *pwm);
     }
   }
 }

@@ -25,6 +25,7 @@ class GatedStrategy : public Strategy {
     return MotorPwm{static_cast<unsigned>(pose.x), 0};
   }
   std::string name() const override { return "gated"; }
+  int motors() const override { return 2; }
   void release() {
     std::lock_guard<std::mutex> lock(mutex_);
     ++released_;
@@ -47,7 +48,7 @@ struct Results {
   std::vector<unsigned> actions;
   void add(const MotorPwm& a) {
     std::lock_guard<std::mutex> lock(mutex);
-    actions.push_back(a.left);
+    actions.push_back(a[0]);
     arrived.notify_all();
   }
   void waitFor(std::size_t n) {

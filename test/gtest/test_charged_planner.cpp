@@ -20,6 +20,7 @@ class Echo : public control::Strategy {
     return MotorPwm{static_cast<unsigned>(std::lround(pose.x * 1e3)), 1};
   }
   std::string name() const override { return "echo"; }
+  int motors() const override { return 2; }
 
  private:
   std::vector<double>* solved_;

@@ -29,8 +29,8 @@ TEST(DiffDrive, OnThePathBothMotorsRunNominal) {
   DiffDriveParams p;
   p.pwm_nominal = 22000;
   const MotorPwm m = decide(p, 0.0, 0.0);
-  EXPECT_EQ(m.left, 22000u);
-  EXPECT_EQ(m.right, 22000u);
+  EXPECT_EQ(m[0], 22000u);
+  EXPECT_EQ(m[1], 22000u);
 }
 
 TEST(DiffDrive, HandComputedSteering) {
@@ -41,16 +41,16 @@ TEST(DiffDrive, HandComputedSteering) {
   // 5 mm left of the path, heading straight: e = -20 * 0.005 = -0.1 rad (turn right):
   // left = 20000 + 1000, right = 20000 - 1000.
   MotorPwm m = decide(p, 0.005, 0.0);
-  EXPECT_EQ(m.left, 21000u);
-  EXPECT_EQ(m.right, 19000u);
+  EXPECT_EQ(m[0], 21000u);
+  EXPECT_EQ(m[1], 19000u);
   // On the path pointing 0.2 rad right of it: e = +0.2, turn left.
   m = decide(p, 0.0, -0.2);
-  EXPECT_EQ(m.left, 18000u);
-  EXPECT_EQ(m.right, 22000u);
+  EXPECT_EQ(m[0], 18000u);
+  EXPECT_EQ(m[1], 22000u);
   // Errors that cancel: left of the path but already turning back.
   m = decide(p, 0.005, -0.1);
-  EXPECT_EQ(m.left, 20000u);
-  EXPECT_EQ(m.right, 20000u);
+  EXPECT_EQ(m[0], 20000u);
+  EXPECT_EQ(m[1], 20000u);
 }
 
 TEST(DiffDrive, ANegativeSteerSignSwapsTheSides) {
@@ -62,8 +62,8 @@ TEST(DiffDrive, ANegativeSteerSignSwapsTheSides) {
   p.scale_factor = 20;
   p.steer_sign = -1;
   const MotorPwm m = decide(p, 0.005, 0.0);
-  EXPECT_EQ(m.left, 19000u);
-  EXPECT_EQ(m.right, 21000u);
+  EXPECT_EQ(m[0], 19000u);
+  EXPECT_EQ(m[1], 21000u);
   p.steer_sign = 0.5;
   try {
     DiffDriveStrategy s(p);
@@ -78,8 +78,8 @@ TEST(DiffDrive, ClampsToTheValidRange) {
   p.pwm_nominal = 25000;
   p.gain = 50000;
   const MotorPwm m = decide(p, 0.0, -1.0);
-  EXPECT_EQ(m.left, 0u);
-  EXPECT_EQ(m.right, 30000u);
+  EXPECT_EQ(m[0], 0u);
+  EXPECT_EQ(m[1], 30000u);
 }
 
 TEST(DiffDrive, BadParametersAreNamed) {
@@ -145,4 +145,21 @@ TEST(StrategyParams, EveryShippedParameterFileHasOnlyKnownKeys) {
         prismbot::control::loadStrategyParams(PRISMBOT_CONFIG_DIR "/" + file + ".yaml", c))
         << file;
   }
+}
+
+TEST(DiffDrive, OnARobotOfFourMotorsItsTwoSidesAreTheAssignedMotors) {
+  DiffDriveParams p;
+  p.motors = 4;
+  p.left_motor = 3;
+  p.right_motor = 1;
+  p.pwm_nominal = 20000;
+  p.gain = 10000;
+  p.scale_factor = 20;
+  // As HandComputedSteering: 5 mm left of the path, e = -0.1 rad: left 21000, right 19000.
+  const MotorPwm m = decide(p, 0.005, 0.0);
+  EXPECT_EQ(m, (MotorPwm{0, 19000, 0, 21000}));
+  p.right_motor = 3;
+  EXPECT_THROW(DiffDriveStrategy{p}, std::invalid_argument);  // both sides on one motor
+  p.right_motor = 4;
+  EXPECT_THROW(DiffDriveStrategy{p}, std::invalid_argument);  // no such motor
 }

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "prismbot/collect/excitation_schedule.h"
 
@@ -33,7 +35,7 @@ Outcome run(const std::string& mode, double turn_sign) {
     const ExcitationStep st = s.next(pose);
     // Below 12000 a motor does nothing; above, 20 mm per step at 30000 each.
     auto drive = [](unsigned u) { return std::max(0.0, (u - 12000.0) / 18000.0); };
-    const double l = drive(st.pwm.left), r = drive(st.pwm.right);
+    const double l = drive(st.pwm[0]), r = drive(st.pwm[1]);
     const double forward = 0.010 * (l + r), turn = turn_sign * 0.24 * (r - l);
     const double heading = pose.yaw + 0.5 * turn;
     pose.x += forward * std::cos(heading);
@@ -75,5 +77,46 @@ TEST(ExcitationSchedule, AnUnknownReturnModeIsNamed) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("return_mode"), std::string::npos);
+  }
+}
+
+TEST(ExcitationSchedule, ARobotOfMMotorsGetsEveryCommandOfTheGridRepeatsTimes) {
+  for (int motors : {2, 3, 4}) {
+    ExcitationParams p;
+    p.motors = motors;
+    p.return_mode = "seen";
+    p.repeats = 2;
+    p.levels = {0, 15000, 30000};
+    ExcitationSchedule s(p);
+    const std::size_t cells = motors == 2 ? 9 : motors == 3 ? 27 : 81;  // 3^motors
+    ASSERT_EQ(s.commands(), cells);
+    // The grid's order: motor 0 the slowest to change (two motors: left * n + right).
+    EXPECT_EQ(s.commandPwm(1)[motors - 1], 15000u);
+    for (int m = 0; m < motors; ++m) EXPECT_EQ(s.commandPwm(cells - 1)[m], 30000u);
+    std::map<std::vector<unsigned>, int> sent;
+    Pose2D centre{0, 0, 0};  // the robot never moves: no returns
+    while (!s.done()) {
+      const ExcitationStep st = s.next(centre);
+      ASSERT_EQ(st.pwm.motors(), motors);
+      ASSERT_TRUE(st.usable);
+      ++sent[std::vector<unsigned>(st.pwm.begin(), st.pwm.end())];
+    }
+    EXPECT_EQ(sent.size(), cells);
+    for (const auto& [pwm, n] : sent) EXPECT_EQ(n, 2);
+    EXPECT_EQ(s.next(centre).pwm, MotorPwm::zeros(motors));  // done: stopped
+  }
+}
+
+TEST(ExcitationSchedule, OnlyTwoMotorsHaveASideToSteerBy) {
+  ExcitationParams p;
+  p.motors = 3;
+  p.return_mode = "steer";
+  try {
+    ExcitationSchedule s(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("return_mode: steer drives a left and a right motor"),
+              std::string::npos)
+        << e.what();
   }
 }

@@ -68,7 +68,7 @@ TEST(MotionModel, ShippedTableIsTable51AtItsMeasuredPairs) {
   const auto thesis = thesisTable();
   ASSERT_EQ(model->measuredPairs().size(), thesis.size());
   for (const MotorPwm& p : model->measuredPairs()) {
-    const auto& [mean, sd] = thesis.at({p.left, p.right});
+    const auto& [mean, sd] = thesis.at({p[0], p[1]});
     const StepGaussian g = model->predict(p);
     for (int a = 0; a < 3; ++a) {
       EXPECT_NEAR(g.mean[a], mean[a], std::max(a < 2 ? 3e-4 : 0.0, 4 * sd[a] / std::sqrt(200.0)));
@@ -138,13 +138,31 @@ TEST(MotionModel, AModelForAnotherRobotIsNamedAndOneForOtherMotorsRefused) {
   EXPECT_EQ(
       robotMismatch(*m, "prismbot"),
       other + " was fitted on robot 'bot7', not on 'prismbot': it predicts that robot's motion");
-  try {
-    loadMotionModel(writeFile("four_motors.yaml",
-                              std::string(kTinyNetwork) + "robot: {name: quad, motors: 4}\n"));
-    FAIL() << "a four-motor model loaded";
-  } catch (const prismbot::YamlError& e) {
-    EXPECT_NE(std::string(e.what()).find("robot.motors: the model is for 4 motors"),
-              std::string::npos)
-        << e.what();
-  }
+  // A network of two inputs cannot be a four-motor robot's: named at its first layer.
+  EXPECT_NE(errorOf(std::string(kTinyNetwork) + "robot: {name: quad, motors: 4}\n")
+                .find("layers[0].weights[0]: has 2 weights; the layer's input has 4"),
+            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kTinyNetwork) + "robot: {name: quad, motors: 5}\n")
+                .find("robot.motors: must be"),
+            std::string::npos);
+  // One of four inputs loads; the controller of a two-motor robot refuses it.
+  const std::string quad =
+      writeFile("four_motors.yaml",
+                "format: prismbot-model/1\nkind: mlp\ndt: 0.5\noutputs: [dx, dy, dyaw]\n"
+                "input_scale: 1.0e-4\nrobot: {name: quad, motors: 4}\nlayers:\n"
+                "  - {activation: linear, weights: [[1, 0, 0, 0], [0, 2, 0, 0], [0, 0, 0, 3]],"
+                " bias: [0, 0, 0]}\n"
+                "residual_std: [0.001, 0.002, 0.003]\n");
+  const auto four = loadMotionModel(quad);
+  EXPECT_EQ(four->robot().motors, 4);
+  // By hand: (1e-4 * 10000, 2e-4 * 20000, 3e-4 * 30000).
+  const StepGaussian g = four->predict(MotorPwm{10000, 20000, 0, 30000});
+  EXPECT_NEAR(g.mean[0], 1.0, 1e-12);
+  EXPECT_NEAR(g.mean[1], 4.0, 1e-12);
+  EXPECT_NEAR(g.mean[2], 9.0, 1e-12);
+  EXPECT_THROW(four->predict(MotorPwm{10000, 20000}), std::out_of_range);
+  EXPECT_EQ(motorCountMismatch(*four, 4), "");
+  EXPECT_EQ(motorCountMismatch(*four, 2),
+            quad + " is a model of a 4-motor robot; this robot has 2 motors");
+  EXPECT_EQ(motorCountMismatch(*old, 2), "");  // files without robot: are two-motor models
 }

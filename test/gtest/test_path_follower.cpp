@@ -16,6 +16,7 @@ class Counting : public Strategy {
     return MotorPwm{20000, 20000};
   }
   std::string name() const override { return "counting"; }
+  int motors() const override { return 2; }
   int calls = 0;
 };
 

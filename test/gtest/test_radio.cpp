@@ -234,7 +234,7 @@ TEST_F(LinkFixture, ZerosUntilACommandThenTheCommandThenZerosWhenStale) {
   LinkTick t = link->tick(at(0));
   EXPECT_EQ(t.zero_reason, ZeroReason::NoCommand);
   EXPECT_EQ(d.packets().back(), motorPacket(0, 0));
-  link->setCommand(20000, 30000, at(5));
+  link->setCommand(MotorPwm{20000, 30000}, at(5));
   t = link->tick(at(10));
   EXPECT_EQ(t.zero_reason, ZeroReason::None);
   EXPECT_EQ(d.packets().back(), motorPacket(20000, 30000));
@@ -250,20 +250,20 @@ TEST(RobotLinkStart, ACommandFromBeforeTheFirstOpenIsNotSent) {
   auto dongle = std::make_shared<SharedDongle>(DongleSelector{}, fakeOpener(d), Logger{});
   RobotLink link(RobotLinkConfig{}, dongle, Logger{});
   const auto t0 = SteadyClock::now();
-  link.setCommand(20000, 30000, t0);
+  link.setCommand(MotorPwm{20000, 30000}, t0);
   EXPECT_EQ(link.tick(t0).zero_reason, ZeroReason::AfterReconnect);
   EXPECT_EQ(d.packets().back(), motorPacket(0, 0));
 }
 
 TEST_F(LinkFixture, ClampsToTheFirmwareCap) {
-  link->setCommand(65535, 100, at(0));
+  link->setCommand(MotorPwm{65535, 100}, at(0));
   link->tick(at(1));
   EXPECT_EQ(d.packets().back(), motorPacket(60000, 100));
   EXPECT_EQ(link->summary(at(2)).clamped_commands, 1u);
 }
 
 TEST_F(LinkFixture, UnplugRetriesWithBackoffAndResumesOnlyOnAFreshCommand) {
-  link->setCommand(20000, 30000, at(0));
+  link->setCommand(MotorPwm{20000, 30000}, at(0));
   link->tick(at(1));
   ASSERT_EQ(d.opens, 1);
   d.plugged = false;
@@ -272,7 +272,7 @@ TEST_F(LinkFixture, UnplugRetriesWithBackoffAndResumesOnlyOnAFreshCommand) {
   EXPECT_EQ(t.last.error_kind, UsbErrorKind::Disconnected);
   // Unplugged: nothing goes out (the reopen times are SharedDongleBackoff's).
   for (int ms = 10; ms < 2000; ms += 10) {
-    link->setCommand(20000, 30000, at(ms));  // the controller keeps commanding
+    link->setCommand(MotorPwm{20000, 30000}, at(ms));  // the controller keeps commanding
     t = link->tick(at(ms));
     EXPECT_EQ(t.last.outcome, ExchangeResult::Outcome::NotConnected);
   }
@@ -280,7 +280,7 @@ TEST_F(LinkFixture, UnplugRetriesWithBackoffAndResumesOnlyOnAFreshCommand) {
   EXPECT_NE(link->summary(at(2000)).message.find("no fake dongle"), std::string::npos);
   d.plugged = true;
   d.calls.clear();
-  link->setCommand(20000, 30000, at(3995));  // came before the reconnect
+  link->setCommand(MotorPwm{20000, 30000}, at(3995));  // came before the reconnect
   t = link->tick(at(4000));
   ASSERT_EQ(d.opens, 2);
   EXPECT_EQ(t.zero_reason, ZeroReason::AfterReconnect);
@@ -290,7 +290,7 @@ TEST_F(LinkFixture, UnplugRetriesWithBackoffAndResumesOnlyOnAFreshCommand) {
   EXPECT_EQ(d.packets().front(), motorPacket(0, 0));
   t = link->tick(at(4010));
   EXPECT_EQ(d.packets().back(), motorPacket(0, 0));
-  link->setCommand(1000, 2000, at(4015));
+  link->setCommand(MotorPwm{1000, 2000}, at(4015));
   link->tick(at(4020));
   EXPECT_EQ(d.packets().back(), motorPacket(1000, 2000));
   EXPECT_EQ(link->summary(at(4020)).reconnects, 1u);
@@ -318,7 +318,7 @@ TEST(SharedDongleBackoff, DoublesToTheLimit) {
 }
 
 TEST_F(LinkFixture, StopSendsZerosUntilAcked) {
-  link->setCommand(20000, 30000, at(0));
+  link->setCommand(MotorPwm{20000, 30000}, at(0));
   link->tick(at(1));
   d.calls.clear();
   EXPECT_TRUE(link->stopMotors(at(2), 5));
@@ -367,7 +367,7 @@ TEST(StockFirmware, EnablesOncePerConnectionSetsM4LeftM1RightAndDisablesOnStop) 
   RobotLink link(config, dongle, Logger{});
   const auto t0 = SteadyClock::now();
   dongle->openNow(t0);
-  link.setCommand(20000, 30000, t0);
+  link.setCommand(MotorPwm{20000, 30000}, t0);
   link.tick(t0);
   std::vector<Bytes> p = d.packets();
   ASSERT_EQ(p.size(), 3u);
@@ -384,6 +384,137 @@ TEST(StockFirmware, EnablesOncePerConnectionSetsM4LeftM1RightAndDisablesOnStop) 
   EXPECT_EQ(p[0], stockMotorPower(4, 0));
   EXPECT_EQ(p[1], stockMotorPower(1, 0));
   EXPECT_EQ(p[2], stockMotorsEnable(false));
+}
+
+// cflib's Param.set_value_raw for "motorPowerSet.m<k>" of type uint16, spelled
+// from the packet layout (shared/PROTOCOLS.md 2): header 0x2F (port 2, channel
+// 3), 0x00 (set by name), the group and name each NUL-terminated, the type
+// byte 0x09 (uint16) and the value little-endian.
+Bytes cflibMotorSet(int k, unsigned pwm) {
+  Bytes b = hex("2F00");
+  for (char c : std::string("motorPowerSet")) b.push_back(static_cast<std::uint8_t>(c));
+  b.push_back(0);
+  b.push_back('m');
+  b.push_back(static_cast<std::uint8_t>('0' + k));
+  b.push_back(0);
+  b.push_back(0x09);
+  b.push_back(static_cast<std::uint8_t>(pwm & 0xFF));
+  b.push_back(static_cast<std::uint8_t>(pwm >> 8));
+  return b;
+}
+
+// "motorPowerSet.enable" of type uint8 (0x08).
+Bytes cflibEnable(bool on) {
+  Bytes b = hex("2F00");
+  for (char c : std::string("motorPowerSet")) b.push_back(static_cast<std::uint8_t>(c));
+  b.push_back(0);
+  for (char c : std::string("enable")) b.push_back(static_cast<std::uint8_t>(c));
+  b.push_back(0);
+  b.push_back(0x08);
+  b.push_back(on ? 1 : 0);
+  return b;
+}
+
+struct StockCase {
+  std::vector<int> outputs;
+  MotorPwm command;
+};
+
+class StockMotors : public ::testing::TestWithParam<StockCase> {};
+
+TEST_P(StockMotors, EveryMotorOnItsOutputInCommandOrderAndZerosOnEveryExit) {
+  const StockCase c = GetParam();
+  FakeDongle d;
+  auto dongle = std::make_shared<SharedDongle>(DongleSelector{}, fakeOpener(d), Logger{});
+  RobotLinkConfig config;
+  config.firmware = Firmware::Stock;
+  config.outputs = c.outputs;
+  RobotLink link(config, dongle, Logger{});
+  const auto t0 = SteadyClock::now();
+  const std::size_t n = c.outputs.size();
+  dongle->openNow(t0);
+  // Before any command: zeros on every output.
+  link.tick(t0);
+  std::vector<Bytes> p = d.packets();
+  ASSERT_EQ(p.size(), n + 1);
+  EXPECT_EQ(p[0], cflibEnable(true));
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(p[i + 1], cflibMotorSet(c.outputs[i], 0));
+  d.calls.clear();
+  link.setCommand(c.command, t0);
+  const LinkTick t = link.tick(t0 + milliseconds(10));
+  EXPECT_EQ(t.pwm, c.command);
+  EXPECT_EQ(t.packets, static_cast<int>(n));
+  p = d.packets();
+  ASSERT_EQ(p.size(), n);  // enabled once per connection
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(p[i], cflibMotorSet(c.outputs[i], c.command[static_cast<int>(i)])) << i;
+  }
+  // A command of another motor count is refused; the robot's own keeps going.
+  const MotorPwm other = n == 2 ? MotorPwm{1, 2, 3} : MotorPwm{1, 2};
+  EXPECT_THROW(link.setCommand(other, t0 + milliseconds(15)), std::invalid_argument);
+  d.calls.clear();
+  EXPECT_EQ(link.tick(t0 + milliseconds(20)).pwm, c.command);
+  // Stale (the controller died): zeros on every motor.
+  d.calls.clear();
+  const LinkTick stale = link.tick(t0 + milliseconds(300));
+  EXPECT_EQ(stale.zero_reason, ZeroReason::Stale);
+  p = d.packets();
+  ASSERT_EQ(p.size(), n);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(p[i], cflibMotorSet(c.outputs[i], 0));
+  // The way out: every output zeroed, then the motors disabled.
+  link.setCommand(c.command, t0 + milliseconds(310));
+  d.calls.clear();
+  EXPECT_TRUE(link.stopMotors(t0 + milliseconds(320), 3));
+  p = d.packets();
+  ASSERT_EQ(p.size(), n + 1);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(p[i], cflibMotorSet(c.outputs[i], 0));
+  EXPECT_EQ(p[n], cflibEnable(false));
+}
+
+INSTANTIATE_TEST_SUITE_P(TwoThreeFour, StockMotors,
+                         ::testing::Values(StockCase{{4, 1}, MotorPwm{20000, 30000}},
+                                           StockCase{{2, 3, 4}, MotorPwm{1000, 25000, 513}},
+                                           StockCase{{3, 1, 4, 2},
+                                                     MotorPwm{30000, 0, 12345, 65535 - 5535}}));
+
+TEST(PrismFirmware, ThrustCarriesM4WhicheverMotorOfTheCommandItIs) {
+  for (const bool m4_first : {true, false}) {
+    FakeDongle d;
+    auto dongle = std::make_shared<SharedDongle>(DongleSelector{}, fakeOpener(d), Logger{});
+    RobotLinkConfig config;
+    config.outputs = m4_first ? std::vector<int>{4, 1} : std::vector<int>{1, 4};
+    RobotLink link(config, dongle, Logger{});
+    const auto t0 = SteadyClock::now();
+    dongle->openNow(t0);
+    link.setCommand(MotorPwm{20000, 30000}, t0);
+    link.tick(t0);
+    const std::vector<Bytes> p = d.packets();
+    ASSERT_EQ(p.size(), 1u);
+    // thrust = M4's PWM, yaw = M1's (MotorPacketExactBytes spells both).
+    EXPECT_EQ(p[0], m4_first ? motorPacket(20000, 30000) : motorPacket(30000, 20000));
+  }
+}
+
+TEST(Config, OutputsTheFirmwareCannotDriveAreNamed) {
+  auto error = [](Firmware fw, std::vector<int> outputs) {
+    RobotLinkConfig c;
+    c.firmware = fw;
+    c.outputs = std::move(outputs);
+    try {
+      validate(c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(Firmware::Prism, {4, 1}), "");
+  EXPECT_EQ(error(Firmware::Stock, {1, 2, 3, 4}), "");
+  EXPECT_NE(error(Firmware::Prism, {4, 1, 2}).find("firmware: the Prism firmware's packet"),
+            std::string::npos);
+  EXPECT_NE(error(Firmware::Prism, {4, 2}).find("firmware"), std::string::npos);
+  EXPECT_NE(error(Firmware::Stock, {1, 1}).find("M1 is wired twice"), std::string::npos);
+  EXPECT_NE(error(Firmware::Stock, {1, 5}).find("outputs: each must be M1..M4"), std::string::npos);
+  EXPECT_NE(error(Firmware::Stock, {1}).find("2 to 4 motors"), std::string::npos);
 }
 
 TEST(DongleHub, RobotsNamingOneDongleShareIt) {

@@ -46,7 +46,7 @@ GridProblem circleProblem(const std::vector<StepGaussian>& steps, int nh) {
   const auto model = loadMotionModel(std::string(PRISMBOT_CONFIG_DIR) +
                                      "/models/recovered_table_5_1_gaussian_table.yaml");
   for (const MotorPwm& a : model->measuredPairs()) {
-    const double sum = static_cast<double>(a.left) + a.right;
+    const double sum = a.total();
     p.action_cost.push_back(sum > 0 ? std::exp(std::min(30000.0 / sum, 50.0)) : std::exp(50.0));
   }
   return p;

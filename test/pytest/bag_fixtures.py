@@ -17,27 +17,27 @@ def pose_msg(t, x, y, yaw):
     return p
 
 
-def cmd_msg(t, left, right):
+def cmd_msg(t, *pwm):
     c = MotorCommand()
     c.header.stamp = rospy.Time.from_sec(t)
-    c.left, c.right = left, right
+    c.pwm = list(pwm)
     return c
 
 
 def write_bag(path, commands, motion, t_end, rate=100.0, gaps=(), excitation=None,
               jump_at=None, ns="/prismbot/"):
-    """commands: [(t, left, right)]; motion(t) -> (x, y, yaw); gaps: [(t0, t1)] without poses;
-    excitation: [(t, left, right, usable)]; jump_at: a time where the clock jumps 100 s ahead."""
+    """commands: [(t, pwm_0, ..., pwm_m-1)]; motion(t) -> (x, y, yaw); gaps: [(t0, t1)] without
+    poses; excitation: [(t, pwm_0, ..., pwm_m-1, usable)]; jump_at: a time where the clock jumps 100 s ahead."""
     def clock(t):
         return t + 100.0 if jump_at is not None and t >= jump_at else t
 
     with rosbag.Bag(path, "w") as bag:
-        for t, l, r in commands:
-            bag.write(ns + "cmd", cmd_msg(clock(t), l, r), rospy.Time.from_sec(clock(t)))
-        for t, l, r, usable in excitation or ():
+        for t, *pwm in commands:
+            bag.write(ns + "cmd", cmd_msg(clock(t), *pwm), rospy.Time.from_sec(clock(t)))
+        for t, *pwm, usable in excitation or ():
             e = ExcitationStep()
             e.header.stamp = rospy.Time.from_sec(t)
-            e.left, e.right, e.duration, e.usable = l, r, 0.5, usable
+            e.pwm, e.duration, e.usable = list(pwm), 0.5, usable
             bag.write(ns + "excitation", e, rospy.Time.from_sec(t))
         n = int(round(t_end * rate))
         for k in range(n + 1):

@@ -111,3 +111,46 @@ def test_truncated_and_unindexed_bags_say_so(tmp_path):
         f.write(b"not a bag at all")
     with pytest.raises(BagError, match="garbage.bag"):
         read_bags([garbage])
+
+
+OLD_BAG = os.path.join(os.path.dirname(__file__), "data", "two_motor_collect_2026-12.bag")
+
+
+def test_a_bag_of_the_two_field_message_still_loads():
+    # Recorded on 2026-12-15 by the main job's collection, before MotorCommand and
+    # ExcitationStep carried uint16[] pwm: their definitions in the bag have left and right.
+    with rosbag.Bag(OLD_BAG) as bag:
+        defs = {c.topic: c.msg_def for c in bag._connections.values()}
+        assert "uint16 left" in defs["/prismbot/cmd"] and "pwm" not in defs["/prismbot/cmd"]
+        sent = [(m.header.stamp.to_sec(), m.left, m.right)
+                for _, m, _ in bag.read_messages(topics=["/prismbot/cmd"])]
+        announced = [(m.left, m.right, m.usable)
+                     for _, m, _ in bag.read_messages(topics=["/prismbot/excitation"])]
+    run = read_bags([OLD_BAG])
+    assert run.commands.values.shape == (len(sent), 2)
+    np.testing.assert_array_equal(run.commands.t, [t for t, _, _ in sent])
+    np.testing.assert_array_equal(run.commands.values, [(l, r) for _, l, r in sent])
+    steps = StepExtractor(0.5).extract(run)
+    assert steps.motors == 2 and len(steps.t0) >= 10
+    usable = {(l, r) for l, r, u in announced if u}
+    assert {tuple(p) for p in steps.pwm.astype(int)} <= usable
+    np.testing.assert_array_equal(steps.left, steps.pwm[:, 0])
+
+
+def test_commands_of_three_motors_make_steps_of_three(tmp_path):
+    path = str(tmp_path / "three.bag")
+    # The robot drifts forward 10 mm/s whatever the command: the steps' pwm is what matters.
+    write_bag(path, [(1.0, 10000, 0, 30000), (2.0, 0, 20000, 5000)],
+              lambda t: (0.01 * (t - 1.0), 0.0, 0.0), 2.2)
+    steps = StepExtractor(0.5).extract(read_bags([path]))
+    assert steps.motors == 3
+    np.testing.assert_array_equal(steps.pwm, [(10000, 0, 30000)] * 2 + [(0, 20000, 5000)] * 2)
+    np.testing.assert_allclose(steps.delta[:, 0], 0.005, atol=1e-9)
+
+
+def test_bags_of_robots_of_other_motor_counts_are_not_mixed(tmp_path):
+    two, three = str(tmp_path / "two.bag"), str(tmp_path / "three.bag")
+    write_bag(two, [(1.0, 10000, 0)], lambda t: (0.0, 0.0, 0.0), 1.0)
+    write_bag(three, [(1.0, 10000, 0, 3)], lambda t: (0.0, 0.0, 0.0), 1.0)
+    with pytest.raises(BagError, match="2 and 3 motors mixed"):
+        read_bags([two, three])

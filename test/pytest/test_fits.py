@@ -24,7 +24,7 @@ def synthetic_steps(truth, n, seed=1, noise=(3e-4, 2e-4, 0.01)):
             for _ in range(n):
                 rows.append((left, right, *(np.array(truth(left, right)) + rng.normal(0, noise))))
     a = np.array(rows, dtype=float)
-    return Steps(np.arange(len(a)) * 0.5, a[:, 0], a[:, 1], a[:, 2:5], a[:, 2:5], np.zeros(len(a)))
+    return Steps(np.arange(len(a)) * 0.5, a[:, 0:2], a[:, 2:5], a[:, 2:5], np.zeros(len(a)))
 
 
 def smooth_truth(l, r):

@@ -79,7 +79,7 @@ def test_the_model_names_the_robot_it_was_fitted_on(fitted):
         assert read_model(path)["robot"] == {"name": "prismbot", "motors": 2}
         out = subprocess.run([tool("prismbot_model_predict"), path], check=True,
                              stdout=subprocess.PIPE, universal_newlines=True).stdout
-        assert out.splitlines()[0].endswith("robot prismbot"), out.splitlines()[0]
+        assert out.splitlines()[0].endswith("robot prismbot, 2 motors"), out.splitlines()[0]
 
 
 def test_a_file_of_another_format_is_refused_naming_the_field(fitted, tmp_path):

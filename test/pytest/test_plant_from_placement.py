@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 import yaml
 
-from prismbot.plant_from_placement import (PlacementModel, RobotError, ThesisTable, load_robot,
-                                           plant_document)
+from prismbot.plant_from_placement import PlacementModel, ThesisTable, plant_document
+from prismbot.robot_description import RobotError, load_robot
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 CONFIG = os.path.join(REPO, "config")
@@ -121,12 +121,12 @@ def test_a_bad_robot_file_names_the_field(change, field, tmp_path):
 
 
 @pytest.mark.parametrize("motor, field", [
-    ({"output": "M5"}, "motors[1]/output"),
-    ({"output": "M4"}, "motors[1]/output"),  # wired twice
-    ({"position": [0.0]}, "motors[1]/position"),
-    ({"axis": [0.0, 0.0]}, "motors[1]/axis"),
-    ({"like": "middle"}, "motors[1]/like"),
-    ({"spin": 1}, "motors[1]/spin"),
+    ({"output": "M5"}, "motors[1].output"),
+    ({"output": "M4"}, "motors[1].output"),  # wired twice
+    ({"position": [0.0]}, "motors[1].position"),
+    ({"axis": [0.0, 0.0]}, "motors[1].axis"),
+    ({"like": "middle"}, "motors[1].like"),
+    ({"spin": 1}, "motors[1].spin"),
 ])
 def test_a_bad_motor_names_the_motor_and_its_field(motor, field, tmp_path):
     doc = thesis()

@@ -26,9 +26,9 @@ class CollectChecker(unittest.TestCase):
         deadline = time.monotonic() + 200
         while True:
             with lock:
-                usable = [(s.left, s.right) for s in steps if s.usable]
+                usable = [tuple(s.pwm) for s in steps if s.usable]
                 ended = len(usable) == repeats * len(grid) and commands and \
-                    (commands[-1].left, commands[-1].right) == (0, 0) and steps[-1].usable is False
+                    tuple(commands[-1].pwm) == (0, 0) and steps[-1].usable is False
             if ended:
                 break
             self.assertLess(time.monotonic(), deadline, "run did not complete: %d usable steps"
@@ -40,9 +40,9 @@ class CollectChecker(unittest.TestCase):
         # collector also repeats the running step's command every 50 ms, so the
         # radio's command timeout holds; those repeats carry later stamps).
         with lock:
-            sent = {(m.header.stamp, m.left, m.right) for m in commands}
+            sent = {(m.header.stamp,) + tuple(m.pwm) for m in commands}
             first_cmd = min(m.header.stamp for m in commands)
-            announced = [(s.header.stamp, s.left, s.right) for s in steps
+            announced = [(s.header.stamp,) + tuple(s.pwm) for s in steps
                          if s.header.stamp >= first_cmd]
         self.assertGreaterEqual(len(announced), repeats * len(grid))
         self.assertEqual([a for a in announced if a not in sent], [])

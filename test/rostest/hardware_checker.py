@@ -61,7 +61,7 @@ class Hardware(unittest.TestCase):
             server.terminate()
             server.wait(10)
         self.assertGreater(len(poses.msgs), 100)
-        pairs = {(m.left, m.right) for m in links.msgs if m.sent and m.acked}
+        pairs = {tuple(m.pwm) for m in links.msgs if m.sent and m.acked}
         grid = {(l, r) for l in (0, 10000, 20000, 30000) for r in (0, 10000, 20000, 30000)}
         self.assertEqual(pairs, grid)
         self.assertTrue(all(m.sent and m.acked for m in links.msgs))
@@ -70,7 +70,7 @@ class Hardware(unittest.TestCase):
         values = diagnostic_values(radio[-1])
         self.assertEqual(values["usb errors"], "0")
         # The schedule ends in zeros (the collector's, then the radio's own timeout).
-        self.assertEqual((links.msgs[-1].left, links.msgs[-1].right), (0, 0))
+        self.assertEqual(tuple(links.msgs[-1].pwm), (0, 0))
 
     def test_experiment_launch_runs_the_loop(self):
         robot = "hw_run"

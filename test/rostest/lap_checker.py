@@ -32,7 +32,7 @@ class LapChecker(unittest.TestCase):
                 done.set()
 
         rospy.Subscriber("tracking", Tracking, on_tracking)
-        rospy.Subscriber("cmd", MotorCommand, lambda m: commands.append((m.left, m.right)))
+        rospy.Subscriber("cmd", MotorCommand, lambda m: commands.append(tuple(m.pwm)))
         plans, solves = [], []
         rospy.Subscriber("plan", Path, lambda m: plans.append(len(m.poses)))
 

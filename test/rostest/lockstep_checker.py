@@ -53,7 +53,7 @@ class LockstepChecker(unittest.TestCase):
             a = PlannerAnswer()
             a.header.stamp = stamp
             if solve_time is not None:
-                a.solved, a.sent, a.left, a.right, a.solve_time = True, True, FULL, FULL, solve_time
+                a.solved, a.sent, a.pwm, a.solve_time = True, True, [FULL, FULL], solve_time
             answers.publish(a)
 
         def on_pose(msg):
@@ -64,7 +64,7 @@ class LockstepChecker(unittest.TestCase):
                 # As the controller: the command on cmd (ignored in lockstep), then the answer.
                 m = MotorCommand()
                 m.header.stamp = rospy.Time.now()
-                m.left = m.right = FULL
+                m.pwm = [FULL, FULL]
                 cmd.publish(m)
                 answer(msg.header.stamp, SOLVE if n == PLAN_AT_POSE else SLOW_SOLVE)
             else:

@@ -114,7 +114,7 @@ class RadioEmulated(unittest.TestCase):
             rec.wait(lambda: len(rec.links) >= 20, 30, "radio_link from the emulated dongle\n" +
                      radio.output())
             for _, m in rec.links[:20]:
-                self.assertEqual((m.left, m.right, m.sent, m.status), (0, 0, True, 0x01), m)
+                self.assertEqual((*m.pwm, m.sent, m.status), (0, 0, True, 0x01), m)
                 self.assertEqual(m.zero_reason, "no command yet")
             pub = rospy.Publisher("/emu/cmd", MotorCommand, queue_size=10, tcp_nodelay=True)
             n0 = len(rec.links)
@@ -122,21 +122,21 @@ class RadioEmulated(unittest.TestCase):
             last_cmd = None
             rate = rospy.Rate(50)
             while time.time() < stop_at:
-                pub.publish(MotorCommand(left=20000, right=30000))
+                pub.publish(MotorCommand(pwm=[20000, 30000]))
                 last_cmd = time.time()
                 rate.sleep()
             # The motor packet went out byte for byte: the dongle answered 0x31.
-            driving = [m for _, m in rec.links[n0:] if m.left == 20000]
+            driving = [m for _, m in rec.links[n0:] if m.pwm[0] == 20000]
             self.assertGreater(len(driving), 100, "too few motor packets")
             for m in driving:
-                self.assertEqual((m.right, m.status, m.acked, m.retries), (30000, 0x31, True, 3))
+                self.assertEqual((m.pwm[1], m.status, m.acked, m.retries), (30000, 0x31, True, 3))
             # cmd stopped: zeros within 0.3 s, then nothing but zeros.
             rec.wait(lambda: rec.links[-1][0] > last_cmd + 0.5, 10, "radio_link after cmd")
             after = [(t, m) for t, m in rec.links if t > last_cmd]
-            first_zero = next(t for t, m in after if m.left == 0 and m.status == 0x01)
+            first_zero = next(t for t, m in after if m.pwm[0] == 0 and m.status == 0x01)
             self.assertLess(first_zero - last_cmd, 0.3)
             late = [m for t, m in after if t > last_cmd + 0.3]
-            self.assertTrue(late and all(m.left == m.right == 0 and m.status == 0x01
+            self.assertTrue(late and all(tuple(m.pwm) == (0, 0) and m.status == 0x01
                                          for m in late))
             self.assertEqual(late[-1].zero_reason, "command timed out")
             # Diagnostics: steady 100 Hz, no USB errors, firmware from bcdDevice.
@@ -149,10 +149,10 @@ class RadioEmulated(unittest.TestCase):
             # Drive again, then SIGINT: the node's last packets are zeros, acked.
             n1 = len(rec.links)
             while len(rec.links) < n1 + 30:
-                pub.publish(MotorCommand(left=20000, right=30000))
+                pub.publish(MotorCommand(pwm=[20000, 30000]))
                 rate.sleep()
             self.assertEqual(rec.links[-1][1].status, 0x31)
-            pub.publish(MotorCommand(left=20000, right=30000))
+            pub.publish(MotorCommand(pwm=[20000, 30000]))
             self.assertEqual(radio.stop(signal.SIGINT), 0, radio.output())
             self.assertIn("motors stopped: the robot acknowledged zeros", radio.output())
         finally:
@@ -175,11 +175,11 @@ class RadioEmulated(unittest.TestCase):
             n1, n2 = len(rec1.links), len(rec2.links)
             rate = rospy.Rate(50)
             while len(rec1.links) < n1 + 100 or len(rec2.links) < n2 + 100:
-                p1.publish(MotorCommand(left=20000, right=30000))
-                p2.publish(MotorCommand(left=10000, right=15000))
+                p1.publish(MotorCommand(pwm=[20000, 30000]))
+                p2.publish(MotorCommand(pwm=[10000, 15000]))
                 rate.sleep()
-            m1 = [m for _, m in rec1.links[n1:] if m.left == 20000]
-            m2 = [m for _, m in rec2.links[n2:] if m.left == 10000]
+            m1 = [m for _, m in rec1.links[n1:] if m.pwm[0] == 20000]
+            m2 = [m for _, m in rec2.links[n2:] if m.pwm[0] == 10000]
             self.assertGreater(len(m1), 50)
             self.assertGreater(len(m2), 50)
             self.assertTrue(all(m.status == 0x31 for m in m1))
@@ -209,7 +209,7 @@ class RadioEmulated(unittest.TestCase):
         radio = Radio("/emu_wait", device=False)
         try:
             rec.wait(lambda: len(rec.links) >= 10 and rec.diags, 30, "radio_link without dongle")
-            self.assertTrue(all(not m.sent and m.left == 0 for _, m in rec.links))
+            self.assertTrue(all(not m.sent and m.pwm[0] == 0 for _, m in rec.links))
             self.assertEqual(rec.diags[-1].level, 2)
             self.assertIn("no Crazyradio #0", rec.diags[-1].message)
             self.assertEqual(radio.stop(signal.SIGINT), 0)

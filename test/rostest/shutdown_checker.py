@@ -32,7 +32,7 @@ class ShutdownChecker(unittest.TestCase):
 
         def on_cmd(msg):
             with lock:
-                commands.append((msg.left, msg.right))
+                commands.append(tuple(msg.pwm))
 
         sub = rospy.Subscriber("cmd", MotorCommand, on_cmd, tcp_nodelay=True)
         pub = rospy.Publisher("pose", PoseStamped, queue_size=10, tcp_nodelay=True)

@@ -29,7 +29,7 @@ class StalePoseChecker(unittest.TestCase):
 
     def on_cmd(self, msg):
         with self.lock:
-            self.commands.append((time.monotonic(), msg.left, msg.right))
+            self.commands.append((time.monotonic(), msg.pwm[0], msg.pwm[1]))
 
     def stream(self, seconds, yaw_offset=0.0, x=0.3, y=0.0):
         rate = rospy.Rate(120)

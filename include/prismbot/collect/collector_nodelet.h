@@ -14,6 +14,7 @@
 
 #include "prismbot/MotorCommand.h"
 #include "prismbot/collect/collector_params.h"
+#include "prismbot/common/motor_pwm.h"
 
 namespace prismbot {
 namespace collect {

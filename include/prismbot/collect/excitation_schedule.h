@@ -1,7 +1,7 @@
-// A system-identification run: every PWM pair of a grid, each held for one
-// control step, in a shuffled order, repeated. Near the edge of the tracked
-// area it steers the robot back to the centre instead, marking those steps as
-// not for fitting, and retries the pair it skipped later.
+// A system-identification run: every command of a grid (each motor at each level), each held for
+// one control step, in a shuffled order, repeated. Near the edge of the tracked area it steers the
+// robot back to the centre instead, marking those steps as not for fitting, and retries the pair it
+// skipped later.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/common/pose2d.h"
 
 namespace prismbot {
@@ -36,6 +37,7 @@ struct ExcitationParams {
   // for a robot whose motors are placed anyhow (config/robots/).
   std::string return_mode = "steer";
   double return_facing = 0.1;  // m per rad: "seen" weighs the heading error after the step so
+  int motors = 2;              // the robot description's: the grid is levels^motors commands
 };
 
 void validate(const ExcitationParams& p);  // throws std::invalid_argument naming the field
@@ -54,13 +56,15 @@ class ExcitationSchedule {
   ExcitationStep next(const Pose2D& pose);
   bool done() const { return cursor_ >= order_.size(); }
 
-  std::size_t pairs() const { return params_.levels.size() * params_.levels.size(); }
+  // Commands in the grid: levels^motors (each motor at each level).
+  std::size_t commands() const { return grid_.size(); }
   std::size_t usableSteps() const { return cursor_; }
   std::size_t totalUsableSteps() const { return order_.size(); }
   std::size_t returnSteps() const { return returns_; }
-  // Usable steps sent so far for pair (left level i, right level j), index i * n + j.
+  // Usable steps sent so far per grid command: index i0 n^(m-1) + ... + i(m-1) for
+  // motor k at level ik (two motors: left level i, right level j at i * n + j).
   const std::vector<int>& usableCounts() const { return counts_; }
-  MotorPwm pairPwm(std::size_t pair) const;
+  const MotorPwm& commandPwm(std::size_t command) const { return grid_.at(command); }
   const ExcitationParams& params() const { return params_; }
   // Seconds of robot time the whole schedule takes without returns.
   double plannedDuration() const { return static_cast<double>(order_.size()) * params_.step; }
@@ -72,6 +76,7 @@ class ExcitationSchedule {
   void recordStep(const Pose2D& pose);
 
   ExcitationParams params_;
+  std::vector<MotorPwm> grid_;      // levelGrid(levels, motors)
   std::vector<std::size_t> order_;  // pair per usable step
   std::size_t cursor_ = 0;
   std::vector<int> counts_;

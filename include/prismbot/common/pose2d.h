@@ -58,14 +58,4 @@ inline Pose2D planarPose(double x, double y, double qx, double qy, double qz, do
                 isOrientation(qx, qy, qz, qw) ? yawFromQuaternion(qx, qy, qz, qw) : std::nan("")};
 }
 
-// A pair of raw motor PWM values as the firmware takes them.
-struct MotorPwm {
-  unsigned left = 0;
-  unsigned right = 0;
-};
-
-inline bool operator==(const MotorPwm& a, const MotorPwm& b) {
-  return a.left == b.left && a.right == b.right;
-}
-
 }  // namespace prismbot

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/control/strategy.h"
 
 namespace prismbot {
@@ -38,6 +39,7 @@ class AsyncStrategy : public Strategy {
                   const Path& path) override;
   void reset() override;  // forget the held action and any waiting request
   std::string name() const override { return inner_->name(); }
+  int motors() const override { return inner_->motors(); }
   PlannerStats stats() const;
 
  private:
@@ -55,7 +57,7 @@ class AsyncStrategy : public Strategy {
   std::condition_variable wake_;
   std::optional<Request> waiting_;
   bool busy_ = false, quit_ = false;
-  MotorPwm held_{0, 0};
+  MotorPwm held_ = MotorPwm::zeros(inner_->motors());  // stopped until the first solve
   PlannerStats stats_;
   std::thread worker_;  // last: starts after everything it uses
 };

@@ -17,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/control/async_strategy.h"
 #include "prismbot/control/controller_params.h"
 #include "prismbot/control/path_follower.h"

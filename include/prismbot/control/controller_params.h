@@ -17,6 +17,8 @@ namespace control {
 
 struct ControllerParams {
   StrategyConfig strategy;
+  std::string robot;  // the robot file ("": the thesis robot, config/robots/prism_thesis.yaml)
+  int motors = 2;     // the robot file's motor count (not a parameter)
   FollowerParams follower;
   std::string path_file;                    // empty: the figure-8 below
   std::string path_closed = "auto";         // auto (the file says), true, false

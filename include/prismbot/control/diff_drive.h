@@ -5,9 +5,12 @@
 // of the path the robot is on; with both errors signed left-positive that is
 // this one formula. steer_sign -1 swaps which motor speeds up (a robot whose
 // first motor in command order turns it left, config/robots/prism_mirrored.yaml);
-// with two motors that is also every other assignment of motors to sides.
+// with two motors that is also every other assignment of motors to sides. On a
+// robot of more motors, left_motor and right_motor (command-order indices)
+// are its two sides and the others stay off.
 #pragma once
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/control/strategy.h"
 
 namespace prismbot {
@@ -20,6 +23,9 @@ struct DiffDriveParams {
   double pwm_min = 0;
   double pwm_max = 30000;
   double steer_sign = 1;  // +1: the thesis' Algorithm 1; -1: the motors' sides swapped
+  int left_motor = 0;     // the motor (command order) on the left side
+  int right_motor = 1;    // the motor on the right side
+  int motors = 2;         // the robot's (its robot file's), not a parameter
 };
 
 // Throws std::invalid_argument naming the parameter and why.
@@ -31,6 +37,7 @@ class DiffDriveStrategy : public Strategy {
   MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                   const Path& path) override;
   std::string name() const override { return "diff_drive"; }
+  int motors() const override { return params_.motors; }
   const DiffDriveParams& params() const { return params_; }
 
  private:

@@ -1,7 +1,7 @@
 // The thesis' MDP controller on a learned model: at every decision, a grid of
 // states is laid around where the robot will be, each (cell, heading) costs
 // w1 * |cross-track error| + |heading error| against the path, each action
-// exp(w2 / (PWM_left + PWM_right)); the 10-step discounted problem is solved by
+// exp(w2 / (sum of the motors' PWM)); the 10-step discounted problem is solved by
 // backward induction over the model's Gaussian transitions and the first action
 // of the policy at the robot's state is sent.
 #pragma once
@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/control/strategy.h"
 #include "prismbot/planner/grid_solver.h"
 #include "prismbot/planner/motion_model.h"
@@ -23,7 +24,7 @@ struct MdpParams {
   std::string model_file;
   double step = 0.5;    // s: the planner's step; the model's dt must equal it
   double w1 = 100.0;    // 1/m: weight of the cross-track error against the heading error (rad)
-  double w2 = 20000.0;  // PWM: the speed term exp(w2 / (left + right))
+  double w2 = 20000.0;  // PWM: the speed term exp(w2 / (sum of the motors' PWM))
   // Integral action (0: off, the thesis): the planner aims at the path shifted
   // by the integral of the robot's cross-track error over bias_tau (s), which
   // drives a steady offset that the learned model's errors leave to zero; the
@@ -57,7 +58,7 @@ struct MdpParams {
   planner::CoarseStages coarse;
   double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
-  std::vector<double> levels = {0, 10000, 20000, 30000};  // every pair of these (a network)
+  std::vector<double> levels = {0, 10000, 20000, 30000};  // every motor at each (a network)
   planner::OnlineLearningParams learn;  // learning while it runs (one command per step only)
 };
 
@@ -72,6 +73,7 @@ class MdpStrategy : public Strategy {
   MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                   const Path& path) override;
   std::string name() const override { return "mdp"; }
+  int motors() const override { return model_->robot().motors; }
   void reset() override { bias_ = 0.0, last_t_ = NAN, last_decision_t_ = NAN; }
   const planner::OnlineSteps* online() const { return online_.get(); }
   // The mean path predicted under the policy from the last decision (world frame).

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/control/strategy.h"
 #include "prismbot/control/tracking.h"
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/common/pose2d.h"
 #include "prismbot/control/path.h"
 #include "prismbot/control/tracking.h"
@@ -23,6 +24,8 @@ class Strategy {
   // The path the strategy predicts from its last decision (world frame); empty if none.
   virtual std::vector<Pose2D> plan() const { return {}; }
   virtual std::string name() const = 0;
+  // The motors of the robot it drives (every command it returns has this many).
+  virtual int motors() const = 0;
 };
 
 }  // namespace control

@@ -20,6 +20,8 @@ void readDiffDriveParams(const Source& s, DiffDriveParams& p) {
   p.pwm_min = s.getDouble("pwm_min", p.pwm_min, 0, 65535);
   p.pwm_max = s.getDouble("pwm_max", p.pwm_max, 0, 65535);
   p.steer_sign = s.getDouble("steer_sign", p.steer_sign, -1, 1);
+  p.left_motor = s.getInt("left_motor", p.left_motor, 0, kMaxMotors - 1);
+  p.right_motor = s.getInt("right_motor", p.right_motor, 0, kMaxMotors - 1);
 }
 
 template <class Source>

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/control/strategy.h"
 
 namespace prismbot {
@@ -51,6 +52,7 @@ class ChargedPlanner : public control::Strategy {
   void reset() override;
   std::vector<Pose2D> plan() const override { return inner_->plan(); }
   std::string name() const override { return inner_->name(); }
+  int motors() const override { return inner_->motors(); }
   const PlannerTiming& timing() const { return timing_; }
 
  private:
@@ -66,7 +68,7 @@ class ChargedPlanner : public control::Strategy {
   std::unique_ptr<control::Strategy> inner_;
   PlannerTime time_;
   double now_ = 0.0;
-  MotorPwm held_{0, 0};
+  MotorPwm held_;                                       // stopped until the first solve
   std::optional<std::pair<double, MotorPwm>> running_;  // ends at, action
   std::optional<Request> waiting_;
   PlannerTiming timing_;

@@ -32,6 +32,7 @@
 #include <utility>
 #include <vector>
 
+#include "prismbot/common/pose2d.h"
 #include "prismbot/planner/motion_model.h"
 
 namespace prismbot {

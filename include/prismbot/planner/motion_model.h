@@ -1,7 +1,7 @@
 // A learned motion model (a prismbot-model/1 file, written by fit_models): for
-// a PWM pair, the Gaussian of the next control step's (dx, dy, dyaw) in the
+// a command (one PWM per motor), the Gaussian of the next control step's (dx, dy, dyaw) in the
 // robot frame at the step's start, SI units. The table answers at its measured
-// pairs; the network at any pair, its spread taken from its held-out residuals.
+// commands; the network at any, its spread taken from its held-out residuals.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "prismbot/common/pose2d.h"
+#include "prismbot/common/motor_pwm.h"
 
 namespace prismbot {
 namespace planner {
@@ -48,6 +48,10 @@ class MotionModel {
   RobotIdentity robot_;
 };
 
+// "" when the model is for a robot of `motors` motors; else why it cannot drive
+// this one (the controller refuses it).
+std::string motorCountMismatch(const MotionModel& model, int motors);
+
 // "" when the model may drive `robot` (a namespace's last part); else what is
 // wrong: a model fitted on another robot, to warn about.
 std::string robotMismatch(const MotionModel& model, const std::string& robot);
@@ -76,7 +80,7 @@ class MlpModel : public MotionModel {
     Eigen::VectorXd bias;
     bool tanh = true;  // false: linear
   };
-  MlpModel(double dt, std::string file, double input_scale, std::vector<Layer> layers,
+  MlpModel(double dt, std::string file, int motors, double input_scale, std::vector<Layer> layers,
            const Eigen::Vector3d& residual_std);
   StepGaussian predict(const MotorPwm& pwm) const override;
   std::vector<MotorPwm> measuredPairs() const override { return {}; }
@@ -84,6 +88,7 @@ class MlpModel : public MotionModel {
   std::string kind() const override { return "mlp"; }
 
  private:
+  int motors_;
   double input_scale_;
   std::vector<Layer> layers_;
   Eigen::Vector3d residual_std_;

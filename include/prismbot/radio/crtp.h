@@ -30,9 +30,10 @@ Bytes ping();
 }  // namespace crtp
 
 // The Prism bot firmware's motor packet: the legacy commander setpoint
-// (float roll, pitch, yaw; uint16 thrust, little-endian) with left PWM in
-// thrust and right PWM in yaw as a float holding the integer.
-Bytes motorPacket(std::uint16_t left, std::uint16_t right);
+// (float roll, pitch, yaw; uint16 thrust, little-endian) with M4's PWM in
+// thrust and M1's in yaw as a float holding the integer (the thesis robot's
+// left and right motors).
+Bytes motorPacket(std::uint16_t m4, std::uint16_t m1);
 
 // Stock Crazyflie firmware: one parameter set by name (port 2, channel 3):
 // 0x00, "group\0name\0", type, value (little-endian). Throws
@@ -41,7 +42,7 @@ enum class ParamType : std::uint8_t { UInt8 = 0x08, UInt16 = 0x09 };
 Bytes paramSetByName(const std::string& group, const std::string& name, ParamType type,
                      std::uint32_t value);
 
-// motorPowerSet packets for stock firmware: M4 is the left motor, M1 the right.
+// motorPowerSet packets for stock firmware; motor 1..4 is output M1..M4.
 Bytes stockMotorsEnable(bool enable);
 Bytes stockMotorPower(int motor, std::uint16_t pwm);
 

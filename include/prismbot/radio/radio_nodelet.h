@@ -40,6 +40,7 @@ class RadioNodelet : public nodelet::Nodelet {
   std::atomic<bool> master_ok_{true};
   std::atomic<bool> running_{false};
   std::atomic<unsigned long> ticks_{0}, late_ticks_{0};
+  std::atomic<unsigned long> bad_commands_{0};  // cmd messages not of this robot's motor count
   unsigned long last_ticks_ = 0;
   SteadyClock::time_point last_report_{};
 };

@@ -15,7 +15,9 @@ namespace radio {
 struct RadioNodeletParams {
   std::string uri = "radio://0/80/2M/E7E7E7E7E7";
   DongleSelector dongle;
-  RobotLinkConfig link;
+  RobotLinkConfig link;    // its outputs (and firmware, unless overridden) from the robot file
+  std::string robot;       // the robot file ("": the thesis robot, config/robots/prism_thesis.yaml)
+  std::string firmware;    // "": the robot file's; prism or stock: that firmware, whatever it says
   double send_rate = 100;  // Hz
   int stop_tries = 5;      // zero packets on the way out until one is acked
   bool wait_for_dongle = true;

@@ -9,20 +9,25 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/radio/shared_dongle.h"
 
 namespace prismbot {
 namespace radio {
 
 enum class Firmware {
-  Prism,  // the Prism bot fork: legacy commander packet, firmware watchdog
-  Stock,  // stock Crazyflie firmware: motorPowerSet parameters, NO watchdog
+  Prism,  // the Prism bot fork: legacy commander packet (M4 and M1), firmware watchdog
+  Stock,  // stock Crazyflie firmware: motorPowerSet parameters (M1-M4), NO watchdog
 };
 
 struct RobotLinkConfig {
   RadioSettings radio;
   Firmware firmware = Firmware::Prism;
+  // The Crazyflie output (1..4 for M1..M4) of each motor, in command order
+  // (the robot file's): the thesis robot's left motor is on M4, its right on M1.
+  std::vector<int> outputs{4, 1};
   double command_timeout_s = 0.2;  // older commands are replaced by zeros
   std::uint16_t max_pwm = 60000;   // the firmware's own cap
   int window = 100;                // exchanges the link quality is computed over
@@ -30,14 +35,15 @@ struct RobotLinkConfig {
   double error_ack_ratio = 0.5;    // below: ERROR (robot out of range or off)
   double no_ack_error_s = 0.5;     // no ack for this long: ERROR
 };
-// Throws std::invalid_argument naming the field.
+// Throws std::invalid_argument naming the field (outputs that the firmware
+// cannot drive included: the Prism packet carries M4 and M1 only).
 void validate(const RobotLinkConfig& c);
 
 enum class ZeroReason { None, NoCommand, Stale, AfterReconnect, Stopping };
 const char* toString(ZeroReason r);
 
 struct LinkTick {
-  std::uint16_t left = 0, right = 0;  // what this tick put on the wire
+  MotorPwm pwm;  // what this tick put on the wire, one per motor (command order)
   ZeroReason zero_reason = ZeroReason::None;
   ExchangeResult last;  // the tick's last packet
   int packets = 0;      // packets sent this tick
@@ -65,7 +71,9 @@ class RobotLink {
  public:
   RobotLink(RobotLinkConfig config, std::shared_ptr<SharedDongle> dongle, Logger log);
 
-  void setCommand(std::uint16_t left, std::uint16_t right, SteadyClock::time_point now);
+  // Throws std::invalid_argument for a command of another motor count (nothing changes).
+  void setCommand(const MotorPwm& pwm, SteadyClock::time_point now);
+  int motors() const { return static_cast<int>(config_.outputs.size()); }
   LinkTick tick(SteadyClock::time_point now);
   // The way out: zeros (and, on stock firmware, the motors disabled), sent up
   // to `tries` times until the robot acknowledges. True when acknowledged.
@@ -80,6 +88,8 @@ class RobotLink {
     double rtt_s;
   };
   ExchangeResult exchange(const SharedDongle::PacketMaker& make, SteadyClock::time_point now);
+  // The Prism firmware's packet for a command: thrust drives M4, yaw M1.
+  Bytes prismPacket(const MotorPwm& pwm) const;
   // What to send on a dongle opened `generation` times.
   void choose(SteadyClock::time_point now, unsigned long generation, LinkTick& t) const;
 
@@ -88,7 +98,7 @@ class RobotLink {
   const Logger log_;
   mutable std::mutex mutex_;
   bool have_command_ = false;
-  std::uint16_t left_ = 0, right_ = 0;
+  MotorPwm command_;
   SteadyClock::time_point command_time_{};
   unsigned long command_generation_ = 0;
   unsigned long stock_enabled_generation_ = 0;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <random>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/common/pose2d.h"
 #include "prismbot/sim/plant_config.h"
 

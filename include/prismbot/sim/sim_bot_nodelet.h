@@ -11,8 +11,10 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "prismbot/MotorCommand.h"
 #include "prismbot/PlannerAnswer.h"
@@ -31,6 +33,9 @@ class SimBotNodelet : public nodelet::Nodelet {
   void onInit() override;
   void run();
   void onCommand(const MotorCommand::ConstPtr& msg);
+  // The command a message's pwm field carries; none (counted, warned) when it
+  // is not one PWM per motor of the plant.
+  std::optional<MotorPwm> commandOf(const std::vector<std::uint16_t>& pwm);
   void onTracked(const std_msgs::Bool::ConstPtr& msg);
   void publish(const MocapSample& sample);
   // Lockstep with the controller's planner (sim_bot_params.h, lockstep).
@@ -50,7 +55,9 @@ class SimBotNodelet : public nodelet::Nodelet {
   ros::Subscriber cmd_sub_, tracked_sub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
   std::thread thread_;
+  static constexpr int kPlantMotors = 2;  // the simulated plants are two-motor robots
   std::atomic<bool> running_{false};
+  std::atomic<unsigned long> rejected_commands_{0};
 
   bool lockstep_ = false;  // configured: lockstep and faster (or slower) than real time
   std::mutex answer_mutex_;

@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/common/pose2d.h"
 #include "prismbot/sim/prism_plant.h"
 

@@ -1,0 +1,30 @@
+#include "prismbot/common/ros_robot.h"
+
+#include <ros/package.h>
+
+#include "prismbot/common/ros_params.h"
+#include "prismbot/common/yaml_fields.h"
+
+namespace prismbot {
+namespace ros_util {
+
+RobotDescription loadRobot(const std::string& param_name, const std::string& robot) {
+  std::string file = robot;
+  if (file.empty()) {
+    const std::string package = ros::package::getPath("prismbot");
+    if (package.empty()) {
+      throw ParameterError("parameter " + param_name +
+                           " is empty (the thesis robot) but the prismbot package is not on "
+                           "ROS_PACKAGE_PATH: name a robot file");
+    }
+    file = package + "/config/robots/prism_thesis.yaml";
+  }
+  try {
+    return loadRobotDescription(file);
+  } catch (const YamlError& e) {
+    throw ParameterError("parameter " + param_name + ": " + e.what());
+  }
+}
+
+}  // namespace ros_util
+}  // namespace prismbot
