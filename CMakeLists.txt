@@ -62,7 +62,8 @@ add_library(prismbot_planner_core
   src/planner/grid_kernels.cpp
   src/planner/grid_solver.cpp
   src/planner/two_scale_solver.cpp
-  src/planner/online_steps.cpp)
+  src/planner/online_steps.cpp
+  src/planner/action_selection.cpp)
 target_link_libraries(prismbot_planner_core prismbot_common)
 # The planner's inner loops (src/planner/grid_kernels.cpp: plain loops on
 # floats, no Eigen, no templates shared with other files) are compiled for this
@@ -234,7 +235,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_mdp_solver.cpp
     test/gtest/test_grid_solver.cpp
     test/gtest/test_two_scale_solver.cpp
-    test/gtest/test_online_steps.cpp)
+    test/gtest/test_online_steps.cpp
+    test/gtest/test_action_selection.cpp)
   target_link_libraries(test_planner_core prismbot_planner_core)
   catkin_add_gtest(test_control_core
     test/gtest/gtest_main.cpp

@@ -44,3 +44,4 @@ mdp:
   coarse_heading_factor: 2  # divides nh
   lookahead: 0.5  # centre the grid this fraction of half the horizon's travel ahead of the robot
   levels: [0, 10000, 20000, 30000]  # PWM levels whose pairs a network plans over (a table: its measured pairs)
+  action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)

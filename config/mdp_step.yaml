@@ -33,3 +33,4 @@ mdp:
   coarse_heading_factor: 2
   lookahead: 0.5
   levels: [0, 5000, 10000, 15000, 20000, 25000, 30000]
+  action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)

@@ -73,7 +73,21 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
                                   " models a robot of " + std::to_string(model_->robot().motors));
     }
     steps_.push_back(model_->predict(a));  // throws for a pair a table does not hold
-    mean_travel_ = std::max(mean_travel_, steps_.back().mean.head<2>().norm());
+  }
+  if (params_.action_count > 0 &&
+      static_cast<std::size_t>(params_.action_count) < params_.actions.size()) {
+    std::vector<MotorPwm> actions;
+    std::vector<planner::StepGaussian> steps;
+    for (std::size_t i :
+         planner::coveringActions(steps_, static_cast<std::size_t>(params_.action_count))) {
+      actions.push_back(params_.actions[i]);
+      steps.push_back(steps_[i]);
+    }
+    params_.actions = std::move(actions);
+    steps_ = std::move(steps);
+  }
+  for (const planner::StepGaussian& s : steps_) {
+    mean_travel_ = std::max(mean_travel_, s.mean.head<2>().norm());
   }
   problem_.grid = params_.grid;
   problem_.actions = static_cast<int>(steps_.size());

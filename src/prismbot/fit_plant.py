@@ -51,9 +51,14 @@ def along(values, yaw0, origin):
 
 
 def step_sequence(run, dt):
-    """Every commanded step in order: (t0, left, right, usable), with the one before it."""
+    """Every commanded step in order: (t0, left, right, usable), with the one before it.
+    A two-motor robot's: a plant of more motors comes from its placement
+    (plant_from_placement), not from a fit."""
+    if run.commands.values.shape[1] != 2:
+        raise ValueError("fit_plant identifies two-motor robots; these commands are for %d"
+                         % run.commands.values.shape[1])
     ex = StepExtractor(dt)
-    return ex.candidate_steps(run)
+    return [(t0, pwm[0], pwm[1], usable) for t0, pwm, usable in ex.candidate_steps(run)]
 
 
 def speed_of(cells, dt):

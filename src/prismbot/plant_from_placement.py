@@ -179,17 +179,21 @@ class PlacementModel:
 
 def plant_document(base, model, robot, robot_file):
     """A plant file: the base plant's effects with this robot's predicted table."""
-    if len(model.motors) != 2:
-        raise RobotError("the simulator runs two-motor plants; print the table of %d motors "
-                         "with --print" % len(model.motors))
+    motors = len(model.motors)
     doc = dict(base)
     doc["name"] = robot["name"]
     cells = []
     for pwm, mean, std in model.table():
-        cells.append({"left": int(pwm[0]), "right": int(pwm[1]),
-                      "mean": [round(float(x), 7) for x in mean],
-                      "std": [round(float(x), 7) for x in std]})
-    doc["table"] = {"dt": base["table"]["dt"], "pwm_levels": list(model.levels), "cells": cells}
+        # Two motors keep the thesis table's left:/right: cells; more name every PWM.
+        key = ({"left": int(pwm[0]), "right": int(pwm[1])} if motors == 2
+               else {"pwm": [int(u) for u in pwm]})
+        cells.append(dict(key, mean=[round(float(x), 7) for x in mean],
+                          std=[round(float(x), 7) for x in std]))
+    doc["table"] = dict({"dt": base["table"]["dt"]}, **({"motors": motors} if motors != 2 else {}),
+                        pwm_levels=list(model.levels), cells=cells)
+    if motors != 2 and "legs" in doc:
+        # The base's left_gain/right_gain are a two-motor robot's: every motor at full strength.
+        doc["legs"] = {"gains": [1.0] * motors}
     doc.pop("identified", None)
     return doc
 
@@ -198,7 +202,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("robot", help="the robot description (config/robots/*.yaml)")
-    p.add_argument("--out", help="plant file to write (two motors)")
+    p.add_argument("--out", help="plant file to write")
     p.add_argument("--base", default=os.path.join(CONFIG, "plant_default.yaml"),
                    help="the thesis robot's plant: its observed table and the effects to keep "
                    "[config/plant_default.yaml]")

@@ -41,19 +41,18 @@ int main(int argc, char** argv) {
     if (file.empty()) throw std::invalid_argument("a plant file is required (see --help)");
     const PlantConfig c = loadSolvedPlant(file, disabled);
     if (print) {
-      std::cout << "left right   observed dx dy (mm) dyaw (rad)  ->  hidden dx dy dyaw | "
+      std::cout << "pwm per motor   observed dx dy (mm) dyaw (rad)  ->  hidden dx dy dyaw | "
                    "observed spread -> injected spread\n"
                 << std::fixed;
-      for (double l : c.table.levels()) {
-        for (double r : c.table.levels()) {
-          const auto m = c.table.mean(l, r), h = c.steady.mean(l, r);
-          const auto s = c.table.stddev(l, r), q = c.steady.stddev(l, r);
-          std::cout << std::setprecision(0) << std::setw(5) << l << " " << std::setw(5) << r
-                    << std::setprecision(3) << "  " << m.x() * 1e3 << " " << m.y() * 1e3 << " "
-                    << m.z() << "  ->  " << h.x() * 1e3 << " " << h.y() * 1e3 << " " << h.z()
-                    << " | " << s.x() * 1e3 << " " << s.y() * 1e3 << " " << s.z() << " -> "
-                    << q.x() * 1e3 << " " << q.y() * 1e3 << " " << q.z() << "\n";
-        }
+      for (std::size_t k = 0; k < c.table.cells(); ++k) {
+        const auto m = c.table.cellMean(k), h = c.steady.cellMean(k);
+        const auto s = c.table.cellStd(k), q = c.steady.cellStd(k);
+        std::cout << std::setprecision(0);
+        for (double v : c.table.cellPwm(k)) std::cout << std::setw(6) << v;
+        std::cout << std::setprecision(3) << "  " << m.x() * 1e3 << " " << m.y() * 1e3 << " "
+                  << m.z() << "  ->  " << h.x() * 1e3 << " " << h.y() * 1e3 << " " << h.z()
+                  << " | " << s.x() * 1e3 << " " << s.y() * 1e3 << " " << s.z() << " -> "
+                  << q.x() * 1e3 << " " << q.y() * 1e3 << " " << q.z() << "\n";
       }
     }
     const bool holds = c.solve.holds();

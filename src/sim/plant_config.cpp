@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "prismbot/common/motor_pwm.h"
 #include "prismbot/common/yaml_fields.h"
 
 namespace prismbot {
@@ -17,32 +18,50 @@ MotionTable loadTable(const YamlField& t) {
   for (std::size_t i = 1; i < n; ++i) {
     if (!(levels[i] > levels[i - 1])) t["pwm_levels"].fail("must be strictly ascending");
   }
+  // motors: 2 (the thesis robot, cells keyed left: and right:) unless said.
+  const int motors =
+      t.has("motors") ? static_cast<int>(t["motors"].asInt(kMinMotors, kMaxMotors)) : 2;
+  std::size_t count = 1;
+  for (int m = 0; m < motors; ++m) count *= n;
   const YamlField cells = t["cells"];
-  std::vector<Eigen::Vector3d> mean(n * n), std(n * n);
-  std::vector<bool> seen(n * n, false);
+  std::vector<Eigen::Vector3d> mean(count), std(count);
+  std::vector<bool> seen(count, false);
   for (std::size_t k = 0; k < cells.size(); ++k) {
     const YamlField c = cells.at(k);
-    auto index = [&](const char* key) {
-      const double v = c[key].asDouble();
+    auto index = [&](const YamlField& f) {
+      const double v = f.asDouble();
       for (std::size_t i = 0; i < n; ++i) {
         if (levels[i] == v) return i;
       }
-      c[key].fail("is not one of pwm_levels");
+      f.fail("is not one of pwm_levels");
     };
-    const std::size_t idx = index("left") * n + index("right");
-    if (seen[idx]) c.fail("a second cell for the same (left, right) pair");
+    std::size_t idx = 0;
+    if (c.has("pwm") || motors != 2) {
+      const YamlField pwm = c["pwm"];
+      if (pwm.size() != static_cast<std::size_t>(motors)) {
+        pwm.fail("needs one PWM per motor (" + std::to_string(motors) + ")");
+      }
+      for (std::size_t m = 0; m < pwm.size(); ++m) idx = idx * n + index(pwm.at(m));
+    } else {
+      idx = index(c["left"]) * n + index(c["right"]);
+    }
+    if (seen[idx]) c.fail("a second cell for the same command");
     seen[idx] = true;
     mean[idx] = c["mean"].asVector3();
     std[idx] = c["std"].asVector3();
     if ((std[idx].array() < 0).any()) c["std"].fail("spreads must not be negative");
   }
-  for (std::size_t idx = 0; idx < n * n; ++idx) {
+  const MotionTable table(levels, mean, std, dt, motors);
+  for (std::size_t idx = 0; idx < count; ++idx) {
     if (!seen[idx]) {
-      cells.fail("no cell for left " + std::to_string(levels[idx / n]) + ", right " +
-                 std::to_string(levels[idx % n]));
+      std::string at;
+      for (double v : table.cellPwm(idx)) at += (at.empty() ? "" : "/") + std::to_string(lround(v));
+      cells.fail(motors == 2 ? "no cell for left " + std::to_string(levels[idx / n]) + ", right " +
+                                   std::to_string(levels[idx % n])
+                             : "no cell for PWM " + at);
     }
   }
-  return MotionTable(levels, mean, std, dt);
+  return table;
 }
 
 }  // namespace
@@ -76,6 +95,18 @@ PlantConfig loadPlantConfig(const std::string& file) {
     const YamlField f = root["legs"];
     c.legs.left_gain = f.getDouble("left_gain", c.legs.left_gain, 0.0, 2.0);
     c.legs.right_gain = f.getDouble("right_gain", c.legs.right_gain, 0.0, 2.0);
+    if (f.has("gains")) {
+      c.legs.gains = f["gains"].asDoubles();
+      if (c.legs.gains.size() != static_cast<std::size_t>(c.table.motors()) ||
+          c.table.motors() == 2) {
+        f["gains"].fail(
+            "needs one gain per motor of a table of more than two (two: left_gain, "
+            "right_gain)");
+      }
+      for (double g : c.legs.gains) {
+        if (!(g >= 0.0 && g <= 2.0)) f["gains"].fail("each must be in [0, 2]");
+      }
+    }
   }
   if (root.has("battery")) {
     const YamlField f = root["battery"];

@@ -43,8 +43,7 @@ bool poseAt(const std::vector<MocapSample>& frames, double t, Pose2D& out) {
 
 std::vector<MeasuredCell> measureThesisWay(const PlantConfig& config, int repeats,
                                            std::uint64_t seed) {
-  const std::vector<double>& levels = config.table.levels();
-  const std::size_t n = levels.size(), pairs = n * n;
+  const std::size_t pairs = config.table.cells();
   std::vector<std::size_t> order;
   for (int r = 0; r < repeats; ++r) {
     for (std::size_t p = 0; p < pairs; ++p) order.push_back(p);
@@ -61,8 +60,12 @@ std::vector<MeasuredCell> measureThesisWay(const PlantConfig& config, int repeat
   frames.reserve(static_cast<std::size_t>(order.size() * T * config.mocap.rate) + 16);
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t p = order[k];
-    rig.sendCommand(static_cast<double>(k) * T, MotorPwm{static_cast<unsigned>(levels[p / n]),
-                                                         static_cast<unsigned>(levels[p % n])});
+    const std::vector<double> pwm = config.table.cellPwm(p);
+    MotorPwm command = MotorPwm::zeros(config.table.motors());
+    for (int m = 0; m < command.motors(); ++m) {
+      command[m] = static_cast<unsigned>(pwm[static_cast<std::size_t>(m)]);
+    }
+    rig.sendCommand(static_cast<double>(k) * T, command);
     for (long i = 0; i < per_step; ++i) {
       for (const MocapSample& f : rig.step()) frames.push_back(f);
     }
@@ -85,8 +88,10 @@ std::vector<MeasuredCell> measureThesisWay(const PlantConfig& config, int repeat
   std::vector<MeasuredCell> out(pairs);
   for (std::size_t p = 0; p < pairs; ++p) {
     MeasuredCell& c = out[p];
-    c.left = levels[p / n];
-    c.right = levels[p % n];
+    c.cell = p;
+    c.pwm = config.table.cellPwm(p);
+    c.left = c.pwm[0];
+    c.right = c.pwm[1];
     c.n = count[p];
     if (c.n < 2) continue;
     c.mean = sum[p] / c.n;
@@ -102,7 +107,7 @@ Reproduction compareWithTable(const MotionTable& observed,
   Reproduction r;
   const Eigen::Vector3d floor(1e-4, 1e-4, 3e-3);  // m, m, rad: what a mean may be off regardless
   for (const MeasuredCell& c : measured) {
-    const Eigen::Vector3d m = observed.mean(c.left, c.right), s = observed.stddev(c.left, c.right);
+    const Eigen::Vector3d m = observed.cellMean(c.cell), s = observed.cellStd(c.cell);
     for (int a = 0; a < 3; ++a) {
       const double mean_limit = std::max(4.0 * s[a] / std::sqrt(n), floor[a]);
       const double spread_limit = std::max(4.0 * s[a] / std::sqrt(2.0 * (n - 1)), 1e-9);
@@ -116,11 +121,11 @@ Reproduction compareWithTable(const MotionTable& observed,
 void solvePlant(PlantConfig& config, const SolveOptions& options) {
   const MotionTable& observed = config.table;
   const std::vector<double>& levels = observed.levels();
-  const std::size_t n = levels.size(), pairs = n * n;
+  const std::size_t pairs = observed.cells();
   std::vector<Eigen::Vector3d> mean(pairs), spread(pairs);
   for (std::size_t p = 0; p < pairs; ++p) {
-    mean[p] = observed.mean(levels[p / n], levels[p % n]);
-    spread[p] = observed.stddev(levels[p / n], levels[p % n]);
+    mean[p] = observed.cellMean(p);
+    spread[p] = observed.cellStd(p);
   }
   // Solved with the session's changes at zero: the table was measured without them.
   // What changed since (the session, a damaged leg, a wider spread) and the
@@ -132,10 +137,12 @@ void solvePlant(PlantConfig& config, const SolveOptions& options) {
   work.noise.scale = 1.0;
   work.battery.enabled = false;
   auto still = [&](std::size_t p) {
-    return levels[p / n] < config.firmware.min_pwm && levels[p % n] < config.firmware.min_pwm;
+    const std::vector<double> pwm = observed.cellPwm(p);
+    return std::all_of(pwm.begin(), pwm.end(),
+                       [&](double v) { return v < config.firmware.min_pwm; });
   };
   auto install = [&]() {
-    work.steady = MotionTable(levels, mean, spread, observed.stepDt());
+    work.steady = MotionTable(levels, mean, spread, observed.stepDt(), observed.motors());
     work.solve.solved = true;
   };
 
@@ -151,7 +158,7 @@ void solvePlant(PlantConfig& config, const SolveOptions& options) {
         measureThesisWay(quiet_work, options.mean_repeats, options.seed);
     for (std::size_t p = 0; p < pairs; ++p) {
       if (still(p) || m[p].n < 2) continue;
-      mean[p] += observed.mean(m[p].left, m[p].right) - m[p].mean;
+      mean[p] += observed.cellMean(p) - m[p].mean;
     }
   }
   // Then the spreads, with the disturbance: each pass adds the missing variance
@@ -165,7 +172,7 @@ void solvePlant(PlantConfig& config, const SolveOptions& options) {
     if (check) break;
     for (std::size_t p = 0; p < pairs; ++p) {
       if (last[p].n < 2) continue;
-      const Eigen::Vector3d obs = observed.stddev(last[p].left, last[p].right);
+      const Eigen::Vector3d obs = observed.cellStd(p);
       const Eigen::Vector3d var = spread[p].cwiseProduct(spread[p]) + obs.cwiseProduct(obs) -
                                   last[p].std.cwiseProduct(last[p].std);
       // Never below a tenth of the observed spread: what cannot be reached shows in the check.

@@ -44,20 +44,18 @@ MotionTable injectedNoise(const MotionTable& table, double gain, double tau,
                                2 * mocap.position_noise * mocap.position_noise,
                                2 * mocap.yaw_noise * mocap.yaw_noise);
   std::vector<Eigen::Vector3d> mean, spread;
-  for (double l : table.levels()) {
-    for (double r : table.levels()) {
-      const Eigen::Vector3d m = table.mean(l, r);
-      const Eigen::Vector3d sd = table.stddev(l, r);
-      const double v = m.x() / T;
-      Eigen::Vector3d var = sd.cwiseProduct(sd) - jitter;
-      var.y() -= v * v * sd.z() * sd.z() * gain * gain * j;
-      // Never below a tenth of the measured spread: the table stays the truth.
-      var = var.cwiseMax(0.01 * sd.cwiseProduct(sd));
-      mean.push_back(m);
-      spread.push_back(var.cwiseSqrt());
-    }
+  for (std::size_t k = 0; k < table.cells(); ++k) {
+    const Eigen::Vector3d& m = table.cellMean(k);
+    const Eigen::Vector3d& sd = table.cellStd(k);
+    const double v = m.x() / T;
+    Eigen::Vector3d var = sd.cwiseProduct(sd) - jitter;
+    var.y() -= v * v * sd.z() * sd.z() * gain * gain * j;
+    // Never below a tenth of the measured spread: the table stays the truth.
+    var = var.cwiseMax(0.01 * sd.cwiseProduct(sd));
+    mean.push_back(m);
+    spread.push_back(var.cwiseSqrt());
   }
-  return MotionTable(table.levels(), mean, spread, T);
+  return MotionTable(table.levels(), mean, spread, T, table.motors());
 }
 
 }  // namespace
@@ -98,6 +96,8 @@ PrismPlant::PrismPlant(const PlantConfig& config, std::uint64_t seed, const Pose
   for (int i = 0; i < 3; ++i) disturbance_[i] = normal_(rng_);
 
   battery_used_ = config_.battery.initial_used;
+  target_pwm_ = Eigen::VectorXd::Zero(motors());
+  motor_pwm_ = Eigen::VectorXd::Zero(motors());
 
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   lurch_phase_ = unit(rng_);
@@ -123,11 +123,12 @@ void PrismPlant::setMotors(const MotorPwm& pwm) {
     if (v < config_.firmware.min_pwm) return 0.0;
     return std::min(v, config_.firmware.max_pwm);
   };
-  if (pwm.motors() != 2) {
+  if (pwm.motors() != motors()) {
     throw std::invalid_argument("a command for " + std::to_string(pwm.motors()) +
-                                " motors; this plant is a two-motor robot's");
+                                " motors; this plant is a " + std::to_string(motors()) +
+                                "-motor robot's");
   }
-  target_pwm_ = Eigen::Vector2d(firmware(pwm[0]), firmware(pwm[1]));
+  for (int i = 0; i < motors(); ++i) target_pwm_[i] = firmware(pwm[i]);
 }
 
 double PrismPlant::batteryFactor() const {
@@ -137,9 +138,10 @@ double PrismPlant::batteryFactor() const {
   return (1.0 - k * std::min(battery_used_, 1.0)) / (1.0 - k * config_.battery.initial_used);
 }
 
-Eigen::Vector2d PrismPlant::effectivePwm() const {
-  return motor_pwm_.cwiseProduct(Eigen::Vector2d(config_.legs.left_gain, config_.legs.right_gain)) *
-         batteryFactor();
+Eigen::VectorXd PrismPlant::effectivePwm() const {
+  Eigen::VectorXd gains(motors());
+  for (int i = 0; i < motors(); ++i) gains[i] = config_.legs.gain(i, motors());
+  return motor_pwm_.cwiseProduct(gains) * batteryFactor();
 }
 
 double PrismPlant::floorField(int first_wave, double x, double y) const {
@@ -173,7 +175,7 @@ double PrismPlant::lurchFactor(double t) const {
 void PrismPlant::step() {
   const double h = config_.physics_dt;
   if (config_.spin_up.enabled) {
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < motors(); ++i) {
       const double tau =
           target_pwm_[i] >= motor_pwm_[i] ? config_.spin_up.tau : config_.spin_up.tau_down;
       motor_pwm_[i] += (target_pwm_[i] - motor_pwm_[i]) * (1.0 - std::exp(-h / tau));
@@ -181,22 +183,23 @@ void PrismPlant::step() {
   } else {
     motor_pwm_ = target_pwm_;
   }
-  const Eigen::Vector2d pwm = effectivePwm();
-  Eigen::Vector3d twist = twistForStep(steady_.mean(pwm.x(), pwm.y()), steady_.stepDt());
+  const Eigen::VectorXd pwm = effectivePwm();
+  Eigen::Vector3d twist = twistForStep(steady_.mean(pwm.data()), steady_.stepDt());
   twist *= floorGrip(pose_.x, pose_.y) * lurchFactor(time_) * config_.session.grip;
   twist.z() += floorTurnBias(pose_.x, pose_.y) * std::hypot(twist.x(), twist.y());
   if (config_.noise.enabled) {
     const double a = std::exp(-h / config_.noise.tau);
     const double b = std::sqrt(1.0 - a * a);
     for (int i = 0; i < 3; ++i) disturbance_[i] = a * disturbance_[i] + b * normal_(rng_);
-    twist += noise_gain_ * injected_noise_.stddev(pwm.x(), pwm.y()).cwiseProduct(disturbance_);
+    twist += noise_gain_ * injected_noise_.stddev(pwm.data()).cwiseProduct(disturbance_);
   }
 
   const Eigen::Vector3d d = stepForTwist(twist, h);
   pose_ = afterStep(pose_, d.x(), d.y(), d.z());
 
   if (config_.battery.enabled) {
-    const double duty = std::min(1.0, 0.5 * motor_pwm_.sum() / config_.battery.full_duty_pwm);
+    // The mean over the motors (two: half their sum).
+    const double duty = std::min(1.0, motor_pwm_.sum() / motors() / config_.battery.full_duty_pwm);
     battery_used_ += h * duty / config_.battery.capacity;
   }
   time_ += h;

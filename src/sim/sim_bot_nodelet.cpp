@@ -93,7 +93,7 @@ void SimBotNodelet::onCommand(const MotorCommand::ConstPtr& msg) {
 
 std::optional<MotorPwm> SimBotNodelet::commandOf(const std::vector<std::uint16_t>& pwm) {
   try {
-    return ros_util::fromPwmField(pwm, kPlantMotors);
+    return ros_util::fromPwmField(pwm, rig_->plant().motors());
   } catch (const std::invalid_argument& e) {
     const unsigned long n = ++rejected_commands_;
     NODELET_WARN_THROTTLE(1.0, "sim bot: command dropped (%lu so far): %s", n, e.what());

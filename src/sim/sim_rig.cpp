@@ -1,6 +1,8 @@
 #include "prismbot/sim/sim_rig.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace prismbot {
 namespace sim {
@@ -29,6 +31,11 @@ Eigen::Vector2d SimRig::calibrationError(double x, double y) const {
 }
 
 void SimRig::sendCommand(double t, const MotorPwm& pwm) {
+  if (pwm.motors() != plant_.motors()) {
+    throw std::invalid_argument("a command for " + std::to_string(pwm.motors()) +
+                                " motors; the plant is a " + std::to_string(plant_.motors()) +
+                                "-motor robot's");
+  }
   const LatencyConfig& l = plant_.config().latency;
   const double at = t + (l.enabled ? l.command : 0.0);
   // Commands arrive in the order sent; a later one never overtakes.
@@ -44,7 +51,7 @@ std::vector<MocapSample> SimRig::step() {
     commands_.pop_front();
   }
   if (plant_.time() - last_setpoint_ > plant_.config().firmware.watchdog_stop) {
-    plant_.setMotors(MotorPwm{0, 0});
+    plant_.setMotors(MotorPwm::zeros(plant_.motors()));
   }
   const Pose2D before = plant_.pose();
   const double then = plant_.time();

@@ -2,6 +2,7 @@
 // thesis' way gives Table 5.1 back (read from shared/data, not from the plant
 // file), and a plant whose carry-over the 0/0 rows rule out cannot be solved.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
@@ -124,4 +125,51 @@ TEST(PlantFamily, EveryMemberReproducesTheTableAndBadRangesAreNamed) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'latency.command'"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(PlantSolver, AThreeMotorPlantMeasuredTheThesisWayIsItsPredictedTable) {
+  // The table plant_from_placement (Python) predicted for config/robots/prism_three.yaml,
+  // read here straight from the file: the independent expectation.
+  const std::string file = std::string(PRISMBOT_CONFIG_DIR) + "/plant_three.yaml";
+  const YAML::Node cells = YAML::LoadFile(file)["table"]["cells"];
+  const PlantConfig c = loadSolvedPlant(file);
+  ASSERT_EQ(c.table.motors(), 3);
+  ASSERT_EQ(cells.size(), 64u);
+  // The criterion, as for Table 5.1, over 64 cells x 3 axes x (mean,
+  // spread) = 384 figures: four times Table 5.1's, and steps whose spread is
+  // not Gaussian (the disturbance runs on across steps, commands differ before
+  // each), so a few figures of a draw pass the 4-sigma line by chance. Held:
+  // at most 2 beyond it, none beyond 1.5 times it (seeds 1-5 and 991 show at
+  // most 1, at most 1.09 times).
+  const int n = 100;
+  const std::vector<MeasuredCell> measured = measureThesisWay(c, n, 991);
+  const double floor[3] = {1e-4, 1e-4, 3e-3};
+  int off = 0, compared = 0;
+  double worst = 0.0;
+  std::string at;
+  for (const YAML::Node& cell : cells) {
+    const std::vector<double> pwm = cell["pwm"].as<std::vector<double>>();
+    const std::vector<double> mean = cell["mean"].as<std::vector<double>>();
+    const std::vector<double> sd = cell["std"].as<std::vector<double>>();
+    for (const MeasuredCell& m : measured) {
+      if (m.pwm != pwm) continue;
+      ++compared;
+      for (int a = 0; a < 3; ++a) {
+        const double mean_ratio =
+            std::abs(m.mean[a] - mean[a]) / std::max(4 * sd[a] / std::sqrt(n), floor[a]);
+        const double spread_ratio =
+            std::abs(m.std[a] - sd[a]) / (4 * sd[a] / std::sqrt(2.0 * (n - 1)));
+        const double ratio = std::max(mean_ratio, spread_ratio);
+        off += ratio > 1.0;
+        if (ratio > worst) {
+          worst = ratio;
+          at = std::to_string(pwm[0]) + "/" + std::to_string(pwm[1]) + "/" +
+               std::to_string(pwm[2]) + " axis " + std::to_string(a);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 64);
+  EXPECT_LE(off, 2) << "worst " << worst << " at " << at;
+  EXPECT_LE(worst, 1.5) << at;
 }

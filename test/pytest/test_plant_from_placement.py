@@ -103,8 +103,11 @@ def test_four_motors_with_two_off_are_the_other_two(tmp_path):
         (fm, fs), (tm, ts) = four.step([a, b, 0, 0]), two.step([a, b])
         np.testing.assert_allclose(fm, tm, atol=1e-12)
         np.testing.assert_allclose(fs, ts, atol=1e-12)
-    with pytest.raises(RobotError, match="two-motor"):
-        plant_document(base(), four, doc, "four.yaml")
+    plant = plant_document(base(), four, doc, "four.yaml")
+    assert plant["table"]["motors"] == 4 and len(plant["table"]["cells"]) == 4 ** 4
+    assert {tuple(c["pwm"]) for c in plant["table"]["cells"]} == set(
+        itertools.product(LEVELS, repeat=4))
+    assert plant["legs"] == {"gains": [1.0] * 4}
 
 
 @pytest.mark.parametrize("change, field", [

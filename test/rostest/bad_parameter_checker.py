@@ -81,7 +81,7 @@ class BadParameter(unittest.TestCase):
         code, out = run_node("radio_node", "_firmware:=betaflight")
         self.assertNotEqual(code, 0, out)
         self.assertIn("firmware", out)
-        self.assertIn("'betaflight' is not 'prism' or 'stock'", out)
+        self.assertIn("'betaflight' is not '' (the robot file's), 'prism' or 'stock'", out)
 
     def test_radio_timeout_too_long(self):
         code, out = run_node("radio_node", "_command_timeout:=5.0")

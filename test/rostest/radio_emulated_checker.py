@@ -159,6 +159,57 @@ class RadioEmulated(unittest.TestCase):
             radio.stop(signal.SIGKILL)
             rec.close()
 
+    def test_three_and_four_motors_through_the_stock_path(self):
+        # test/umockdev/stock_motors.ioctl holds motorPowerSet packets spelled from
+        # cflib's set-by-name layout: enable, every output at 0, the three-motor
+        # robot's M1 11000, M2 22000, M4 33000 (M4 acked after 3 retries, 0x31) and
+        # the four-motor robot's M3 1000, M1 2000, M4 3000, M2 4000 (M2 after 2, 0x21).
+        for robot, command, last_status in (("prism_three", [11000, 22000, 33000], 0x31),
+                                             ("prism_four", [1000, 2000, 3000, 4000], 0x21)):
+            ns = "/emu_" + robot
+            rec = Recorder(ns)
+            radio = Radio(ns, ioctl="stock_motors.ioctl",
+                          params=["_robot:=" + os.path.join(PKG, "config", "robots", robot + ".yaml")])
+            zeros = tuple([0] * len(command))
+            try:
+                rec.wait(lambda: len(rec.links) >= 10, 30, robot + " on radio_link\n" + radio.output())
+                for _, m in rec.links[:10]:
+                    self.assertEqual((tuple(m.pwm), m.sent, m.status), (zeros, True, 0x01), m)
+                self.assertIn("NO motor watchdog", radio.output())
+                pub = rospy.Publisher(ns + "/cmd", MotorCommand, queue_size=10, tcp_nodelay=True)
+                n0 = len(rec.links)
+                rate = rospy.Rate(50)
+                while len([m for _, m in rec.links[n0:] if list(m.pwm) == command]) < 50:
+                    pub.publish(MotorCommand(pwm=command))
+                    rate.sleep()
+                driving = [m for _, m in rec.links[n0:] if list(m.pwm) == command]
+                # Every motor's packet matched the script, in the robot file's order.
+                self.assertTrue(all(m.status == last_status and m.acked for m in driving))
+                # A two-motor command is not this robot's: dropped, counted; zeros follow.
+                n1 = len(rec.links)
+                t_bad = time.time()
+                while time.time() < t_bad + 1.0:
+                    pub.publish(MotorCommand(pwm=[20000, 30000]))
+                    rate.sleep()
+                late = [m for t, m in rec.links[n1:] if t > t_bad + 0.3]
+                self.assertTrue(late and all(tuple(m.pwm) == zeros and m.status == 0x01
+                                             for m in late))
+                rec.wait(lambda: rec.diags and int(diagnostic_values(rec.diags[-1])[
+                    "dropped commands (wrong motor count)"]) > 10, 10, "dropped commands counted")
+                d = diagnostic_values(rec.diags[-1])
+                self.assertEqual(d["usb errors"], "0", radio.output())
+                self.assertIn("stock", d["firmware mode"])
+                # SIGINT while driving: every output zeroed and the motors disabled, acked.
+                n2 = len(rec.links)
+                while len(rec.links) < n2 + 20:
+                    pub.publish(MotorCommand(pwm=command))
+                    rate.sleep()
+                self.assertEqual(radio.stop(signal.SIGINT), 0, radio.output())
+                self.assertIn("motors stopped: the robot acknowledged zeros", radio.output())
+            finally:
+                radio.stop(signal.SIGKILL)
+                rec.close()
+
     def test_two_robots_share_one_dongle(self):
         rec1, rec2 = Recorder("/emu1"), Recorder("/emu2")
         log = tempfile.NamedTemporaryFile(prefix="radios_", suffix=".log", delete=False)

@@ -12,6 +12,7 @@
 
 #include "prismbot/common/motor_pwm.h"
 #include "prismbot/control/strategy.h"
+#include "prismbot/planner/action_selection.h"
 #include "prismbot/planner/grid_solver.h"
 #include "prismbot/planner/motion_model.h"
 #include "prismbot/planner/online_steps.h"
@@ -59,6 +60,10 @@ struct MdpParams {
   double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
   std::vector<double> levels = {0, 10000, 20000, 30000};  // every motor at each (a network)
+  // 0: plan over every action above. n: over the n whose predicted steps
+  // cover the model's best (planner/action_selection.h): a robot of more
+  // motors has levels^motors commands and a solve's time grows with them.
+  int action_count = 0;
   planner::OnlineLearningParams learn;  // learning while it runs (one command per step only)
 };
 

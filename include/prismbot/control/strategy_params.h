@@ -44,6 +44,7 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.grid.cell = s.getDouble("cell", p.grid.cell, 1e-4, 1.0);
   p.lookahead = s.getDouble("lookahead", p.lookahead, 0, 1);
   p.levels = s.getDoubles("levels", p.levels, 0, 65535);
+  p.action_count = s.getInt("action_count", p.action_count, 0, 100000);
   p.coarse.from = s.getInt("coarse_from", p.coarse.from, 0, 99);
   p.coarse.cell_factor = s.getInt("coarse_cell_factor", p.coarse.cell_factor, 1, 8);
   p.coarse.heading_factor = s.getInt("coarse_heading_factor", p.coarse.heading_factor, 1, 8);

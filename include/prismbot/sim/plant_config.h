@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "prismbot/sim/motion_table.h"
 
@@ -64,8 +65,13 @@ struct MocapConfig {
 // Per-side strength of the drive (a replaced or damaged leg): each motor's
 // PWM is scaled before the table is read.
 struct LegsConfig {
-  double left_gain = 1.0;
+  double left_gain = 1.0;  // a two-motor robot's
   double right_gain = 1.0;
+  std::vector<double> gains;  // a robot of more motors: one per motor; empty: all 1
+  double gain(int motor, int motors) const {
+    if (motors == 2) return motor == 0 ? left_gain : right_gain;
+    return gains.empty() ? 1.0 : gains[static_cast<std::size_t>(motor)];
+  }
 };
 
 struct FirmwareConfig {

@@ -18,7 +18,9 @@ namespace sim {
 
 // One pair's step as measured the thesis' way, in the robot frame at the start.
 struct MeasuredCell {
-  double left = 0.0, right = 0.0;
+  std::size_t cell = 0;            // the table's cell (MotionTable::cellPwm)
+  std::vector<double> pwm;         // its command, one PWM per motor
+  double left = 0.0, right = 0.0;  // pwm[0], pwm[1]: a two-motor table's pair
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Vector3d std = Eigen::Vector3d::Zero();
   int n = 0;
@@ -37,7 +39,7 @@ struct SolveOptions {
       0x736f6c7665ull;  // the same draws every iteration: a fixed point, not a random walk
 };
 
-// Collects `repeats` steps per pair of the table's levels in shuffled order,
+// Collects `repeats` steps per command of the table's grid in shuffled order,
 // each held for one table step, on the open floor, and measures each step
 // from motion-capture frames at its ends, as bag_steps does with a bag.
 std::vector<MeasuredCell> measureThesisWay(const PlantConfig& config, int repeats,

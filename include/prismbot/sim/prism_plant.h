@@ -1,4 +1,4 @@
-// The simulated Prism bot's body: from the PWM pair its motors get to its true
+// The simulated Prism bot's body: from the PWM its motors get to its true
 // pose on the floor. Deterministic for a seed.
 #pragma once
 
@@ -23,7 +23,8 @@ class PrismPlant {
  public:
   PrismPlant(const PlantConfig& config, std::uint64_t seed, const Pose2D& start);
 
-  // The PWM pair the firmware now applies (already past any command latency).
+  // The PWM the firmware now applies (already past any command latency); throws
+  // std::invalid_argument for a command of another motor count than the table's.
   void setMotors(const MotorPwm& pwm);
   // Advances the body by one physics step.
   void step();
@@ -31,7 +32,8 @@ class PrismPlant {
   double time() const { return time_; }
   const Pose2D& pose() const { return pose_; }
   // Effective PWM at the motors after spin-up and battery, as the table sees it.
-  Eigen::Vector2d effectivePwm() const;
+  Eigen::VectorXd effectivePwm() const;
+  int motors() const { return config_.table.motors(); }
   double batteryFactor() const;
   double batteryUsed() const { return battery_used_; }
   double floorGrip(double x, double y) const;
@@ -50,8 +52,8 @@ class PrismPlant {
   std::normal_distribution<double> normal_{0.0, 1.0};
   Pose2D pose_;
   double time_ = 0.0;
-  Eigen::Vector2d target_pwm_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d motor_pwm_ = Eigen::Vector2d::Zero();    // after spin-up
+  Eigen::VectorXd target_pwm_;
+  Eigen::VectorXd motor_pwm_;                              // after spin-up
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();  // unit OU state per axis
   double noise_gain_ = 0.0;  // turns a step's spread into the OU's velocity scale
   double battery_used_ = 0.0;

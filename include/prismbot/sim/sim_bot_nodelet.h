@@ -55,7 +55,6 @@ class SimBotNodelet : public nodelet::Nodelet {
   ros::Subscriber cmd_sub_, tracked_sub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
   std::thread thread_;
-  static constexpr int kPlantMotors = 2;  // the simulated plants are two-motor robots
   std::atomic<bool> running_{false};
   std::atomic<unsigned long> rejected_commands_{0};
 
