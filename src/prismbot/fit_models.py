@@ -1,6 +1,7 @@
 """Bags in, model files, report and plots out: the Gaussian table and the
 neural network fitted to the control steps of system-identification runs."""
 import argparse
+import itertools
 import os
 import sys
 
@@ -33,11 +34,13 @@ def table_predictor(cells):
 
 
 def missing_pairs(cells, too_few):
-    """The pairs of the measured levels that the table lacks, [(left, right)]."""
-    have = {(int(c.left), int(c.right)) for c in cells}
-    pairs = have | {(int(l), int(r)) for l, r, _ in too_few}
-    lefts, rights = sorted({l for l, _ in pairs}), sorted({r for _, r in pairs})
-    return [(l, r) for l in lefts for r in rights if (l, r) not in have]
+    """The commands of the measured levels' grid that the table lacks, [(pwm...)]
+    ((left, right) for two motors): every motor at each level any motor was at."""
+    have = {tuple(int(v) for v in c.command) for c in cells}
+    seen = have | {tuple(int(v) for v in t[:-1]) for t in too_few}
+    motors = len(next(iter(seen)))
+    levels = [sorted({p[m] for p in seen}) for m in range(motors)]
+    return [p for p in itertools.product(*levels) if p not in have]
 
 
 def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_samples=5,
@@ -58,26 +61,27 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
     if len(steps.t0) == 0:
         raise ValueError("no usable steps in %s" % ", ".join(bags))
     if steps.motors != 2:
-        raise ValueError("%s: commands of %d motors; fit_models fits two-motor robots' grids "
-                         "(the N-motor fit is issue 18's next step)" % (", ".join(bags), steps.motors))
+        # Table 5.1 and the PWM-plane plots are a two-motor robot's.
+        ref, plots = None, False
     report = ["prismbot fit of %s" % ", ".join(bags),
               "%d usable steps (dt %.3f s), %.1f min of robot time; dropped: %s" % (
                   len(steps.t0), dt, (run.commands.t.max() - run.commands.t.min()) / 60.0,
                   extractor.report() or "none")]
 
     cells, too_few = fit_gaussian_table(steps, min_samples)
-    for left, right, n in too_few:
-        msg = "pair %d/%d has only %d steps (fewer than %d): left out of the table" % (
-            left, right, n, min_samples)
+    for *command, n in too_few:
+        msg = "%s %s has only %d steps (fewer than %d): left out of the table" % (
+            "pair" if len(command) == 2 else "command", "/".join("%d" % v for v in command), n,
+            min_samples)
         log(msg)
         report.append(msg)
     if not cells:
         raise ValueError("no PWM pair has %d usable steps" % min_samples)
     missing = missing_pairs(cells, too_few)
     if missing:
-        msg = ("the table has %d of the %d pairs of its levels; the planner plans over those "
+        msg = ("the table has %d of the %d commands of its levels; the planner plans over those "
                "only (missing: %s)" % (len(cells), len(cells) + len(missing),
-                                       ", ".join("%d/%d" % p for p in missing)))
+                                       ", ".join("/".join("%d" % v for v in p) for p in missing)))
         log("warning: " + msg)
         report.append("WARNING: " + msg)
     report += ["", "Gaussian table (mm, rad per step, robot frame)" +
@@ -93,7 +97,8 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
         "x".join(map(str, settings.hidden)), settings.epochs, settings.learning_rate, settings.batch,
         fit.n_train, fit.n_validation),
         "  held-out RMS error (dx mm, dy mm, dyaw rad): network %s, table %s" % (
-            np.round(fit.validation_rms * mm, 3).tolist(), np.round(fit.table_validation_rms * mm, 3).tolist()),
+            np.round(fit.validation_rms * mm, 3).tolist(), "n/a (no held-out command in the training split)" if fit.table_validation_rms is None
+            else np.round(fit.table_validation_rms * mm, 3).tolist()),
         "  residual spread written for the planner: %s" % np.round(fit.residual_std * mm, 3).tolist()]
 
     # Everything is fitted: now the folder's files, together.

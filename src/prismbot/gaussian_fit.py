@@ -8,20 +8,28 @@ import numpy as np
 
 from prismbot.model_file import new_model
 
-Cell = collections.namedtuple("Cell", "left right n mean std")
+class Cell(collections.namedtuple("Cell", "left right n mean std pwm", defaults=(None,))):
+    """One command's fitted step. left, right: its first two motors' PWM (the
+    thesis robot's pair); pwm: every motor's, for a robot of more (None: two)."""
+
+    @property
+    def command(self):
+        return tuple(self.pwm) if self.pwm is not None else (self.left, self.right)
 
 
 def fit_gaussian_table(steps, min_samples=5):
-    """Returns (cells, too_few): fitted cells, and the (left, right, n) pairs left out."""
+    """Returns (cells, too_few): fitted cells, and the commands left out as
+    (pwm..., n) tuples ((left, right, n) for two motors)."""
     cells, too_few = [], []
-    pairs = sorted(set(zip(steps.left.tolist(), steps.right.tolist())))
-    for left, right in pairs:
-        d = steps.delta[(steps.left == left) & (steps.right == right)]
+    commands = sorted(set(map(tuple, steps.pwm.tolist())))
+    for command in commands:
+        d = steps.delta[(steps.pwm == command).all(axis=1)]
         if len(d) < min_samples:
-            too_few.append((left, right, len(d)))
+            too_few.append(command + (len(d),))
             continue
         # dyaw is already wrapped per step; steps never turn near pi, so plain moments hold.
-        cells.append(Cell(left, right, len(d), d.mean(axis=0), d.std(axis=0)))
+        cells.append(Cell(command[0], command[1], len(d), d.mean(axis=0), d.std(axis=0),
+                          None if len(command) == 2 else command))
     return cells, too_few
 
 
@@ -43,11 +51,15 @@ def interpolate_table(levels, means, left, right, missing=None):
 
 
 def table_model(cells, dt, sources):
-    levels = sorted(set(c.left for c in cells) | set(c.right for c in cells))
-    model = new_model("gaussian_table", dt, sources, sum(c.n for c in cells))
+    motors = len(cells[0].command)
+    levels = sorted({v for c in cells for v in c.command})
+    model = new_model("gaussian_table", dt, sources, sum(c.n for c in cells), motors)
     model["pwm_levels"] = [int(v) for v in levels]
-    model["cells"] = [{"left": int(c.left), "right": int(c.right), "n": int(c.n),
-                       "mean": [float(v) for v in c.mean], "std": [float(v) for v in c.std]}
+    # Two motors: the thesis table's left:/right: cells; more: every motor's pwm:.
+    model["cells"] = [dict({"left": int(c.left), "right": int(c.right)} if motors == 2
+                           else {"pwm": [int(v) for v in c.command]},
+                           n=int(c.n), mean=[float(v) for v in c.mean],
+                           std=[float(v) for v in c.std])
                       for c in cells]
     return model
 
@@ -89,13 +101,18 @@ def default_thesis_table():
 
 def format_table(cells, reference=None, reference_name="Table 5.1"):
     """The fit in the thesis' units (mm, rad), beside the reference table when given."""
-    lines = ["left   right    n |   dx mean    std |   dy mean    std | dyaw mean    std"
+    motors = len(cells[0].command) if cells else 2
+    pwm_head = ("left   right" if motors == 2
+                else " ".join("%6s" % ("pwm%d" % m) for m in range(motors)))
+    lines = [pwm_head + "    n |   dx mean    std |   dy mean    std | dyaw mean    std"
              + ("  || %s: dx mean  std  dy mean  std  dyaw mean  std" % reference_name
                 if reference else "")]
     for c in cells:
         m, s = c.mean * [1e3, 1e3, 1], c.std * [1e3, 1e3, 1]
-        line = "%5d %6d %4d | %9.3f %6.3f | %9.3f %6.3f | %9.3f %6.3f" % (
-            c.left, c.right, c.n, m[0], s[0], m[1], s[1], m[2], s[2])
+        pwm = ("%5d %6d" % (c.left, c.right) if motors == 2
+               else " ".join("%6d" % v for v in c.command))
+        line = "%s %4d | %9.3f %6.3f | %9.3f %6.3f | %9.3f %6.3f" % (
+            pwm, c.n, m[0], s[0], m[1], s[1], m[2], s[2])
         if reference and (int(c.left), int(c.right)) in reference:
             rm, rs = reference[(int(c.left), int(c.right))]
             rm, rs = rm * [1e3, 1e3, 1], rs * [1e3, 1e3, 1]

@@ -36,8 +36,13 @@ class MlpFit:
         self.table_validation_rms = table_validation_rms
         self.n_train, self.n_validation = n_train, n_validation
 
-    def predict(self, left, right):
-        return evaluate_layers(self.layers, np.column_stack([left, right]) * self.input_scale)
+    @property
+    def motors(self):
+        return len(self.layers[0]["weights"][0])
+
+    def predict(self, *pwm):
+        """The mean step at each command: one array per motor (left, right, ...)."""
+        return evaluate_layers(self.layers, np.column_stack(pwm) * self.input_scale)
 
 
 def evaluate_layers(layers, x):
@@ -62,7 +67,7 @@ def fit_mlp(steps, settings, progress=True):
     from sklearn.exceptions import ConvergenceWarning
     from sklearn.neural_network import MLPRegressor
 
-    x = np.column_stack([steps.left, steps.right]) * settings.input_scale
+    x = steps.pwm * settings.input_scale
     y = steps.delta
     n = len(y)
     if n < 10:
@@ -99,29 +104,35 @@ def fit_mlp(steps, settings, progress=True):
                        "weights": w.tolist(), "bias": b.tolist()})
 
     residual = y[val] - evaluate_layers(layers, x[val])
+    # The table's error on the held-out steps whose command the training split
+    # holds (a scattered design may hold none: then there is no table to compare).
     table_pred = _table_prediction(steps, train, val)
+    known = np.isfinite(table_pred).all(axis=1)
+    table_rms = (np.sqrt(((y[val][known] - table_pred[known]) ** 2).mean(axis=0)) if known.any()
+                 else None)
     return MlpFit(layers, settings.input_scale, train_loss, val_loss,
                   residual.std(axis=0), np.sqrt((residual ** 2).mean(axis=0)),
-                  np.sqrt(((y[val] - table_pred) ** 2).mean(axis=0)), len(train), n_val)
+                  table_rms, len(train), n_val)
 
 
 def _table_prediction(steps, train, val):
     """The Gaussian table's mean, fitted on the training split, at each held-out step."""
     pred = np.zeros((len(val), 3))
     for k, i in enumerate(val):
-        same = train[(steps.left[train] == steps.left[i]) & (steps.right[train] == steps.right[i])]
+        same = train[(steps.pwm[train] == steps.pwm[i]).all(axis=1)]
         pred[k] = steps.delta[same].mean(axis=0) if len(same) else np.nan
     return pred
 
 
 def mlp_model(fit, dt, sources, samples, settings):
-    model = new_model("mlp", dt, sources, samples)
+    model = new_model("mlp", dt, sources, samples, fit.motors)
     model["input_scale"] = float(fit.input_scale)
     model["layers"] = fit.layers
     model["residual_std"] = [float(v) for v in fit.residual_std]
     model["training"] = {"hidden": list(settings.hidden), "epochs": settings.epochs,
                          "batch": settings.batch, "learning_rate": settings.learning_rate,
                          "validation_fraction": settings.validation, "seed": settings.seed,
-                         "validation_rms": [float(v) for v in fit.validation_rms],
-                         "table_validation_rms": [float(v) for v in fit.table_validation_rms]}
+                         "validation_rms": [float(v) for v in fit.validation_rms]}
+    if fit.table_validation_rms is not None:
+        model["training"]["table_validation_rms"] = [float(v) for v in fit.table_validation_rms]
     return model

@@ -50,13 +50,13 @@ def robot_of(sources):
     return "+".join(names)
 
 
-def new_model(kind, dt, sources, samples):
+def new_model(kind, dt, sources, samples, motors=2):
     return {
         "format": FORMAT,
         "kind": kind,
         "dt": float(dt),
         "outputs": ["dx", "dy", "dyaw"],
-        "robot": {"name": robot_of(sources), "motors": 2},
+        "robot": {"name": robot_of(sources), "motors": int(motors)},
         "source": {"bags": [s["bag"] for s in sources],
                    "command_topic": sources[0]["command_topic"] if sources else "",
                    "pose_topic": sources[0]["pose_topic"] if sources else "",

@@ -107,6 +107,7 @@ int main(int argc, char** argv) {
     }
     if (out.empty()) throw std::invalid_argument("--out FILE.bag is required");
     const sim::PlantConfig plant = sim::loadSolvedPlant(plant_file, disabled);
+    ex.motors = plant.table.motors();  // the robot is the plant
     collect::ExcitationSchedule schedule(ex);
 
     const double base = 1.0;  // s: ROS time of the run's start (0 means unset to ROS)
@@ -164,7 +165,7 @@ int main(int argc, char** argv) {
     bag.close();
     if (!quiet) progress(schedule, rig.time()), std::cerr << "\n";
     std::cout << "wrote " << out << ": " << schedule.totalUsableSteps() << " usable steps ("
-              << schedule.commands() << " pairs x " << ex.repeats << "), " << schedule.returnSteps()
+              << schedule.commands() << " commands x " << ex.repeats << "), " << schedule.returnSteps()
               << " return steps, " << rig.time() << " s (" << rig.time() / 60.0
               << " min) of robot time\n";
   } catch (const std::exception& e) {
