@@ -18,6 +18,7 @@
 
   <arg name="radio_uri" default="" doc="hardware: radio://index/channel/rate[/address]"/>
   <arg name="firmware" default="" doc="hardware: prism or stock (NO watchdog)"/>
+  <arg name="robot_file" default="" doc="the robot description, config/robots/*.yaml (empty: the thesis robot)"/>
   <arg name="mocap_stream" default="" doc="hardware: natnet or vrpn"/>
   <arg name="mocap_server" default="" doc="hardware: Motive's PC"/>
   <arg name="local_address" default="" doc="hardware: this PC's IP on the mocap network"/>
@@ -43,6 +44,7 @@
     <group unless="$(arg sim)">
       <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true"/>
       <include file="$(find prismbot)/launch/include/hardware.launch">
+        <arg name="robot_file" value="$(arg robot_file)"/>
         <arg name="robot" value="$(arg robot)"/>
         <arg name="radio_uri" value="$(arg radio_uri)"/>
         <arg name="firmware" value="$(arg firmware)"/>
@@ -58,6 +60,7 @@
       </include>
     </group>
     <include file="$(find prismbot)/launch/include/collector.launch">
+      <arg name="robot_file" value="$(arg robot_file)"/>
       <arg name="repeats" value="$(arg repeats)"/>
       <arg name="levels" value="$(arg levels)"/>
       <arg name="seed" value="$(arg seed)"/>

@@ -6,6 +6,7 @@
   <arg name="robot" default="prismbot" doc="the robot's namespace, frame prefix and (by default) Motive rigid body"/>
   <arg name="radio_uri" default="" doc="radio://index/channel/rate[/address]"/>
   <arg name="firmware" default="" doc="prism (has a watchdog) or stock (NO watchdog)"/>
+  <arg name="robot_file" default="" doc="the robot description, config/robots/*.yaml (empty: the thesis robot)"/>
   <arg name="mocap_stream" default="" doc="natnet or vrpn"/>
   <arg name="mocap_server" default="" doc="Motive's PC (IPv4)"/>
   <arg name="local_address" default="" doc="this PC's IP on the mocap network"/>
@@ -27,6 +28,7 @@
   <group ns="$(arg robot)">
     <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true"/>
     <include file="$(find prismbot)/launch/include/hardware.launch">
+      <arg name="robot_file" value="$(arg robot_file)"/>
       <arg name="robot" value="$(arg robot)"/>
       <arg name="radio_uri" value="$(arg radio_uri)"/>
       <arg name="firmware" value="$(arg firmware)"/>
@@ -41,6 +43,7 @@
       <arg name="rigid_body" value="$(arg rigid_body)"/>
     </include>
     <include file="$(find prismbot)/launch/include/controller.launch">
+      <arg name="robot_file" value="$(arg robot_file)"/>
       <arg name="controller" value="$(arg controller)"/>
       <arg name="params_file" value="$(arg params_file)"/>
       <arg name="model_file" value="$(arg model_file)"/>

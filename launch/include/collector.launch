@@ -4,6 +4,7 @@
        which ends the launch (required). Every parameter and its default is in
        config/collector.yaml (params_file); an arg left empty keeps the file's value. -->
   <arg name="params_file" default="$(find prismbot)/config/collector.yaml" doc="the parameters"/>
+  <arg name="robot_file" default="" doc="the robot description, config/robots/*.yaml (empty: the thesis robot)"/>
   <arg name="levels" default="" doc="PWM levels on each motor, e.g. [0, 15000, 30000]"/>
   <arg name="repeats" default="" doc="usable steps per PWM pair"/>
   <arg name="step" default="" doc="s each command is held (the model's dt)"/>
@@ -19,6 +20,7 @@
 
   <node pkg="prismbot" type="collector_node" name="collector" output="screen" required="true">
     <rosparam command="load" file="$(arg params_file)"/>
+    <param if="$(eval robot_file != '')" name="robot" value="$(arg robot_file)"/>
     <rosparam if="$(eval levels != '')" param="levels" subst_value="true">$(arg levels)</rosparam>
     <param if="$(eval repeats != '')" name="repeats" value="$(arg repeats)"/>
     <param if="$(eval step != '')" name="step" value="$(arg step)"/>

@@ -7,6 +7,7 @@
   <arg name="manager" default="manager" doc="nodelet manager to load into (in this namespace)"/>
   <arg name="controller" default="diff_drive" doc="strategy: diff_drive or mdp"/>
   <arg name="params_file" default="$(find prismbot)/config/$(arg controller).yaml" doc="strategy parameters"/>
+  <arg name="robot_file" default="" doc="the robot description, config/robots/*.yaml (empty: the thesis robot)"/>
   <arg name="controller_params_file" default="$(find prismbot)/config/controller.yaml" doc="the nodelet's own parameters"/>
   <arg name="model_file" default="" doc="learned model for mdp (prismbot-model/1); empty: the params file's"/>
   <arg name="path_file" default="" doc="path CSV/YAML (x, y in m); empty: the figure-8"/>
@@ -22,6 +23,7 @@
         output="screen" required="true">
     <rosparam command="load" file="$(arg controller_params_file)"/>
     <rosparam command="load" file="$(arg params_file)"/>
+    <param if="$(eval robot_file != '')" name="robot" value="$(arg robot_file)"/>
     <param name="controller" value="$(arg controller)"/>
     <param if="$(eval model_file != '')" name="mdp/model_file" value="$(arg model_file)"/>
     <param if="$(eval path_file != '')" name="path_file" value="$(arg path_file)"/>

@@ -7,6 +7,7 @@
   <arg name="robot" default="prismbot" doc="the robot's namespace and frame prefix"/>
   <arg name="radio_uri" default="" doc="radio://index/channel/rate[/address]"/>
   <arg name="firmware" default="" doc="prism (has a watchdog) or stock (NO watchdog)"/>
+  <arg name="robot_file" default="" doc="the robot description, config/robots/*.yaml (empty: the thesis robot)"/>
   <arg name="mocap_stream" default="" doc="natnet or vrpn"/>
   <arg name="mocap_server" default="" doc="Motive's PC"/>
   <arg name="local_address" default="" doc="this PC's IP on the mocap network"/>
@@ -18,6 +19,7 @@
   <arg name="rigid_body" default="$(arg robot)" doc="the robot's rigid-body name in Motive"/>
 
   <include file="$(find prismbot)/launch/include/radio.launch">
+    <arg name="robot_file" value="$(arg robot_file)"/>
     <arg name="uri" value="$(arg radio_uri)"/>
     <arg name="firmware" value="$(arg firmware)"/>
   </include>

@@ -8,6 +8,7 @@
        Several robots on one dongle share it inside one nodelet manager instead
        (prismbot/Radio; test/rostest/two_radios.launch). -->
   <arg name="params_file" default="$(find prismbot)/config/radio.yaml" doc="the parameters"/>
+  <arg name="robot_file" default="" doc="the robot description, config/robots/*.yaml (empty: the thesis robot)"/>
   <arg name="uri" default="" doc="radio://index/channel/rate[/address]"/>
   <arg name="dongle_serial" default="" doc="pick the dongle by USB serial instead of index"/>
   <arg name="firmware" default="" doc="prism (has a watchdog) or stock (NO watchdog)"/>
@@ -19,6 +20,7 @@
   <node pkg="prismbot" type="radio_node" name="radio" output="screen" respawn="true"
         respawn_delay="0">
     <rosparam command="load" file="$(arg params_file)"/>
+    <param if="$(eval robot_file != '')" name="robot" value="$(arg robot_file)"/>
     <param if="$(eval uri != '')" name="uri" value="$(arg uri)"/>
     <param if="$(eval dongle_serial != '')" name="dongle_serial" type="str" value="$(arg dongle_serial)"/>
     <param if="$(eval firmware != '')" name="firmware" value="$(arg firmware)"/>

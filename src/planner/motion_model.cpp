@@ -1,5 +1,7 @@
 #include "prismbot/planner/motion_model.h"
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -95,7 +97,127 @@ std::unique_ptr<MotionModel> loadMlp(const YamlField& root, double dt, const std
   return std::make_unique<MlpModel>(dt, file, motors, input_scale, out, residual);
 }
 
+double kernel(const GaussianProcessModel::Process& p, const Eigen::VectorXd& a,
+              const Eigen::VectorXd& b) {
+  return p.constant * std::exp(-0.5 * (a - b).cwiseQuotient(p.length_scales).squaredNorm());
+}
+
+// One process of a file: its hyperparameters and targets; the kernel matrix of
+// the inputs and its factor are built here.
+GaussianProcessModel::Process loadProcess(const YamlField& f, const Eigen::MatrixXd& inputs) {
+  GaussianProcessModel::Process p;
+  p.constant = f["constant"].asDouble(1e-12, 1e12);
+  const std::vector<double> l = f["length_scales"].asDoubles();
+  if (static_cast<long>(l.size()) != inputs.cols()) {
+    f["length_scales"].fail("needs one per motor (" + std::to_string(inputs.cols()) + ")");
+  }
+  p.length_scales = Eigen::Map<const Eigen::VectorXd>(l.data(), static_cast<long>(l.size()));
+  if ((p.length_scales.array() <= 0).any()) f["length_scales"].fail("must be positive");
+  p.noise = f["noise"].asDouble(0.0, 1e12);
+  p.offset = f["offset"].asDouble();
+  p.scale = f["scale"].asDouble(1e-300, 1e300);
+  const std::vector<double> t = f["targets"].asDoubles();
+  if (static_cast<long>(t.size()) != inputs.rows()) {
+    f["targets"].fail("needs one per input (" + std::to_string(inputs.rows()) + ")");
+  }
+  const long n = inputs.rows();
+  Eigen::MatrixXd K(n, n);
+  for (long i = 0; i < n; ++i) {
+    for (long j = 0; j <= i; ++j) {
+      K(i, j) = K(j, i) = kernel(p, inputs.row(i).transpose(), inputs.row(j).transpose());
+    }
+    K(i, i) += p.noise;
+  }
+  const Eigen::LLT<Eigen::MatrixXd> llt(K);
+  if (llt.info() != Eigen::Success) f.fail("its kernel matrix is not positive definite");
+  p.lower = llt.matrixL();
+  Eigen::VectorXd z(n);
+  for (long i = 0; i < n; ++i) z[i] = (t[static_cast<std::size_t>(i)] - p.offset) / p.scale;
+  p.alpha = llt.solve(z);
+  return p;
+}
+
+std::unique_ptr<MotionModel> loadGp(const YamlField& root, double dt, const std::string& file,
+                                    int motors) {
+  const double input_scale = root["input_scale"].asDouble();
+  if (!(input_scale > 0)) root["input_scale"].fail("must be positive");
+  const YamlField in = root["inputs"];
+  if (in.size() < 2) in.fail("needs at least two training inputs");
+  Eigen::MatrixXd inputs(static_cast<long>(in.size()), motors);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const std::vector<double> row = in.at(i).asDoubles();
+    if (static_cast<int>(row.size()) != motors) {
+      in.at(i).fail("has " + std::to_string(row.size()) + " values; the model's robot has " +
+                    std::to_string(motors) + " motors");
+    }
+    for (int m = 0; m < motors; ++m) {
+      inputs(static_cast<long>(i), m) = row[static_cast<std::size_t>(m)];
+    }
+  }
+  const YamlField axes = root["axes"];
+  if (axes.size() != 3) axes.fail("needs three axes (dx, dy, dyaw)");
+  std::vector<GaussianProcessModel::Axis> out;
+  for (std::size_t a = 0; a < 3; ++a) {
+    GaussianProcessModel::Axis axis;
+    axis.mean = loadProcess(axes.at(a)["mean"], inputs);
+    axis.log_variance = loadProcess(axes.at(a)["log_variance"], inputs);
+    out.push_back(std::move(axis));
+  }
+  return std::make_unique<GaussianProcessModel>(dt, file, input_scale, inputs, std::move(out));
+}
+
+// A process's posterior mean and the variance of that mean at x.
+void posterior(const GaussianProcessModel::Process& p, const Eigen::MatrixXd& inputs,
+               const Eigen::VectorXd& x, double& mean, double& variance) {
+  Eigen::VectorXd k(inputs.rows());
+  for (long i = 0; i < inputs.rows(); ++i) k[i] = kernel(p, x, inputs.row(i).transpose());
+  mean = p.offset + p.scale * k.dot(p.alpha);
+  const Eigen::VectorXd v = p.lower.triangularView<Eigen::Lower>().solve(k);
+  variance = p.scale * p.scale * std::max(p.constant - v.squaredNorm(), 0.0);
+}
+
 }  // namespace
+
+GaussianProcessModel::GaussianProcessModel(double dt, std::string file, double input_scale,
+                                           Eigen::MatrixXd inputs, std::vector<Axis> axes)
+    : MotionModel(dt, std::move(file)),
+      input_scale_(input_scale),
+      inputs_(std::move(inputs)),
+      axes_(std::move(axes)) {}
+
+Eigen::VectorXd GaussianProcessModel::scaled(const MotorPwm& pwm) const {
+  if (pwm.motors() != inputs_.cols()) {
+    throw std::out_of_range(file() + ": the process takes " + std::to_string(inputs_.cols()) +
+                            " motors' PWM, not " + std::to_string(pwm.motors()));
+  }
+  Eigen::VectorXd x(pwm.motors());
+  for (int m = 0; m < pwm.motors(); ++m) x[m] = pwm[m] * input_scale_;
+  return x;
+}
+
+StepGaussian GaussianProcessModel::predict(const MotorPwm& pwm) const {
+  const Eigen::VectorXd x = scaled(pwm);
+  StepGaussian g;
+  for (int a = 0; a < 3; ++a) {
+    double mean = 0, var_mean = 0, log_var = 0, unused = 0;
+    posterior(axes_[static_cast<std::size_t>(a)].mean, inputs_, x, mean, var_mean);
+    posterior(axes_[static_cast<std::size_t>(a)].log_variance, inputs_, x, log_var, unused);
+    g.mean[a] = mean;
+    g.stddev[a] = std::sqrt(std::exp(log_var) + var_mean);
+  }
+  return g;
+}
+
+Eigen::Vector3d GaussianProcessModel::aleatoricStddev(const MotorPwm& pwm) const {
+  const Eigen::VectorXd x = scaled(pwm);
+  Eigen::Vector3d s;
+  for (int a = 0; a < 3; ++a) {
+    double log_var = 0, unused = 0;
+    posterior(axes_[static_cast<std::size_t>(a)].log_variance, inputs_, x, log_var, unused);
+    s[a] = std::sqrt(std::exp(log_var));
+  }
+  return s;
+}
 
 GaussianTableModel::GaussianTableModel(double dt, std::string file, std::vector<Cell> cells)
     : MotionModel(dt, std::move(file)), cells_(std::move(cells)) {}
@@ -166,8 +288,10 @@ std::unique_ptr<MotionModel> loadMotionModel(const std::string& file, double exp
     model = loadTable(root, dt, file, robot.motors);
   } else if (kind == "mlp") {
     model = loadMlp(root, dt, file, robot.motors);
+  } else if (kind == "gaussian_process") {
+    model = loadGp(root, dt, file, robot.motors);
   } else {
-    root["kind"].fail("must be gaussian_table or mlp, got '" + kind + "'");
+    root["kind"].fail("must be gaussian_table, mlp or gaussian_process, got '" + kind + "'");
   }
   model->setRobot(robot);
   return model;

@@ -13,6 +13,7 @@ from prismbot.bag_steps import BagError, StepExtractor, read_bags
 from prismbot.gaussian_fit import (compare_to_reference, default_thesis_table, fit_gaussian_table,
                                    format_table, interpolate_table, read_thesis_table,
                                    reproduction_summary, table_model)
+from prismbot.gp_fit import GpSettings, fit_gp, gp_model
 from prismbot.mlp_fit import MlpSettings, fit_mlp, mlp_model
 from prismbot.model_file import write_model
 
@@ -44,7 +45,7 @@ def missing_pairs(cells, too_few):
 
 
 def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_samples=5,
-               mlp_settings=None, plots=True, reference=None, log=print):
+               mlp_settings=None, plots=True, reference=None, log=print, gp_settings=None):
     """Checks every input first, fits both models, and only then writes the
     folder's files, so a bad input leaves no half-written folder."""
     default_reference = default_thesis_table()
@@ -101,6 +102,12 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
             else np.round(fit.table_validation_rms * mm, 3).tolist()),
         "  residual spread written for the planner: %s" % np.round(fit.residual_std * mm, 3).tolist()]
 
+    gp = None
+    if gp_settings is not None:
+        gp = fit_gp(steps, gp_settings)
+        report += ["", "Gaussian process: %d of the %d steps, command-dependent spread" % (
+            len(gp.inputs), len(steps.t0))]
+
     # Everything is fitted: now the folder's files, together.
     os.makedirs(out, exist_ok=True)
     table_path = os.path.join(out, "gaussian_table.yaml")
@@ -108,6 +115,10 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
     write_model(table_path, table_model(cells, dt, run.sources))
     write_model(mlp_path, mlp_model(fit, dt, run.sources, len(steps.t0), settings))
     written = [table_path, mlp_path]
+    if gp is not None:
+        gp_path = os.path.join(out, "gaussian_process.yaml")
+        write_model(gp_path, gp_model(gp, dt, run.sources, len(steps.t0)))
+        written.append(gp_path)
     if plots:
         measured = np.array([(c.left, c.right) for c in cells], dtype=float)
         written += [fit_plots.histograms(steps, cells, out, "world"),
@@ -141,14 +152,20 @@ def main(argv=None):
     p.add_argument("--validation", type=float, default=0.2, help="held-out fraction [0.2]")
     p.add_argument("--seed", type=int, default=0, help="split and initialisation seed [0]")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    p.add_argument("--gp", action="store_true",
+                   help="also fit the Gaussian process (gaussian_process.yaml; a minute or so)")
+    p.add_argument("--gp-points", type=int, default=600,
+                   help="steps the Gaussian process is fitted on, at most [600]")
     p.add_argument("--reference", help="a CSV of Table 5.1's columns to print beside the fit [shared/data's Table 5.1]")
     args = p.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
     try:
         settings = MlpSettings(hidden=[int(h) for h in args.hidden.split(",")], epochs=args.epochs,
                                batch=args.batch, learning_rate=args.learning_rate,
                                validation=args.validation, seed=args.seed)
+        gp = GpSettings(max_points=args.gp_points, seed=args.seed) if args.gp else None
         fit_models(args.bags, args.out, args.dt, args.command_topic, args.pose_topic,
-                   args.min_samples, settings, not args.no_plots, args.reference)
+                   args.min_samples, settings, not args.no_plots, args.reference,
+                   gp_settings=gp)
     except (BagError, ValueError, OSError) as e:
         sys.exit("fit_models: %s" % e)
 

@@ -123,7 +123,8 @@ TEST(MotionModel, BadFilesNameTheFileAndField) {
   e = errorOf(replaced(tiny, "residual_std: [0.001, 0.002, 0.003]\n", ""));
   EXPECT_NE(e.find("residual_std: missing"), std::string::npos) << e;
   e = errorOf(replaced(tiny, "kind: mlp", "kind: gp"));
-  EXPECT_NE(e.find("kind: must be gaussian_table or mlp"), std::string::npos) << e;
+  EXPECT_NE(e.find("kind: must be gaussian_table, mlp or gaussian_process"), std::string::npos)
+      << e;
   EXPECT_THROW(loadMotionModel("/nonexistent/model.yaml"), YamlError);
 }
 

@@ -94,6 +94,40 @@ class MlpModel : public MotionModel {
   Eigen::Vector3d residual_std_;
 };
 
+// A Gaussian process per axis for the mean and one for the log of the step's
+// variance (src/prismbot/gp_fit.py says how they are fitted): it answers any
+// command, with a spread that depends on the command: sqrt(exp(log-variance)
+// + the mean's posterior variance). The file holds the training inputs,
+// targets and hyperparameters; the kernel matrices are built and factorised here.
+class GaussianProcessModel : public MotionModel {
+ public:
+  struct Process {
+    double constant = 1.0;  // c of c exp(-|(a - b) / l|^2 / 2)
+    Eigen::VectorXd length_scales;
+    double noise = 0.0;                // white noise on the diagonal
+    double offset = 0.0, scale = 1.0;  // target = offset + scale * standardised
+    Eigen::VectorXd alpha;             // K^-1 standardised targets
+    Eigen::MatrixXd lower;             // K's Cholesky factor
+  };
+  struct Axis {
+    Process mean, log_variance;
+  };
+  GaussianProcessModel(double dt, std::string file, double input_scale, Eigen::MatrixXd inputs,
+                       std::vector<Axis> axes);
+  StepGaussian predict(const MotorPwm& pwm) const override;
+  // The step's own spread alone (without the mean's posterior variance).
+  Eigen::Vector3d aleatoricStddev(const MotorPwm& pwm) const;
+  std::vector<MotorPwm> measuredPairs() const override { return {}; }
+  bool answersAnyPair() const override { return true; }
+  std::string kind() const override { return "gaussian_process"; }
+
+ private:
+  Eigen::VectorXd scaled(const MotorPwm& pwm) const;
+  double input_scale_;
+  Eigen::MatrixXd inputs_;  // training inputs, one row per step (scaled PWM)
+  std::vector<Axis> axes_;
+};
+
 // Reads and validates a model file. Throws YamlError naming the file and the
 // field: a wrong format, kind or dt, a missing field, a shape that does not
 // fit, a non-finite number. expected_dt > 0 also checks the model's step.
