@@ -49,6 +49,7 @@ add_library(prismbot_sim_core
   src/sim/motion_table.cpp
   src/sim/plant_config.cpp
   src/sim/plant_solver.cpp
+  src/sim/solved_plant_cache.cpp
   src/sim/plant_family.cpp
   src/sim/prism_plant.cpp
   src/sim/sim_rig.cpp

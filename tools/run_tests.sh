@@ -15,6 +15,8 @@ source_workspace
 # removed at the end: no run reads another's leftovers.
 run_tmp=$(mktemp -d "${TMPDIR:-/tmp}/prismbot_tests.XXXXXX")
 export TMPDIR=$run_tmp TEST_TMPDIR=$run_tmp
+# Solved plants are kept for this run only: every test run solves its plants afresh.
+export PRISMBOT_PLANT_CACHE=$run_tmp/solved_plants
 cleanup() {
   [[ -n ${xvfb_pid:-} ]] && kill "$xvfb_pid" 2>/dev/null
   rm -rf "$run_tmp"

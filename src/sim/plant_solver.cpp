@@ -7,6 +7,7 @@
 
 #include "prismbot/common/motor_pwm.h"
 #include "prismbot/sim/sim_rig.h"
+#include "prismbot/sim/solved_plant_cache.h"
 
 namespace prismbot {
 namespace sim {
@@ -189,7 +190,10 @@ void solvePlant(PlantConfig& config, const SolveOptions& options) {
 PlantConfig loadSolvedPlant(const std::string& file, const std::vector<std::string>& disabled) {
   PlantConfig c = loadPlantConfig(file);
   for (const std::string& e : disabled) disableEffect(c, e);
+  const std::string kept = solvedPlantCacheFile(file, disabled);
+  if (readSolvedPlant(kept, c)) return c;
   solvePlant(c);
+  writeSolvedPlant(kept, c);
   return c;
 }
 

@@ -5,10 +5,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "prismbot/sim/plant_family.h"
 #include "prismbot/sim/plant_solver.h"
+#include "prismbot/sim/solved_plant_cache.h"
 #include "thesis_table.h"
 
 using namespace prismbot;
@@ -172,4 +175,35 @@ TEST(PlantSolver, AThreeMotorPlantMeasuredTheThesisWayIsItsPredictedTable) {
   EXPECT_EQ(compared, 64);
   EXPECT_LE(off, 2) << "worst " << worst << " at " << at;
   EXPECT_LE(worst, 1.5) << at;
+}
+
+TEST(SolvedPlantCache, AKeptSolveIsTheSolveToTheLastBit) {
+  const char* was = std::getenv("PRISMBOT_PLANT_CACHE");
+  const std::string before = was ? was : "";
+  const std::string dir = ::testing::TempDir() + "solved_plants_test";
+  ::setenv("PRISMBOT_PLANT_CACHE", dir.c_str(), 1);
+  const std::string file = defaultPlantFile();
+  const std::string kept = solvedPlantCacheFile(file, {"floor"});
+  ASSERT_FALSE(kept.empty());
+  std::remove(kept.c_str());
+  const PlantConfig fresh = loadSolvedPlant(file, {"floor"});  // solves, keeps
+  PlantConfig again = loadPlantConfig(file);
+  disableEffect(again, "floor");
+  ASSERT_TRUE(readSolvedPlant(kept, again));
+  for (std::size_t k = 0; k < fresh.steady.cells(); ++k) {
+    EXPECT_EQ(fresh.steady.cellMean(k), again.steady.cellMean(k)) << k;
+    EXPECT_EQ(fresh.steady.cellStd(k), again.steady.cellStd(k)) << k;
+  }
+  EXPECT_EQ(fresh.solve.worst_spread, again.solve.worst_spread);
+  // Another set of effects is another solve; a table of another shape is not read.
+  EXPECT_NE(solvedPlantCacheFile(file, {}), kept);
+  PlantConfig three = loadPlantConfig(std::string(PRISMBOT_CONFIG_DIR) + "/plant_three.yaml");
+  EXPECT_FALSE(readSolvedPlant(kept, three));
+  ::setenv("PRISMBOT_PLANT_CACHE", "off", 1);
+  EXPECT_EQ(solvedPlantCacheFile(file, {}), "");
+  if (was) {
+    ::setenv("PRISMBOT_PLANT_CACHE", before.c_str(), 1);
+  } else {
+    ::unsetenv("PRISMBOT_PLANT_CACHE");
+  }
 }
