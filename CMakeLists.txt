@@ -78,7 +78,8 @@ if(PRISMBOT_NATIVE_ARCH AND PRISMBOT_HAS_MARCH_NATIVE)
 endif()
 
 # System identification: the excitation schedule the collector runs.
-add_library(prismbot_collect_core src/collect/excitation_schedule.cpp src/collect/collector_params.cpp)
+add_library(prismbot_collect_core src/collect/excitation_schedule.cpp src/collect/collector_params.cpp
+                                  src/collect/command_list.cpp)
 target_link_libraries(prismbot_collect_core prismbot_common)
 
 # Path following: paths, tracking, the strategies (diff drive; the MDP adapter on the planner).
@@ -209,7 +210,7 @@ install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINA
 install(DIRECTORY config launch udev DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Every script: a thin entry point to src/prismbot/<name>.py.
-catkin_install_python(PROGRAMS scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
+catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
   scripts/evaluate_run scripts/fit_models scripts/fit_plant scripts/radio_failures scripts/slider_sim
   scripts/morphology_report scripts/plant_from_placement scripts/thesis_table
   scripts/tracking_monitor scripts/tune_mdp scripts/validate_plant

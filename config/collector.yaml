@@ -10,6 +10,9 @@
 robot: ""
 # PWM levels on each motor (raw firmware PWM, 0..65535).
 levels: [0, 10000, 20000, 30000]
+# Instead of the levels' grid: a design's commands, one per line, a PWM per
+# motor (scripts/active_design writes them), each sent `repeats` times. "": the grid.
+commands_file: ""
 # Usable steps per PWM pair (20: 320 steps, about 3.6 minutes of robot time).
 repeats: 20
 # s each command is held: the model's dt.

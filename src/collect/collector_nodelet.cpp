@@ -6,6 +6,7 @@
 
 #include "prismbot/ExcitationStep.h"
 #include "prismbot/MotorCommand.h"
+#include "prismbot/collect/command_list.h"
 #include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_robot.h"
@@ -27,6 +28,14 @@ void CollectorNodelet::onInit() {
     params_.robot = p.text("robot");
     ex.motors = ros_util::loadRobot(pnh.resolveName("robot"), params_.robot).motorCount();
     ex.levels = p.numbers("levels");
+    params_.commands_file = p.text("commands_file");
+    if (!params_.commands_file.empty()) {
+      try {
+        ex.commands = loadCommandList(params_.commands_file);
+      } catch (const std::invalid_argument& e) {
+        p.fail("commands_file", e.what());
+      }
+    }
     ex.repeats = p.whole("repeats");
     ex.step = p.number("step");
     ex.seed = static_cast<std::uint64_t>(p.whole("seed"));

@@ -10,6 +10,7 @@ const ParamTable& collectorParamTable() {
                                 {
                                     {"robot", d.robot},
                                     {"levels", e.levels, 0, 65535},
+                                    {"commands_file", d.commands_file},
                                     {"repeats", e.repeats, 1, 100000},
                                     {"step", e.step, 0.01, 10},
                                     {"seed", static_cast<int>(e.seed), 0, 1 << 30},

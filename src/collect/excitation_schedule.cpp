@@ -26,6 +26,12 @@ void validate(const ExcitationParams& p) {
     fail("return_mode: must be steer or seen, is '" + p.return_mode + "'");
   }
   if (p.motors < kMinMotors || p.motors > kMaxMotors) fail("motors: a Prism bot has 2 to 4");
+  for (std::size_t i = 0; i < p.commands.size(); ++i) {
+    if (p.commands[i].motors() != p.motors) {
+      fail("commands: command " + std::to_string(i + 1) + " (" + p.commands[i].toString() +
+           ") is not one PWM for each of the robot's " + std::to_string(p.motors) + " motors");
+    }
+  }
   if (p.return_mode == "steer" && p.motors != 2) {
     fail("return_mode: steer drives a left and a right motor; a robot of " +
          std::to_string(p.motors) + " motors returns by seen");
@@ -37,7 +43,7 @@ void validate(const ExcitationParams& p) {
 
 ExcitationSchedule::ExcitationSchedule(const ExcitationParams& params) : params_(params) {
   validate(params_);
-  grid_ = levelGrid(params_.levels, params_.motors);
+  grid_ = params_.commands.empty() ? levelGrid(params_.levels, params_.motors) : params_.commands;
   std::mt19937_64 rng(params_.seed);
   const std::size_t n = commands();
   counts_.assign(n, 0);

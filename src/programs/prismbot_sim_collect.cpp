@@ -13,6 +13,7 @@
 
 #include "prismbot/ExcitationStep.h"
 #include "prismbot/MotorCommand.h"
+#include "prismbot/collect/command_list.h"
 #include "prismbot/collect/excitation_schedule.h"
 #include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_pose.h"
@@ -32,6 +33,8 @@ const char* const kUsage =
     "  --return MODE       steering back: steer (the thesis robot) or seen (any\n"
     "                      placement: the pair seen to bring it closest) [steer]\n"
     "  --levels A,B,...    PWM levels on each motor          [0,10000,20000,30000]\n"
+    "  --commands FILE     send these commands (one per line, a PWM per motor)\n"
+    "                      instead of the levels' grid, each --repeats times\n"
     "  --step S            seconds each command is held      [0.5]\n"
     "  --robot NAME        namespace of the topics           [prismbot]\n"
     "  --disable EFFECT    switch a plant effect off; repeatable\n"
@@ -93,6 +96,8 @@ int main(int argc, char** argv) {
         ex.repeats = static_cast<int>(parseList(value(), a).at(0));
       } else if (a == "--levels") {
         ex.levels = parseList(value(), a);
+      } else if (a == "--commands") {
+        ex.commands = collect::loadCommandList(value());
       } else if (a == "--step") {
         ex.step = parseList(value(), a).at(0);
       } else if (a == "--robot") {
@@ -165,9 +170,9 @@ int main(int argc, char** argv) {
     bag.close();
     if (!quiet) progress(schedule, rig.time()), std::cerr << "\n";
     std::cout << "wrote " << out << ": " << schedule.totalUsableSteps() << " usable steps ("
-              << schedule.commands() << " commands x " << ex.repeats << "), " << schedule.returnSteps()
-              << " return steps, " << rig.time() << " s (" << rig.time() / 60.0
-              << " min) of robot time\n";
+              << schedule.commands() << " commands x " << ex.repeats << "), "
+              << schedule.returnSteps() << " return steps, " << rig.time() << " s ("
+              << rig.time() / 60.0 << " min) of robot time\n";
   } catch (const std::exception& e) {
     std::cerr << "prismbot_sim_collect: " << e.what() << "\n";
     return 2;

@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <vector>
 
+#include "prismbot/collect/command_list.h"
 #include "prismbot/collect/excitation_schedule.h"
 
 using namespace prismbot;
@@ -119,4 +121,46 @@ TEST(ExcitationSchedule, OnlyTwoMotorsHaveASideToSteerBy) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(CommandList, ADesignsCommandsAreSentRepeatsTimesEachAndBadLinesNamed) {
+  const std::string path = ::testing::TempDir() + "design.txt";
+  std::ofstream(path)
+      << "# front left back right\n1000, 2000, 3000, 4000\n\n30000 0 0 30000  # x\n";
+  const std::vector<MotorPwm> commands = loadCommandList(path);
+  ASSERT_EQ(commands.size(), 2u);
+  EXPECT_EQ(commands[0], (MotorPwm{1000, 2000, 3000, 4000}));
+  EXPECT_EQ(commands[1], (MotorPwm{30000, 0, 0, 30000}));
+  ExcitationParams p;
+  p.motors = 4;
+  p.return_mode = "seen";
+  p.repeats = 3;
+  p.commands = commands;
+  ExcitationSchedule s(p);
+  EXPECT_EQ(s.commands(), 2u);
+  std::map<std::vector<unsigned>, int> sent;
+  while (!s.done()) {
+    const ExcitationStep st = s.next(Pose2D{});
+    ++sent[std::vector<unsigned>(st.pwm.begin(), st.pwm.end())];
+  }
+  EXPECT_EQ(sent.size(), 2u);
+  for (const auto& [pwm, n] : sent) EXPECT_EQ(n, 3);
+  p.motors = 3;  // the design is not this robot's
+  EXPECT_THROW(ExcitationSchedule{p}, std::invalid_argument);
+
+  auto error = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      loadCommandList(path);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("1000 2000\n1000 2000 3000\n").find("design.txt line 2: 3 values"),
+            std::string::npos);
+  EXPECT_NE(error("1000 70000\n").find("line 1: '70000' is not a PWM"), std::string::npos);
+  EXPECT_NE(error("1000 x2\n").find("'x2' is not a PWM"), std::string::npos);
+  EXPECT_NE(error("# nothing\n").find("no commands"), std::string::npos);
+  EXPECT_NE(error("5\n").find("1 values"), std::string::npos);
 }

@@ -38,6 +38,9 @@ struct ExcitationParams {
   std::string return_mode = "steer";
   double return_facing = 0.1;  // m per rad: "seen" weighs the heading error after the step so
   int motors = 2;              // the robot description's: the grid is levels^motors commands
+  // Instead of the grid: these commands (a design chosen elsewhere, e.g. by
+  // scripts/active_design), each sent `repeats` times in a shuffled order.
+  std::vector<MotorPwm> commands;
 };
 
 void validate(const ExcitationParams& p);  // throws std::invalid_argument naming the field

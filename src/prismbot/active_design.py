@@ -1,0 +1,215 @@
+"""Which commands to collect when a grid is too many (a robot of four motors
+has 256 commands on four levels; at 20 repeats 43 minutes of robot time).
+
+The active design: a space-filling start (a scrambled Halton sequence over the
+PWM box, rounded to 500 PWM), then rounds in which the Gaussian process fitted
+to what was collected so far picks the commands where it is least sure: each
+the candidate of the largest posterior variance of the mean (every axis in its
+own units, each noise as the process's own command-dependent spread), added
+to the design as if already measured so that a round's picks spread out. The
+random design of the same size (uniform over the box) is the baseline.
+
+On the simulated robot (--plant) it runs the rounds itself: each a
+prismbot_sim_collect run of the round's commands, the steps of all rounds
+fitted together. With --compare it also runs the random design and prints
+both models' held-out error against the plant's own table (its multilinear
+interpolation at random commands: the generator's truth, not a model's).
+On a real robot the same rounds go through collect.launch with
+collector/commands_file (each round's design file); that loop is not
+automated here yet."""
+import argparse
+import itertools
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import yaml
+
+from prismbot.bag_steps import StepExtractor, read_bags
+from prismbot.gp_fit import GpSettings, fit_gp
+
+PRIMES = (2, 3, 5, 7)
+QUANTUM = 500  # PWM: commands are rounded to this
+
+
+def halton(n, dims, seed):
+    """n points of the Halton sequence in [0, 1)^dims, each axis shifted by a random
+    offset mod 1 (Cranley-Patterson rotation), skipping the first 20."""
+    rng = np.random.default_rng(seed)
+    shift = rng.random(dims)
+    out = np.zeros((n, dims))
+    for d in range(dims):
+        for i in range(n):
+            k, f, x = i + 20, 1.0, 0.0
+            while k > 0:
+                f /= PRIMES[d]
+                x += f * (k % PRIMES[d])
+                k //= PRIMES[d]
+            out[i, d] = x
+    return (out + shift) % 1.0
+
+
+def to_pwm(u, pwm_max):
+    return np.round(u * pwm_max / QUANTUM) * QUANTUM
+
+
+def space_filling(n, motors, pwm_max, seed):
+    return to_pwm(halton(n, motors, seed), pwm_max)
+
+
+def random_design(n, motors, pwm_max, seed):
+    return to_pwm(np.random.default_rng(seed + 1000).random((n, motors)), pwm_max)
+
+
+def _rbf(p, a, b):
+    d = (a[:, None, :] - b[None, :, :]) / np.asarray(p["length_scales"])
+    return p["constant"] * np.exp(-0.5 * (d ** 2).sum(axis=2))
+
+
+def least_sure(fit, k, pwm_max, seed, candidates=1500):
+    """k commands where the fitted process is least sure of the mean, chosen one at a time:
+    each the candidate whose measurement would most lower the posterior variance summed
+    over all candidates and axes (each axis in its process' own units; the noise of a
+    measurement the process' own spread there), then taken as measured before the next
+    pick (a rank-one update of the candidates' covariance)."""
+    cand = to_pwm(np.random.default_rng(seed + 7).random((candidates, fit.motors)), pwm_max)
+    xc = cand * fit.input_scale
+    covs, noises = [], []
+    for m, v in fit.axes:
+        noise_x = np.exp(_posterior_mean(fit.inputs, v, fit.inputs)) / m["scale"] ** 2
+        K = _rbf(m, fit.inputs, fit.inputs) + np.diag(noise_x)
+        L = np.linalg.cholesky(K)
+        w = np.linalg.solve(L, _rbf(m, fit.inputs, xc))
+        covs.append((_rbf(m, xc, xc) - w.T @ w) / m["constant"])
+        noises.append(np.exp(_posterior_mean(fit.inputs, v, xc)) / m["scale"] ** 2 / m["constant"])
+    chosen = []
+    for _ in range(k):
+        # How much measuring b would take off the variance summed over every candidate
+        # (the integrated variance: the error the model makes on average over the box).
+        total = sum((c ** 2).sum(axis=0) / (np.diag(c) + n) for c, n in zip(covs, noises))
+        total[chosen] = -np.inf
+        b = int(np.argmax(total))
+        chosen.append(b)
+        for a, c in enumerate(covs):
+            col = c[:, b].copy()
+            covs[a] = c - np.outer(col, col) / (c[b, b] + noises[a][b])
+    return cand[chosen]
+
+
+def _posterior_mean(inputs, p, x):
+    K = _rbf(p, inputs, inputs) + p["noise"] * np.eye(len(inputs))
+    z = (np.asarray(p["targets"]) - p["offset"]) / p["scale"]
+    return p["offset"] + p["scale"] * _rbf(p, x, inputs) @ np.linalg.solve(K, z)
+
+
+class PlantTruth:
+    """A plant file's table as the generator states it, interpolated multilinearly."""
+
+    def __init__(self, plant_file):
+        with open(plant_file) as f:
+            t = yaml.safe_load(f)["table"]
+        self.levels = np.array(t["pwm_levels"], dtype=float)
+        self.motors = int(t.get("motors", 2))
+        n = len(self.levels)
+        self.mean = np.zeros((n,) * self.motors + (3,))
+        for c in t["cells"]:
+            pwm = c["pwm"] if "pwm" in c else [c["left"], c["right"]]
+            idx = tuple(int(np.where(self.levels == v)[0][0]) for v in pwm)
+            self.mean[idx] = c["mean"]
+
+    def __call__(self, pwm):
+        out = np.zeros((len(pwm), 3))
+        lv = self.levels
+        for r, u in enumerate(np.clip(pwm, lv[0], lv[-1])):
+            i = np.clip(np.searchsorted(lv, u, side="right") - 1, 0, len(lv) - 2)
+            f = (u - lv[i]) / (lv[i + 1] - lv[i])
+            for corner in itertools.product((0, 1), repeat=self.motors):
+                w = np.prod([f[m] if c else 1 - f[m] for m, c in enumerate(corner)])
+                if w:
+                    out[r] += w * self.mean[tuple(i[m] + c for m, c in enumerate(corner))]
+        return out
+
+
+def collect(sim_collect, plant, commands, seed, folder, name):
+    """Steps of one simulated collection of the commands, each held once."""
+    design = os.path.join(folder, name + ".txt")
+    np.savetxt(design, commands, fmt="%d", header="a PWM per motor", delimiter=" ")
+    bag = os.path.join(folder, name + ".bag")
+    subprocess.run([sim_collect, "--out", bag, "--plant", plant, "--commands", design,
+                    "--repeats", "1", "--return", "seen", "--seed", str(seed), "--quiet"],
+                   check=True, stdout=subprocess.DEVNULL)
+    return StepExtractor(0.5).extract(read_bags([bag])), bag
+
+
+def merge(a, b):
+    return type(a)(*(np.concatenate([x, y]) for x, y in zip(a, b)))
+
+
+def run_active(sim_collect, plant, budget, seed, folder, settings, pwm_max=30000, rounds=3,
+               start=0.5, log=print):
+    """(fit, steps) of the active design of `budget` commands on the simulated plant."""
+    motors = PlantTruth(plant).motors
+    first = int(round(start * budget))
+    steps, _ = collect(sim_collect, plant, space_filling(first, motors, pwm_max, seed), seed,
+                       folder, "active_0")
+    per_round = (budget - first) // rounds
+    for r in range(1, rounds + 1):
+        fit = fit_gp(steps, settings)
+        k = per_round if r < rounds else budget - first - per_round * (rounds - 1)
+        more, _ = collect(sim_collect, plant, least_sure(fit, k, pwm_max, seed + r), seed + r,
+                          folder, "active_%d" % r)
+        steps = merge(steps, more)
+        log("active design, round %d: %d steps" % (r, len(steps.t0)))
+    return fit_gp(steps, settings), steps
+
+
+def run_random(sim_collect, plant, budget, seed, folder, settings, pwm_max=30000):
+    motors = PlantTruth(plant).motors
+    steps, _ = collect(sim_collect, plant, random_design(budget, motors, pwm_max, seed), seed,
+                       folder, "random")
+    return fit_gp(steps, settings), steps
+
+
+def held_out_error(fit, truth, seed, n=400, pwm_max=30000):
+    """RMS over random commands of the model's mean less the plant's table (dx, dy m; dyaw rad)."""
+    pwm = np.random.default_rng(seed + 99).random((n, truth.motors)) * pwm_max
+    mean, _ = fit.predict(pwm)
+    return np.sqrt(((mean - truth(pwm)) ** 2).mean(axis=0))
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--plant", required=True, help="the simulated robot (config/plant_*.yaml)")
+    p.add_argument("--sim-collect", required=True, help="the prismbot_sim_collect program")
+    p.add_argument("--budget", type=int, default=600,
+                   help="commands, each held one 0.5 s step [600: 5 minutes of robot time]")
+    p.add_argument("--seeds", default="1", help="comma-separated seeds [1]")
+    p.add_argument("--gp-points", type=int, default=300, help="steps each fit uses, at most [300]")
+    p.add_argument("--compare", action="store_true", help="also the random design, and both errors")
+    p.add_argument("--out", help="folder for the bags and designs [a temporary one]")
+    args = p.parse_args(argv)
+    folder = args.out or tempfile.mkdtemp(prefix="active_design_")
+    os.makedirs(folder, exist_ok=True)
+    truth = PlantTruth(args.plant)
+    settings = GpSettings(max_points=args.gp_points, restarts=0)
+    try:
+        for seed in (int(s) for s in args.seeds.split(",")):
+            fit, _ = run_active(args.sim_collect, args.plant, args.budget, seed, folder, settings)
+            line = "seed %d: held-out RMS (dx mm, dy mm, dyaw rad): active %s" % (
+                seed, np.round(held_out_error(fit, truth, seed) * [1e3, 1e3, 1], 3).tolist())
+            if args.compare:
+                rfit, _ = run_random(args.sim_collect, args.plant, args.budget, seed, folder,
+                                     settings)
+                line += ", random %s" % np.round(
+                    held_out_error(rfit, truth, seed) * [1e3, 1e3, 1], 3).tolist()
+            print(line)
+    except (subprocess.CalledProcessError, ValueError, OSError) as e:
+        sys.exit("active_design: %s" % e)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
