@@ -12,12 +12,3 @@ def pwm_of(msg):
         return tuple(int(v) for v in pwm)
     return (int(msg.left), int(msg.right))
 
-
-def motor_command(pwm, stamp=None):
-    """A MotorCommand of the PWM values (one per motor), stamped if a stamp is given."""
-    from prismbot.msg import MotorCommand
-
-    cmd = MotorCommand(pwm=[int(v) for v in pwm])
-    if stamp is not None:
-        cmd.header.stamp = stamp
-    return cmd
