@@ -80,8 +80,9 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
         raise ValueError("no PWM pair has %d usable steps" % min_samples)
     missing = missing_pairs(cells, too_few)
     if missing:
-        msg = ("the table has %d of the %d commands of its levels; the planner plans over those "
+        msg = ("the table has %d of the %d %s of its levels; the planner plans over those "
                "only (missing: %s)" % (len(cells), len(cells) + len(missing),
+                                       "pairs" if steps.motors == 2 else "commands",
                                        ", ".join("/".join("%d" % v for v in p) for p in missing)))
         log("warning: " + msg)
         report.append("WARNING: " + msg)

@@ -50,9 +50,9 @@ int main(int argc, char** argv) {
         std::cout << std::setprecision(0);
         for (double v : c.table.cellPwm(k)) std::cout << std::setw(6) << v;
         std::cout << std::setprecision(3) << "  " << m.x() * 1e3 << " " << m.y() * 1e3 << " "
-                  << m.z() << "  ->  " << h.x() * 1e3 << " " << h.y() * 1e3 << " " << h.z()
-                  << " | " << s.x() * 1e3 << " " << s.y() * 1e3 << " " << s.z() << " -> "
-                  << q.x() * 1e3 << " " << q.y() * 1e3 << " " << q.z() << "\n";
+                  << m.z() << "  ->  " << h.x() * 1e3 << " " << h.y() * 1e3 << " " << h.z() << " | "
+                  << s.x() * 1e3 << " " << s.y() * 1e3 << " " << s.z() << " -> " << q.x() * 1e3
+                  << " " << q.y() * 1e3 << " " << q.z() << "\n";
       }
     }
     const bool holds = c.solve.holds();
