@@ -7,9 +7,9 @@
 # drive tuned on the robot for every assignment of its motors to the two sides
 # (the thesis' sides, motors 0 and 1, reported too), and the MDP on both
 # models; one table in output/morphology/morphology.md.
-#   bash tools/morphology_experiment.sh   (about 80 minutes here; ROBOTS="a b" for some)
+#   bash tools/morphology_experiment.sh   (about an hour here; ROBOTS="a b" for some)
 # Figure-8, one command per 0.5 s step, 10 evaluation seeds; the tuning runs
-# on TUNE_SEEDS tuning seeds (default 4: 12 assignments of a four-motor robot).
+# on TUNE_SEEDS tuning seeds (default 3: 12 assignments of a four-motor robot).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # shellcheck source=tools/workspace_env.sh
@@ -17,7 +17,7 @@ source "$repo/tools/workspace_env.sh"
 source_workspace
 out=${OUT:-$repo/output/morphology}
 mkdir -p "$out"
-bin=${BIN:-$ws/devel/lib/prismbot}  # BIN: binaries copied aside, to rebuild while it runs
+bin=$ws/devel/lib/prismbot  # (its shared libraries too: do not rebuild while it runs)
 args=(--seeds 10 --command-period 0.5 --json)
 robots=${ROBOTS:-prism_thesis prism_mirrored prism_staggered prism_three prism_four prism_four_damaged}
 rows=()
@@ -42,7 +42,7 @@ for robot in $robots; do
     --min-samples "$min" 2>/dev/null | tail -n 3
   rm -f "$dir"/dd*.yaml
   "$bin/prismbot_tune_diff_drive" --plant "$plant" --command-period 0.5 --assignments \
-    --seeds "${TUNE_SEEDS:-4}" --params "$repo/config/diff_drive_step.yaml" --write "$dir/dd.yaml" |
+    --seeds "${TUNE_SEEDS:-3}" --params "$repo/config/diff_drive_step.yaml" --write "$dir/dd.yaml" |
     grep -v "^wrote" || true
   # No assignment completes the tuning path: the thesis robot's gains, to show how they fail.
   [[ -s $dir/dd.yaml ]] || cp "$repo/config/diff_drive_step.yaml" "$dir/dd.yaml"
