@@ -47,8 +47,10 @@ def render(rows, regime):
              "0/1) | diff drive, best sides (left/right motor) | MDP, Gaussian table | MDP, "
              "network |", "|---|---|---|---|---|---|---|"]
     for robot, motors, minutes, default, best, best_sides, table, net in rows:
+        # The tuner writes no gains when no assignment completes: the thesis robot's are run.
+        sides_note = best_sides if best[2] == best[3] else "no assignment completes"
         lines.append("| %s | %d | %.1f | %s | %s (%s) | %s | %s |" % (
-            robot, motors, minutes, cell(default), cell(best), best_sides, cell(table), cell(net)))
+            robot, motors, minutes, cell(default), cell(best), sides_note, cell(table), cell(net)))
     return "\n".join(lines)
 
 
