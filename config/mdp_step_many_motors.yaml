@@ -1,10 +1,13 @@
 # config/mdp_step.yaml for robots of three or four motors: the same planner
 # and weights, over the 48 actions whose predicted steps cover what the robot
-# can do (of 7^3 = 343 or 7^4 = 2401 on the network's levels, of 64 or 256 on
-# a table's cells): a solve's time grows with the action count, and 48 keeps
-# every shipped robot's within one 120 Hz frame (tools/morphology_experiment.sh
-# prints the solve times). Not tuned per robot. Every other field and its
-# meaning: config/mdp_step.yaml.
+# can do (of the 64 or 256 commands of the collection's four levels, a
+# table's cells or the network's grid): a solve's time grows with the action
+# count, and 48 keeps every shipped robot's within one 120 Hz frame
+# (tools/morphology_experiment.sh prints the solve times). The network plans
+# over the levels it was trained on: over 7 levels per motor it extrapolated,
+# and failed the four-motor robot (34.4 mm at 11.6 mm/s; on these, 1.71 mm at
+# 25.1 mm/s, prismbot_eval --plant config/plant_four.yaml). Not tuned per
+# robot. Every other field and its meaning: config/mdp_step.yaml.
 mdp:
   model_file: ""
   step: 0.5
@@ -26,5 +29,5 @@ mdp:
   coarse_cell_factor: 2
   coarse_heading_factor: 2
   lookahead: 0.5
-  levels: [0, 5000, 10000, 15000, 20000, 25000, 30000]
+  levels: [0, 10000, 20000, 30000]  # the collection's: a network plans where it was trained
   action_count: 48  # the 48 actions whose predicted steps cover the rest (planner/action_selection.h)
