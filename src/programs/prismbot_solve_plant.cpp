@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
         const auto m = c.table.cellMean(k), h = c.steady.cellMean(k);
         const auto s = c.table.cellStd(k), q = c.steady.cellStd(k);
         std::cout << std::setprecision(0);
-        for (double v : c.table.cellPwm(k)) std::cout << std::setw(6) << v;
+        for (unsigned v : c.table.cellPwm(k)) std::cout << std::setw(6) << v;
         std::cout << std::setprecision(3) << "  " << m.x() * 1e3 << " " << m.y() * 1e3 << " "
                   << m.z() << "  ->  " << h.x() * 1e3 << " " << h.y() * 1e3 << " " << h.z() << " | "
                   << s.x() * 1e3 << " " << s.y() * 1e3 << " " << s.z() << " -> " << q.x() * 1e3

@@ -34,14 +34,6 @@ MotionTable::MotionTable(std::vector<double> levels, std::vector<Eigen::Vector3d
   if (!(step_dt_ > 0.0)) throw std::invalid_argument("motion table step dt must be positive");
 }
 
-std::vector<double> MotionTable::cellPwm(std::size_t cell) const {
-  std::vector<double> pwm(static_cast<std::size_t>(motors_));
-  for (int m = motors_ - 1; m >= 0; --m, cell /= levels_.size()) {
-    pwm[static_cast<std::size_t>(m)] = levels_[cell % levels_.size()];
-  }
-  return pwm;
-}
-
 Eigen::Vector3d MotionTable::interpolate(const std::vector<Eigen::Vector3d>& grid,
                                          const double* pwm) const {
   const std::size_t n = levels_.size();

@@ -54,11 +54,9 @@ MotionTable loadTable(const YamlField& t) {
   const MotionTable table(levels, mean, std, dt, motors);
   for (std::size_t idx = 0; idx < count; ++idx) {
     if (!seen[idx]) {
-      std::string at;
-      for (double v : table.cellPwm(idx)) at += (at.empty() ? "" : "/") + std::to_string(lround(v));
       cells.fail(motors == 2 ? "no cell for left " + std::to_string(levels[idx / n]) + ", right " +
                                    std::to_string(levels[idx % n])
-                             : "no cell for PWM " + at);
+                             : "no cell for PWM " + table.cellPwm(idx).toString());
     }
   }
   return table;

@@ -61,12 +61,7 @@ std::vector<MeasuredCell> measureThesisWay(const PlantConfig& config, int repeat
   frames.reserve(static_cast<std::size_t>(order.size() * T * config.mocap.rate) + 16);
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t p = order[k];
-    const std::vector<double> pwm = config.table.cellPwm(p);
-    MotorPwm command = MotorPwm::zeros(config.table.motors());
-    for (int m = 0; m < command.motors(); ++m) {
-      command[m] = static_cast<unsigned>(pwm[static_cast<std::size_t>(m)]);
-    }
-    rig.sendCommand(static_cast<double>(k) * T, command);
+    rig.sendCommand(static_cast<double>(k) * T, config.table.cellPwm(p));
     for (long i = 0; i < per_step; ++i) {
       for (const MocapSample& f : rig.step()) frames.push_back(f);
     }
@@ -90,7 +85,8 @@ std::vector<MeasuredCell> measureThesisWay(const PlantConfig& config, int repeat
   for (std::size_t p = 0; p < pairs; ++p) {
     MeasuredCell& c = out[p];
     c.cell = p;
-    c.pwm = config.table.cellPwm(p);
+    const MotorPwm command = config.table.cellPwm(p);
+    c.pwm.assign(command.begin(), command.end());
     c.left = c.pwm[0];
     c.right = c.pwm[1];
     c.n = count[p];
@@ -138,9 +134,9 @@ void solvePlant(PlantConfig& config, const SolveOptions& options) {
   work.noise.scale = 1.0;
   work.battery.enabled = false;
   auto still = [&](std::size_t p) {
-    const std::vector<double> pwm = observed.cellPwm(p);
+    const MotorPwm pwm = observed.cellPwm(p);
     return std::all_of(pwm.begin(), pwm.end(),
-                       [&](double v) { return v < config.firmware.min_pwm; });
+                       [&](unsigned v) { return v < config.firmware.min_pwm; });
   };
   auto install = [&]() {
     work.steady = MotionTable(levels, mean, spread, observed.stepDt(), observed.motors());

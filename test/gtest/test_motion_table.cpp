@@ -72,8 +72,8 @@ TEST(MotionTable, ThreeAndFourMotorsAreMultilinearBetweenCellsAndClampOutside) {
     }
     const prismbot::sim::MotionTable table(levels, mean, std, 0.5, motors);
     EXPECT_EQ(table.cells(), cells);
-    EXPECT_EQ(table.cellPwm(1).back(), 10000);
-    EXPECT_EQ(table.cellPwm(cells - 1).front(), 30000);
+    EXPECT_EQ(table.cellPwm(1)[motors - 1], 10000u);
+    EXPECT_EQ(table.cellPwm(cells - 1)[0], 30000u);
     const std::vector<std::vector<double>> at = {
         {5000, 20000, 29999, 0}, {30000, 0, 15000, 7000}, {1, 2, 3, 4}, {10000, 10000, 10000, 0}};
     for (std::vector<double> u : at) {

@@ -78,23 +78,26 @@ inline bool operator==(const MotorPwm& a, const MotorPwm& b) {
 }
 inline bool operator!=(const MotorPwm& a, const MotorPwm& b) { return !(a == b); }
 
-// Every command with each motor at each of `levels` (levels^motors of them),
-// motor 0's level the slowest to change: two motors give (l0, l0), (l0, l1),
-// ..., the thesis table's order, index i * n + j for left level i, right j.
+// The command at `index` of the grid with each motor at each of `levels`
+// (levels^motors of them), motor 0's level the slowest to change: two motors
+// give (l0, l0), (l0, l1), ..., the thesis table's order, index i * n + j for
+// left level i, right j.
+inline MotorPwm gridCommand(const std::vector<double>& levels, int motors, std::size_t index) {
+  MotorPwm pwm = MotorPwm::zeros(motors);
+  for (int m = motors - 1; m >= 0; --m, index /= levels.size()) {
+    pwm[m] = static_cast<unsigned>(levels[index % levels.size()]);
+  }
+  return pwm;
+}
+
+// Every command of that grid, in index order.
 inline std::vector<MotorPwm> levelGrid(const std::vector<double>& levels, int motors) {
   MotorPwm::checkCount(motors);
   std::size_t count = 1;
   for (int m = 0; m < motors; ++m) count *= levels.size();
   std::vector<MotorPwm> grid;
   grid.reserve(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    MotorPwm pwm = MotorPwm::zeros(motors);
-    std::size_t rest = k;
-    for (int m = motors - 1; m >= 0; --m, rest /= levels.size()) {
-      pwm[m] = static_cast<unsigned>(levels[rest % levels.size()]);
-    }
-    grid.push_back(pwm);
-  }
+  for (std::size_t k = 0; k < count; ++k) grid.push_back(gridCommand(levels, motors, k));
   return grid;
 }
 

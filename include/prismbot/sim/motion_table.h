@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "prismbot/common/motor_pwm.h"
+
 namespace prismbot {
 namespace sim {
 
@@ -31,9 +33,9 @@ class MotionTable {
   int motors() const { return motors_; }
   const std::vector<double>& levels() const { return levels_; }
   double maxLevel() const { return levels_.back(); }
-  // The grid's cells, in levelGrid order: their PWM and their Gaussian.
+  // The grid's cells, in levelGrid order: their command and their Gaussian.
   std::size_t cells() const { return mean_.size(); }
-  std::vector<double> cellPwm(std::size_t cell) const;
+  MotorPwm cellPwm(std::size_t cell) const { return gridCommand(levels_, motors_, cell); }
   const Eigen::Vector3d& cellMean(std::size_t cell) const { return mean_.at(cell); }
   const Eigen::Vector3d& cellStd(std::size_t cell) const { return std_.at(cell); }
 
