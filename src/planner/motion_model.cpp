@@ -94,7 +94,7 @@ std::unique_ptr<MotionModel> loadMlp(const YamlField& root, double dt, const std
     layers.at(out.size() - 1)["activation"].fail("the last layer must be linear");
   const Eigen::Vector3d residual = root["residual_std"].asVector3();
   if ((residual.array() < 0).any()) root["residual_std"].fail("spreads must not be negative");
-  return std::make_unique<MlpModel>(dt, file, motors, input_scale, out, residual);
+  return std::make_unique<MlpModel>(dt, file, input_scale, out, residual);
 }
 
 double kernel(const GaussianProcessModel::Process& p, const Eigen::VectorXd& a,
@@ -104,7 +104,8 @@ double kernel(const GaussianProcessModel::Process& p, const Eigen::VectorXd& a,
 
 // One process of a file: its hyperparameters and targets; the kernel matrix of
 // the inputs and its factor are built here.
-GaussianProcessModel::Process loadProcess(const YamlField& f, const Eigen::MatrixXd& inputs) {
+GaussianProcessModel::Process loadProcess(const YamlField& f, const Eigen::MatrixXd& inputs,
+                                          bool keep_factor) {
   GaussianProcessModel::Process p;
   p.constant = f["constant"].asDouble(1e-12, 1e12);
   const std::vector<double> l = f["length_scales"].asDoubles();
@@ -130,7 +131,7 @@ GaussianProcessModel::Process loadProcess(const YamlField& f, const Eigen::Matri
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(K);
   if (llt.info() != Eigen::Success) f.fail("its kernel matrix is not positive definite");
-  p.lower = llt.matrixL();
+  if (keep_factor) p.lower = llt.matrixL();
   Eigen::VectorXd z(n);
   for (long i = 0; i < n; ++i) z[i] = (t[static_cast<std::size_t>(i)] - p.offset) / p.scale;
   p.alpha = llt.solve(z);
@@ -159,21 +160,43 @@ std::unique_ptr<MotionModel> loadGp(const YamlField& root, double dt, const std:
   std::vector<GaussianProcessModel::Axis> out;
   for (std::size_t a = 0; a < 3; ++a) {
     GaussianProcessModel::Axis axis;
-    axis.mean = loadProcess(axes.at(a)["mean"], inputs);
-    axis.log_variance = loadProcess(axes.at(a)["log_variance"], inputs);
+    axis.mean = loadProcess(axes.at(a)["mean"], inputs, true);
+    axis.log_variance = loadProcess(axes.at(a)["log_variance"], inputs, false);
     out.push_back(std::move(axis));
   }
   return std::make_unique<GaussianProcessModel>(dt, file, input_scale, inputs, std::move(out));
 }
 
-// A process's posterior mean and the variance of that mean at x.
-void posterior(const GaussianProcessModel::Process& p, const Eigen::MatrixXd& inputs,
-               const Eigen::VectorXd& x, double& mean, double& variance) {
+// The kernel between x and every training input.
+Eigen::VectorXd kernelVector(const GaussianProcessModel::Process& p, const Eigen::MatrixXd& inputs,
+                             const Eigen::VectorXd& x) {
   Eigen::VectorXd k(inputs.rows());
   for (long i = 0; i < inputs.rows(); ++i) k[i] = kernel(p, x, inputs.row(i).transpose());
-  mean = p.offset + p.scale * k.dot(p.alpha);
+  return k;
+}
+
+double posteriorMean(const GaussianProcessModel::Process& p, const Eigen::VectorXd& k) {
+  return p.offset + p.scale * k.dot(p.alpha);
+}
+
+// The variance of the posterior mean (a process loaded with its factor).
+double posteriorVariance(const GaussianProcessModel::Process& p, const Eigen::VectorXd& k) {
   const Eigen::VectorXd v = p.lower.triangularView<Eigen::Lower>().solve(k);
-  variance = p.scale * p.scale * std::max(p.constant - v.squaredNorm(), 0.0);
+  return p.scale * p.scale * std::max(p.constant - v.squaredNorm(), 0.0);
+}
+
+// A model's input: each motor's PWM times input_scale; throws std::out_of_range
+// for a command of another motor count than the model takes.
+Eigen::VectorXd scaledInput(const MotionModel& model, const MotorPwm& pwm, long motors,
+                            double input_scale) {
+  if (pwm.motors() != motors) {
+    throw std::out_of_range(model.file() + ": the " + model.kind() + " model takes " +
+                            std::to_string(motors) + " motors' PWM, not " +
+                            std::to_string(pwm.motors()));
+  }
+  Eigen::VectorXd x(pwm.motors());
+  for (int m = 0; m < pwm.motors(); ++m) x[m] = pwm[m] * input_scale;
+  return x;
 }
 
 }  // namespace
@@ -185,38 +208,18 @@ GaussianProcessModel::GaussianProcessModel(double dt, std::string file, double i
       inputs_(std::move(inputs)),
       axes_(std::move(axes)) {}
 
-Eigen::VectorXd GaussianProcessModel::scaled(const MotorPwm& pwm) const {
-  if (pwm.motors() != inputs_.cols()) {
-    throw std::out_of_range(file() + ": the process takes " + std::to_string(inputs_.cols()) +
-                            " motors' PWM, not " + std::to_string(pwm.motors()));
-  }
-  Eigen::VectorXd x(pwm.motors());
-  for (int m = 0; m < pwm.motors(); ++m) x[m] = pwm[m] * input_scale_;
-  return x;
-}
-
 StepGaussian GaussianProcessModel::predict(const MotorPwm& pwm) const {
-  const Eigen::VectorXd x = scaled(pwm);
+  const Eigen::VectorXd x = scaledInput(*this, pwm, inputs_.cols(), input_scale_);
   StepGaussian g;
   for (int a = 0; a < 3; ++a) {
-    double mean = 0, var_mean = 0, log_var = 0, unused = 0;
-    posterior(axes_[static_cast<std::size_t>(a)].mean, inputs_, x, mean, var_mean);
-    posterior(axes_[static_cast<std::size_t>(a)].log_variance, inputs_, x, log_var, unused);
-    g.mean[a] = mean;
-    g.stddev[a] = std::sqrt(std::exp(log_var) + var_mean);
+    const Axis& axis = axes_[static_cast<std::size_t>(a)];
+    const Eigen::VectorXd k_mean = kernelVector(axis.mean, inputs_, x);
+    const double log_var =
+        posteriorMean(axis.log_variance, kernelVector(axis.log_variance, inputs_, x));
+    g.mean[a] = posteriorMean(axis.mean, k_mean);
+    g.stddev[a] = std::sqrt(std::exp(log_var) + posteriorVariance(axis.mean, k_mean));
   }
   return g;
-}
-
-Eigen::Vector3d GaussianProcessModel::aleatoricStddev(const MotorPwm& pwm) const {
-  const Eigen::VectorXd x = scaled(pwm);
-  Eigen::Vector3d s;
-  for (int a = 0; a < 3; ++a) {
-    double log_var = 0, unused = 0;
-    posterior(axes_[static_cast<std::size_t>(a)].log_variance, inputs_, x, log_var, unused);
-    s[a] = std::sqrt(std::exp(log_var));
-  }
-  return s;
 }
 
 GaussianTableModel::GaussianTableModel(double dt, std::string file, std::vector<Cell> cells)
@@ -235,21 +238,15 @@ std::vector<MotorPwm> GaussianTableModel::measuredPairs() const {
   return out;
 }
 
-MlpModel::MlpModel(double dt, std::string file, int motors, double input_scale,
-                   std::vector<Layer> layers, const Eigen::Vector3d& residual_std)
+MlpModel::MlpModel(double dt, std::string file, double input_scale, std::vector<Layer> layers,
+                   const Eigen::Vector3d& residual_std)
     : MotionModel(dt, std::move(file)),
-      motors_(motors),
       input_scale_(input_scale),
       layers_(std::move(layers)),
       residual_std_(residual_std) {}
 
 StepGaussian MlpModel::predict(const MotorPwm& pwm) const {
-  if (pwm.motors() != motors_) {
-    throw std::out_of_range(file() + ": the network takes " + std::to_string(motors_) +
-                            " motors' PWM, not " + std::to_string(pwm.motors()));
-  }
-  Eigen::VectorXd x(motors_);
-  for (int i = 0; i < motors_; ++i) x[i] = pwm[i] * input_scale_;
+  Eigen::VectorXd x = scaledInput(*this, pwm, layers_.front().weights.cols(), input_scale_);
   for (const Layer& l : layers_) {
     x = l.weights * x + l.bias;
     if (l.tanh) x = x.array().tanh();

@@ -80,7 +80,7 @@ class MlpModel : public MotionModel {
     Eigen::VectorXd bias;
     bool tanh = true;  // false: linear
   };
-  MlpModel(double dt, std::string file, int motors, double input_scale, std::vector<Layer> layers,
+  MlpModel(double dt, std::string file, double input_scale, std::vector<Layer> layers,
            const Eigen::Vector3d& residual_std);
   StepGaussian predict(const MotorPwm& pwm) const override;
   std::vector<MotorPwm> measuredPairs() const override { return {}; }
@@ -88,9 +88,8 @@ class MlpModel : public MotionModel {
   std::string kind() const override { return "mlp"; }
 
  private:
-  int motors_;
   double input_scale_;
-  std::vector<Layer> layers_;
+  std::vector<Layer> layers_;  // the first's columns: one input per motor
   Eigen::Vector3d residual_std_;
 };
 
@@ -107,7 +106,7 @@ class GaussianProcessModel : public MotionModel {
     double noise = 0.0;                // white noise on the diagonal
     double offset = 0.0, scale = 1.0;  // target = offset + scale * standardised
     Eigen::VectorXd alpha;             // K^-1 standardised targets
-    Eigen::MatrixXd lower;             // K's Cholesky factor
+    Eigen::MatrixXd lower;             // K's Cholesky factor (the mean's: for its variance)
   };
   struct Axis {
     Process mean, log_variance;
@@ -115,14 +114,11 @@ class GaussianProcessModel : public MotionModel {
   GaussianProcessModel(double dt, std::string file, double input_scale, Eigen::MatrixXd inputs,
                        std::vector<Axis> axes);
   StepGaussian predict(const MotorPwm& pwm) const override;
-  // The step's own spread alone (without the mean's posterior variance).
-  Eigen::Vector3d aleatoricStddev(const MotorPwm& pwm) const;
   std::vector<MotorPwm> measuredPairs() const override { return {}; }
   bool answersAnyPair() const override { return true; }
   std::string kind() const override { return "gaussian_process"; }
 
  private:
-  Eigen::VectorXd scaled(const MotorPwm& pwm) const;
   double input_scale_;
   Eigen::MatrixXd inputs_;  // training inputs, one row per step (scaled PWM)
   std::vector<Axis> axes_;
