@@ -28,7 +28,7 @@ import numpy as np
 import yaml
 
 from prismbot.bag_steps import StepExtractor, read_bags
-from prismbot.gp_fit import GpSettings, fit_gp
+from prismbot.gp_fit import GpSettings, fit_gp, posterior, rbf
 
 PRIMES = (2, 3, 5, 7)
 QUANTUM = 500  # PWM: commands are rounded to this
@@ -63,11 +63,6 @@ def random_design(n, motors, pwm_max, seed):
     return to_pwm(np.random.default_rng(seed + 1000).random((n, motors)), pwm_max)
 
 
-def _rbf(p, a, b):
-    d = (a[:, None, :] - b[None, :, :]) / np.asarray(p["length_scales"])
-    return p["constant"] * np.exp(-0.5 * (d ** 2).sum(axis=2))
-
-
 def least_sure(fit, k, pwm_max, seed, candidates=1500):
     """k commands where the fitted process is least sure of the mean, chosen one at a time:
     each the candidate whose measurement would most lower the posterior variance summed
@@ -78,12 +73,13 @@ def least_sure(fit, k, pwm_max, seed, candidates=1500):
     xc = cand * fit.input_scale
     covs, noises = [], []
     for m, v in fit.axes:
-        noise_x = np.exp(_posterior_mean(fit.inputs, v, fit.inputs)) / m["scale"] ** 2
-        K = _rbf(m, fit.inputs, fit.inputs) + np.diag(noise_x)
+        noise_x = np.exp(posterior(fit.inputs, v, fit.inputs, variance=False)) / m["scale"] ** 2
+        K = rbf(m, fit.inputs, fit.inputs) + np.diag(noise_x)
         L = np.linalg.cholesky(K)
-        w = np.linalg.solve(L, _rbf(m, fit.inputs, xc))
-        covs.append((_rbf(m, xc, xc) - w.T @ w) / m["constant"])
-        noises.append(np.exp(_posterior_mean(fit.inputs, v, xc)) / m["scale"] ** 2 / m["constant"])
+        w = np.linalg.solve(L, rbf(m, fit.inputs, xc))
+        covs.append((rbf(m, xc, xc) - w.T @ w) / m["constant"])
+        noises.append(np.exp(posterior(fit.inputs, v, xc, variance=False)) / m["scale"] ** 2
+                      / m["constant"])
     chosen = []
     for _ in range(k):
         # How much measuring b would take off the variance summed over every candidate
@@ -96,12 +92,6 @@ def least_sure(fit, k, pwm_max, seed, candidates=1500):
             col = c[:, b].copy()
             covs[a] = c - np.outer(col, col) / (c[b, b] + noises[a][b])
     return cand[chosen]
-
-
-def _posterior_mean(inputs, p, x):
-    K = _rbf(p, inputs, inputs) + p["noise"] * np.eye(len(inputs))
-    z = (np.asarray(p["targets"]) - p["offset"]) / p["scale"]
-    return p["offset"] + p["scale"] * _rbf(p, x, inputs) @ np.linalg.solve(K, z)
 
 
 class PlantTruth:

@@ -83,38 +83,35 @@ class GpFit:
         x = np.asarray(pwm, dtype=float) * self.input_scale
         mean, std = np.zeros((len(x), 3)), np.zeros((len(x), 3))
         for a, (m, v) in enumerate(self.axes):
-            mu, var_mu = _posterior(self.inputs, m, x)
-            lv, _ = _posterior(self.inputs, v, x)
+            mu, var_mu = posterior(self.inputs, m, x)
             mean[:, a] = mu
-            std[:, a] = np.sqrt(np.exp(lv) + var_mu)
+            std[:, a] = np.sqrt(np.exp(posterior(self.inputs, v, x, variance=False)) + var_mu)
         return mean, std
 
     def aleatoric_std(self, pwm):
         """The step's own spread at each command, without the mean's posterior variance."""
-        return _aleatoric(self, pwm)
+        x = np.asarray(pwm, dtype=float) * self.input_scale
+        return np.column_stack([np.sqrt(np.exp(posterior(self.inputs, v, x, variance=False)))
+                                for _, v in self.axes])
 
 
-def _aleatoric(fit, pwm):
-    x = np.asarray(pwm, dtype=float) * fit.input_scale
-    return np.column_stack([np.sqrt(np.exp(_posterior(fit.inputs, v, x)[0])) for _, v in fit.axes])
+def rbf(p, a, b):
+    """A process's kernel without its white noise, between the rows of a and of b."""
+    d = (a[:, None, :] - b[None, :, :]) / np.asarray(p["length_scales"])
+    return p["constant"] * np.exp(-0.5 * (d ** 2).sum(axis=2))
 
 
-def _posterior(inputs, p, x):
-    """A process's posterior mean and variance of its mean (no white noise) at x."""
-    lengths = np.asarray(p["length_scales"])
-
-    def rbf(a, b):
-        d = (a[:, None, :] - b[None, :, :]) / lengths
-        return p["constant"] * np.exp(-0.5 * (d ** 2).sum(axis=2))
-    K = rbf(inputs, inputs) + p["noise"] * np.eye(len(inputs))
-    L = np.linalg.cholesky(K)
+def posterior(inputs, p, x, variance=True):
+    """A process's posterior mean at x and, with variance, the variance of that mean."""
+    L = np.linalg.cholesky(rbf(p, inputs, inputs) + p["noise"] * np.eye(len(inputs)))
     z = (np.asarray(p["targets"]) - p["offset"]) / p["scale"]
     alpha = np.linalg.solve(L.T, np.linalg.solve(L, z))
-    ks = rbf(x, inputs)
-    v = np.linalg.solve(L, ks.T)
+    ks = rbf(p, x, inputs)
     mean = p["offset"] + p["scale"] * ks @ alpha
-    var = p["scale"] ** 2 * np.maximum(p["constant"] - (v ** 2).sum(axis=0), 0.0)
-    return mean, var
+    if not variance:
+        return mean
+    v = np.linalg.solve(L, ks.T)
+    return mean, p["scale"] ** 2 * np.maximum(p["constant"] - (v ** 2).sum(axis=0), 0.0)
 
 
 def fit_gp(steps, settings=None):
