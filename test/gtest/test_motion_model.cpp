@@ -7,6 +7,7 @@
 
 #include "prismbot/common/yaml_fields.h"
 #include "prismbot/planner/motion_model.h"
+#include "test_files.h"
 
 using namespace prismbot;
 using namespace prismbot::planner;
@@ -32,11 +33,7 @@ std::map<std::pair<unsigned, unsigned>, std::pair<Eigen::Vector3d, Eigen::Vector
   return t;
 }
 
-std::string writeFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using test_files::replaced;
 
 const char* const kTinyNetwork =
     "format: prismbot-model/1\nkind: mlp\ndt: 0.5\noutputs: [dx, dy, dyaw]\n"
@@ -46,17 +43,8 @@ const char* const kTinyNetwork =
     "residual_std: [0.001, 0.002, 0.003]\n";
 
 std::string errorOf(const std::string& text, double expected_dt = 0.0) {
-  try {
-    loadMotionModel(writeFile("variant.yaml", text), expected_dt);
-  } catch (const YamlError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  s.replace(s.find(from), from.size(), to);
-  return s;
+  return test_files::yamlErrorOf(
+      "variant.yaml", text, [&](const std::string& path) { loadMotionModel(path, expected_dt); });
 }
 
 }  // namespace
@@ -96,7 +84,7 @@ TEST(MotionModel, ShippedNetworkAnswersEveryPair) {
 }
 
 TEST(MotionModel, NetworkEvaluatesAsComputedByHand) {
-  const auto model = loadMotionModel(writeFile("tiny.yaml", kTinyNetwork));
+  const auto model = loadMotionModel(test_files::write("tiny.yaml", kTinyNetwork));
   const StepGaussian g = model->predict(MotorPwm{10000, 0});  // input (1, 0): hidden tanh(1)
   EXPECT_NEAR(g.mean.x(), 2 * std::tanh(1.0) + 0.1, 1e-12);
   EXPECT_NEAR(g.mean.y(), 0.0, 1e-12);
@@ -129,10 +117,10 @@ TEST(MotionModel, BadFilesNameTheFileAndField) {
 }
 
 TEST(MotionModel, AModelForAnotherRobotIsNamedAndOneForOtherMotorsRefused) {
-  const auto old = loadMotionModel(writeFile("anonymous.yaml", kTinyNetwork));
+  const auto old = loadMotionModel(test_files::write("anonymous.yaml", kTinyNetwork));
   EXPECT_EQ(robotMismatch(*old, "prismbot"), "");  // older files say nothing: no warning
-  const std::string other =
-      writeFile("other_robot.yaml", std::string(kTinyNetwork) + "robot: {name: bot7, motors: 2}\n");
+  const std::string other = test_files::write(
+      "other_robot.yaml", std::string(kTinyNetwork) + "robot: {name: bot7, motors: 2}\n");
   const auto m = loadMotionModel(other);
   EXPECT_EQ(m->robot().name, "bot7");
   EXPECT_EQ(robotMismatch(*m, "bot7"), "");
@@ -147,13 +135,13 @@ TEST(MotionModel, AModelForAnotherRobotIsNamedAndOneForOtherMotorsRefused) {
                 .find("robot.motors: must be"),
             std::string::npos);
   // One of four inputs loads; the controller of a two-motor robot refuses it.
-  const std::string quad =
-      writeFile("four_motors.yaml",
-                "format: prismbot-model/1\nkind: mlp\ndt: 0.5\noutputs: [dx, dy, dyaw]\n"
-                "input_scale: 1.0e-4\nrobot: {name: quad, motors: 4}\nlayers:\n"
-                "  - {activation: linear, weights: [[1, 0, 0, 0], [0, 2, 0, 0], [0, 0, 0, 3]],"
-                " bias: [0, 0, 0]}\n"
-                "residual_std: [0.001, 0.002, 0.003]\n");
+  const std::string quad = test_files::write(
+      "four_motors.yaml",
+      "format: prismbot-model/1\nkind: mlp\ndt: 0.5\noutputs: [dx, dy, dyaw]\n"
+      "input_scale: 1.0e-4\nrobot: {name: quad, motors: 4}\nlayers:\n"
+      "  - {activation: linear, weights: [[1, 0, 0, 0], [0, 2, 0, 0], [0, 0, 0, 3]],"
+      " bias: [0, 0, 0]}\n"
+      "residual_std: [0.001, 0.002, 0.003]\n");
   const auto four = loadMotionModel(quad);
   EXPECT_EQ(four->robot().motors, 4);
   // By hand: (1e-4 * 10000, 2e-4 * 20000, 3e-4 * 30000).

@@ -7,6 +7,7 @@
 
 #include "prismbot/common/yaml_fields.h"
 #include "prismbot/sim/plant_config.h"
+#include "test_files.h"
 #include "thesis_table.h"
 
 using prismbot::YamlError;
@@ -23,17 +24,8 @@ std::string readDefault() {
 
 // Writes a variant of the default plant file and returns the error it raises.
 std::string errorOf(const std::string& text) {
-  const std::string file = ::testing::TempDir() + "plant_variant.yaml";
-  std::ofstream out(file);
-  out << text;
-  out.close();
-  if (!out) return "cannot write " + file;
-  try {
-    loadPlantConfig(file);
-  } catch (const YamlError& e) {
-    return e.what();
-  }
-  return "";
+  return test_files::yamlErrorOf("plant_variant.yaml", text,
+                                 [](const std::string& file) { loadPlantConfig(file); });
 }
 
 }  // namespace

@@ -2,10 +2,8 @@
 // (test/pytest/test_plant_from_placement.py runs the same bad files there).
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "prismbot/common/robot_description.h"
-#include "prismbot/common/yaml_fields.h"
+#include "test_files.h"
 
 namespace prismbot {
 namespace {
@@ -17,20 +15,11 @@ const char* const kThesis =
     "  - {name: left, output: M4, position: [0.0, 0.015], axis: [0.0, 1.0], like: left}\n"
     "  - {name: right, output: M1, position: [0.0, -0.015], axis: [0.0, -1.0], like: right}\n";
 
-std::string errorOf(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "robot.yaml";
-  std::ofstream(path) << text;
-  try {
-    loadRobotDescription(path);
-  } catch (const YamlError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_files::replaced;
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  s.replace(s.find(from), from.size(), to);
-  return s;
+std::string errorOf(const std::string& text) {
+  return test_files::yamlErrorOf("robot.yaml", text,
+                                 [](const std::string& path) { loadRobotDescription(path); });
 }
 
 TEST(RobotDescription, TheThesisRobotIsLeftOnM4RightOnM1PrismFirmware) {
