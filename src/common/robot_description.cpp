@@ -46,10 +46,6 @@ int RobotDescription::motorOnOutput(int output) const {
   return -1;
 }
 
-const char* toString(RobotFirmware firmware) {
-  return firmware == RobotFirmware::Prism ? "prism" : "stock";
-}
-
 RobotDescription loadRobotDescription(const std::string& file) {
   const YamlField root = YamlField::loadFile(file);
   if (!root.has("format") || root["format"].asString() != kFormat) {

@@ -34,9 +34,11 @@ RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
   l.outputs.clear();
   for (const MotorPlacement& m : robot.motors) l.outputs.push_back(m.output);
   const std::string firmware = p.text("firmware");
-  if (firmware == "prism" || (firmware.empty() && robot.firmware == RobotFirmware::Prism)) {
+  if (firmware.empty()) {
+    l.firmware = robot.firmware;
+  } else if (firmware == "prism") {
     l.firmware = Firmware::Prism;
-  } else if (firmware == "stock" || firmware.empty()) {
+  } else if (firmware == "stock") {
     l.firmware = Firmware::Stock;
   } else {
     p.fail("firmware", "'" + firmware + "' is not '' (the robot file's), 'prism' or 'stock'");

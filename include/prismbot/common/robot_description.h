@@ -40,6 +40,4 @@ struct RobotDescription {
 // Throws YamlError naming the file and the field.
 RobotDescription loadRobotDescription(const std::string& file);
 
-const char* toString(RobotFirmware firmware);
-
 }  // namespace prismbot

@@ -12,15 +12,16 @@
 #include <vector>
 
 #include "prismbot/common/motor_pwm.h"
+#include "prismbot/common/robot_description.h"
 #include "prismbot/radio/shared_dongle.h"
 
 namespace prismbot {
 namespace radio {
 
-enum class Firmware {
-  Prism,  // the Prism bot fork: legacy commander packet (M4 and M1), firmware watchdog
-  Stock,  // stock Crazyflie firmware: motorPowerSet parameters (M1-M4), NO watchdog
-};
+// The robot description's firmware: Prism (the Prism bot fork: legacy
+// commander packet, M4 and M1, firmware watchdog) or Stock (stock Crazyflie
+// firmware: motorPowerSet parameters, M1-M4, NO watchdog).
+using Firmware = RobotFirmware;
 
 struct RobotLinkConfig {
   RadioSettings radio;
