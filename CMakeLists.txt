@@ -128,6 +128,7 @@ target_link_libraries(prismbot_mocap_core prismbot_common Threads::Threads)
 add_library(prismbot_eval_core
   src/eval/episode.cpp
   src/eval/batch.cpp
+  src/eval/trajectory.cpp
   src/eval/eval_options.cpp
   src/eval/charged_planner.cpp
   src/eval/planner_bench.cpp)
@@ -212,7 +213,7 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Every script: a thin entry point to src/prismbot/<name>.py.
 catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
   scripts/evaluate_run scripts/fit_models scripts/fit_plant scripts/radio_failures scripts/slider_sim
-  scripts/morphology_report scripts/plant_from_placement scripts/thesis_table
+  scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
   scripts/tracking_monitor scripts/tune_mdp scripts/validate_plant
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

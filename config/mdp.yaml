@@ -15,6 +15,7 @@ mdp:
   step: 0.5  # s per planning step; the model's dt must equal it
   w1: 300  # 1/m: cross-track weight against the heading error (rad)
   w2: 30000  # PWM: the speed term exp(w2 / (left + right)); larger favours faster pairs
+  w_heading: 1  # weight of the heading error, rad (1: the thesis' cost)
   bias_tau: 2  # s: integral action, the aim shifted by the integrated cross-track error over this (0: off, the thesis)
   bias_limit: 0.003  # m: bound on that shift
   w_progress: 0  # 1/m: reward for progress along the path over the horizon (0: the thesis' cost)
@@ -43,5 +44,7 @@ mdp:
   coarse_cell_factor: 2  # in [1, 8]
   coarse_heading_factor: 2  # divides nh
   lookahead: 0.5  # centre the grid this fraction of half the horizon's travel ahead of the robot
+  heading_from: body  # the heading error from the body x axis (the thesis), or travel: from the direction of the model's fastest step (motors pushing off the body axis)
   levels: [0, 10000, 20000, 30000]  # PWM levels whose pairs a network plans over (a table: its measured pairs)
   action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)
+  min_travel: 0  # m per step: leave out actions predicted to travel less (0: every action)

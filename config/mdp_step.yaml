@@ -16,6 +16,7 @@ mdp:
   step: 0.5
   w1: 100
   w2: 20000
+  w_heading: 1
   bias_tau: 0
   bias_limit: 0.003
   w_progress: 0
@@ -32,5 +33,7 @@ mdp:
   coarse_cell_factor: 2
   coarse_heading_factor: 2
   lookahead: 0.5
+  heading_from: body
   levels: [0, 5000, 10000, 15000, 20000, 25000, 30000]
   action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)
+  min_travel: 0

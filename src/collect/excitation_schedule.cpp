@@ -81,6 +81,18 @@ void ExcitationSchedule::recordStep(const Pose2D& pose) {
 std::optional<MotorPwm> ExcitationSchedule::bestSeenToCentre(const Pose2D& pose) const {
   const TrackedArea& a = params_.area;
   const double cx = 0.5 * (a.x_min + a.x_max), cy = 0.5 * (a.y_min + a.y_max);
+  // The robot's direction of travel from its body axis: that of the fastest
+  // step seen (motors that push it sideways make it travel off its axis), so
+  // "facing the centre" means travelling towards it.
+  double fastest = 0.0, travel = 0.0;
+  for (std::size_t k = 0; k < seen_n_.size(); ++k) {
+    if (seen_n_[k] == 0) continue;
+    const Eigen::Vector3d m = seen_sum_[k] / seen_n_[k];
+    if (std::hypot(m.x(), m.y()) > fastest) {
+      fastest = std::hypot(m.x(), m.y());
+      travel = std::atan2(m.y(), m.x());
+    }
+  }
   std::optional<MotorPwm> best;
   double best_score = INFINITY;
   for (std::size_t k = 0; k < seen_n_.size(); ++k) {
@@ -88,7 +100,7 @@ std::optional<MotorPwm> ExcitationSchedule::bestSeenToCentre(const Pose2D& pose)
     const Eigen::Vector3d m = seen_sum_[k] / seen_n_[k];
     if (std::hypot(m.x(), m.y()) < 0.001) continue;  // m: a pair that hardly moves cannot return
     const Pose2D after = afterStep(pose, m.x(), m.y(), m.z());
-    const double facing = wrapAngle(std::atan2(cy - after.y, cx - after.x) - after.yaw);
+    const double facing = wrapAngle(std::atan2(cy - after.y, cx - after.x) - after.yaw - travel);
     const double score =
         std::hypot(cx - after.x, cy - after.y) + params_.return_facing * std::abs(facing);
     if (score < best_score) best_score = score, best = commandPwm(k);

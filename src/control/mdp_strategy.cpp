@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "prismbot/common/travel_direction.h"
+
 namespace prismbot {
 namespace control {
 namespace {
@@ -21,6 +23,8 @@ void validate(const MdpParams& p) {
   };
   check(std::isfinite(p.w1) && p.w1 >= 0, "w1", "must be a finite number >= 0");
   check(std::isfinite(p.w2) && p.w2 >= 0, "w2", "must be a finite number >= 0");
+  check(std::isfinite(p.w_heading) && p.w_heading >= 0, "w_heading",
+        "must be a finite number >= 0");
   check(p.bias_tau >= 0 && p.bias_tau <= 1e4, "bias_tau", "must be in [0, 1e4] s");
   check(p.bias_limit >= 0 && p.bias_limit <= 0.1, "bias_limit", "must be in [0, 0.1] m");
   check(std::isfinite(p.w_progress) && p.w_progress >= 0, "w_progress",
@@ -37,6 +41,8 @@ void validate(const MdpParams& p) {
   check(p.solver != "policy_iteration" || p.discount < 1, "discount",
         "must be below 1 for policy_iteration");
   check(p.decision == "held" || p.decision == "instant", "decision", "must be held or instant");
+  check(p.heading_from == "body" || p.heading_from == "travel", "heading_from",
+        "must be body or travel");
   check(p.step > 0 && p.step <= 10, "step", "must be in (0, 10] s");
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
   for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
@@ -74,6 +80,22 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
     }
     steps_.push_back(model_->predict(a));  // throws for a pair a table does not hold
   }
+  if (params_.min_travel > 0) {
+    std::vector<MotorPwm> actions;
+    std::vector<planner::StepGaussian> steps;
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      if (steps_[i].mean.head<2>().norm() < params_.min_travel) continue;
+      actions.push_back(params_.actions[i]);
+      steps.push_back(steps_[i]);
+    }
+    if (actions.empty()) {
+      throw std::invalid_argument("mdp/min_travel: no action of " + model_->file() +
+                                  " is predicted to travel " + std::to_string(params_.min_travel) +
+                                  " m in a step");
+    }
+    params_.actions = std::move(actions);
+    steps_ = std::move(steps);
+  }
   if (params_.action_count > 0 &&
       static_cast<std::size_t>(params_.action_count) < params_.actions.size()) {
     std::vector<MotorPwm> actions;
@@ -86,9 +108,12 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
     params_.actions = std::move(actions);
     steps_ = std::move(steps);
   }
+  std::vector<Eigen::Vector3d> means;
   for (const planner::StepGaussian& s : steps_) {
     mean_travel_ = std::max(mean_travel_, s.mean.head<2>().norm());
+    means.push_back(s.mean);
   }
+  if (params_.heading_from == "travel") travel_offset_ = travelDirection(means);
   problem_.grid = params_.grid;
   problem_.actions = static_cast<int>(steps_.size());
   problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
@@ -188,8 +213,9 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
   const double rot = pose.yaw - g.headingOf(robot_h);
   const double c = std::cos(rot), s = std::sin(rot);
   const double ahead = params_.lookahead * params_.horizon * mean_travel_ * 0.5;  // m
-  const double ahead_u = ahead * std::cos(g.headingOf(robot_h)) / g.cell;         // cells
-  const double ahead_v = ahead * std::sin(g.headingOf(robot_h)) / g.cell;
+  const double travel = g.headingOf(robot_h) + travel_offset_;  // rad, planning frame
+  const double ahead_u = ahead * std::cos(travel) / g.cell;     // cells
+  const double ahead_v = ahead * std::sin(travel) / g.cell;
   const int robot_x =
       std::clamp(static_cast<int>(std::lround(0.5 * (g.nx - 1) - ahead_u)), 0, g.nx - 1);
   const int robot_y =
@@ -218,10 +244,10 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
     }
   }
   for (int ih = 0; ih < g.nh; ++ih) {
-    const double h = g.headingOf(ih);
+    const double h = wrapAngle(g.headingOf(ih) + travel_offset_);
     double* stage = &problem_.state_cost[static_cast<std::size_t>(ih) * cells];
     for (std::size_t k = 0; k < cells; ++k) {
-      stage[k] = cell_off_path_[k] + std::abs(wrapNear(h - cell_heading_[k]));
+      stage[k] = cell_off_path_[k] + params_.w_heading * std::abs(wrapNear(h - cell_heading_[k]));
     }
     if (!problem_.terminal.empty()) {
       double* end = &problem_.terminal[static_cast<std::size_t>(ih) * cells];

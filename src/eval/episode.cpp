@@ -1,7 +1,9 @@
 #include "prismbot/eval/episode.h"
 
+#include <cmath>
 #include <random>
 
+#include "prismbot/common/travel_direction.h"
 #include "prismbot/sim/sim_rig.h"
 
 namespace prismbot {
@@ -16,8 +18,14 @@ Pose2D startPose(const control::Path& path, const EpisodeSpec& spec, std::uint64
   Pose2D start;
   start.x = p0.x() - std::sin(heading) * lateral;
   start.y = p0.y() + std::cos(heading) * lateral;
-  start.yaw = wrapAngle(heading + spec.start_heading_sd * normal(rng));
+  start.yaw = wrapAngle(heading - spec.start_yaw_offset + spec.start_heading_sd * normal(rng));
   return start;
+}
+
+double travelDirection(const sim::PlantConfig& plant) {
+  std::vector<Eigen::Vector3d> means;
+  for (std::size_t c = 0; c < plant.table.cells(); ++c) means.push_back(plant.table.cellMean(c));
+  return prismbot::travelDirection(means);
 }
 
 EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std::uint64_t seed) {
@@ -34,8 +42,9 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
   const double goal = spec.laps * path.length();
   const double max_time = spec.max_time_per_lap * spec.laps;
   control::Rms cte, heading;
-  double progress = 0.0, next_tick = 0.0, signed_sum = 0.0;
+  double progress = 0.0, next_tick = 0.0, signed_sum = 0.0, next_trace = 0.0;
   long samples = 0;
+  MotorPwm last_command = MotorPwm::zeros(spec.plant.table.motors());
   EpisodeResult r;
   r.seed = seed;
   while (rig.time() < max_time && !r.completed) {
@@ -45,19 +54,24 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
       // Solves that ended by now send their action when they ended (as the
       // controller's onPlan: not to a robot stopped meanwhile).
       for (const auto& [at, action] : planner->due(now)) {
-        if (!follower.stopped()) rig.sendCommand(at, action);
+        if (!follower.stopped()) rig.sendCommand(at, action), last_command = action;
       }
       planner->setNow(now);  // the host clock of this step's poses
     }
     for (const sim::MocapSample& f : frames) {
       const control::FollowerOutput out = follower.onPose(f.stamp, now, f.pose);
-      if (out.command) rig.sendCommand(now, *out.command);
+      if (out.command) rig.sendCommand(now, *out.command), last_command = *out.command;
       if (!out.accepted) continue;
       cte.add(out.tracking.cross_track);
       signed_sum += out.tracking.cross_track;
       ++samples;
       heading.add(out.tracking.heading);
       progress = out.tracking.progress;
+      if (spec.trace_period > 0 && f.stamp >= next_trace) {
+        r.trace.push_back(TracePoint{f.stamp, f.pose.x, f.pose.y, f.pose.yaw,
+                                     out.tracking.cross_track, progress, last_command});
+        next_trace = f.stamp + spec.trace_period;
+      }
       if (progress >= goal || out.tracking.finished) {
         r.completed = true;
         break;

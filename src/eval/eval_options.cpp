@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "prismbot/control/strategy_factory.h"
+#include "prismbot/eval/trajectory.h"
 #include "prismbot/sim/plant_solver.h"
 
 namespace prismbot {
@@ -91,6 +92,13 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       o.ablation = true;
     } else if (a == "--json" && !tuner) {
       o.json = true;
+    } else if (a == "--start-facing") {
+      const std::string v = value();
+      if (v != "body" && v != "travel")
+        throw std::invalid_argument("--start-facing: '" + v + "' is not body or travel");
+      o.start_facing_travel = v == "travel";
+    } else if (a == "--trajectory" && !tuner) {
+      o.trajectory_file = value();
     } else if (a == "--write" && tuner) {
       o.write_file = value();
     } else if (a == "--min-speed" && tuner) {
@@ -141,6 +149,12 @@ EpisodeSpec makeSpec(const EvalOptions& o) {
                                 " s; hold commands for that step or use 0");
   }
   spec.laps = o.laps;
+  if (o.start_facing_travel) {
+    if (!o.family_file.empty())
+      throw std::invalid_argument("--start-facing travel: not with --plant-family");
+    spec.start_yaw_offset = travelDirection(spec.plant);
+  }
+  if (!o.trajectory_file.empty()) spec.trace_period = kTracePeriod;
   spec.planner_time = parsePlannerTime(o.planner_time);
   // The robot is the plant: its motor count is every command's (a family's
   // members are thesis robots).

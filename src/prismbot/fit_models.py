@@ -11,7 +11,7 @@ import rospy
 from prismbot import fit_plots
 from prismbot.bag_steps import BagError, StepExtractor, read_bags
 from prismbot.gaussian_fit import (compare_to_reference, default_thesis_table, fit_gaussian_table,
-                                   format_table, interpolate_table, read_thesis_table,
+                                   format_table, interpolate_table, read_reference,
                                    reproduction_summary, table_model)
 from prismbot.gp_fit import GpSettings, fit_gp, gp_model
 from prismbot.mlp_fit import MlpSettings, fit_mlp, mlp_model
@@ -50,10 +50,11 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
     folder's files, so a bad input leaves no half-written folder."""
     default_reference = default_thesis_table()
     reference = reference or default_reference
-    ref = read_thesis_table(reference) if reference else None
+    ref = read_reference(reference) if reference else None
     ref_name = ("thesis Table 5.1" if reference and default_reference and
                 os.path.realpath(reference) == os.path.realpath(default_reference)
-                else os.path.basename(reference or ""))
+                else ("the table of " if reference.endswith((".yaml", ".yml")) else "")
+                + os.path.basename(reference or ""))
     run = read_bags(bags, command_topic, pose_topic)
     extractor = StepExtractor(dt)
     steps = extractor.extract(run)
@@ -61,9 +62,13 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
                                            extractor.report() or "none"))
     if len(steps.t0) == 0:
         raise ValueError("no usable steps in %s" % ", ".join(bags))
+    if ref and len(next(iter(ref))) != steps.motors and reference == default_reference:
+        ref = None  # Table 5.1 is the thesis robot's, two motors: no reference for this robot
+    if ref and len(next(iter(ref))) != steps.motors:
+        raise ValueError("--reference %s is a table of %d motors; %s recorded %d" % (
+            reference, len(next(iter(ref))), ", ".join(bags), steps.motors))
     if steps.motors != 2:
-        # Table 5.1 and the PWM-plane plots are a two-motor robot's.
-        ref, plots = None, False
+        plots = False  # the PWM-plane plots are a two-motor robot's
     report = ["prismbot fit of %s" % ", ".join(bags),
               "%d usable steps (dt %.3f s), %.1f min of robot time; dropped: %s" % (
                   len(steps.t0), dt, (run.commands.t.max() - run.commands.t.min()) / 60.0,
@@ -157,7 +162,9 @@ def main(argv=None):
                    help="also fit the Gaussian process (gaussian_process.yaml; a minute or so)")
     p.add_argument("--gp-points", type=int, default=600,
                    help="steps the Gaussian process is fitted on, at most [600]")
-    p.add_argument("--reference", help="a CSV of Table 5.1's columns to print beside the fit [shared/data's Table 5.1]")
+    p.add_argument("--reference", help="the table to print beside the fit and check it against: a CSV of Table 5.1's "
+                   "columns, or a plant file (config/plant_*.yaml) whose observed table the "
+                   "robot's collection should give back [shared/data's Table 5.1]")
     args = p.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
     try:
         settings = MlpSettings(hidden=[int(h) for h in args.hidden.split(",")], epochs=args.epochs,

@@ -93,6 +93,40 @@ def read_thesis_table(path):
     return table
 
 
+def read_plant_table(path):
+    """A plant file's observed table (config/plant_*.yaml: what its collection
+    should give back) as {command tuple: (mean, std)} in SI units, for a fit of
+    a robot that is not the thesis'. Raises ValueError naming the file."""
+    import yaml
+
+    try:
+        with open(path) as f:
+            t = yaml.safe_load(f)["table"]
+        table = {}
+        for c in t["cells"]:
+            pwm = c["pwm"] if "pwm" in c else [c["left"], c["right"]]
+            table[tuple(int(v) for v in pwm)] = (np.array(c["mean"], float),
+                                                 np.array(c["std"], float))
+    except (OSError, KeyError, TypeError, yaml.YAMLError) as e:
+        raise ValueError("%s: not a plant file with a table of cells (%s)" % (path, e))
+    if not table:
+        raise ValueError("%s: the table has no cells" % path)
+    return table
+
+
+def read_reference(path):
+    """Table 5.1's CSV (read_thesis_table) or a plant file's table (read_plant_table)."""
+    return read_plant_table(path) if path.endswith((".yaml", ".yml")) else read_thesis_table(path)
+
+
+def _key(cell):
+    return tuple(int(v) for v in cell.command)
+
+
+def _name(key):
+    return "/".join("%d" % v for v in key)
+
+
 def default_thesis_table():
     here = os.path.dirname(os.path.realpath(__file__))
     path = os.path.join(here, "..", "..", "..", "shared", "data", "prism_bot_gaussian_table_5_1.csv")
@@ -113,8 +147,8 @@ def format_table(cells, reference=None, reference_name="Table 5.1"):
                else " ".join("%6d" % v for v in c.command))
         line = "%s %4d | %9.3f %6.3f | %9.3f %6.3f | %9.3f %6.3f" % (
             pwm, c.n, m[0], s[0], m[1], s[1], m[2], s[2])
-        if reference and (int(c.left), int(c.right)) in reference:
-            rm, rs = reference[(int(c.left), int(c.right))]
+        if reference and _key(c) in reference:
+            rm, rs = reference[_key(c)]
             rm, rs = rm * [1e3, 1e3, 1], rs * [1e3, 1e3, 1]
             line += "  || %16.3f %5.3f %8.3f %5.3f %10.3f %5.3f" % (
                 rm[0], rs[0], rm[1], rs[1], rm[2], rs[2])
@@ -127,7 +161,7 @@ def compare_to_reference(cells, reference):
     axis (SI, and in standard errors of the fit) and the range of spread ratios."""
     worst, worst_se, ratios = np.zeros(3), np.zeros(3), []
     for c in cells:
-        key = (int(c.left), int(c.right))
+        key = _key(c)
         if key not in reference:
             continue
         mean, std = reference[key]
@@ -158,12 +192,12 @@ def reproduction(cells, reference):
     table; a reference pair the fit lacks counts as off. The worst figure is the
     largest difference of a mean or a spread over what the criterion allows it
     (1 is at the limit), with its pair and axis."""
-    fitted = {(int(c.left), int(c.right)): c for c in cells}
+    fitted = {_key(c): c for c in cells}
     off, worst = [], (0.0, "")
     for key, (mean, std) in sorted(reference.items()):
         c = fitted.get(key)
         if c is None:
-            off.append("%d/%d missing" % key)
+            off.append("%s missing" % _name(key))
             continue
         n = max(int(c.n), 1)
         se = std / np.sqrt(n)
@@ -174,13 +208,13 @@ def reproduction(cells, reference):
             for what, ratio in (("mean", abs(c.mean[i] - mean[i]) / mean_limit),
                                 ("spread", abs(c.std[i] - std[i]) / spread_limit)):
                 if ratio > worst[0]:
-                    worst = (float(ratio), "%d/%d %s %s" % (key + (axis, what)))
+                    worst = (float(ratio), "%s %s %s" % (_name(key), axis, what))
             if abs(c.mean[i] - mean[i]) > mean_limit:
-                off.append("%d/%d %s mean %.3f vs %.3f %s" % (key + (axis, c.mean[i] * scale,
-                                                                   mean[i] * scale, unit)))
+                off.append("%s %s mean %.3f vs %.3f %s" % (_name(key), axis, c.mean[i] * scale,
+                                                            mean[i] * scale, unit))
             if abs(c.std[i] - std[i]) > spread_limit:
-                off.append("%d/%d %s spread %.3f vs %.3f %s" % (key + (axis, c.std[i] * scale,
-                                                                     std[i] * scale, unit)))
+                off.append("%s %s spread %.3f vs %.3f %s" % (_name(key), axis, c.std[i] * scale,
+                                                              std[i] * scale, unit))
     return off, 6 * len(reference), worst
 
 

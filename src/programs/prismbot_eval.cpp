@@ -4,6 +4,7 @@
 
 #include "prismbot/eval/batch.h"
 #include "prismbot/eval/eval_options.h"
+#include "prismbot/eval/trajectory.h"
 #include "prismbot/sim/plant_family.h"
 #include "prismbot/sim/plant_solver.h"
 
@@ -25,6 +26,8 @@ const char* const kUsage =
     "  --seeds N              number of seeds                       [10]\n"
     "  --first-seed K         first seed                            [1]\n"
     "  --laps L               path lengths to cover per run         [1]\n"
+    "  --start-facing F       body: start with the robot's x axis along the path; travel:\n"
+    "                         with its direction of travel (the plant's fastest step) [body]\n"
     "  --command-period S     hold each command S seconds (0: a new one at every pose) [0]\n"
     "  --planner-time T       charge the MDP planner's solves: measured (each solve's wall time\n"
     "                         on this machine, sent when it ends, as the live controller's\n"
@@ -35,7 +38,8 @@ const char* const kUsage =
     "  --plant-family FILE    run on K members of a plant family (config/plant_family.yaml)\n"
     "                         and report each, their mean and the worst member\n"
     "  --members K            members of the family to run      [the family file's]\n"
-    "  --json                 print JSON instead of a table\n";
+    "  --json                 print JSON instead of a table\n"
+    "  --trajectory FILE      write every run's poses (and the path) to FILE as CSV\n";
 
 // Each member of the family, then their mean and the worst member (by RMS
 // cross-track error): a controller that wins only on one guessed robot shows.
@@ -119,6 +123,7 @@ int main(int argc, char** argv) {
         batches.push_back(eval::runBatch(off, path, seeds, o.controller + " -" + *e));
       }
     }
+    if (!o.trajectory_file.empty()) eval::writeTrajectories(o.trajectory_file, path, batches);
     if (o.json) {
       eval::printJson(std::cout, batches);
       return 0;

@@ -19,7 +19,8 @@ namespace {
 const char* const kUsage =
     "usage: prismbot_tune_diff_drive [options] [--write FILE]\n"
     "Grid search of the differential-drive gains on the simulated robot; takes the\n"
-    "options of prismbot_eval (seeds default to 10 tuning seeds from 101), and\n"
+    "options of prismbot_eval (seeds default to 10 tuning seeds from 101; not --json,\n"
+    "--trajectory, --ablation or --plant-family), and\n"
     "  --min-speed V   m/s the chosen gains must reach on average [0.02]\n"
     "  --assignments   tune every assignment of the robot's motors to the two sides\n"
     "                  (both signs) and keep the best, or say that none completes\n";

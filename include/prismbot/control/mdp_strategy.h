@@ -23,9 +23,10 @@ namespace control {
 
 struct MdpParams {
   std::string model_file;
-  double step = 0.5;    // s: the planner's step; the model's dt must equal it
-  double w1 = 100.0;    // 1/m: weight of the cross-track error against the heading error (rad)
-  double w2 = 20000.0;  // PWM: the speed term exp(w2 / (sum of the motors' PWM))
+  double step = 0.5;       // s: the planner's step; the model's dt must equal it
+  double w1 = 100.0;       // 1/m: weight of the cross-track error against the heading error (rad)
+  double w_heading = 1.0;  // weight of the heading error (rad; 1: the thesis' cost)
+  double w2 = 20000.0;     // PWM: the speed term exp(w2 / (sum of the motors' PWM))
   // Integral action (0: off, the thesis): the planner aims at the path shifted
   // by the integral of the robot's cross-track error over bias_tau (s), which
   // drives a steady offset that the learned model's errors leave to zero; the
@@ -57,13 +58,24 @@ struct MdpParams {
   // The steps from coarse.from on solved on a coarser grid (see
   // two_scale_solver.h); from 0: the exact solve of the whole horizon.
   planner::CoarseStages coarse;
-  double lookahead = 0.5;         // fraction of the horizon's travel to centre the grid ahead
+  double lookahead = 0.5;  // fraction of the horizon's travel to centre the grid ahead
+  // What the heading error is measured from. body (the thesis): the robot's x
+  // axis. travel: where the model predicts the robot goes when it goes
+  // straight (common/travel_direction.h), for a robot whose motors push it off
+  // its body axis (two motors staggered on one side travel some 55 degrees off
+  // it); the grid's lookahead follows the same direction.
+  std::string heading_from = "body";
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
   std::vector<double> levels = {0, 10000, 20000, 30000};  // every motor at each (a network)
   // 0: plan over every action above. n: over the n whose predicted steps
   // cover the model's best (planner/action_selection.h): a robot of more
   // motors has levels^motors commands and a solve's time grows with them.
   int action_count = 0;
+  // m per step: actions whose predicted mean translation is shorter are left
+  // out (0: every action, the thesis). A robot that cannot turn without
+  // travelling (staggered motors) otherwise finds standing still cheaper than
+  // any turn that drifts it off the path, and stalls.
+  double min_travel = 0.0;
   planner::OnlineLearningParams learn;  // learning while it runs (one command per step only)
 };
 
@@ -90,7 +102,8 @@ class MdpStrategy : public Strategy {
   std::vector<planner::StepGaussian> steps_;
   planner::GridProblem problem_;
   std::unique_ptr<planner::TwoScaleSolver> solver_;
-  double mean_travel_ = 0.0;  // m per step of the fastest action
+  double mean_travel_ = 0.0;    // m per step of the fastest action
+  double travel_offset_ = 0.0;  // rad: the heading error's reference from the body x axis
   std::vector<Pose2D> plan_;
   // Per grid cell at the last decision: path cost, path heading, progress.
   std::vector<double> cell_off_path_, cell_heading_, cell_progress_;

@@ -32,6 +32,7 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.decision = s.getString("decision", p.decision);
   p.w1 = s.getDouble("w1", p.w1, 0, 1e9);
   p.w2 = s.getDouble("w2", p.w2, 0, 1e9);
+  p.w_heading = s.getDouble("w_heading", p.w_heading, 0, 1e9);
   p.bias_tau = s.getDouble("bias_tau", p.bias_tau, 0, 1e4);
   p.bias_limit = s.getDouble("bias_limit", p.bias_limit, 0, 0.1);
   p.w_progress = s.getDouble("w_progress", p.w_progress, 0, 1e9);
@@ -43,8 +44,10 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.grid.nh = s.getInt("nh", p.grid.nh, 4, 720);
   p.grid.cell = s.getDouble("cell", p.grid.cell, 1e-4, 1.0);
   p.lookahead = s.getDouble("lookahead", p.lookahead, 0, 1);
+  p.heading_from = s.getString("heading_from", p.heading_from);
   p.levels = s.getDoubles("levels", p.levels, 0, 65535);
   p.action_count = s.getInt("action_count", p.action_count, 0, 100000);
+  p.min_travel = s.getDouble("min_travel", p.min_travel, 0, 1);
   p.coarse.from = s.getInt("coarse_from", p.coarse.from, 0, 99);
   p.coarse.cell_factor = s.getInt("coarse_cell_factor", p.coarse.cell_factor, 1, 8);
   p.coarse.heading_factor = s.getInt("coarse_heading_factor", p.coarse.heading_factor, 1, 8);

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "prismbot/control/path.h"
 #include "prismbot/control/path_follower.h"
@@ -22,9 +23,22 @@ struct EpisodeSpec {
   double max_time_per_lap = 300;    // s; a run that is slower counts as not completed
   double start_lateral_sd = 0.005;  // m, spread of the start pose across the path
   double start_heading_sd = 0.1;    // rad
-  double tick_period = 0.02;        // s, the staleness check's period
+  // rad added to the start's heading: the robot's direction of travel turned
+  // onto the path (travelDirection), or 0: its body x axis along the path.
+  double start_yaw_offset = 0.0;
+  double tick_period = 0.02;  // s, the staleness check's period
   // A planner's solve time (control::plansAsynchronously) is charged so.
   PlannerTime planner_time;
+  // s between the poses kept in EpisodeResult::trace (0: none kept).
+  double trace_period = 0.0;
+};
+
+// One pose of a run as the follower saw it, for trajectory plots.
+struct TracePoint {
+  double t, x, y, yaw;  // s, m, m, rad (world frame)
+  double cross_track;   // m, signed (left +)
+  double progress;      // m along the path
+  MotorPwm command;     // the last command sent to the robot by then
 };
 
 struct EpisodeResult {
@@ -36,12 +50,17 @@ struct EpisodeResult {
   double laps = 0.0;              // path lengths covered
   double sim_time = 0.0;          // s
   bool completed = false;
-  PlannerTiming planner;  // empty for a strategy answered in the pose callback
+  PlannerTiming planner;          // empty for a strategy answered in the pose callback
+  std::vector<TracePoint> trace;  // every spec.trace_period s of the run
 };
 
 // The start pose for a seed: the path's start, offset across it and turned a
 // little; the same for every controller.
 Pose2D startPose(const control::Path& path, const EpisodeSpec& spec, std::uint64_t seed);
+
+// rad from the body x axis: where the plant goes when it goes straight (its
+// table's cells by common/travel_direction.h).
+double travelDirection(const sim::PlantConfig& plant);
 
 EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std::uint64_t seed);
 

@@ -30,8 +30,10 @@ struct EvalOptions {
   std::string planner_time = "measured";  // --planner-time: measured | 0 | seconds per solve
   bool ablation = false;
   bool json = false;
-  std::string write_file;   // tuner: where to write the tuned parameters
-  double min_speed = 0.02;  // tuner: m/s the chosen gains must reach on average
+  bool start_facing_travel = false;  // --start-facing travel (else body)
+  std::string trajectory_file;       // --trajectory: every run's poses as CSV (trajectory.h)
+  std::string write_file;            // tuner: where to write the tuned parameters
+  double min_speed = 0.02;           // tuner: m/s the chosen gains must reach on average
 };
 
 std::string defaultConfigDir();

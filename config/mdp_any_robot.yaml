@@ -1,0 +1,32 @@
+# config/mdp.yaml (a new command at every pose, decision instant) for a robot
+# of any placement of its motors: the heading error from the robot's direction
+# of travel and no action predicted to travel less than 6 mm a step, as
+# config/mdp_step_any_robot.yaml; for three or four motors the 32 actions that
+# cover the rest (action_count). Not tuned: the every-pose row of
+# tools/morphology_experiment.sh. Every field is described in config/mdp.yaml.
+mdp:
+  model_file: ""
+  step: 0.5
+  w1: 300
+  w2: 30000
+  w_heading: 1
+  bias_tau: 2
+  bias_limit: 0.003
+  w_progress: 0
+  w_terminal: 0
+  discount: 0.9
+  horizon: 10
+  solver: backward_induction
+  decision: instant
+  nx: 41
+  ny: 41
+  nh: 36
+  cell: 0.0025
+  coarse_from: 3
+  coarse_cell_factor: 2
+  coarse_heading_factor: 2
+  lookahead: 0.5
+  heading_from: travel
+  levels: [0, 10000, 20000, 30000]
+  action_count: 32
+  min_travel: 0.006
