@@ -15,10 +15,11 @@
 # Writes output/morphology/morphology.md (the tables), per robot its
 # collection, models, tuned gains, each run's prismbot_eval --json and
 # --trajectory files, and figure8_step.png, figure8_pose.png (trajectories).
-# Paths: the figure-8 and the two tuning-free paths (config/paths/rounded_square.csv,
-# lopsided_figure8.csv). Seeds: 10 evaluation seeds with one command per 0.5 s
-# step, EP_SEEDS (default 5) with a command at every pose (a solve at every
-# pose: the long part); tuning on TUNE_SEEDS tuning seeds (default 3).
+# Paths (PATHS): the figure-8 and the two tuning-free paths
+# (config/paths/rounded_square.csv, lopsided_figure8.csv) with one command per
+# 0.5 s step on SEEDS evaluation seeds (default 10); with a command at every
+# pose (a solve at every pose: the long part) POSE_PATHS (default the
+# figure-8) on EP_SEEDS (default 3). Tuning on TUNE_SEEDS tuning seeds (default 3).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # shellcheck source=tools/workspace_env.sh
@@ -28,7 +29,7 @@ out=${OUT:-$repo/output/morphology}
 mkdir -p "$out"
 bin=$ws/devel/lib/prismbot  # (its shared libraries too: do not rebuild while it runs)
 robots=${ROBOTS:-prism_thesis prism_mirrored prism_staggered prism_three prism_four prism_four_damaged}
-paths="figure8 rounded_square lopsided_figure8"
+paths=${PATHS:-figure8 rounded_square lopsided_figure8}
 start=(--start-facing travel)
 args=()
 for robot in $robots; do
@@ -61,10 +62,9 @@ for robot in $robots; do
   # No assignment completes the tuning path: the thesis robot's gains, to show how they fail.
   [[ -s $dir/dd.yaml ]] || cp "$repo/config/diff_drive_step.yaml" "$dir/dd.yaml"
   [[ -s $dir/dd_sides_0_1.yaml ]] || cp "$repo/config/diff_drive_step.yaml" "$dir/dd_sides_0_1.yaml"
-  for sides in best 0_1; do
-    from=$dir/dd.yaml
-    [[ $sides == best ]] || from=$dir/dd_sides_0_1.yaml
-    python3 - "$repo/config/diff_drive.yaml" "$from" "$dir/dd_pose_base_$sides.yaml" <<'PY'
+  # At every pose: the best assignment tuned again for the regime; the thesis'
+  # sides with the thesis robot's gains for it (config/diff_drive.yaml).
+  python3 - "$repo/config/diff_drive.yaml" "$dir/dd.yaml" "$dir/dd_pose_base.yaml" <<'PY'
 import sys, yaml
 base, tuned, out = sys.argv[1:]
 d = yaml.safe_load(open(base))
@@ -73,18 +73,19 @@ for k in ("left_motor", "right_motor", "steer_sign"):
     d["diff_drive"][k] = t.get(k, d["diff_drive"].get(k))
 yaml.safe_dump(d, open(out, "w"))
 PY
-    "$bin/prismbot_tune_diff_drive" --plant "$plant" --command-period 0 "${start[@]}" \
-      --seeds "${TUNE_SEEDS:-3}" --params "$dir/dd_pose_base_$sides.yaml" \
-      --write "$dir/dd_pose_$sides.yaml" >/dev/null 2>&1 ||
-      cp "$dir/dd_pose_base_$sides.yaml" "$dir/dd_pose_$sides.yaml"
-  done
+  "$bin/prismbot_tune_diff_drive" --plant "$plant" --command-period 0 "${start[@]}" \
+    --seeds "${TUNE_SEEDS:-3}" --params "$dir/dd_pose_base.yaml" --write "$dir/dd_pose_best.yaml" \
+    >/dev/null 2>&1 || cp "$dir/dd_pose_base.yaml" "$dir/dd_pose_best.yaml"
   for regime in step pose; do
     if [[ $regime == step ]]; then
-      period=0.5 seeds=10 dd_best=$dir/dd.yaml dd_thesis=$dir/dd_sides_0_1.yaml mdp=$mdp_step
+      period=0.5 seeds=${SEEDS:-10} dd_best=$dir/dd.yaml dd_thesis=$dir/dd_sides_0_1.yaml mdp=$mdp_step
     else
-      period=0 seeds=${EP_SEEDS:-5} dd_best=$dir/dd_pose_best.yaml dd_thesis=$dir/dd_pose_0_1.yaml mdp=$mdp_pose
+      period=0 seeds=${EP_SEEDS:-3} dd_best=$dir/dd_pose_best.yaml
+      dd_thesis=$repo/config/diff_drive.yaml mdp=$mdp_pose
     fi
-    for path in $paths; do
+    regime_paths=$paths
+    [[ $regime == step ]] || regime_paths=${POSE_PATHS:-figure8}
+    for path in $regime_paths; do
       where=()
       [[ $path == figure8 ]] || where=(--path "$repo/config/paths/$path.csv")
       run() {  # name, then prismbot_eval's options

@@ -89,7 +89,7 @@ class Robot:
 
 
 def main_table(robots):
-    lines = ["Figure-8, one command per 0.5 s model step, 10 evaluation seeds, RMS cross-track "
+    lines = ["Figure-8, one command per 0.5 s model step, evaluation seeds from 1, RMS cross-track "
              "mm at mean speed mm/s (prismbot_eval --start-facing travel; the MDP's median "
              "solve from the robot's state, charged); each controller tuned or fitted on the "
              "robot itself.", "",
@@ -109,9 +109,9 @@ def main_table(robots):
 
 
 def paths_table(robots, regime, title):
-    lines = ["%s: RMS cross-track mm at mean speed mm/s on each path (diff drive: the best "
-             "sides of the step regime, tuned again for this regime)." % title[0].upper()
-             + title[1:], "",
+    lines = [(title[0].upper() + title[1:]) + ": RMS cross-track mm at mean speed mm/s on each "
+             "path (diff drive, best sides: the step regime's best assignment, tuned again for "
+             "this regime; thesis sides: motors 0/1 with the thesis robot's gains for it).", "",
              "| robot | path | diff drive, thesis sides | diff drive, best sides | MDP, Gaussian "
              "table | MDP, network |", "|---|---|---|---|---|---|"]
     for r in robots:
