@@ -249,7 +249,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_path_follower.cpp
     test/gtest/test_mdp_strategy.cpp
     test/gtest/test_async_strategy.cpp
-    test/gtest/test_robot_description.cpp)
+    test/gtest/test_robot_description.cpp
+    test/gtest/test_travel_direction.cpp)
   target_link_libraries(test_control_core prismbot_control_core)
   # Each nodelet's parameter table against its documented yaml in config/.
   catkin_add_gtest(test_param_defaults test/gtest/gtest_main.cpp test/gtest/test_param_defaults.cpp)

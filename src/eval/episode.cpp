@@ -70,7 +70,8 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
       if (spec.trace_period > 0 && f.stamp >= next_trace) {
         r.trace.push_back(TracePoint{f.stamp, f.pose.x, f.pose.y, f.pose.yaw,
                                      out.tracking.cross_track, progress, last_command});
-        next_trace = f.stamp + spec.trace_period;
+        // The next multiple of the period (1e-6: a stamp a rounding below one is on it).
+        next_trace = (std::floor(f.stamp / spec.trace_period + 1e-6) + 1.0) * spec.trace_period;
       }
       if (progress >= goal || out.tracking.finished) {
         r.completed = true;

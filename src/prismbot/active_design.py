@@ -169,6 +169,14 @@ def held_out_error(fit, truth, seed, n=400, pwm_max=30000):
     return np.sqrt(((mean - truth(pwm)) ** 2).mean(axis=0))
 
 
+def relative_error(fit, truth, seed, n=400, pwm_max=30000):
+    """One figure of a model's error: the mean over the three axes of the held-out RMS
+    error over the spread of the truth itself over the box (0: exact; 1: no better
+    than the box's average step)."""
+    pwm = np.random.default_rng(seed + 99).random((n, truth.motors)) * pwm_max
+    return float(np.mean(held_out_error(fit, truth, seed, n, pwm_max) / truth(pwm).std(axis=0)))
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -177,7 +185,9 @@ def main(argv=None):
     p.add_argument("--budget", type=int, default=600,
                    help="commands, each held one 0.5 s step [600: 5 minutes of robot time]")
     p.add_argument("--seeds", default="1", help="comma-separated seeds [1]")
-    p.add_argument("--gp-points", type=int, default=300, help="steps each fit uses, at most [300]")
+    p.add_argument("--gp-points", type=int, default=1000,
+                   help="steps each fit uses, at most [1000: every step of a 5-minute design; a "
+                   "random subset would throw the design away]")
     p.add_argument("--compare", action="store_true", help="also the random design, and both errors")
     p.add_argument("--out", help="folder for the bags and designs [a temporary one]")
     args = p.parse_args(argv)
@@ -188,13 +198,15 @@ def main(argv=None):
     try:
         for seed in (int(s) for s in args.seeds.split(",")):
             fit, _ = run_active(args.sim_collect, args.plant, args.budget, seed, folder, settings)
-            line = "seed %d: held-out RMS (dx mm, dy mm, dyaw rad): active %s" % (
-                seed, np.round(held_out_error(fit, truth, seed) * [1e3, 1e3, 1], 3).tolist())
+            line = "seed %d: held-out RMS (dx mm, dy mm, dyaw rad): active %s (relative %.4f)" % (
+                seed, np.round(held_out_error(fit, truth, seed) * [1e3, 1e3, 1], 3).tolist(),
+                relative_error(fit, truth, seed))
             if args.compare:
                 rfit, _ = run_random(args.sim_collect, args.plant, args.budget, seed, folder,
                                      settings)
-                line += ", random %s" % np.round(
-                    held_out_error(rfit, truth, seed) * [1e3, 1e3, 1], 3).tolist()
+                line += ", random %s (relative %.4f)" % (np.round(
+                    held_out_error(rfit, truth, seed) * [1e3, 1e3, 1], 3).tolist(),
+                    relative_error(rfit, truth, seed))
             print(line)
     except (subprocess.CalledProcessError, ValueError, OSError) as e:
         sys.exit("active_design: %s" % e)

@@ -1,11 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "prismbot/eval/batch.h"
 #include "prismbot/eval/eval_options.h"
+#include "prismbot/eval/trajectory.h"
+#include "prismbot/sim/plant_solver.h"
 
 using namespace prismbot;
 
@@ -90,4 +94,94 @@ TEST(EvalOptions, CountsAreWholeNumbersInRange) {
   const prismbot::eval::EvalOptions o = parse({"--seeds", "3", "--first-seed", "101"});
   EXPECT_EQ(o.seeds, 3);
   EXPECT_EQ(o.first_seed, 101u);
+}
+
+// The staggered robot's plant (config/plant_staggered.yaml): driven straight
+// (both motors at 30000, a turn of 0.10 rad a step) it goes 10.3 mm forward
+// and 14.9 mm left, 55 degrees off its x axis; the thesis robot's 3 degrees
+// right (Table 5.1: 21.55 mm, -1.21 mm).
+TEST(Eval, TravelDirectionIsWhereThePlantGoesStraight) {
+  const auto plant = [](const char* name) {
+    return sim::loadPlantConfig(std::string(PRISMBOT_CONFIG_DIR) + "/" + name);
+  };
+  EXPECT_NEAR(eval::travelDirection(plant("plant_staggered.yaml")), std::atan2(14.8831, 10.3214),
+              1e-6);
+  EXPECT_NEAR(eval::travelDirection(plant("plant_default.yaml")), std::atan2(-1.207, 21.550), 2e-3);
+}
+
+TEST(Eval, StartFacingTravelTurnsTheStartByTheTravelDirection) {
+  const control::Path path = control::Path::figureEight(0.3, 0.3);
+  eval::EpisodeSpec s = spec();
+  const Pose2D body = eval::startPose(path, s, 3);
+  s.start_yaw_offset = 0.96;
+  const Pose2D travel = eval::startPose(path, s, 3);
+  EXPECT_EQ(body.x, travel.x);
+  EXPECT_EQ(body.y, travel.y);
+  EXPECT_NEAR(wrapAngle(body.yaw - travel.yaw), 0.96, 1e-12);  // travel direction on the path
+  EXPECT_EQ(errorOf({"--start-facing", "sideways"}),
+            "--start-facing: 'sideways' is not body or travel");
+  EXPECT_TRUE(parse({"--start-facing", "travel"}).start_facing_travel);
+}
+
+// The trajectory file: the header, the path's points 5 mm apart, then each
+// run's poses every kTracePeriod s of sim time, in the follower's terms.
+TEST(Eval, TrajectoryFileHoldsThePathAndEveryRunsPoses) {
+  const control::Path path = control::Path::figureEight(0.3, 0.3);
+  eval::EpisodeSpec s = spec();
+  s.trace_period = eval::kTracePeriod;
+  std::vector<eval::BatchSummary> batches(1);
+  batches[0].label = "dd";
+  batches[0].runs.push_back(eval::runEpisode(s, path, 2));
+  const eval::EpisodeResult& r = batches[0].runs[0];
+  ASSERT_FALSE(r.trace.empty());
+  // One a period from the first pose the follower took (the mocap's latency: 8 ms).
+  EXPECT_NEAR(static_cast<double>(r.trace.size()), r.sim_time / eval::kTracePeriod, 1.5);
+  for (std::size_t i = 1; i < r.trace.size(); ++i) {
+    ASSERT_NEAR(r.trace[i].t - r.trace[i - 1].t, eval::kTracePeriod, 1.0 / 120 + 1e-9) << i;
+  }
+  const std::string file = ::testing::TempDir() + "trajectory.csv";
+  eval::writeTrajectories(file, path, batches);
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "kind,label,seed,t,x,y,yaw,cross_track,progress,command");
+  int path_rows = 0, pose_rows = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("path,", 0) == 0) ++path_rows;
+    if (line.rfind("pose,dd,2,", 0) == 0) ++pose_rows;
+  }
+  EXPECT_EQ(path_rows, static_cast<int>(std::floor(path.length() / 0.005)) + 1);
+  EXPECT_EQ(pose_rows, static_cast<int>(r.trace.size()));
+  EXPECT_THROW(eval::writeTrajectories("/nonexistent/dir/t.csv", path, batches),
+               std::runtime_error);
+}
+
+// The staggered robot (both motors on one side; it travels 55 degrees off its
+// axis and cannot turn without travelling) on the model of its own 3.3-minute
+// collection: with the thesis' cost (heading from the body axis, every
+// action) the MDP stands still and never completes the figure-8; with the
+// parameters for any robot it completes it, within three times the thesis
+// robot's figure (1.6-1.7 mm; the morphology experiment has the ten seeds).
+TEST(Eval, TheStaggeredRobotCompletesTheFigureEightOnlyWithTheTravelHeading) {
+  const std::string config = PRISMBOT_CONFIG_DIR;
+  const control::Path path = control::Path::figureEight(0.3, 0.3);
+  eval::EpisodeSpec s;
+  s.plant = sim::loadSolvedPlant(config + "/plant_staggered.yaml", {});
+  s.start_yaw_offset = eval::travelDirection(s.plant);
+  s.follower.command_period = 0.5;
+  s.planner_time = eval::parsePlannerTime("0");
+  s.strategy.name = "mdp";
+  auto runWith = [&](const std::string& params, std::uint64_t seed) {
+    control::loadStrategyParams(config + "/" + params, s.strategy);
+    s.strategy.mdp.model_file = config + "/models/prism_staggered_gaussian_table.yaml";
+    return eval::runEpisode(s, path, seed);
+  };
+  const eval::EpisodeResult thesis_cost = runWith("mdp_step.yaml", 1);
+  EXPECT_FALSE(thesis_cost.completed);
+  EXPECT_LT(thesis_cost.laps, 0.2) << "it stalls";
+  for (std::uint64_t seed : {1, 2}) {
+    const eval::EpisodeResult any = runWith("mdp_step_any_robot.yaml", seed);
+    EXPECT_TRUE(any.completed) << "seed " << seed;
+    EXPECT_LT(any.rms_cross_track, 0.005) << "seed " << seed;
+  }
 }

@@ -56,3 +56,43 @@ TEST(MdpStrategy, UnknownDecisionIsRefusedByName) {
     EXPECT_NE(std::string(e.what()).find("mdp/decision"), std::string::npos) << e.what();
   }
 }
+
+TEST(MdpStrategy, BadHeadingReferenceAndTravelAreRefusedByName) {
+  auto message = [](MdpParams p) {
+    try {
+      MdpStrategy mdp(p, thesisTable());
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  MdpParams p = params("held");
+  p.heading_from = "nose";
+  EXPECT_NE(message(p).find("mdp/heading_from"), std::string::npos) << message(p);
+  p = params("held");
+  p.w_heading = -1;
+  EXPECT_NE(message(p).find("mdp/w_heading"), std::string::npos) << message(p);
+  p = params("held");
+  p.min_travel = 0.05;  // Table 5.1's longest step is 21.6 mm
+  EXPECT_NE(message(p).find("mdp/min_travel"), std::string::npos) << message(p);
+}
+
+// Table 5.1: the four pairs with neither motor above 10000 do not move the
+// robot (their means are within 0.01 mm of zero); with min_travel 1 mm the
+// planner never sends one, wherever the robot is.
+TEST(MdpStrategy, MinTravelLeavesOutTheCommandsThatDoNotMove) {
+  const auto model = thesisTable();
+  const Path path({{-1.0, 0.0}, {1.0, 0.0}}, false);
+  for (double y : {-0.02, 0.0, 0.01}) {
+    for (double yaw : {-2.5, -0.5, 0.0, 1.0, 3.0}) {
+      MdpParams p = params("held");
+      p.min_travel = 0.001;
+      MdpStrategy mdp(p, model);
+      PathTracker tracker(path);
+      const Pose2D pose{0.0, y, yaw};
+      const MotorPwm sent = mdp.decide(0.0, pose, tracker.update(pose), path);
+      EXPECT_GE(model->predict(sent).mean.head<2>().norm(), 0.001)
+          << sent.toString() << " at y " << y << ", yaw " << yaw;
+    }
+  }
+}
