@@ -70,7 +70,12 @@ def test_non_finite_values_are_refused(tmp_path):
 def test_model_file_is_written_atomically(tmp_path, monkeypatch):
     path = str(tmp_path / "model.yaml")
     model = table_model(fit_gaussian_table(synthetic_steps(smooth_truth, 5))[0], 0.5, SOURCES)
-    model_file.write_model(path, model)
+    old = os.umask(0o022)
+    try:
+        model_file.write_model(path, model)
+    finally:
+        os.umask(old)
+    assert os.stat(path).st_mode & 0o777 == 0o644  # as any file the user writes, not 0600
     before = open(path).read()
 
     def interrupted(*args, **kwargs):
