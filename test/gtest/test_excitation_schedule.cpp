@@ -26,7 +26,8 @@ struct Outcome {
 };
 
 // turn_sign +1: the right motor faster turns left (the thesis robot); -1: crossed wires.
-Outcome run(const std::string& mode, double turn_sign) {
+// travel: rad between the body's x axis and where it goes (motors pushing it sideways).
+Outcome run(const std::string& mode, double turn_sign, double travel = 0.0) {
   ExcitationParams p;
   p.return_mode = mode;
   p.repeats = 20;
@@ -39,7 +40,7 @@ Outcome run(const std::string& mode, double turn_sign) {
     auto drive = [](unsigned u) { return std::max(0.0, (u - 12000.0) / 18000.0); };
     const double l = drive(st.pwm[0]), r = drive(st.pwm[1]);
     const double forward = 0.010 * (l + r), turn = turn_sign * 0.24 * (r - l);
-    const double heading = pose.yaw + 0.5 * turn;
+    const double heading = pose.yaw + travel + 0.5 * turn;
     pose.x += forward * std::cos(heading);
     pose.y += forward * std::sin(heading);
     pose.yaw = wrapAngle(pose.yaw + turn);
@@ -60,6 +61,18 @@ TEST(ExcitationSchedule, StepsSeenBringAnyRobotBack) {
     EXPECT_TRUE(o.finished) << "turn sign " << sign;
     EXPECT_LT(o.returns, 320u) << "turn sign " << sign;  // fewer returns than usable steps
     EXPECT_LE(o.worst_outside, 0.0) << "turn sign " << sign;
+  }
+}
+
+// A robot that travels 60 degrees off its axis (the staggered robot's 55): the
+// return faces the centre by where the robot goes, not by its x axis, so it
+// still needs fewer returns than usable steps.
+TEST(ExcitationSchedule, StepsSeenBringASidewaysTravellingRobotBack) {
+  for (double travel : {1.05, -1.05}) {
+    const Outcome o = run("seen", 1.0, travel);
+    EXPECT_TRUE(o.finished) << "travel " << travel;
+    EXPECT_LT(o.returns, 320u) << "travel " << travel;
+    EXPECT_LE(o.worst_outside, 0.0) << "travel " << travel;
   }
 }
 
