@@ -3,11 +3,10 @@ has 256 commands on four levels; at 20 repeats 43 minutes of robot time).
 
 The active design: a space-filling start (a scrambled Halton sequence over the
 PWM box, rounded to 500 PWM), then rounds in which the Gaussian process fitted
-to what was collected so far picks the commands where it is least sure: each
-the candidate of the largest posterior variance of the mean (every axis in its
-own units, each noise as the process's own command-dependent spread), added
-to the design as if already measured so that a round's picks spread out. The
-random design of the same size (uniform over the box) is the baseline.
+to what was collected so far says where it is least sure: each round draws its
+commands in proportion to the step's spread the process predicts there
+(least_sure). The random design of the same size (uniform over the box) is
+the baseline.
 
 On the simulated robot (--plant) it runs the rounds itself: each a
 prismbot_sim_collect run of the round's commands, the steps of all rounds
@@ -28,7 +27,7 @@ import numpy as np
 import yaml
 
 from prismbot.bag_steps import StepExtractor, read_bags
-from prismbot.gp_fit import GpSettings, fit_gp, posterior, rbf
+from prismbot.gp_fit import GpSettings, fit_gp
 
 PRIMES = (2, 3, 5, 7)
 QUANTUM = 500  # PWM: commands are rounded to this
@@ -63,35 +62,19 @@ def random_design(n, motors, pwm_max, seed):
     return to_pwm(np.random.default_rng(seed + 1000).random((n, motors)), pwm_max)
 
 
-def least_sure(fit, k, pwm_max, seed, candidates=1500):
-    """k commands where the fitted process is least sure of the mean, chosen one at a time:
-    each the candidate whose measurement would most lower the posterior variance summed
-    over all candidates and axes (each axis in its process' own units; the noise of a
-    measurement the process' own spread there), then taken as measured before the next
-    pick (a rank-one update of the candidates' covariance)."""
-    cand = to_pwm(np.random.default_rng(seed + 7).random((candidates, fit.motors)), pwm_max)
-    xc = cand * fit.input_scale
-    covs, noises = [], []
-    for m, v in fit.axes:
-        noise_x = np.exp(posterior(fit.inputs, v, fit.inputs, variance=False)) / m["scale"] ** 2
-        K = rbf(m, fit.inputs, fit.inputs) + np.diag(noise_x)
-        L = np.linalg.cholesky(K)
-        w = np.linalg.solve(L, rbf(m, fit.inputs, xc))
-        covs.append((rbf(m, xc, xc) - w.T @ w) / m["constant"])
-        noises.append(np.exp(posterior(fit.inputs, v, xc, variance=False)) / m["scale"] ** 2
-                      / m["constant"])
-    chosen = []
-    for _ in range(k):
-        # How much measuring b would take off the variance summed over every candidate
-        # (the integrated variance: the error the model makes on average over the box).
-        total = sum((c ** 2).sum(axis=0) / (np.diag(c) + n) for c, n in zip(covs, noises))
-        total[chosen] = -np.inf
-        b = int(np.argmax(total))
-        chosen.append(b)
-        for a, c in enumerate(covs):
-            col = c[:, b].copy()
-            covs[a] = c - np.outer(col, col) / (c[b, b] + noises[a][b])
-    return cand[chosen]
+def least_sure(fit, k, pwm_max, seed, candidates=4000):
+    """k commands drawn where the fitted process says the steps spread most: with
+    probability proportional to the step's own spread there (each axis over its
+    spread over the box, summed), from a low-discrepancy set of candidates. For
+    an error averaged uniformly over the box, a local average's variance
+    sigma^2(x) / (n p(x)) integrates lowest with a design density p(x) in
+    proportion to sigma(x) (Neyman's allocation): more steps where one step
+    says least about the mean."""
+    cand = space_filling(candidates, fit.motors, pwm_max, seed + 7)
+    spread = fit.aleatoric_std(cand)
+    weight = (spread / spread.mean(axis=0)).sum(axis=1)
+    rng = np.random.default_rng(seed + 11)
+    return cand[rng.choice(len(cand), size=k, replace=False, p=weight / weight.sum())]
 
 
 class PlantTruth:
