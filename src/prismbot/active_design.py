@@ -171,13 +171,15 @@ def main(argv=None):
     p.add_argument("--gp-points", type=int, default=1000,
                    help="steps each fit uses, at most [1000: every step of a 5-minute design; a "
                    "random subset would throw the design away]")
+    p.add_argument("--restarts", type=int, default=0,
+                   help="restarts of each process's hyperparameter fit [0]")
     p.add_argument("--compare", action="store_true", help="also the random design, and both errors")
     p.add_argument("--out", help="folder for the bags and designs [a temporary one]")
     args = p.parse_args(argv)
     folder = args.out or tempfile.mkdtemp(prefix="active_design_")
     os.makedirs(folder, exist_ok=True)
     truth = PlantTruth(args.plant)
-    settings = GpSettings(max_points=args.gp_points, restarts=0)
+    settings = GpSettings(max_points=args.gp_points, restarts=args.restarts)
     try:
         for seed in (int(s) for s in args.seeds.split(",")):
             fit, _ = run_active(args.sim_collect, args.plant, args.budget, seed, folder, settings)

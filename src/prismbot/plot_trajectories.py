@@ -42,8 +42,8 @@ def plot(files, titles, out, seeds=None):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2, len(files), figsize=(4.2 * len(files), 7.5), squeeze=False,
-                             gridspec_kw={"height_ratios": [2.2, 1]})
+    fig, axes = plt.subplots(2, len(files), figsize=(4.6 * len(files), 6.2), squeeze=False,
+                             gridspec_kw={"height_ratios": [1.7, 1]})
     for col, (name, title) in enumerate(zip(files, titles)):
         ref, runs = read_trajectories(name)
         top, bottom = axes[0][col], axes[1][col]
