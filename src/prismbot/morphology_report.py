@@ -110,8 +110,9 @@ def main_table(robots):
 
 def paths_table(robots, regime, title):
     lines = [(title[0].upper() + title[1:]) + ": RMS cross-track mm at mean speed mm/s on each "
-             "path (diff drive, best sides: the step regime's best assignment, tuned again for "
-             "this regime; thesis sides: motors 0/1 with the thesis robot's gains for it).", "",
+             "path (`prismbot_eval --start-facing travel`; diff drive, best sides: the step "
+             "regime's best assignment, tuned again for this regime; thesis sides: motors 0/1 "
+             "with the thesis robot's gains for it).", "",
              "| robot | path | diff drive, thesis sides | diff drive, best sides | MDP, Gaussian "
              "table | MDP, network |", "|---|---|---|---|---|---|"]
     for r in robots:
