@@ -80,33 +80,32 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
     }
     steps_.push_back(model_->predict(a));  // throws for a pair a table does not hold
   }
-  if (params_.min_travel > 0) {
+  // Keeps the actions (and their predicted steps) at `kept`, in that order.
+  auto keepActions = [this](const std::vector<std::size_t>& kept) {
     std::vector<MotorPwm> actions;
     std::vector<planner::StepGaussian> steps;
-    for (std::size_t i = 0; i < steps_.size(); ++i) {
-      if (steps_[i].mean.head<2>().norm() < params_.min_travel) continue;
+    for (std::size_t i : kept) {
       actions.push_back(params_.actions[i]);
       steps.push_back(steps_[i]);
     }
-    if (actions.empty()) {
+    params_.actions = std::move(actions);
+    steps_ = std::move(steps);
+  };
+  if (params_.min_travel > 0) {
+    std::vector<std::size_t> moving;
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      if (steps_[i].mean.head<2>().norm() >= params_.min_travel) moving.push_back(i);
+    }
+    if (moving.empty()) {
       throw std::invalid_argument("mdp/min_travel: no action of " + model_->file() +
                                   " is predicted to travel " + std::to_string(params_.min_travel) +
                                   " m in a step");
     }
-    params_.actions = std::move(actions);
-    steps_ = std::move(steps);
+    keepActions(moving);
   }
   if (params_.action_count > 0 &&
       static_cast<std::size_t>(params_.action_count) < params_.actions.size()) {
-    std::vector<MotorPwm> actions;
-    std::vector<planner::StepGaussian> steps;
-    for (std::size_t i :
-         planner::coveringActions(steps_, static_cast<std::size_t>(params_.action_count))) {
-      actions.push_back(params_.actions[i]);
-      steps.push_back(steps_[i]);
-    }
-    params_.actions = std::move(actions);
-    steps_ = std::move(steps);
+    keepActions(planner::coveringActions(steps_, static_cast<std::size_t>(params_.action_count)));
   }
   std::vector<Eigen::Vector3d> means;
   for (const planner::StepGaussian& s : steps_) {

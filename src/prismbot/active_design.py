@@ -146,18 +146,20 @@ def run_random(sim_collect, plant, budget, seed, folder, settings, pwm_max=30000
 
 
 def held_out_error(fit, truth, seed, n=400, pwm_max=30000):
-    """RMS over random commands of the model's mean less the plant's table (dx, dy m; dyaw rad)."""
-    pwm = np.random.default_rng(seed + 99).random((n, truth.motors)) * pwm_max
-    mean, _ = fit.predict(pwm)
-    return np.sqrt(((mean - truth(pwm)) ** 2).mean(axis=0))
-
-
-def relative_error(fit, truth, seed, n=400, pwm_max=30000):
-    """One figure of a model's error: the mean over the three axes of the held-out RMS
-    error over the spread of the truth itself over the box (0: exact; 1: no better
+    """(RMS per axis, relative) over random commands of the model's mean less the plant's
+    table: the RMS in dx, dy m and dyaw rad, and one figure, the mean over the three axes
+    of that RMS over the spread of the truth itself over the box (0: exact; 1: no better
     than the box's average step)."""
     pwm = np.random.default_rng(seed + 99).random((n, truth.motors)) * pwm_max
-    return float(np.mean(held_out_error(fit, truth, seed, n, pwm_max) / truth(pwm).std(axis=0)))
+    mean, _ = fit.predict(pwm)
+    exact = truth(pwm)
+    rms = np.sqrt(((mean - exact) ** 2).mean(axis=0))
+    return rms, float(np.mean(rms / exact.std(axis=0)))
+
+
+def describe(fit, truth, seed):
+    rms, relative = held_out_error(fit, truth, seed)
+    return "%s (relative %.4f)" % (np.round(rms * [1e3, 1e3, 1], 3).tolist(), relative)
 
 
 def main(argv=None):
@@ -183,15 +185,12 @@ def main(argv=None):
     try:
         for seed in (int(s) for s in args.seeds.split(",")):
             fit, _ = run_active(args.sim_collect, args.plant, args.budget, seed, folder, settings)
-            line = "seed %d: held-out RMS (dx mm, dy mm, dyaw rad): active %s (relative %.4f)" % (
-                seed, np.round(held_out_error(fit, truth, seed) * [1e3, 1e3, 1], 3).tolist(),
-                relative_error(fit, truth, seed))
+            line = "seed %d: held-out RMS (dx mm, dy mm, dyaw rad): active %s" % (
+                seed, describe(fit, truth, seed))
             if args.compare:
                 rfit, _ = run_random(args.sim_collect, args.plant, args.budget, seed, folder,
                                      settings)
-                line += ", random %s (relative %.4f)" % (np.round(
-                    held_out_error(rfit, truth, seed) * [1e3, 1e3, 1], 3).tolist(),
-                    relative_error(rfit, truth, seed))
+                line += ", random %s" % describe(rfit, truth, seed)
             print(line)
     except (subprocess.CalledProcessError, ValueError, OSError) as e:
         sys.exit("active_design: %s" % e)

@@ -62,11 +62,11 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
                                            extractor.report() or "none"))
     if len(steps.t0) == 0:
         raise ValueError("no usable steps in %s" % ", ".join(bags))
-    if ref and len(next(iter(ref))) != steps.motors and reference == default_reference:
-        ref = None  # Table 5.1 is the thesis robot's, two motors: no reference for this robot
     if ref and len(next(iter(ref))) != steps.motors:
-        raise ValueError("--reference %s is a table of %d motors; %s recorded %d" % (
-            reference, len(next(iter(ref))), ", ".join(bags), steps.motors))
+        if reference != default_reference:
+            raise ValueError("--reference %s is a table of %d motors; %s recorded %d" % (
+                reference, len(next(iter(ref))), ", ".join(bags), steps.motors))
+        ref = None  # Table 5.1 is the thesis robot's, two motors: no reference for this robot
     if steps.motors != 2:
         plots = False  # the PWM-plane plots are a two-motor robot's
     report = ["prismbot fit of %s" % ", ".join(bags),
