@@ -22,8 +22,19 @@ The model, and what it assumes:
    distance. Pairs interact only two at a time (three or four motors: the sum
    over pairs). Two motors built alike use the interaction averaged over both
    orders.
-3. Spreads: variances add the same way (rest, each motor's extra, each pair's
-   extra, turned with their motor or pair), floored at the rest variance.
+3. Spreads: the rest variance plus each motor's extra variance (its thesis
+   motor's single-motor row less the rest row, turned with its push), scaled
+   per axis by how running with the others changes it. For a pair that is
+   the thesis pair's ratio at those levels: its two-motor row's extra over
+   the sum of its two single-motor rows' extras (two motors built alike: the
+   ratio averaged over both orders). With more than one other motor running,
+   a motor's scale is the others' ratios averaged, each weighted by that
+   other motor's own extra (translation by the extra's trace, the turn by
+   its own), so an idle motor changes nothing. A ratio is never negative, so
+   no combination is steadier than the robot at rest. (Adding each pair's
+   extra variance instead, as the means add, made most four-motor
+   combinations, and the staggered robot's fast ones, steadier in the turn
+   than the robot at rest: six pairs' negative interactions summed.)
 
 For the thesis placement every term is the table's own, so it gives Table 5.1
 back to the digit; any other placement is this model's prediction. The robot
@@ -120,36 +131,67 @@ class PlacementModel:
         return math.atan2(m["axis"][1], m["axis"][0]) - math.atan2(ref[1], ref[0])
 
     def _single(self, m, u):
-        """Motor m alone at level u: its step and variance beyond the rest's."""
-        rest_mean, rest_var = self.t.rest()
+        """Motor m alone at level u: its step beyond the rest's, in the robot's frame."""
+        rest_mean = self.t.rest()[0]
         key = (u, 0) if m["like"] == "left" else (0, u)
-        f = self.t.mean[key] - rest_mean
-        v = self.t.var[key] - rest_var
-        angle = self._axis_angle(m)
-        step = turned(f, angle)
+        step = turned(self.t.mean[key] - rest_mean, self._axis_angle(m))
         step[2] = self.k * cross(np.array(m["position"], float), step[:2]) + self.torque[u][m["like"]]
-        return step, turned_var(v, angle)
+        return step
+
+    def _extra_var(self, like, u):
+        """The thesis motor `like` alone at level u: its variance beyond the rest's, in its
+        own frame (dx, dy along and across its push; dyaw)."""
+        key = (u, 0) if like == "left" else (0, u)
+        return np.maximum(self.t.var[key] - self.t.rest()[1], 0.0)
+
+    def _thesis_ratio(self, ul, ur):
+        """Per axis, the thesis pair's extra variance at (left ul, right ur) over the sum of
+        its motors' extras alone (1 where neither adds any)."""
+        alone = self._extra_var("left", ul) + self._extra_var("right", ur)
+        both = self.t.var[(ul, ur)] - self.t.rest()[1]
+        return np.where(alone > 0, np.maximum(both, 0.0) / np.where(alone > 0, alone, 1.0), 1.0)
+
+    def _ratio(self, a, ua, b, ub):
+        if a["like"] == b["like"]:
+            return 0.5 * (self._thesis_ratio(ua, ub) + self._thesis_ratio(ub, ua))
+        return self._thesis_ratio(ua, ub) if a["like"] == "left" else self._thesis_ratio(ub, ua)
 
     def _interaction(self, ul, ur):
-        """The thesis pair's interaction at (left ul, right ur): mean and variance."""
+        """The thesis pair's interaction in the mean at (left ul, right ur)."""
         t = self.t
-        mean = t.mean[(ul, ur)] - t.mean[(ul, 0)] - t.mean[(0, ur)] + t.mean[(0, 0)]
-        var = t.var[(ul, ur)] - t.var[(ul, 0)] - t.var[(0, ur)] + t.var[(0, 0)]
-        return mean, var
+        return t.mean[(ul, ur)] - t.mean[(ul, 0)] - t.mean[(0, ur)] + t.mean[(0, 0)]
 
     def _pair(self, a, ua, b, ub):
+        """The pair's interaction in the mean, turned with the pair's baseline."""
         pa, pb = np.array(a["position"], float), np.array(b["position"], float)
         if a["like"] == b["like"]:
-            m1, v1 = self._interaction(ua, ub)
-            m2, v2 = self._interaction(ub, ua)
-            mean, var = 0.5 * (m1 + m2), 0.5 * (v1 + v2)
+            mean = 0.5 * (self._interaction(ua, ub) + self._interaction(ub, ua))
             base = pb - pa
         else:
             (l, ul), (r, ur) = ((a, ua), (b, ub)) if a["like"] == "left" else ((b, ub), (a, ua))
-            mean, var = self._interaction(ul, ur)
+            mean = self._interaction(ul, ur)
             base = np.array(r["position"], float) - np.array(l["position"], float)
         angle = math.atan2(base[1], base[0]) - math.atan2(self.baseline[1], self.baseline[0])
-        return turned(mean, angle), turned_var(var, angle)
+        return turned(mean, angle)
+
+    def _variance(self, pwm):
+        """The step's variance (module docstring, 3)."""
+        var = self.t.rest()[1].copy()
+        extras = [self._extra_var(m["like"], u) for m, u in zip(self.motors, pwm)]
+        for i, (m, u) in enumerate(zip(self.motors, pwm)):
+            ratios, weights = [], []
+            for j, (o, v) in enumerate(zip(self.motors, pwm)):
+                if j != i:
+                    e = extras[j]
+                    ratios.append(self._ratio(m, u, o, v))
+                    weights.append([e[0] + e[1], e[0] + e[1], e[2]])
+            ratios, weights = np.array(ratios), np.array(weights)
+            den = weights.sum(axis=0)
+            # Where no other motor adds any spread, their plain mean (an idle one's is 1).
+            scale = np.where(den > 0, (weights * ratios).sum(axis=0) / np.where(den > 0, den, 1.0),
+                             ratios.mean(axis=0))
+            var += turned_var(scale * extras[i], self._axis_angle(m))
+        return var
 
     def step(self, pwm):
         """(mean, std) of one step for the motors' PWM levels (each one of the table's levels)."""
@@ -158,18 +200,12 @@ class PlacementModel:
         for u in pwm:
             if u not in self.levels:
                 raise ValueError("PWM %s is not one of the table's levels %s" % (u, self.levels))
-        mean, var = self.t.rest()
-        mean, var = mean.copy(), var.copy()
+        mean = self.t.rest()[0].copy()
         for m, u in zip(self.motors, pwm):
-            s, v = self._single(m, u)
-            mean += s
-            var += v
+            mean += self._single(m, u)
         for (i, a), (j, b) in itertools.combinations(enumerate(self.motors), 2):
-            s, v = self._pair(a, pwm[i], b, pwm[j])
-            mean += s
-            var += v
-        rest_var = self.t.rest()[1]
-        return mean, np.sqrt(np.maximum(var, rest_var))
+            mean += self._pair(a, pwm[i], b, pwm[j])
+        return mean, np.sqrt(self._variance(pwm))
 
     def table(self):
         """Every combination of the levels: [(pwm tuple, mean, std)]."""
