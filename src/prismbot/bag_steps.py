@@ -70,11 +70,18 @@ def open_bag(path):
 
 
 def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="excitation"):
-    """Reads commands, poses and (if recorded) excitation steps from bags."""
+    """Reads commands, poses and (if recorded) excitation steps from bags.
+
+    Bags whose clocks overlap (simulated collections all start at time 0) would
+    interleave their poses into nonsense steps: each such bag is moved, whole,
+    to start BAG_GAP s after the bags before it end, and its source says by how
+    much (time_shift_s). Bags that do not overlap keep their stamps."""
     import rosbag
 
     cmd_t, cmd_v, pose_t, pose_v, ex_t, ex_v, sources = [], [], [], [], [], [], []
+    end = None  # the latest stamp of the bags read so far
     for path in paths:
+        first = (len(cmd_t), len(pose_t), len(ex_t))
         with open_bag(path) as bag:
             info = bag.get_type_and_topic_info().topics
             available = sorted(info)
@@ -103,8 +110,14 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                         ex_v.append(pwm_of(msg) + (msg.duration, msg.usable))
             except rosbag.ROSBagException as e:
                 raise BagError("%s: the bag is damaged: %s" % (path, e))
+            shift = _shift_after(end, [cmd_t[first[0]:], pose_t[first[1]:], ex_t[first[2]:]])
+            for stamps, k in ((cmd_t, first[0]), (pose_t, first[1]), (ex_t, first[2])):
+                stamps[k:] = [v + shift for v in stamps[k:]]
+            mine = cmd_t[first[0]:] + pose_t[first[1]:] + ex_t[first[2]:]
+            if mine:
+                end = max(mine) if end is None else max(end, max(mine))
             sources.append({"bag": path, "command_topic": cmd, "pose_topic": pose,
-                            "excitation_topic": ex})
+                            "excitation_topic": ex, "time_shift_s": shift})
     if not cmd_t or not pose_t:
         raise BagError("%s: no %s messages" % (", ".join(paths), "command" if not cmd_t else "pose"))
     counts = sorted({len(v) for v in cmd_v} | {len(v) - 2 for v in ex_v})
@@ -114,6 +127,18 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
     excitation = Stream(np.array(ex_t), np.array(ex_v, dtype=float)) if ex_t else None
     return RecordedRun(Stream(np.array(cmd_t), np.array(cmd_v, dtype=float)),
                        Stream(np.array(pose_t), np.array(pose_v, dtype=float)), excitation, sources)
+
+
+BAG_GAP = 10.0  # s between a bag moved in time and the bags before it: no step spans it
+
+
+def _shift_after(end, streams):
+    """How far to move a bag's stamps (streams: its lists of stamps) so that it starts
+    BAG_GAP after `end`: 0 when it already starts after `end` or nothing came before."""
+    stamps = [v for s in streams for v in s]
+    if end is None or not stamps or min(stamps) > end:
+        return 0.0
+    return end + BAG_GAP - min(stamps)
 
 
 class Steps(collections.namedtuple("Steps", "t0 pwm delta world_delta yaw0")):

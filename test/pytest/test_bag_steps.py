@@ -154,3 +154,22 @@ def test_bags_of_robots_of_other_motor_counts_are_not_mixed(tmp_path):
     write_bag(three, [(1.0, 10000, 0, 3)], lambda t: (0.0, 0.0, 0.0), 1.0)
     with pytest.raises(BagError, match="2 and 3 motors mixed"):
         read_bags([two, three])
+
+
+def test_bags_on_overlapping_clocks_give_each_bags_own_steps(tmp_path):
+    # Two simulated collections both start at 1 s: one drives the arc, the other stands still.
+    # Read together, each bag's steps are its own (20 and 6), never a step between the two.
+    arc_bag, still_bag = str(tmp_path / "arc.bag"), str(tmp_path / "still.bag")
+    write_bag(arc_bag, [(1.0, 20000, 30000)], arc, 10.0)
+    write_bag(still_bag, [(1.0, 0, 0)], lambda t: (0.3, -0.2, 1.0), 3.0)
+    run = read_bags([arc_bag, still_bag])
+    steps = StepExtractor(0.5).extract(run)
+    assert len(steps.t0) == 26
+    moving = steps.pwm[:, 0] == 20000
+    assert moving.sum() == 20
+    for d in steps.delta[moving]:
+        np.testing.assert_allclose(d, expected_step(0.5), atol=2e-6)
+    np.testing.assert_allclose(steps.delta[~moving], 0.0, atol=1e-9)
+    assert run.sources[0]["time_shift_s"] == 0.0
+    # The second moved to start 10 s after the first ends (its poses run to 11 s).
+    assert run.sources[1]["time_shift_s"] == pytest.approx(11.0 + 10.0 - 1.0)
