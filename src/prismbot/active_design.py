@@ -114,7 +114,7 @@ CRITERIA = {"spread": least_sure, "variance": most_uncertain}
 class PlantTruth:
     """A plant file's table as the generator states it, interpolated multilinearly."""
 
-    def __init__(self, plant_file):
+    def __init__(self, plant_file, field="mean"):
         with open(plant_file) as f:
             t = yaml.safe_load(f)["table"]
         self.levels = np.array(t["pwm_levels"], dtype=float)
@@ -124,7 +124,7 @@ class PlantTruth:
         for c in t["cells"]:
             pwm = c["pwm"] if "pwm" in c else [c["left"], c["right"]]
             idx = tuple(int(np.where(self.levels == v)[0][0]) for v in pwm)
-            self.mean[idx] = c["mean"]
+            self.mean[idx] = c[field]
 
     def __call__(self, pwm):
         out = np.zeros((len(pwm), 3))
@@ -191,6 +191,16 @@ def held_out_error(fit, truth, seed, n=400, pwm_max=30000):
     return rms, float(np.mean(rms / exact.std(axis=0)))
 
 
+def allocation_bound(plant_file, n=20000, seed=0, pwm_max=30000):
+    """Per axis, the least a design can leave of a random design's noise variance in a
+    local average's error over the box: (mean spread)^2 / mean square spread, the plant's
+    own spreads at random commands (Neyman's allocation, density in proportion to the
+    spread, reaches it; 1: nothing to gain)."""
+    spread = PlantTruth(plant_file, "std")(np.random.default_rng(seed).random(
+        (n, PlantTruth(plant_file).motors)) * pwm_max)
+    return spread.mean(axis=0) ** 2 / (spread ** 2).mean(axis=0)
+
+
 def describe(fit, truth, seed):
     rms, relative = held_out_error(fit, truth, seed)
     return "%s (relative %.4f)" % (np.round(rms * [1e3, 1e3, 1], 3).tolist(), relative)
@@ -222,6 +232,8 @@ def main(argv=None):
     truth = PlantTruth(args.plant)
     settings = GpSettings(max_points=args.gp_points, restarts=args.restarts)
     try:
+        print("the most any design can take off a random design's noise variance, per axis "
+              "(dx, dy, dyaw): it keeps %s of it" % np.round(allocation_bound(args.plant), 3).tolist())
         for seed in (int(s) for s in args.seeds.split(",")):
             fit, _ = run_active(args.sim_collect, args.plant, args.budget, seed, folder, settings,
                                 start=args.start, criterion=args.criterion)
