@@ -4,7 +4,8 @@ thesis Table 5.1 (shared/data's CSV) back; crossing the thesis robot's wires
 swaps its table's arguments; turning every motor of a robot about its centre
 turns every step (beyond the robot's own at rest) by the same angle and keeps
 its turn; a four-motor robot with
-two motors off is the two-motor robot of the others; and a bad robot file is
+two motors off is the two-motor robot of the others; two motors built alike
+share the thesis pair's ratio of spreads (worked by hand); and a bad robot file is
 refused with the file and the field named."""
 import csv
 import itertools
@@ -88,6 +89,27 @@ def test_turning_every_motor_turns_every_step(angle, tmp_path):
         assert bsd[0] ** 2 + bsd[1] ** 2 == pytest.approx(asd[0] ** 2 + asd[1] ** 2, rel=1e-9,
                                                           abs=1e-15)
         assert bsd[2] == pytest.approx(asd[2], abs=1e-12)
+
+
+def test_two_motors_built_alike_share_the_thesis_pairs_ratio_of_spreads():
+    # The staggered robot's motors are both built like the thesis' right one. At 20000
+    # and 20000 its turn's variance is the rest's plus the thesis pair's ratio there times
+    # its two motors' own extras, by hand from Table 5.1's turn spreads (rad): rest 0.002,
+    # left alone 0.042, right alone 0.013, both 0.014:
+    #   ratio = (0.014^2 - 0.002^2) / ((0.042^2 - 0.002^2) + (0.013^2 - 0.002^2)) = 0.09974
+    #   variance = 0.002^2 + 0.09974 * 2 * (0.013^2 - 0.002^2) = 3.691e-5: 0.006076 rad.
+    # Adding the pair's extra as the first rule did gave 0.002 (the rest's: a floor).
+    staggered = model_of(load_robot(os.path.join(CONFIG, "robots", "prism_staggered.yaml")))
+    assert staggered.step([20000, 20000])[1][2] == pytest.approx(0.006076, abs=2e-6)
+    # One motor alone is its thesis motor alone, whatever the other could do.
+    assert staggered.step([0, 20000])[1][2] == pytest.approx(0.013, abs=1e-9)
+    # No command of the four-motor robot is steadier in the turn than the robot at rest,
+    # and every one with a motor running fast shakes more than it.
+    four = model_of(load_robot(os.path.join(CONFIG, "robots", "prism_four.yaml")))
+    for pwm, _, std in four.table():
+        assert std[2] >= 0.002 - 1e-12, pwm
+        if max(pwm) >= 20000:
+            assert std[2] > 0.005, pwm
 
 
 def test_four_motors_with_two_off_are_the_other_two(tmp_path):
