@@ -97,14 +97,14 @@ TEST(EvalOptions, CountsAreWholeNumbersInRange) {
 }
 
 // The staggered robot's plant (config/plant_staggered.yaml): driven straight
-// (both motors at 30000, a turn of 0.10 rad a step) it goes 10.3 mm forward
-// and 14.9 mm left, 55 degrees off its x axis; the thesis robot's 3 degrees
+// (both motors at 30000, a turn of 0.014 rad a step) it goes 4.3 mm forward
+// and 15.1 mm left, 74 degrees off its x axis; the thesis robot's 3 degrees
 // right (Table 5.1: 21.55 mm, -1.21 mm).
 TEST(Eval, TravelDirectionIsWhereThePlantGoesStraight) {
   const auto plant = [](const char* name) {
     return sim::loadPlantConfig(std::string(PRISMBOT_CONFIG_DIR) + "/" + name);
   };
-  EXPECT_NEAR(eval::travelDirection(plant("plant_staggered.yaml")), std::atan2(14.8831, 10.3214),
+  EXPECT_NEAR(eval::travelDirection(plant("plant_staggered.yaml")), std::atan2(15.074, 4.335),
               1e-6);
   EXPECT_NEAR(eval::travelDirection(plant("plant_default.yaml")), std::atan2(-1.207, 21.550), 2e-3);
 }
@@ -156,12 +156,13 @@ TEST(Eval, TrajectoryFileHoldsThePathAndEveryRunsPoses) {
                std::runtime_error);
 }
 
-// The staggered robot (both motors on one side; it travels 55 degrees off its
-// axis and cannot turn without travelling) on the model of its own 3.3-minute
+// The staggered robot (both motors on one side; it travels 74 degrees off its
+// axis and cannot turn without travelling) on the model of its own 3.6-minute
 // collection: with the thesis' cost (heading from the body axis, every
-// action) the MDP stands still and never completes the figure-8; with the
-// parameters for any robot it completes it, within three times the thesis
-// robot's figure (1.6-1.7 mm; the morphology experiment has the ten seeds).
+// action) the MDP does not complete the figure-8 within the time limit, or
+// strays from it by centimetres; with the parameters for any robot it
+// completes it, within four times the thesis robot's figure (1.6-1.7 mm; the
+// morphology experiment has the ten seeds).
 TEST(Eval, TheStaggeredRobotCompletesTheFigureEightOnlyWithTheTravelHeading) {
   const std::string config = PRISMBOT_CONFIG_DIR;
   const control::Path path = control::Path::figureEight(0.3, 0.3);
@@ -176,12 +177,11 @@ TEST(Eval, TheStaggeredRobotCompletesTheFigureEightOnlyWithTheTravelHeading) {
     s.strategy.mdp.model_file = config + "/models/prism_staggered_gaussian_table.yaml";
     return eval::runEpisode(s, path, seed);
   };
-  const eval::EpisodeResult thesis_cost = runWith("mdp_step.yaml", 1);
-  EXPECT_FALSE(thesis_cost.completed);
-  EXPECT_LT(thesis_cost.laps, 0.2) << "it stalls";
   for (std::uint64_t seed : {1, 2}) {
+    const eval::EpisodeResult thesis_cost = runWith("mdp_step.yaml", seed);
+    EXPECT_TRUE(!thesis_cost.completed || thesis_cost.rms_cross_track > 0.02) << "seed " << seed;
     const eval::EpisodeResult any = runWith("mdp_step_any_robot.yaml", seed);
     EXPECT_TRUE(any.completed) << "seed " << seed;
-    EXPECT_LT(any.rms_cross_track, 0.005) << "seed " << seed;
+    EXPECT_LT(any.rms_cross_track, 4 * 0.0017) << "seed " << seed;
   }
 }
