@@ -5,7 +5,7 @@
 # axis), no action the model predicts to travel less than 6 mm a step (a robot
 # that cannot turn without travelling otherwise finds standing still cheapest
 # and stalls), a reward for progress, a terminal weight and a longer discount.
-# Chosen on the staggered robot (config/plant_staggered.yaml, the model of a
+# Chosen on the first staggered robot (its back axis at 60 degrees; the model of a
 # 20-repeat collection) over w1 100-800, w_progress 0-3000, w_terminal 0-20,
 # discount 0.9/0.95, min_travel 0-6 mm, w_heading 0.25-1, nh 36/72, horizon
 # 10-20, by prismbot_eval --start-facing travel on the tuning peanut and the
