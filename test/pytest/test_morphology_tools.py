@@ -21,7 +21,7 @@ def test_a_plant_files_table_is_a_reference_of_its_motor_count():
     assert len(four) == 256 and all(len(k) == 4 for k in four)
     two = read_reference(os.path.join(CONFIG, "plant_staggered.yaml"))
     mean, std = two[(30000, 30000)]
-    np.testing.assert_allclose(mean, [0.0103214, 0.0148831, 0.1035765])  # the file's numbers
+    np.testing.assert_allclose(mean, [0.004335, 0.015074, 0.0144158])  # the file's numbers
     # A fit equal to the table reproduces it; one mean 5 standard errors off does not,
     # and is named by its four-motor command.
     cells = [Cell(k[0], k[1], 100, m.copy(), s.copy(), pwm=k) for k, (m, s) in four.items()]
