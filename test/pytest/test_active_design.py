@@ -10,8 +10,8 @@ import os
 
 import numpy as np
 import pytest
-import roslib.packages
 
+from built_tools import tool
 from prismbot.active_design import PlantTruth, held_out_error, run_active, run_random
 from prismbot.gp_fit import GpSettings
 
@@ -20,12 +20,6 @@ CONFIG = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
 PLANT = os.path.join(CONFIG, "plant_four.yaml")
 BUDGET = 600  # commands: 5 minutes of robot time
 SEEDS = (1, 2, 3, 4)
-
-
-def tool(name):
-    found = roslib.packages.find_node("prismbot", name)
-    assert found, name + " is not built"
-    return found[0]
 
 
 @pytest.fixture(scope="module")

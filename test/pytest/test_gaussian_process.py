@@ -7,17 +7,11 @@ import subprocess
 
 import numpy as np
 import pytest
-import roslib.packages
 
+from built_tools import tool
 from prismbot.bag_steps import StepExtractor, read_bags
 from prismbot.gp_fit import GpSettings, fit_gp, gp_model
 from prismbot.model_file import write_model
-
-
-def tool(name):
-    found = roslib.packages.find_node("prismbot", name)
-    assert found, name + " is not built"
-    return found[0]
 
 
 def collect(bag, *args):

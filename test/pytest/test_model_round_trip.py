@@ -9,18 +9,12 @@ import sys
 
 import numpy as np
 import pytest
-import roslib.packages
 
+from built_tools import tool
 from prismbot.mlp_fit import evaluate_layers
 from prismbot.model_file import read_model
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
-
-
-def tool(name):
-    found = roslib.packages.find_node("prismbot", name)
-    assert found, name + " is not built"
-    return found[0]
 
 
 def cpp_predict(model, pairs=()):

@@ -12,18 +12,13 @@ import sys
 
 import numpy as np
 import pytest
-import roslib.packages
 import yaml
+
+from built_tools import tool
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TABLE = os.path.join(REPO, "..", "shared", "data", "prism_bot_gaussian_table_5_1.csv")
 DEFAULT = os.path.join(REPO, "config", "plant_default.yaml")
-
-
-def tool(name):
-    found = roslib.packages.find_node("prismbot", name)
-    assert found, name + " is not built"
-    return found[0]
 
 
 def script(name, *args):
