@@ -110,12 +110,12 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                         ex_v.append(pwm_of(msg) + (msg.duration, msg.usable))
             except rosbag.ROSBagException as e:
                 raise BagError("%s: the bag is damaged: %s" % (path, e))
-            shift = _shift_after(end, [cmd_t[first[0]:], pose_t[first[1]:], ex_t[first[2]:]])
+            mine = cmd_t[first[0]:] + pose_t[first[1]:] + ex_t[first[2]:]
+            shift = _shift_after(end, mine)
             for stamps, k in ((cmd_t, first[0]), (pose_t, first[1]), (ex_t, first[2])):
                 stamps[k:] = [v + shift for v in stamps[k:]]
-            mine = cmd_t[first[0]:] + pose_t[first[1]:] + ex_t[first[2]:]
-            if mine:
-                end = max(mine) if end is None else max(end, max(mine))
+            if mine:  # it ends after everything before it, moved or not
+                end = max(mine) + shift
             sources.append({"bag": path, "command_topic": cmd, "pose_topic": pose,
                             "excitation_topic": ex, "time_shift_s": shift})
     if not cmd_t or not pose_t:
@@ -132,10 +132,9 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
 BAG_GAP = 10.0  # s between a bag moved in time and the bags before it: no step spans it
 
 
-def _shift_after(end, streams):
-    """How far to move a bag's stamps (streams: its lists of stamps) so that it starts
-    BAG_GAP after `end`: 0 when it already starts after `end` or nothing came before."""
-    stamps = [v for s in streams for v in s]
+def _shift_after(end, stamps):
+    """How far to move a bag's stamps so that it starts BAG_GAP after `end`: 0 when it
+    already starts after `end` or nothing came before."""
     if end is None or not stamps or min(stamps) > end:
         return 0.0
     return end + BAG_GAP - min(stamps)
