@@ -79,7 +79,7 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
     import rosbag
 
     cmd_t, cmd_v, pose_t, pose_v, ex_t, ex_v, sources = [], [], [], [], [], [], []
-    end = None  # the latest stamp of the bags read so far
+    spans = []  # (first, last) stamp of each bag read so far, as placed
     for path in paths:
         first = (len(cmd_t), len(pose_t), len(ex_t))
         with open_bag(path) as bag:
@@ -111,11 +111,11 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
             except rosbag.ROSBagException as e:
                 raise BagError("%s: the bag is damaged: %s" % (path, e))
             mine = cmd_t[first[0]:] + pose_t[first[1]:] + ex_t[first[2]:]
-            shift = _shift_after(end, mine)
+            shift = _shift_after(spans, mine)
             for stamps, k in ((cmd_t, first[0]), (pose_t, first[1]), (ex_t, first[2])):
                 stamps[k:] = [v + shift for v in stamps[k:]]
-            if mine:  # it ends after everything before it, moved or not
-                end = max(mine) + shift
+            if mine:
+                spans.append((min(mine) + shift, max(mine) + shift))
             sources.append({"bag": path, "command_topic": cmd, "pose_topic": pose,
                             "excitation_topic": ex, "time_shift_s": shift})
     if not cmd_t or not pose_t:
@@ -132,12 +132,16 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
 BAG_GAP = 10.0  # s between a bag moved in time and the bags before it: no step spans it
 
 
-def _shift_after(end, stamps):
-    """How far to move a bag's stamps so that it starts BAG_GAP after `end`: 0 when it
-    already starts after `end` or nothing came before."""
-    if end is None or not stamps or min(stamps) > end:
+def _shift_after(spans, stamps):
+    """How far to move a bag's stamps: 0 when its span overlaps none of the spans of the
+    bags before it (whichever came first in time); else so that it starts BAG_GAP after
+    the last of them ends."""
+    if not stamps:
         return 0.0
-    return end + BAG_GAP - min(stamps)
+    lo, hi = min(stamps), max(stamps)
+    if all(hi < a or lo > b for a, b in spans):
+        return 0.0
+    return max(b for _, b in spans) + BAG_GAP - lo
 
 
 class Steps(collections.namedtuple("Steps", "t0 pwm delta world_delta yaw0")):

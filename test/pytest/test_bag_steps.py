@@ -173,3 +173,9 @@ def test_bags_on_overlapping_clocks_give_each_bags_own_steps(tmp_path):
     assert run.sources[0]["time_shift_s"] == 0.0
     # The second moved to start 10 s after the first ends (its poses run to 11 s).
     assert run.sources[1]["time_shift_s"] == pytest.approx(11.0 + 10.0 - 1.0)
+    # Bags that do not overlap keep their stamps, in whatever order they are given.
+    late = str(tmp_path / "late.bag")
+    write_bag(late, [(1.0, 10000, 0)], lambda t: (0.0, 0.0, 0.0), 3.0, jump_at=0.0)  # 101 s to 104 s
+    run = read_bags([late, still_bag])
+    assert [s["time_shift_s"] for s in run.sources] == [0.0, 0.0]
+    assert len(StepExtractor(0.5).extract(run).t0) == 12
