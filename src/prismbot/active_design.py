@@ -112,7 +112,8 @@ CRITERIA = {"spread": least_sure, "variance": most_uncertain}
 
 
 class PlantTruth:
-    """A plant file's table as the generator states it, interpolated multilinearly."""
+    """A plant file's table as the generator states it (its means, or with field="std"
+    its spreads), interpolated multilinearly."""
 
     def __init__(self, plant_file, field="mean"):
         with open(plant_file) as f:
@@ -196,8 +197,8 @@ def allocation_bound(plant_file, n=20000, seed=0, pwm_max=30000):
     local average's error over the box: (mean spread)^2 / mean square spread, the plant's
     own spreads at random commands (Neyman's allocation, density in proportion to the
     spread, reaches it; 1: nothing to gain)."""
-    spread = PlantTruth(plant_file, "std")(np.random.default_rng(seed).random(
-        (n, PlantTruth(plant_file).motors)) * pwm_max)
+    table = PlantTruth(plant_file, "std")
+    spread = table(np.random.default_rng(seed).random((n, table.motors)) * pwm_max)
     return spread.mean(axis=0) ** 2 / (spread ** 2).mean(axis=0)
 
 

@@ -92,6 +92,11 @@ def turned_var(var, angle):
     return np.array([cov[0, 0], cov[1, 1], var[2]])
 
 
+def alone(like, u):
+    """The thesis table's cell of the motor `like` (left or right) alone at level u."""
+    return (u, 0) if like == "left" else (0, u)
+
+
 def cross(p, f):
     return p[0] * f[1] - p[1] * f[0]
 
@@ -132,17 +137,14 @@ class PlacementModel:
 
     def _single(self, m, u):
         """Motor m alone at level u: its step beyond the rest's, in the robot's frame."""
-        rest_mean = self.t.rest()[0]
-        key = (u, 0) if m["like"] == "left" else (0, u)
-        step = turned(self.t.mean[key] - rest_mean, self._axis_angle(m))
+        step = turned(self.t.mean[alone(m["like"], u)] - self.t.rest()[0], self._axis_angle(m))
         step[2] = self.k * cross(np.array(m["position"], float), step[:2]) + self.torque[u][m["like"]]
         return step
 
     def _extra_var(self, like, u):
         """The thesis motor `like` alone at level u: its variance beyond the rest's, in its
         own frame (dx, dy along and across its push; dyaw)."""
-        key = (u, 0) if like == "left" else (0, u)
-        return np.maximum(self.t.var[key] - self.t.rest()[1], 0.0)
+        return np.maximum(self.t.var[alone(like, u)] - self.t.rest()[1], 0.0)
 
     def _thesis_ratio(self, ul, ur):
         """Per axis, the thesis pair's extra variance at (left ul, right ur) over the sum of
