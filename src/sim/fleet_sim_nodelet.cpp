@@ -105,14 +105,7 @@ void FleetSimNodelet::run() {
         pose.header.frame_id = params_.world_frame;
         ros_util::setPlanarPose(pose.pose, s.pose.x, s.pose.y, s.pose.yaw);
         pose_pubs_[i].publish(pose);
-        if (!tf_) continue;
-        geometry_msgs::TransformStamped t;
-        t.header = pose.header;
-        t.child_frame_id = fleet_->name(i) + "/base_link";
-        t.transform.translation.x = s.pose.x;
-        t.transform.translation.y = s.pose.y;
-        t.transform.rotation = pose.pose.orientation;
-        transforms.push_back(t);
+        if (tf_) transforms.push_back(ros_util::transformTo(pose, fleet_->name(i) + "/base_link"));
       }
     }
     if (tf_ && !transforms.empty()) tf_->sendTransform(transforms);

@@ -197,15 +197,7 @@ void SimBotNodelet::publish(const MocapSample& s) {
   pose.header.frame_id = params_.world_frame;
   ros_util::setPlanarPose(pose.pose, s.pose.x, s.pose.y, s.pose.yaw);
   pose_pub_.publish(pose);
-  if (tf_) {
-    geometry_msgs::TransformStamped t;
-    t.header = pose.header;
-    t.child_frame_id = params_.base_frame;
-    t.transform.translation.x = s.pose.x;
-    t.transform.translation.y = s.pose.y;
-    t.transform.rotation = pose.pose.orientation;
-    tf_->sendTransform(t);
-  }
+  if (tf_) tf_->sendTransform(ros_util::transformTo(pose, params_.base_frame));
 }
 
 void SimBotNodelet::run() {
