@@ -82,21 +82,25 @@ def summarise(n, together, alone, max_lag, tolerance):
     """The verdict of one N: rows per robot and the overall line."""
     members = together["members"]
     solo = {m["name"]: m for m in alone["alone"]}
-    worst_ratio, worst_name = 1.0, members[0]["name"]
     overruns = sum(m["overruns"] for m in members)
     late = sum(m["late_actions"] for m in members)
-    worst_heading = 1.0
+
+    def ratio(m, key):  # together over alone (0 when alone it was exact)
+        a = solo[m["name"]][key]
+        return m[key] / a if a > 0 else 0
+
+    def worst(key):  # the ratio farthest from 1, and whose
+        return max(((ratio(m, key), m["name"]) for m in members),
+                   key=lambda r: abs(r[0] - 1))
+
+    worst_ratio, worst_name = worst("rms_cross_track")
+    worst_heading = worst("rms_heading")[0]
     rows = []
     for m in members:
         a = solo[m["name"]]
-        ratio = m["rms_cross_track"] / a["rms_cross_track"] if a["rms_cross_track"] > 0 else 0
-        if abs(ratio - 1) > abs(worst_ratio - 1):
-            worst_ratio, worst_name = ratio, m["name"]
-        heading = m["rms_heading"] / a["rms_heading"] if a["rms_heading"] > 0 else 0
-        if abs(heading - 1) > abs(worst_heading - 1):
-            worst_heading = heading
         rows.append("  %-8s %7.2f %7.2f %6.3f %6.1f %8.1f %8.1f %6d %5d %5d %7.1f" % (
-            m["name"], 1e3 * m["rms_cross_track"], 1e3 * a["rms_cross_track"], ratio,
+            m["name"], 1e3 * m["rms_cross_track"], 1e3 * a["rms_cross_track"],
+            ratio(m, "rms_cross_track"),
             1e3 * m["mean_speed"], 1e3 * m["median_solve_s"], 1e3 * m["max_solve_s"],
             m["solves"], m["overruns"], m["late_actions"], m["command_rate"]))
     cores = os.cpu_count() or 1
