@@ -41,7 +41,12 @@ class RecordedRun:
         self.commands = commands      # t, PWM per motor
         self.poses = poses            # t, (x, y, yaw)
         self.excitation = excitation  # t, (PWM per motor..., duration, usable) or None
-        self.sources = sources        # dicts: bag, command_topic, pose_topic
+        self.sources = sources        # dicts: bag, topics, time_shift_s, command_span_s
+
+    def command_seconds(self):
+        """Robot time under command: each bag's first to last command, summed (the time
+        between bags, or a bag's move in time, is no robot's time)."""
+        return sum(s["command_span_s"] for s in self.sources)
 
 
 def resolve_topic(available, wanted, bag):
@@ -116,8 +121,10 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                 stamps[k:] = [v + shift for v in stamps[k:]]
             if mine:
                 spans.append((min(mine) + shift, max(mine) + shift))
+            commands = cmd_t[first[0]:]
             sources.append({"bag": path, "command_topic": cmd, "pose_topic": pose,
-                            "excitation_topic": ex, "time_shift_s": shift})
+                            "excitation_topic": ex, "time_shift_s": shift,
+                            "command_span_s": max(commands) - min(commands) if commands else 0.0})
     if not cmd_t or not pose_t:
         raise BagError("%s: no %s messages" % (", ".join(paths), "command" if not cmd_t else "pose"))
     counts = sorted({len(v) for v in cmd_v} | {len(v) - 2 for v in ex_v})

@@ -71,7 +71,7 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
         plots = False  # the PWM-plane plots are a two-motor robot's
     report = ["prismbot fit of %s" % ", ".join(bags),
               "%d usable steps (dt %.3f s), %.1f min of robot time; dropped: %s" % (
-                  len(steps.t0), dt, (run.commands.t.max() - run.commands.t.min()) / 60.0,
+                  len(steps.t0), dt, run.command_seconds() / 60.0,
                   extractor.report() or "none")]
 
     cells, too_few = fit_gaussian_table(steps, min_samples)

@@ -173,6 +173,12 @@ def test_bags_on_overlapping_clocks_give_each_bags_own_steps(tmp_path):
     assert run.sources[0]["time_shift_s"] == 0.0
     # The second moved to start 10 s after the first ends (its poses run to 11 s).
     assert run.sources[1]["time_shift_s"] == pytest.approx(11.0 + 10.0 - 1.0)
+    # Robot time is each bag's own commands' span, summed: two bags commanded 1 s to 3 s
+    # each make 4 s, not their span together.
+    two = [str(tmp_path / ("twice%d.bag" % k)) for k in range(2)]
+    for bag in two:
+        write_bag(bag, [(1.0, 0, 0), (3.0, 10000, 0)], lambda t: (0.0, 0.0, 0.0), 3.0)
+    assert read_bags(two).command_seconds() == pytest.approx(4.0)
     # Bags that do not overlap keep their stamps, in whatever order they are given.
     late = str(tmp_path / "late.bag")
     write_bag(late, [(1.0, 10000, 0)], lambda t: (0.0, 0.0, 0.0), 3.0, jump_at=0.0)  # 101 s to 104 s
