@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
-"""rostest node: rviz subscribes to the path, trail, robot marker and TF, and
-logs no error while the robot drives a stretch of the trail."""
+"""rostest node: rviz subscribes to the path, trail, robot marker and TF, logs
+no error while the robot drives a stretch of the trail, and is still running
+at the end."""
 import sys
 import threading
 import time
 import unittest
 
 import rosgraph
+import rosnode
 import rospy
 import rostest
 from nav_msgs.msg import Path
@@ -40,6 +42,8 @@ class RvizChecker(unittest.TestCase):
             self.assertLess(time.monotonic(), deadline, "the trail never grew")
             time.sleep(0.2)
         self.assertEqual(errors, [])
+        # And it still runs: a crashed rviz leaves its subscriptions with the master.
+        self.assertTrue(rosnode.rosnode_ping("/rviz", max_count=1), "rviz is not running")
 
 
 if __name__ == "__main__":
