@@ -1,12 +1,13 @@
 # config/mdp_step_any_robot.yaml for robots of three or four motors: the same
 # weights, over the 32 actions whose predicted steps cover what the robot can
-# do (of the 64 or 256 commands of the collection's four levels, a table's
-# cells or the network's grid) and 36 heading bins: a solve's time grows with
+# do (of the 64 or 81 commands of the collection's grid, a table's cells or
+# the network's grid) and 36 heading bins: a solve's time grows with
 # both, and these keep every shipped robot's median within one 120 Hz frame
 # here (4.0-5.2 ms on this 2-core AMD EPYC; with 48 actions and 72 bins 14-18
 # ms; tools/morphology_experiment.sh prints the solve times). The network plans
-# over the levels it was trained on: over 7 levels per motor it extrapolated,
-# and failed the four-motor robot (34.4 mm at 11.6 mm/s). Not tuned per robot.
+# over the levels it was trained on (levels: [], its file's pwm_levels): over 7
+# levels per motor it extrapolated, and failed the four-motor robot (34.4 mm at
+# 11.6 mm/s). Not tuned per robot.
 # Every field is described in config/mdp.yaml.
 mdp:
   model_file: ""
@@ -31,6 +32,6 @@ mdp:
   coarse_heading_factor: 2
   lookahead: 0.5
   heading_from: travel
-  levels: [0, 10000, 20000, 30000]  # the collection's: a network plans where it was trained
+  levels: []  # the model file's pwm_levels, the collection's: a network plans where it was trained
   action_count: 32  # the 32 actions whose predicted steps cover the rest (planner/action_selection.h)
   min_travel: 0.006

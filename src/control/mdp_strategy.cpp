@@ -66,7 +66,15 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
                                 " describes steps of dt " + std::to_string(model_->dt()) + " s");
   }
   if (params_.actions.empty()) params_.actions = model_->measuredPairs();
-  if (params_.actions.empty()) {  // a network answers any command: plan over the levels' grid
+  if (params_.actions.empty()) {   // a network answers any command: plan over the levels' grid
+    if (params_.levels.empty()) {  // the grid the network was fitted on
+      params_.levels = model_->trainedLevels();
+      if (params_.levels.empty()) {
+        throw std::invalid_argument("mdp/levels: [] plans over the levels " + model_->file() +
+                                    " was fitted on, but it records none (pwm_levels: a "
+                                    "scattered design); give the levels to plan over");
+      }
+    }
     params_.actions = levelGrid(params_.levels, model_->robot().motors);
   }
   if (params_.actions.empty()) {

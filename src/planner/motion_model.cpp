@@ -291,6 +291,12 @@ std::unique_ptr<MotionModel> loadMotionModel(const std::string& file, double exp
     root["kind"].fail("must be gaussian_table, mlp or gaussian_process, got '" + kind + "'");
   }
   model->setRobot(robot);
+  if (root.has("pwm_levels")) {
+    const YamlField f = root["pwm_levels"];
+    std::vector<double> levels;
+    for (std::size_t i = 0; i < f.size(); ++i) levels.push_back(f.at(i).asDouble(0, 65535));
+    model->setTrainedLevels(levels);
+  }
   return model;
 }
 

@@ -15,7 +15,7 @@ from prismbot.gaussian_fit import (compare_to_reference, default_thesis_table, f
                                    reproduction_summary, table_model)
 from prismbot.gp_fit import GpSettings, fit_gp, gp_model
 from prismbot.mlp_fit import MlpSettings, fit_mlp, mlp_model
-from prismbot.model_file import write_model
+from prismbot.model_file import grid_levels, write_model
 
 
 def table_predictor(cells):
@@ -119,11 +119,18 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
     table_path = os.path.join(out, "gaussian_table.yaml")
     mlp_path = os.path.join(out, "mlp.yaml")
     write_model(table_path, table_model(cells, dt, run.sources))
-    write_model(mlp_path, mlp_model(fit, dt, run.sources, len(steps.t0), settings))
+    levels = grid_levels(steps.pwm)
+    mlp = mlp_model(fit, dt, run.sources, len(steps.t0), settings)
+    if levels:
+        mlp["pwm_levels"] = levels
+    write_model(mlp_path, mlp)
     written = [table_path, mlp_path]
     if gp is not None:
         gp_path = os.path.join(out, "gaussian_process.yaml")
-        write_model(gp_path, gp_model(gp, dt, run.sources, len(steps.t0)))
+        gp_file = gp_model(gp, dt, run.sources, len(steps.t0))
+        if levels:
+            gp_file["pwm_levels"] = levels
+        write_model(gp_path, gp_file)
         written.append(gp_path)
     if plots:
         measured = np.array([(c.left, c.right) for c in cells], dtype=float)

@@ -189,12 +189,16 @@ AXES = ("dx", "dy", "dyaw")
 
 def reproduction(cells, reference):
     """(figures off, figures checked, worst figure) of a fit against a reference
-    table; a reference pair the fit lacks counts as off. The worst figure is the
-    largest difference of a mean or a spread over what the criterion allows it
-    (1 is at the limit), with its pair and axis."""
+    table; a reference pair on the fit's levels that the fit lacks counts as
+    off, one off them is not checked (a collection on fewer levels: the
+    four-motor grid without 10000). The worst figure is the largest difference
+    of a mean or a spread over what the criterion allows it (1 is at the
+    limit), with its pair and axis."""
     fitted = {_key(c): c for c in cells}
+    levels = {v for key in fitted for v in key}
+    checked = {key: v for key, v in reference.items() if set(key) <= levels}
     off, worst = [], (0.0, "")
-    for key, (mean, std) in sorted(reference.items()):
+    for key, (mean, std) in sorted(checked.items()):
         c = fitted.get(key)
         if c is None:
             off.append("%s missing" % _name(key))
@@ -215,15 +219,16 @@ def reproduction(cells, reference):
             if abs(c.std[i] - std[i]) > spread_limit:
                 off.append("%s %s spread %.3f vs %.3f %s" % (_name(key), axis, c.std[i] * scale,
                                                               std[i] * scale, unit))
-    return off, 6 * len(reference), worst
+    return off, 6 * len(checked), worst
 
 
 def reproduction_summary(cells, reference, name):
     """The fit report's verdict line: whether the fit reproduces the reference."""
     off, checked, worst = reproduction(cells, reference)
     if not off:
-        return ("REPRODUCES %s: every mean within 4 standard errors (or 0.1 mm / 0.003 rad) and "
-                "every spread within 4 standard errors; the closest, %s, at %.2f of its limit"
-                % (name, worst[1], worst[0]))
+        return ("REPRODUCES %s on its %d commands on the fit's levels: every mean within 4 "
+                "standard errors (or 0.1 mm / 0.003 rad) and every spread within 4 standard "
+                "errors; the closest, %s, at %.2f of its limit"
+                % (name, checked // 6, worst[1], worst[0]))
     return ("DOES NOT REPRODUCE %s: %d of %d figures off (the worst, %s, at %.1f times its "
             "limit), e.g. %s" % (name, len(off), checked, worst[1], worst[0], "; ".join(off[:3])))

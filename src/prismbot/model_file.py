@@ -66,6 +66,19 @@ def new_model(kind, dt, sources, samples, motors=2):
     }
 
 
+# More distinct PWM values than this over the training commands: a scattered design, not a grid.
+GRID_LEVELS_MAX = 8
+
+
+def grid_levels(pwm):
+    """The PWM levels of the grid the training commands (rows, a PWM per motor)
+    lie on: every value any motor took, sorted; None for a scattered design.
+    A network has seen only those commands, so a planner told `levels: []`
+    plans over their grid (control/mdp_strategy.h)."""
+    values = sorted({int(v) for row in pwm for v in row})
+    return values if len(values) <= GRID_LEVELS_MAX else None
+
+
 def write_model(path, model):
     """Writes the model YAML to path atomically (a temporary file, then a rename)."""
     _check_finite(model, "")

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -95,4 +96,29 @@ TEST(MdpStrategy, MinTravelLeavesOutTheCommandsThatDoNotMove) {
           << sent.toString() << " at y " << y << ", yaw " << yaw;
     }
   }
+}
+
+// levels: [] plans over the grid the network's file says it was fitted on:
+// 3 levels on two motors are 9 commands; a file that records none is refused
+// by name, and explicit levels still win.
+TEST(MdpStrategy, EmptyLevelsPlanOverTheNetworksOwnGrid) {
+  const std::string source =
+      std::string(PRISMBOT_CONFIG_DIR) + "/models/recovered_table_5_1_mlp.yaml";
+  const std::string file = ::testing::TempDir() + "/mlp_on_three_levels.yaml";
+  {
+    std::ifstream in(source);
+    std::ofstream out(file);
+    out << in.rdbuf() << "\npwm_levels: [0, 20000, 30000]\n";
+  }
+  MdpParams p = params("held");
+  p.levels.clear();
+  EXPECT_EQ(MdpStrategy(p, planner::loadMotionModel(file)).problem().actions, 9);
+  try {
+    MdpStrategy mdp(p, planner::loadMotionModel(source));
+    FAIL() << "planned over no levels";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mdp/levels"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pwm_levels"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(MdpStrategy(params("held"), planner::loadMotionModel(file)).problem().actions, 16);
 }

@@ -141,3 +141,22 @@ def test_the_reproduction_verdict_follows_the_issues_definition():
     wide[0] = wide[0]._replace(std=wide[0].std * 1.5)
     assert any("spread" in o for o in reproduction(wide, ref)[0])
     assert "DOES NOT REPRODUCE T: 3 of 12" in reproduction_summary(wide, ref, "T")
+
+
+def test_a_fit_on_fewer_levels_is_checked_on_its_own_levels():
+    from prismbot.gaussian_fit import reproduction, reproduction_summary
+    # A 4-level reference (16 pairs); a fit on 0, 20000 and 30000 only (the
+    # four-motor collection's grid) holds 9 of them: the 7 with a 10000 are
+    # not checked, the 9 are (9 x 6 figures).
+    spread = np.array([1e-3, 1e-3, 0.01])
+    ref = {(l, r): (np.array([l * 1e-7, r * 1e-7, 0.0]), spread)
+           for l in (0, 10000, 20000, 30000) for r in (0, 10000, 20000, 30000)}
+    on_three = {k: v for k, v in ref.items() if 10000 not in k}
+    off, checked, _ = reproduction(_cells(on_three, 100), ref)
+    assert off == [] and checked == 54
+    assert reproduction_summary(_cells(on_three, 100), ref, "T").startswith(
+        "REPRODUCES T on its 9 commands")
+    # A pair on the fit's levels that it lacks is still missing.
+    eight = _cells({k: v for k, v in on_three.items() if k != (20000, 30000)}, 100)
+    off, checked, _ = reproduction(eight, ref)
+    assert off == ["20000/30000 missing"] and checked == 54

@@ -62,11 +62,12 @@ struct MdpParams {
   // What the heading error is measured from. body (the thesis): the robot's x
   // axis. travel: where the model predicts the robot goes when it goes
   // straight (common/travel_direction.h), for a robot whose motors push it off
-  // its body axis (two motors staggered on one side travel some 55 degrees off
+  // its body axis (two motors staggered on one side travel some 74 degrees off
   // it); the grid's lookahead follows the same direction.
   std::string heading_from = "body";
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
-  std::vector<double> levels = {0, 10000, 20000, 30000};  // every motor at each (a network)
+  std::vector<double> levels = {0, 10000, 20000,
+                                30000};  // every motor at each (a network; [] its file's)
   // 0: plan over every action above. n: over the n whose predicted steps
   // cover the model's best (planner/action_selection.h): a robot of more
   // motors has levels^motors commands and a solve's time grows with them.

@@ -38,6 +38,11 @@ class MotionModel {
   virtual std::string kind() const = 0;
   double dt() const { return dt_; }
   const std::string& file() const { return file_; }
+  // The PWM levels of the grid the model was fitted on (the file's optional
+  // `pwm_levels`; none for a scattered design): a network has seen only their
+  // commands, so a planner without levels of its own plans over them.
+  const std::vector<double>& trainedLevels() const { return trained_levels_; }
+  void setTrainedLevels(std::vector<double> levels) { trained_levels_ = std::move(levels); }
 
  protected:
   MotionModel(double dt, std::string file) : dt_(dt), file_(std::move(file)) {}
@@ -46,6 +51,7 @@ class MotionModel {
   double dt_;
   std::string file_;
   RobotIdentity robot_;
+  std::vector<double> trained_levels_;  // PWM
 };
 
 // "" when the model is for a robot of `motors` motors; else why it cannot drive
