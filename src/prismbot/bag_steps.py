@@ -205,17 +205,29 @@ class StepExtractor:
         order = np.argsort(run.commands.t, kind="stable")
         t, v = run.commands.t[order], run.commands.values[order]
         steps = []
+
+        def segment_of(time):  # the pose segment holding this time, or -1 (between segments)
+            return next((k for k, (st, _) in enumerate(segments) if st[0] <= time <= st[-1]), -1)
+
         i = 0
         while i < len(t):
             j = i
-            while j + 1 < len(t) and (v[j + 1] == v[i]).all():
+            # A run of one command ends where the pose stream does: two bags far
+            # apart that hold the same command are two runs, not one across the gap.
+            here = segment_of(t[i])
+            while j + 1 < len(t) and (v[j + 1] == v[i]).all() and segment_of(t[j + 1]) == here:
                 j += 1
             # The last command holds until the recording ends; none holds across a clock jump.
             end = t[j + 1] if j + 1 < len(t) else max(t[j], run.poses.t.max())
-            seg_end = next((st[-1] for st, _ in segments if st[0] <= t[i] <= st[-1]), None)
-            if seg_end is not None and seg_end + self.max_gap < end and len(segments) > 1:
-                end = seg_end
-                self.dropped["time jump"] += 1
+            if here >= 0 and len(segments) > 1 and segments[here][0][-1] + self.max_gap < end:
+                # The poses stop before the command does. Poses of a later
+                # segment still under it (a clock jump inside a bag) are lost,
+                # and counted; a gap between bags loses nothing.
+                held_to = t[j + 1] if j + 1 < len(t) else np.inf
+                lost = sum(max(0.0, min(st[-1], held_to) - st[0]) for st, _ in segments[here + 1:])
+                if lost >= self.dt:
+                    self.dropped["time jump"] += 1
+                end = segments[here][0][-1]
             k = 0
             while t[i] + (k + 1) * self.dt <= end + self.tolerance:
                 steps.append((t[i] + k * self.dt, tuple(v[i]), True))

@@ -185,3 +185,9 @@ def test_bags_on_overlapping_clocks_give_each_bags_own_steps(tmp_path):
     run = read_bags([late, still_bag])
     assert [s["time_shift_s"] for s in run.sources] == [0.0, 0.0]
     assert len(StepExtractor(0.5).extract(run).t0) == 12
+    # The same when both hold the same command: each bag's 6 steps, none lost at the gap.
+    late_still = str(tmp_path / "late_still.bag")
+    write_bag(late_still, [(1.0, 0, 0)], lambda t: (0.0, 0.0, 0.0), 3.0, jump_at=0.0)
+    extractor = StepExtractor(0.5)
+    assert len(extractor.extract(read_bags([still_bag, late_still])).t0) == 12
+    assert extractor.dropped == {}
