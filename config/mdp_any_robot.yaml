@@ -27,6 +27,6 @@ mdp:
   coarse_heading_factor: 2
   lookahead: 0.5
   heading_from: travel
-  levels: [0, 10000, 20000, 30000]
+  levels: []  # the model file's pwm_levels: a network plans over the grid it was fitted on
   action_count: 32
   min_travel: 0.006

@@ -2,7 +2,7 @@
 // rad, robot frame): the direction of the longest translation among the steps
 // that turn less than kStraightTurn, or of the longest of all when none does.
 // A robot whose motors push it sideways travels off its body axis (two motors
-// staggered on one side: some 55 degrees); its fastest step of all may be a
+// staggered on one side: some 74 degrees); its fastest step of all may be a
 // spin (a four-motor robot's fastest turns 0.36 rad and slides 40 degrees off).
 #pragma once
 
