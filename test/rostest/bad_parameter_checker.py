@@ -184,10 +184,13 @@ class BadParameter(unittest.TestCase):
         self.assertIn(bad, out)
         self.assertIn("layers", out)
 
-    def test_mdp_empty_action_set(self):
-        code, out, _ = self.mdp_with_model(lambda t: t, **{"mdp/levels": []})
+    def test_mdp_empty_levels_and_a_network_that_records_none(self):
+        # levels: [] plans over the grid the network's file records; this one records none.
+        code, out, bad = self.mdp_with_model(lambda t: t, **{"mdp/levels": []})
         self.assertNotEqual(code, 0, out)
-        self.assertIn("action set is empty", out)
+        self.assertIn("mdp/levels", out)
+        self.assertIn("pwm_levels", out)
+        self.assertIn(bad, out)
 
     def test_mdp_command_period_not_the_model_step(self):
         code, out, _ = self.mdp_with_model(lambda t: t, "_command_period:=0.3")
