@@ -75,10 +75,7 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
                                     "scattered design); give the levels to plan over");
       }
     }
-    params_.actions = levelGrid(params_.levels, model_->robot().motors);
-  }
-  if (params_.actions.empty()) {
-    throw std::invalid_argument("mdp/levels: the action set is empty (no PWM levels to plan over)");
+    params_.actions = levelGrid(params_.levels, model_->robot().motors);  // levels^motors > 0
   }
   for (const MotorPwm& a : params_.actions) {
     if (a.motors() != model_->robot().motors) {

@@ -119,19 +119,18 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
     table_path = os.path.join(out, "gaussian_table.yaml")
     mlp_path = os.path.join(out, "mlp.yaml")
     write_model(table_path, table_model(cells, dt, run.sources))
-    levels = grid_levels(steps.pwm)
-    mlp = mlp_model(fit, dt, run.sources, len(steps.t0), settings)
-    if levels:
-        mlp["pwm_levels"] = levels
-    write_model(mlp_path, mlp)
-    written = [table_path, mlp_path]
+    # The continuous models say which grid they were trained on, when it was one.
+    continuous = [(mlp_path, mlp_model(fit, dt, run.sources, len(steps.t0), settings))]
     if gp is not None:
-        gp_path = os.path.join(out, "gaussian_process.yaml")
-        gp_file = gp_model(gp, dt, run.sources, len(steps.t0))
+        continuous.append((os.path.join(out, "gaussian_process.yaml"),
+                           gp_model(gp, dt, run.sources, len(steps.t0))))
+    levels = grid_levels(steps.pwm)
+    written = [table_path]
+    for path, model in continuous:
         if levels:
-            gp_file["pwm_levels"] = levels
-        write_model(gp_path, gp_file)
-        written.append(gp_path)
+            model["pwm_levels"] = levels
+        write_model(path, model)
+        written.append(path)
     if plots:
         measured = np.array([(c.left, c.right) for c in cells], dtype=float)
         written += [fit_plots.histograms(steps, cells, out, "world"),

@@ -149,9 +149,10 @@ class PlacementModel:
     def _thesis_ratio(self, ul, ur):
         """Per axis, the thesis pair's extra variance at (left ul, right ur) over the sum of
         its motors' extras alone (1 where neither adds any)."""
-        alone = self._extra_var("left", ul) + self._extra_var("right", ur)
+        singles = self._extra_var("left", ul) + self._extra_var("right", ur)
         both = self.t.var[(ul, ur)] - self.t.rest()[1]
-        return np.where(alone > 0, np.maximum(both, 0.0) / np.where(alone > 0, alone, 1.0), 1.0)
+        return np.where(singles > 0, np.maximum(both, 0.0) / np.where(singles > 0, singles, 1.0),
+                        1.0)
 
     def _ratio(self, a, ua, b, ub):
         if a["like"] == b["like"]:

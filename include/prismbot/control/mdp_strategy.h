@@ -66,8 +66,8 @@ struct MdpParams {
   // it); the grid's lookahead follows the same direction.
   std::string heading_from = "body";
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
-  std::vector<double> levels = {0, 10000, 20000,
-                                30000};  // every motor at each (a network; [] its file's)
+  // every motor at each of these (a network; []: the grid its file records)
+  std::vector<double> levels = {0, 10000, 20000, 30000};
   // 0: plan over every action above. n: over the n whose predicted steps
   // cover the model's best (planner/action_selection.h): a robot of more
   // motors has levels^motors commands and a solve's time grows with them.
