@@ -14,6 +14,7 @@ mdp:
   model_file: ""  # prismbot-model/1 file from fit_models (a Gaussian table or a network); required
   step: 0.5  # s per planning step; the model's dt must equal it
   w1: 300  # 1/m: cross-track weight against the heading error (rad)
+  w1_squared: 0  # 1/m^2: weight of the squared cross-track error, beyond the thesis' linear one (0: the thesis' cost); the score is an RMS, which a linear cost undervalues
   w2: 30000  # PWM: the speed term exp(w2 / (left + right)); larger favours faster pairs
   w_heading: 1  # weight of the heading error, rad (1: the thesis' cost)
   bias_tau: 2  # s: integral action, the aim shifted by the integrated cross-track error over this (0: off, the thesis)

@@ -23,6 +23,8 @@ void validate(const MdpParams& p) {
   };
   check(std::isfinite(p.w1) && p.w1 >= 0, "w1", "must be a finite number >= 0");
   check(std::isfinite(p.w2) && p.w2 >= 0, "w2", "must be a finite number >= 0");
+  check(std::isfinite(p.w1_squared) && p.w1_squared >= 0, "w1_squared",
+        "must be a finite number >= 0");
   check(std::isfinite(p.w_heading) && p.w_heading >= 0, "w_heading",
         "must be a finite number >= 0");
   check(p.bias_tau >= 0 && p.bias_tau <= 1e4, "bias_tau", "must be in [0, 1e4] s");
@@ -242,7 +244,8 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
       double progress = along - error.path_position;
       if (path.closed()) progress -= path.length() * std::round(progress / path.length());
       const std::size_t k = static_cast<std::size_t>(iy) * g.nx + ix;
-      cell_off_path_[k] = params_.w1 * std::abs(distance + bias_);
+      const double off = distance + bias_;  // m
+      cell_off_path_[k] = params_.w1 * std::abs(off) + params_.w1_squared * off * off;
       cell_heading_[k] = wrapAngle(heading - rot);  // the path's heading in the planning frame
       cell_progress_[k] = progress;
     }

@@ -27,13 +27,16 @@ MdpParams params(const std::string& decision) {
 
 // The turn (rad per step, positive left) of the pair a strategy sends at a pose
 // beside a straight path along +x.
-double turnAt(const std::string& decision, double y, double yaw) {
+double turnAt(const MdpParams& p, double y, double yaw) {
   const auto model = thesisTable();
-  MdpStrategy mdp(params(decision), model);
+  MdpStrategy mdp(p, model);
   const Path path({{-1.0, 0.0}, {1.0, 0.0}}, false);
   PathTracker tracker(path);
   const Pose2D pose{0.0, y, yaw};
   return model->predict(mdp.decide(0.0, pose, tracker.update(pose), path)).mean.z();
+}
+double turnAt(const std::string& decision, double y, double yaw) {
+  return turnAt(params(decision), y, yaw);
 }
 
 }  // namespace
@@ -47,6 +50,15 @@ TEST(MdpStrategy, SteersBackTowardsAStraightPath) {
     EXPECT_LT(turnAt(decision, 0.0, 0.3), 0.0) << decision << ": aimed left";
     EXPECT_GT(turnAt(decision, 0.0, -0.3), 0.0) << decision << ": aimed right";
   }
+}
+
+// The squared cross-track term alone (no linear term, no heading term) is a
+// cost of being off the path: beside it, the robot turns back towards it.
+TEST(MdpStrategy, SquaredCrossTrackAloneSteersBack) {
+  MdpParams p = params("held");
+  p.w1 = 0, p.w_heading = 0, p.w1_squared = 1e5;
+  EXPECT_LT(turnAt(p, 0.006, 0.0), 0.0) << "left of the path";
+  EXPECT_GT(turnAt(p, -0.006, 0.0), 0.0) << "right of the path";
 }
 
 TEST(MdpStrategy, UnknownDecisionIsRefusedByName) {
@@ -73,6 +85,9 @@ TEST(MdpStrategy, BadHeadingReferenceAndTravelAreRefusedByName) {
   p = params("held");
   p.w_heading = -1;
   EXPECT_NE(message(p).find("mdp/w_heading"), std::string::npos) << message(p);
+  p = params("held");
+  p.w1_squared = -1;
+  EXPECT_NE(message(p).find("mdp/w1_squared"), std::string::npos) << message(p);
   p = params("held");
   p.min_travel = 0.05;  // Table 5.1's longest step is 21.6 mm
   EXPECT_NE(message(p).find("mdp/min_travel"), std::string::npos) << message(p);

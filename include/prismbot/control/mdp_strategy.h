@@ -23,8 +23,12 @@ namespace control {
 
 struct MdpParams {
   std::string model_file;
-  double step = 0.5;       // s: the planner's step; the model's dt must equal it
-  double w1 = 100.0;       // 1/m: weight of the cross-track error against the heading error (rad)
+  double step = 0.5;  // s: the planner's step; the model's dt must equal it
+  double w1 = 100.0;  // 1/m: weight of the cross-track error against the heading error (rad)
+  // 1/m^2: weight of the squared cross-track error (0: the thesis' cost, which
+  // is linear in it). The figure scored is an RMS, which a linear cost
+  // undervalues: it trades one large excursion for several small errors.
+  double w1_squared = 0.0;
   double w_heading = 1.0;  // weight of the heading error (rad; 1: the thesis' cost)
   double w2 = 20000.0;     // PWM: the speed term exp(w2 / (sum of the motors' PWM))
   // Integral action (0: off, the thesis): the planner aims at the path shifted

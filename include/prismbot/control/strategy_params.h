@@ -31,6 +31,7 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.solver = s.getString("solver", p.solver);
   p.decision = s.getString("decision", p.decision);
   p.w1 = s.getDouble("w1", p.w1, 0, 1e9);
+  p.w1_squared = s.getDouble("w1_squared", p.w1_squared, 0, 1e12);
   p.w2 = s.getDouble("w2", p.w2, 0, 1e9);
   p.w_heading = s.getDouble("w_heading", p.w_heading, 0, 1e9);
   p.bias_tau = s.getDouble("bias_tau", p.bias_tau, 0, 1e4);
