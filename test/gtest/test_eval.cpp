@@ -160,10 +160,11 @@ TEST(Eval, TrajectoryFileHoldsThePathAndEveryRunsPoses) {
 // axis and cannot turn without travelling) on the model of its own 3.6-minute
 // collection: with the thesis' cost (heading from the body axis, every
 // action) the MDP does not complete the figure-8 within the time limit, or
-// strays from it by centimetres; with the parameters for any robot it
-// completes it, within four times the thesis robot's figure (1.6-1.7 mm; the
-// morphology experiment has the ten seeds).
-TEST(Eval, TheStaggeredRobotCompletesTheFigureEightOnlyWithTheTravelHeading) {
+// strays from it by centimetres; with the parameters for any robot (no
+// heading term, no action that travels under 6 mm, a squared cross-track
+// term) it completes it, within four times the thesis robot's figure
+// (1.6-1.7 mm; the morphology experiment has the ten seeds).
+TEST(Eval, TheStaggeredRobotCompletesTheFigureEightOnlyWithTheCostForAnyPlacement) {
   const std::string config = PRISMBOT_CONFIG_DIR;
   const control::Path path = control::Path::figureEight(0.3, 0.3);
   eval::EpisodeSpec s;
