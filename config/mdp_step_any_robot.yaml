@@ -22,9 +22,10 @@
 # and 5.39/5.88 at 22-23), thesis 1.32/1.23 and 1.32/1.24 at 33-34 (were
 # 1.46/1.43 and 1.45/1.45 at 31), crossed wires 1.27/1.27 and 1.26/1.24 (were
 # 1.39/1.40 and 1.39/1.42). Letting the 4 mm steps back in (min_travel 4 mm)
-# halves the staggered robot's speed (12-13 mm/s) for 2.8-3.4 mm, and the
-# robot then creeps by them and may not finish a lap (1 of 5 tuning seeds on
-# the ellipse, network): not taken. The lookahead leaves the robot near the back of the
+# halves the staggered robot's speed (12.6-13.0 mm/s) for 2.80/3.26 and
+# 2.88/3.37 mm; on the figure-8 the robot then creeps by them and the network
+# does not finish 2 of 10 laps (README, the morphology experiment): not
+# taken. The lookahead leaves the robot near the back of the
 # fine window at this horizon; 0.3 (further in) was worse on the staggered
 # robot (4.82/5.52). The same file runs every robot of two motors in
 # tools/morphology_experiment.sh; not tuned per robot. Every field is
