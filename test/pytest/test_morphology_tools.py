@@ -114,3 +114,27 @@ def test_the_bar_is_twice_the_thesis_mdp_and_at_least_the_best_baseline(tmp_path
     assert any(l.startswith("- prism_x, network: DOES NOT HOLD") for l in lines)  # 9/10 laps
     text = render([thesis, staggered])
     assert "| prism_staggered | 2 | 3.0 | yes | fails (0/10 laps; 80.0 mm)" in text
+
+
+def test_the_error_is_split_at_the_start_over_every_seed(tmp_path):
+    from prismbot.trajectory_error import main, rows
+    f = tmp_path / "t.csv"
+    # Seed 1: 3 mm and -4 mm in its first second, then 1 mm twice; seed 2: 0 at
+    # the start, then -1 mm. By hand: start sqrt((9 + 16 + 0) / 3) = 2.887 mm,
+    # rest sqrt((1 + 1 + 1) / 3) = 1, its mean (1 + 1 - 1) / 3 = 0.333, all
+    # sqrt(28 / 6) = 2.160.
+    write_trajectory(f, ["pose,mdp,1,0,0,0,0,0.003,0,0/0",
+                         "pose,mdp,1,0.5,0,0,0,-0.004,0.01,0/0",
+                         "pose,mdp,1,1.0,0,0,0,0.001,0.02,0/0",
+                         "pose,mdp,1,1.5,0,0,0,0.001,0.03,0/0",
+                         "pose,mdp,2,0,0,0,0,0,0,0/0",
+                         "pose,mdp,2,1.0,0,0,0,-0.001,0.01,0/0"])
+    [(name, label, every, first, rest, mean, poses)] = rows([str(f)], 1.0)
+    assert label == "mdp" and poses == 6
+    assert every == pytest.approx(2.1602, abs=1e-4)
+    assert first == pytest.approx(2.8868, abs=1e-4)
+    assert rest == pytest.approx(1.0) and mean == pytest.approx(1 / 3)
+    with pytest.raises(SystemExit, match="not a prismbot_eval --trajectory file"):
+        bad = tmp_path / "bad.csv"
+        bad.write_text("a,b\n1,2\n")
+        main([str(bad)])
