@@ -23,13 +23,12 @@ def rms(values):
 
 
 def split_errors(runs, start):
-    """{label: (all, start, rest)} cross-track errors in metres, pooled over seeds;
+    """{label: (start, rest)} cross-track errors in metres, pooled over seeds;
     start: the poses before `start` seconds of each run."""
-    out = defaultdict(lambda: ([], [], []))
+    out = defaultdict(lambda: ([], []))
     for (label, _seed), poses in sorted(runs.items()):
-        every, first, rest = out[label]
+        first, rest = out[label]
         for t, _x, _y, cross_track, _progress in poses:
-            every.append(cross_track)
             (first if t < start else rest).append(cross_track)
     return dict(out)
 
@@ -39,10 +38,10 @@ def rows(files, start):
     table = []
     for name in files:
         _ref, runs = read_trajectories(name)
-        for label, (every, first, rest) in split_errors(runs, start).items():
+        for label, (first, rest) in split_errors(runs, start).items():
             mean = 1e3 * sum(rest) / len(rest) if rest else float("nan")
-            table.append((name, label, 1e3 * rms(every), 1e3 * rms(first), 1e3 * rms(rest), mean,
-                          len(every)))
+            table.append((name, label, 1e3 * rms(first + rest), 1e3 * rms(first),
+                          1e3 * rms(rest), mean, len(first) + len(rest)))
     return table
 
 
