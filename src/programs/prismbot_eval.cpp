@@ -34,7 +34,7 @@ const char* const kUsage =
     "                         on this machine, sent when it ends, as the live controller's\n"
     "                         worker), SECONDS per solve, or 0 (instant) [measured]\n"
     "  --disable EFFECT       switch a plant effect off (noise, spin_up, latency, battery,\n"
-    "                         floor, lurch); repeatable\n"
+    "                         floor, lurch, or all of them); repeatable\n"
     "  --ablation             also run with each effect switched off alone\n"
     "  --plant-family FILE    run on K members of a plant family (config/plant_family.yaml)\n"
     "                         and report each, their mean and the worst member\n"

@@ -166,7 +166,9 @@ const char* const* effectNames() {
 
 void disableEffect(PlantConfig& c, const std::string& effect) {
   c.solve = SolveSummary();
-  if (effect == "noise") {
+  if (effect == "all") {
+    for (const char* const* e = effectNames(); *e; ++e) disableEffect(c, *e);
+  } else if (effect == "noise") {
     c.noise.enabled = false;
   } else if (effect == "spin_up") {
     c.spin_up.enabled = false;
@@ -180,7 +182,7 @@ void disableEffect(PlantConfig& c, const std::string& effect) {
     c.lurch.enabled = false;
   } else {
     throw std::invalid_argument("unknown plant effect '" + effect +
-                                "' (known: noise, spin_up, latency, battery, floor, lurch)");
+                                "' (known: noise, spin_up, latency, battery, floor, lurch, or all)");
   }
 }
 

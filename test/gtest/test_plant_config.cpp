@@ -90,3 +90,10 @@ TEST(PlantConfig, DisableEffectKnowsItsNames) {
                c.floor.enabled || c.lurch.enabled);
   EXPECT_THROW(prismbot::sim::disableEffect(c, "gravity"), std::invalid_argument);
 }
+
+TEST(PlantConfig, DisablingAllIsDisablingEachEffect) {
+  auto c = loadPlantConfig(defaultPlantFile());
+  prismbot::sim::disableEffect(c, "all");
+  EXPECT_FALSE(c.noise.enabled || c.spin_up.enabled || c.latency.enabled || c.battery.enabled ||
+               c.floor.enabled || c.lurch.enabled);
+}

@@ -135,7 +135,8 @@ struct PlantConfig {
 PlantConfig loadPlantConfig(const std::string& file);
 
 // Switches one realism effect off by name (noise, spin_up, latency, battery,
-// floor, lurch); throws std::invalid_argument naming the effects on a bad name.
+// floor, lurch), or every one of them ("all": the plant is then its table's
+// means); throws std::invalid_argument naming the effects on a bad name.
 // Leaves the plant unsolved: call solvePlant() again before running it.
 void disableEffect(PlantConfig& config, const std::string& effect);
 const char* const* effectNames();  // null-terminated
