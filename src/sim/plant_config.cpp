@@ -181,8 +181,9 @@ void disableEffect(PlantConfig& c, const std::string& effect) {
   } else if (effect == "lurch") {
     c.lurch.enabled = false;
   } else {
-    throw std::invalid_argument("unknown plant effect '" + effect +
-                                "' (known: noise, spin_up, latency, battery, floor, lurch, or all)");
+    throw std::invalid_argument(
+        "unknown plant effect '" + effect +
+        "' (known: noise, spin_up, latency, battery, floor, lurch, or all)");
   }
 }
 
