@@ -66,7 +66,8 @@ def main(argv=None):
     p.add_argument("--model", required=True, help="the model file the MDP plans on")
     p.add_argument("--params", default=os.path.join(CONFIG, "mdp_step_any_robot.yaml"),
                    help="the controller's parameter file whose fields the candidates change")
-    p.add_argument("--eval", help="the prismbot_eval binary (default: the built one, as rosrun finds it)")
+    p.add_argument("--eval",
+                   help="the prismbot_eval binary (default: the built one, as rosrun finds it)")
     p.add_argument("--seeds", type=int, default=3)
     p.add_argument("--command-period", type=float, default=0.5,
                    help="s a command is held (0.5: one command a model step)")
@@ -81,7 +82,8 @@ def main(argv=None):
             "discount": args.discount}
     if args.min_travel:
         grid["min_travel"] = args.min_travel
-    binary = args.eval or (roslib.packages.find_node("prismbot", "prismbot_eval") or ["prismbot_eval"])[0]
+    built = roslib.packages.find_node("prismbot", "prismbot_eval")
+    binary = args.eval or (built[0] if built else "prismbot_eval")
     try:
         rows, best = floor(binary, args.plant, args.model, args.params, grid, args.seeds,
                            args.command_period)
@@ -91,8 +93,9 @@ def main(argv=None):
         print("lowest: no candidate completes every run")
         return 1
     values, (error, speed, _, _) = best
+    named = ", ".join("%s=%s" % kv for kv in sorted(values.items()))
     print("lowest of %d candidates, noise and every effect off: %.2f mm at %.2f mm/s (%s)" % (
-        len(rows), error * 1e3, speed * 1e3, ", ".join("%s=%s" % kv for kv in sorted(values.items()))))
+        len(rows), error * 1e3, speed * 1e3, named))
     if args.bar is not None:
         under = sum(1 for _, r in rows if r[2] == r[3] and r[0] * 1e3 <= args.bar)
         print("bar %.2f mm: %s" % (args.bar, "%d candidates meet it" % under if under else

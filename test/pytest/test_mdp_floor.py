@@ -35,8 +35,9 @@ def setup(tmp_path):
     fake.write_text(FAKE % (sys.executable, log))
     fake.chmod(fake.stat().st_mode | stat.S_IXUSR)
     base = tmp_path / "base.yaml"
-    base.write_text("mdp:\n  w1: 300\n  discount: 0.95\n  model_file: ''\n  levels: [0, 30000]\n"
-                    "  cell: 0.003\n  nx: 41\n  ny: 41\n  nh: 72\n  horizon: 16\n  coarse_from: 3\n")
+    base.write_text("mdp:\n  w1: 300\n  discount: 0.95\n  model_file: ''\n"
+                    "  levels: [0, 30000]\n  cell: 0.003\n  nx: 41\n  ny: 41\n  nh: 72\n"
+                    "  horizon: 16\n  coarse_from: 3\n")
     return str(fake), str(base), log
 
 
