@@ -1,11 +1,11 @@
 """Is a robot's path error its planner's or its own? The MDP runs on the
 figure-8, started facing its travel, with the plant's noise and every effect
 off (prismbot_eval --disable all: the robot moves by its table's means and
-nothing else) and the solves not charged, over a grid of
-the cost's weights and once on a planning grid far finer and a horizon longer
-than the controller's. What every candidate still misses is the robot's
-geometry with one command a step, not noise, a weight or the grid. Prints
-each candidate and the lowest; with --bar, whether any candidate meets it."""
+nothing else) and the solves not charged, over a grid of the cost's weights
+and once on a planning grid far finer and a horizon longer than the
+controller's. What every candidate still misses is the robot's geometry with
+one command a step, not noise, a weight or the grid. Prints each candidate
+and the lowest; with --bar, whether any candidate meets it."""
 import argparse
 import json
 import os
