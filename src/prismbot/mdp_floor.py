@@ -7,7 +7,6 @@ controller's. What every candidate still misses is the robot's geometry with
 one command a step, not noise, a weight or the grid. Prints each candidate
 and the lowest; with --bar, whether any candidate meets it."""
 import argparse
-import json
 import os
 import subprocess
 import sys
@@ -17,7 +16,7 @@ import roslib.packages
 import rospy
 import yaml
 
-from prismbot.tune_mdp import candidates, numbers
+from prismbot.tune_mdp import candidates, first_batch, named, numbers
 
 CONFIG = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "config")
 # The finest planning the evaluator can afford when its solves are not charged
@@ -28,14 +27,18 @@ FINEST = {"cell": 0.0015, "nx": 81, "ny": 81, "nh": 144, "horizon": 24, "coarse_
 
 def run(binary, plant, model, params, seeds, command_period):
     """(rms cross-track m, mean speed m/s, runs completed, runs) of the MDP with these params."""
-    cmd = [binary, "--plant", plant, "--model", model, "--params", params, "--controller", "mdp",
-           "--seeds", str(seeds), "--command-period", str(command_period), "--start-facing",
-           "travel", "--disable", "all", "--planner-time", "0", "--json"]
-    out = subprocess.run(cmd, check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout
-    batch = json.loads(out)["runs"][0]
+    batch = first_batch(binary, [
+        "--plant", plant, "--model", model, "--params", params, "--controller", "mdp", "--seeds",
+        str(seeds), "--command-period", str(command_period), "--start-facing", "travel",
+        "--disable", "all", "--planner-time", "0"])
     mean = batch["mean"]
     done = sum(1 for r in batch["per_seed"] if r["completed"])
     return mean["rms_cross_track_m"], mean["mean_speed_mps"], done, len(batch["per_seed"])
+
+
+def finished(result):
+    """Whether a run's result completed every lap."""
+    return result[2] == result[3]
 
 
 def floor(binary, plant, model, base, grid, seeds, command_period, log=print):
@@ -55,9 +58,8 @@ def floor(binary, plant, model, base, grid, seeds, command_period, log=print):
             result = run(binary, plant, model, file, seeds, command_period)
             rows.append((values, result))
             log("%s: %.2f mm at %.2f mm/s, %d/%d laps" % (
-                ", ".join("%s=%s" % kv for kv in sorted(values.items())), result[0] * 1e3,
-                result[1] * 1e3, result[2], result[3]))
-    complete = [r for r in rows if r[1][2] == r[1][3]]
+                named(values), result[0] * 1e3, result[1] * 1e3, result[2], result[3]))
+    complete = [r for r in rows if finished(r[1])]
     return rows, min(complete, key=lambda r: r[1][0]) if complete else None
 
 
@@ -94,11 +96,10 @@ def main(argv=None):
         print("lowest: no candidate completes every run")
         return 1
     values, (error, speed, _, _) = best
-    named = ", ".join("%s=%s" % kv for kv in sorted(values.items()))
     print("lowest of %d candidates, noise and every effect off: %.2f mm at %.2f mm/s (%s)" % (
-        len(rows), error * 1e3, speed * 1e3, named))
+        len(rows), error * 1e3, speed * 1e3, named(values)))
     if args.bar is not None:
-        under = sum(1 for _, r in rows if r[2] == r[3] and r[0] * 1e3 <= args.bar)
+        under = sum(1 for _, r in rows if finished(r) and r[0] * 1e3 <= args.bar)
         print("bar %.2f mm: %s" % (args.bar, "%d candidates meet it" % under if under else
                                   "no candidate meets it, even without noise"))
     return 0

@@ -29,17 +29,28 @@ def margin(candidate, baseline):
     return max(options) if options else -max(e / eb - 1.0, 1.0 - v / vb)
 
 
+def first_batch(binary, args):
+    """The first batch of `binary args --json` (prismbot_eval): its per_seed and mean."""
+    out = subprocess.run([binary] + args + ["--json"], check=True, stdout=subprocess.PIPE,
+                         universal_newlines=True).stdout
+    return json.loads(out)["runs"][0]
+
+
+def named(values):
+    """A candidate's fields as `key=value, ...`, sorted."""
+    return ", ".join("%s=%s" % kv for kv in sorted(values.items()))
+
+
 def evaluate(binary, controller, params_file, model, path, seeds, first_seed, command_period):
-    cmd = [binary, "--controller", controller, "--seeds", str(seeds), "--first-seed",
-           str(first_seed), "--command-period", str(command_period), "--json"]
+    args = ["--controller", controller, "--seeds", str(seeds), "--first-seed", str(first_seed),
+            "--command-period", str(command_period)]
     if params_file:
-        cmd += ["--params", params_file]
+        args += ["--params", params_file]
     if model:
-        cmd += ["--model", model]
+        args += ["--model", model]
     if path:
-        cmd += ["--path", path]
-    out = subprocess.run(cmd, check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout
-    mean = json.loads(out)["runs"][0]["mean"]
+        args += ["--path", path]
+    mean = first_batch(binary, args)["mean"]
     return mean["rms_cross_track_m"], mean["mean_speed_mps"]
 
 
@@ -73,8 +84,7 @@ def tune(binary, model, grid, path, seeds, first_seed, command_period, log=print
             m = margin(result, baseline)
             rows.append((values, result, m))
             log("%s: %.2f mm at %.2f mm/s, margin %+.2f" % (
-                ", ".join("%s=%s" % kv for kv in sorted(values.items())), result[0] * 1e3,
-                result[1] * 1e3, m))
+                named(values), result[0] * 1e3, result[1] * 1e3, m))
     best = max(rows, key=lambda r: r[2])
     return best[0], best[1], baseline, rows
 
