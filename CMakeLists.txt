@@ -67,7 +67,8 @@ add_library(prismbot_planner_core
   src/planner/grid_solver.cpp
   src/planner/two_scale_solver.cpp
   src/planner/online_steps.cpp
-  src/planner/action_selection.cpp)
+  src/planner/action_selection.cpp
+  src/planner/between_levels.cpp)
 target_link_libraries(prismbot_planner_core prismbot_common)
 # The planner's inner loops (src/planner/grid_kernels.cpp: plain loops on
 # floats, no Eigen, no templates shared with other files) are compiled for this
@@ -262,7 +263,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_mdp_strategy.cpp
     test/gtest/test_async_strategy.cpp
     test/gtest/test_robot_description.cpp
-    test/gtest/test_travel_direction.cpp)
+    test/gtest/test_travel_direction.cpp
+    test/gtest/test_between_levels.cpp)
   target_link_libraries(test_control_core prismbot_control_core)
   # Each nodelet's parameter table against its documented yaml in config/.
   catkin_add_gtest(test_param_defaults test/gtest/gtest_main.cpp test/gtest/test_param_defaults.cpp)

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "prismbot/common/travel_direction.h"
+#include "prismbot/planner/between_levels.h"
 
 namespace prismbot {
 namespace control {
@@ -67,6 +68,22 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
                                 std::to_string(params_.step) + " s but " + model_->file() +
                                 " describes steps of dt " + std::to_string(model_->dt()) + " s");
   }
+  if (!params_.between_levels.empty()) {
+    if (model_->trainedLevels().empty()) {
+      throw std::invalid_argument("mdp/between_levels: " + model_->file() +
+                                  " records no grid of levels it was fitted on (pwm_levels) "
+                                  "to plan between");
+    }
+    try {
+      planner::PlannedActions planned = planner::betweenLevels(
+          *model_, model_->trainedLevels(), params_.between_levels, model_->robot().motors);
+      params_.actions = std::move(planned.commands);
+      steps_ = std::move(planned.steps);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("mdp/between_levels: " + std::string(e.what()) + " (" +
+                                  model_->file() + ")");
+    }
+  }
   if (params_.actions.empty()) params_.actions = model_->measuredPairs();
   if (params_.actions.empty()) {   // a network answers any command: plan over the levels' grid
     if (params_.levels.empty()) {  // the grid the network was fitted on
@@ -85,7 +102,8 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
                                   std::to_string(a.motors()) + " motors; " + model_->file() +
                                   " models a robot of " + std::to_string(model_->robot().motors));
     }
-    steps_.push_back(model_->predict(a));  // throws for a pair a table does not hold
+    if (params_.between_levels.empty())
+      steps_.push_back(model_->predict(a));  // throws for a pair a table does not hold
   }
   // Keeps the actions (and their predicted steps) at `kept`, in that order.
   auto keepActions = [this](const std::vector<std::size_t>& kept) {

@@ -47,6 +47,7 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.lookahead = s.getDouble("lookahead", p.lookahead, 0, 1);
   p.heading_from = s.getString("heading_from", p.heading_from);
   p.levels = s.getDoubles("levels", p.levels, 0, 65535);
+  p.between_levels = s.getDoubles("between_levels", p.between_levels, 0, 65535);
   p.action_count = s.getInt("action_count", p.action_count, 0, 100000);
   p.min_travel = s.getDouble("min_travel", p.min_travel, 0, 1);
   p.coarse.from = s.getInt("coarse_from", p.coarse.from, 0, 99);
