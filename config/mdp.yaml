@@ -46,7 +46,6 @@ mdp:
   coarse_heading_factor: 2  # divides nh
   lookahead: 0.5  # centre the grid this fraction of half the horizon's travel ahead of the robot
   heading_from: body  # the heading error from the body x axis (the thesis), or travel: from where the model says the robot goes when it goes straight, its longest step that turns less than 0.15 rad (common/travel_direction.h; motors pushing off the body axis)
-  window_from: heading  # centre the grid ahead along the robot's heading (heading_from's), or path: half-way to the path point twice that far ahead along the path
   levels: [0, 10000, 20000, 30000]  # PWM levels whose pairs a network plans over ([]: the levels its file says it was fitted on, pwm_levels; a table: its measured pairs)
   between_levels: []  # PWM levels to plan at between the model's grid levels (its pwm_levels), its steps interpolated there (planner/between_levels.h); []: only the model's own
   action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)

@@ -46,8 +46,6 @@ void validate(const MdpParams& p) {
   check(p.decision == "held" || p.decision == "instant", "decision", "must be held or instant");
   check(p.heading_from == "body" || p.heading_from == "travel", "heading_from",
         "must be body or travel");
-  check(p.window_from == "heading" || p.window_from == "path", "window_from",
-        "must be heading or path");
   check(p.step > 0 && p.step <= 10, "step", "must be in (0, 10] s");
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
   for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
@@ -239,20 +237,9 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
   const double rot = pose.yaw - g.headingOf(robot_h);
   const double c = std::cos(rot), s = std::sin(rot);
   const double ahead = params_.lookahead * params_.horizon * mean_travel_ * 0.5;  // m
-  double ahead_u, ahead_v;  // cells, planning frame: the window's centre from the robot
-  if (params_.window_from == "path") {
-    // Half-way to the path point twice as far ahead along the path: where the
-    // robot on the path would be centred the same, and a robot turned away
-    // from the path still has it in its window.
-    const Eigen::Vector2d to =
-        0.5 * (path.pointAt(error.path_position + 2.0 * ahead) - Eigen::Vector2d(pose.x, pose.y));
-    ahead_u = (c * to.x() + s * to.y()) / g.cell;
-    ahead_v = (-s * to.x() + c * to.y()) / g.cell;
-  } else {
-    const double travel = g.headingOf(robot_h) + travel_offset_;  // rad, planning frame
-    ahead_u = ahead * std::cos(travel) / g.cell;
-    ahead_v = ahead * std::sin(travel) / g.cell;
-  }
+  const double travel = g.headingOf(robot_h) + travel_offset_;  // rad, planning frame
+  const double ahead_u = ahead * std::cos(travel) / g.cell;     // cells
+  const double ahead_v = ahead * std::sin(travel) / g.cell;
   const int robot_x =
       std::clamp(static_cast<int>(std::lround(0.5 * (g.nx - 1) - ahead_u)), 0, g.nx - 1);
   const int robot_y =

@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -137,45 +136,4 @@ TEST(MdpStrategy, EmptyLevelsPlanOverTheNetworksOwnGrid) {
     EXPECT_NE(std::string(e.what()).find("pwm_levels"), std::string::npos) << e.what();
   }
   EXPECT_EQ(MdpStrategy(params("held"), planner::loadMotionModel(file)).problem().actions, 16);
-}
-
-namespace {
-
-// The lowest path cost in the window of a decision at `pose` beside a straight
-// path along +x (y = 0): w1 * the distance of the window's nearest cell to it.
-double nearestCost(const std::string& window_from, const Pose2D& pose) {
-  MdpParams p = params("held");
-  p.w1 = 300, p.w1_squared = 0, p.w_heading = 0, p.horizon = 16, p.grid.cell = 0.003;
-  p.window_from = window_from;
-  MdpStrategy mdp(p, thesisTable());
-  const Path path({{-1.0, 0.0}, {1.0, 0.0}}, false);
-  PathTracker tracker(path);
-  mdp.decide(0.0, pose, tracker.update(pose), path);
-  const std::vector<double>& cost = mdp.problem().state_cost;
-  return *std::min_element(cost.begin(), cost.end());
-}
-
-}  // namespace
-
-// A robot 50 mm left of the path, turned away from it (95 degrees): a window
-// centred ahead along its heading (86 mm: half of the horizon's 16 steps of
-// Table 5.1's longest, 21.6 mm, times the lookahead 0.5) holds y from 50 mm to
-// 50 + 123 mm, and no cell within 50 mm of the path. A window centred half-way
-// to the path 172 mm ahead of the robot's nearest point holds the path: some
-// cell within half a cell's diagonal (2.1 mm) of it. On the path and facing
-// along it, the two place the window alike.
-TEST(MdpStrategy, AWindowFromThePathHoldsThePathForARobotTurnedAway) {
-  const Pose2D away{0.0, 0.05, 95 * M_PI / 180};  // a heading bin's centre: no rotation
-  EXPECT_GE(nearestCost("heading", away), 300 * 0.05 - 1e-9);
-  EXPECT_LE(nearestCost("path", away), 300 * 0.0022);
-  const Pose2D along{0.0, 0.0, 0.0};
-  EXPECT_NEAR(nearestCost("heading", along), nearestCost("path", along), 1e-12);
-  MdpParams p = params("held");
-  p.window_from = "ahead";
-  try {
-    MdpStrategy mdp(p, thesisTable());
-    ADD_FAILURE() << "accepted window_from: ahead";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("mdp/window_from"), std::string::npos) << e.what();
-  }
 }

@@ -69,12 +69,6 @@ struct MdpParams {
   // its body axis (two motors staggered on one side travel some 74 degrees off
   // it); the grid's lookahead follows the same direction.
   std::string heading_from = "body";
-  // Where the window is centred ahead of the robot. heading (the first
-  // version): along its heading (or its travel, heading_from travel). path:
-  // half-way to the path point twice as far ahead along the path, the same for
-  // a robot on the path and facing along it; a robot turned away from the path
-  // keeps the path in its window.
-  std::string window_from = "heading";
   std::vector<MotorPwm> actions;  // empty: the model's measured pairs (a table), or
   // every motor at each of these (a network; []: the grid its file records)
   std::vector<double> levels = {0, 10000, 20000, 30000};

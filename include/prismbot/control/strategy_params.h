@@ -46,7 +46,6 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.grid.cell = s.getDouble("cell", p.grid.cell, 1e-4, 1.0);
   p.lookahead = s.getDouble("lookahead", p.lookahead, 0, 1);
   p.heading_from = s.getString("heading_from", p.heading_from);
-  p.window_from = s.getString("window_from", p.window_from);
   p.levels = s.getDoubles("levels", p.levels, 0, 65535);
   p.between_levels = s.getDoubles("between_levels", p.between_levels, 0, 65535);
   p.action_count = s.getInt("action_count", p.action_count, 0, 100000);
