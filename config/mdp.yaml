@@ -47,6 +47,6 @@ mdp:
   lookahead: 0.5  # centre the grid this fraction of half the horizon's travel ahead of the robot
   heading_from: body  # the heading error from the body x axis (the thesis), or travel: from where the model says the robot goes when it goes straight, its longest step that turns less than 0.15 rad (common/travel_direction.h; motors pushing off the body axis)
   levels: [0, 10000, 20000, 30000]  # PWM levels whose pairs a network plans over ([]: the levels its file says it was fitted on, pwm_levels; a table: its measured pairs)
-  between_levels: []  # PWM levels to plan at between the model's grid levels (its pwm_levels), its steps interpolated there (planner/between_levels.h); []: only the model's own
+  between_levels: []  # PWM levels to plan at between the levels of the grid the model was fitted on (its pwm_levels; not `levels` above), its steps interpolated there (planner/between_levels.h); []: only the model's own
   action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)
   min_travel: 0  # m per step: leave out actions predicted to travel less (0: every action)

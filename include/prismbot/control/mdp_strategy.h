@@ -73,9 +73,9 @@ struct MdpParams {
   // every motor at each of these (a network; []: the grid its file records)
   std::vector<double> levels = {0, 10000, 20000, 30000};
   // PWM levels to plan at between the levels of the grid the model was fitted
-  // on (its file's pwm_levels), each motor's, with the model's steps
-  // interpolated there (planner/between_levels.h); [] (the thesis): only the
-  // model's own. A robot whose commands travel in far-apart directions
+  // on (its file's pwm_levels, not `levels`), each motor's, with the model's
+  // steps interpolated there (planner/between_levels.h); [] (the thesis): only
+  // the model's own. A robot whose commands travel in far-apart directions
   // zig-zags between them; commands in between give it the directions in
   // between.
   std::vector<double> between_levels;
