@@ -161,7 +161,7 @@ TEST(Eval, TrajectoryFileHoldsThePathAndEveryRunsPoses) {
 // collection: with the thesis' cost (heading from the body axis, every
 // action) the MDP does not complete the figure-8 within the time limit, or
 // strays from it by centimetres; with the parameters for any robot (no
-// heading term, no action that travels under 6 mm, a squared cross-track
+// heading term, no action that travels under 4 mm, a squared cross-track
 // term) it completes it, within four times the thesis robot's figure on the
 // thesis' own files (1.6-1.7 mm; the morphology experiment has the ten seeds).
 TEST(Eval, TheStaggeredRobotCompletesTheFigureEightOnlyWithTheCostForAnyPlacement) {
