@@ -1,10 +1,11 @@
 # config/mdp.yaml (a new command at every pose, decision instant) for a robot
 # of any placement of its motors: the heading error from the robot's direction
 # of travel and no action predicted to travel less than 6 mm a step, as
-# config/mdp_step_any_robot.yaml; for three or four motors the 32 actions that
-# cover the rest (action_count). From config/mdp_step_any_robot.yaml it also
-# takes the progress reward, the terminal weight and the discount (w_progress
-# 150, w_terminal 10, discount 0.95): without a terminal cost the staggered
+# config/mdp_step_any_robot.yaml had them until it let the 4 mm steps in (git
+# show 4eb8f10:config/mdp_step_any_robot.yaml); for three or four motors the
+# 32 actions that cover the rest (action_count). From that file it also took
+# the progress reward, the terminal weight and the discount (w_progress 150,
+# w_terminal 10, discount 0.95; not changed with it since): without a terminal cost the staggered
 # robot wanders from the path (22.3 mm on the tuning peanut, seeds 101-102,
 # and 265 mm on the figure-8 in the morphology experiment); with it 4.87 and
 # 5.22 mm on the tuning peanut and ellipse. On the other robots' tables
