@@ -42,7 +42,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 # Layers: common <- sim, planner, collect, radio, mocap; planner <- control;
 # control, sim <- eval. Nothing includes a layer above its own.
 add_library(prismbot_common src/common/yaml_fields.cpp src/common/param_table.cpp
-                            src/common/robot_description.cpp)
+                            src/common/robot_description.cpp src/common/level_interpolation.cpp)
 target_link_libraries(prismbot_common yaml-cpp)
 
 add_library(prismbot_sim_core

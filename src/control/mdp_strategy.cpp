@@ -83,27 +83,27 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
       throw std::invalid_argument("mdp/between_levels: " + std::string(e.what()) + " (" +
                                   model_->file() + ")");
     }
-  }
-  if (params_.actions.empty()) params_.actions = model_->measuredPairs();
-  if (params_.actions.empty()) {   // a network answers any command: plan over the levels' grid
-    if (params_.levels.empty()) {  // the grid the network was fitted on
-      params_.levels = model_->trainedLevels();
-      if (params_.levels.empty()) {
-        throw std::invalid_argument("mdp/levels: [] plans over the levels " + model_->file() +
-                                    " was fitted on, but it records none (pwm_levels: a "
-                                    "scattered design); give the levels to plan over");
+  } else {  // the model's own commands: a table's cells, or a network's grid
+    if (params_.actions.empty()) params_.actions = model_->measuredPairs();
+    if (params_.actions.empty()) {   // a network answers any command: plan over the levels' grid
+      if (params_.levels.empty()) {  // the grid the network was fitted on
+        params_.levels = model_->trainedLevels();
+        if (params_.levels.empty()) {
+          throw std::invalid_argument("mdp/levels: [] plans over the levels " + model_->file() +
+                                      " was fitted on, but it records none (pwm_levels: a "
+                                      "scattered design); give the levels to plan over");
+        }
       }
+      params_.actions = levelGrid(params_.levels, model_->robot().motors);  // levels^motors > 0
     }
-    params_.actions = levelGrid(params_.levels, model_->robot().motors);  // levels^motors > 0
-  }
-  for (const MotorPwm& a : params_.actions) {
-    if (a.motors() != model_->robot().motors) {
-      throw std::invalid_argument("mdp/actions: " + a.toString() + " is a command for " +
-                                  std::to_string(a.motors()) + " motors; " + model_->file() +
-                                  " models a robot of " + std::to_string(model_->robot().motors));
-    }
-    if (params_.between_levels.empty())
+    for (const MotorPwm& a : params_.actions) {
+      if (a.motors() != model_->robot().motors) {
+        throw std::invalid_argument("mdp/actions: " + a.toString() + " is a command for " +
+                                    std::to_string(a.motors()) + " motors; " + model_->file() +
+                                    " models a robot of " + std::to_string(model_->robot().motors));
+      }
       steps_.push_back(model_->predict(a));  // throws for a pair a table does not hold
+    }
   }
   // Keeps the actions (and their predicted steps) at `kept`, in that order.
   auto keepActions = [this](const std::vector<std::size_t>& kept) {

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "prismbot/common/level_interpolation.h"
+
 namespace prismbot {
 namespace planner {
 namespace {
@@ -31,40 +33,19 @@ PlannedActions betweenLevels(const MotionModel& model, const std::vector<double>
   }
   std::sort(all.begin(), all.end());
   // The model's steps at its own grid, in levelGrid order (a throw names a missing cell).
-  std::vector<StepGaussian> grid;
-  for (const MotorPwm& c : levelGrid(levels, motors)) grid.push_back(model.predict(c));
+  std::vector<Eigen::Vector3d> mean, stddev;
+  for (const MotorPwm& c : levelGrid(levels, motors)) {
+    const StepGaussian s = model.predict(c);
+    mean.push_back(s.mean), stddev.push_back(s.stddev);
+  }
   PlannedActions out;
   out.commands = levelGrid(all, motors);
-  const std::size_t n = levels.size();
   for (const MotorPwm& c : out.commands) {
-    // Per motor: the grid cell below and the fraction of the way to the next.
-    std::vector<std::size_t> lo(static_cast<std::size_t>(motors));
-    std::vector<double> t(static_cast<std::size_t>(motors));
-    for (int m = 0; m < motors; ++m) {
-      const double v = c[m];
-      const std::size_t k = std::min<std::size_t>(
-          static_cast<std::size_t>(std::upper_bound(levels.begin(), levels.end(), v) -
-                                   levels.begin()) -
-              1,
-          n - 2);
-      lo[static_cast<std::size_t>(m)] = k;
-      t[static_cast<std::size_t>(m)] = (v - levels[k]) / (levels[k + 1] - levels[k]);
-    }
+    double pwm[kMaxMotors];
+    for (int m = 0; m < motors; ++m) pwm[m] = c[m];
     StepGaussian s;
-    s.mean.setZero(), s.stddev.setZero();
-    for (unsigned corner = 0; corner < (1u << motors); ++corner) {
-      double w = 1;
-      std::size_t index = 0;  // levelGrid order: motor 0 the slowest to change
-      for (int m = 0; m < motors; ++m) {
-        const bool up = (corner >> m) & 1u;
-        const std::size_t mm = static_cast<std::size_t>(m);
-        w *= up ? t[mm] : 1 - t[mm];
-        index = index * n + lo[mm] + (up ? 1 : 0);
-      }
-      if (w == 0) continue;
-      s.mean += w * grid[index].mean;
-      s.stddev += w * grid[index].stddev;
-    }
+    s.mean = interpolateOnLevels(levels, motors, mean, pwm);
+    s.stddev = interpolateOnLevels(levels, motors, stddev, pwm);
     out.steps.push_back(s);
   }
   return out;

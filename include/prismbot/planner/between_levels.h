@@ -3,9 +3,9 @@
 // seen only the grid's (between them it answers by a smooth fit it was never
 // checked on: the four-motor network stalls there). A command between the
 // levels gets the multilinear interpolation of the model's Gaussians at the
-// grid commands around it, its means and its standard deviations each: the
-// rule by which the simulator's plant reads its table between levels
-// (sim/motion_table.h). The thesis measured no command between its levels, so
+// grid commands around it, its means and its standard deviations each, by the
+// function the simulator's plant reads its table with between levels
+// (common/level_interpolation.h). The thesis measured no command between its levels, so
 // on the real robot this is an assumption until a collection at the new levels
 // checks it; it is safest between two levels that both move the robot.
 #pragma once
