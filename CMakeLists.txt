@@ -67,6 +67,7 @@ add_library(prismbot_planner_core
   src/planner/grid_solver.cpp
   src/planner/two_scale_solver.cpp
   src/planner/online_steps.cpp
+  src/planner/session_model.cpp
   src/planner/action_selection.cpp
   src/planner/between_levels.cpp)
 target_link_libraries(prismbot_planner_core prismbot_common)

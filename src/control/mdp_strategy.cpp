@@ -50,6 +50,10 @@ void validate(const MdpParams& p) {
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
   for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
   if (p.learn.enabled) validate(p.learn);
+  if (p.session.enabled) {
+    validate(p.session);
+    check(p.session.window >= p.step - 1e-9, "session_window", "must span a step (>= mdp/step)");
+  }
   try {
     planner::validate(p.coarse, p.grid, p.horizon);
   } catch (const std::invalid_argument& e) {
@@ -138,6 +142,12 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
     means.push_back(s.mean);
   }
   if (params_.heading_from == "travel") travel_offset_ = travelDirection(means);
+  base_travel_offset_ = travel_offset_;
+  nominal_steps_ = steps_;
+  if (params_.session.enabled) {
+    session_ = std::make_unique<planner::SessionModel>(params_.session);
+    for (std::size_t a = 0; a < steps_.size(); ++a) steps_[a] = session_->apply(nominal_steps_[a]);
+  }
   problem_.grid = params_.grid;
   problem_.actions = static_cast<int>(steps_.size());
   problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
@@ -155,24 +165,37 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
   problem_.horizon = params_.horizon;
   solver_ = std::make_unique<planner::TwoScaleSolver>(problem_, steps_, params_.coarse);
   if (params_.learn.enabled)
-    online_ = std::make_unique<planner::OnlineSteps>(steps_, params_.learn);
+    online_ = std::make_unique<planner::OnlineSteps>(nominal_steps_, params_.learn);
 }
 
-void MdpStrategy::learnFrom(double t, const Pose2D& pose) {
+bool MdpStrategy::learnFrom(double t, const Pose2D& pose) {
   const double interval = t - last_decision_t_;
   const double tol = params_.learn.timing_tolerance * params_.step;
   if (last_action_ >= 0 && std::abs(interval - params_.step) <= tol) {
-    // The step the robot made under the last action, in its frame at the start.
+    // The step the robot made under the last action, in its frame at the
+    // start; with a session model, what is left of it in the model's terms.
     const Pose2D d = stepBetween(last_pose_, pose);
-    online_->observe(last_action_, Eigen::Vector3d(d.x, d.y, d.yaw));
+    const Eigen::Vector3d step(d.x, d.y, d.yaw);
+    online_->observe(last_action_, session_ ? session_->toModel(step) : step);
   }
-  if (online_->accepted() - accepted_at_rebuild_ >=
-      static_cast<unsigned long>(params_.learn.rebuild_every)) {
-    steps_ = online_->all();
-    problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
-    solver_ = std::make_unique<planner::TwoScaleSolver>(problem_, steps_, params_.coarse);
-    accepted_at_rebuild_ = online_->accepted();
+  if (online_->accepted() - accepted_at_rebuild_ <
+      static_cast<unsigned long>(params_.learn.rebuild_every))
+    return false;
+  accepted_at_rebuild_ = online_->accepted();
+  return true;
+}
+
+void MdpStrategy::rebuildSteps() {
+  steps_ = online_ ? online_->all() : nominal_steps_;
+  if (session_) {
+    for (planner::StepGaussian& s : steps_) s = session_->apply(s);
+    travel_offset_ = base_travel_offset_ + session_->rotation();
+    mean_travel_ = 0.0;
+    for (const planner::StepGaussian& s : steps_)
+      mean_travel_ = std::max(mean_travel_, s.mean.head<2>().norm());
   }
+  problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
+  solver_ = std::make_unique<planner::TwoScaleSolver>(problem_, steps_, params_.coarse);
 }
 
 int MdpStrategy::instantAction(int x, int y, int h) const {
@@ -220,7 +243,21 @@ int MdpStrategy::instantAction(int x, int y, int h) const {
 
 MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
                              const Path& path) {
-  if (online_) learnFrom(t, pose);
+  bool rebuild = false;
+  if (session_) {
+    // The model's step (learnt, where learning is on) of the action held since the last pose.
+    planner::StepGaussian held;
+    if (last_action_ >= 0) {
+      const auto a = static_cast<std::size_t>(last_action_);
+      held = online_ ? online_->current(last_action_) : nominal_steps_[a];
+    }
+    const std::size_t before = session_->accepted();
+    session_window_.onPose(t, pose, last_action_ >= 0 ? &held : nullptr, params_.step,
+                           *session_);
+    rebuild = session_->accepted() != before;
+  }
+  if (online_ && learnFrom(t, pose)) rebuild = true;
+  if (rebuild) rebuildSteps();
   const planner::GridSpec& g = problem_.grid;
   if (params_.bias_tau > 0) {
     const double dt = std::isfinite(last_t_) ? std::clamp(t - last_t_, 0.0, params_.bias_tau) : 0.0;

@@ -16,6 +16,7 @@
 #include "prismbot/planner/grid_solver.h"
 #include "prismbot/planner/motion_model.h"
 #include "prismbot/planner/online_steps.h"
+#include "prismbot/planner/session_model.h"
 #include "prismbot/planner/two_scale_solver.h"
 
 namespace prismbot {
@@ -89,6 +90,11 @@ struct MdpParams {
   // any turn that drifts it off the path, and stalls.
   double min_travel = 0.0;
   planner::OnlineLearningParams learn;  // learning while it runs (one command per step only)
+  // The session model (planner/session_model.h): a rotation, a speed scale, a
+  // turn scale and a turn bias shared by every action, estimated from every
+  // step the robot makes and applied to the planner's steps; learning while it
+  // runs, where on, learns what is left after it.
+  planner::SessionModelParams session;
 };
 
 void validate(const MdpParams& p);  // throws std::invalid_argument naming the parameter
@@ -103,8 +109,15 @@ class MdpStrategy : public Strategy {
                   const Path& path) override;
   std::string name() const override { return "mdp"; }
   int motors() const override { return model_->robot().motors; }
-  void reset() override { bias_ = 0.0, last_t_ = NAN, last_decision_t_ = NAN; }
+  // The session model is kept: it describes the robot, not the run.
+  void reset() override {
+    bias_ = 0.0, last_t_ = NAN, last_decision_t_ = NAN;
+    session_window_.restart();
+  }
   const planner::OnlineSteps* online() const { return online_.get(); }
+  const planner::SessionModel* session() const { return session_.get(); }
+  // The planner's steps now (the session model's and learning's applied), in action order.
+  const std::vector<planner::StepGaussian>& steps() const { return steps_; }
   // The mean path predicted under the policy from the last decision (world frame).
   std::vector<Pose2D> plan() const override { return plan_; }
 
@@ -121,8 +134,16 @@ class MdpStrategy : public Strategy {
   std::vector<double> cell_off_path_, cell_heading_, cell_progress_;
   double bias_ = 0.0;  // m, the integrated cross-track error: the aim's shift
   double last_t_ = NAN;
-  // Learning while it runs: the last decision's time, pose and action.
-  void learnFrom(double t, const Pose2D& pose);
+  // Learning while it runs: the last decision's time, pose and action; true
+  // when enough was learnt to plan on it.
+  bool learnFrom(double t, const Pose2D& pose);
+  // The planner's steps from the model's (learnt, and through the session
+  // model), and its stencils and solver on them.
+  void rebuildSteps();
+  std::vector<planner::StepGaussian> nominal_steps_;  // the model's, for the kept actions
+  double base_travel_offset_ = 0.0;  // rad: travel_offset_ of the model itself
+  std::unique_ptr<planner::SessionModel> session_;
+  planner::SessionWindow session_window_;
   // decision instant: the action at grid cell (x, y) and heading bin h.
   int instantAction(int x, int y, int h) const;
   std::unique_ptr<planner::OnlineSteps> online_;

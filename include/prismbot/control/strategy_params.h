@@ -61,6 +61,20 @@ void readMdpParams(const Source& s, MdpParams& p) {
   l.max_shift_xy = s.getDouble("learn_max_shift_xy", l.max_shift_xy, 0, 1);
   l.max_shift_yaw = s.getDouble("learn_max_shift_yaw", l.max_shift_yaw, 0, 3.2);
   l.rebuild_every = s.getInt("learn_rebuild_every", l.rebuild_every, 1, 100000);
+  planner::SessionModelParams& m = p.session;
+  m.enabled = s.getBool("session_model", m.enabled);
+  m.prior_rotation_sd = s.getDouble("session_prior_rotation_sd", m.prior_rotation_sd, 1e-6, M_PI);
+  m.prior_scale_sd = s.getDouble("session_prior_scale_sd", m.prior_scale_sd, 1e-6, 1);
+  m.prior_curvature_sd = s.getDouble("session_prior_curvature_sd", m.prior_curvature_sd, 1e-6, 100);
+  m.drift_rotation = s.getDouble("session_drift_rotation", m.drift_rotation, 0, 1);
+  m.drift_scale = s.getDouble("session_drift_scale", m.drift_scale, 0, 1);
+  m.drift_curvature = s.getDouble("session_drift_curvature", m.drift_curvature, 0, 10);
+  m.noise_inflation = s.getDouble("session_noise_inflation", m.noise_inflation, 1, 100);
+  m.noise_floor_xy = s.getDouble("session_noise_floor_xy", m.noise_floor_xy, 1e-6, 0.999);
+  m.noise_floor_yaw = s.getDouble("session_noise_floor_yaw", m.noise_floor_yaw, 1e-6, 0.999);
+  m.gate = s.getDouble("session_gate", m.gate, 1e-3, 1e3);
+  m.plan_with_uncertainty = s.getBool("session_plan_with_uncertainty", m.plan_with_uncertainty);
+  m.window = s.getDouble("session_window", m.window, 1e-3, 60);
 }
 
 }  // namespace control
