@@ -253,6 +253,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_grid_solver.cpp
     test/gtest/test_two_scale_solver.cpp
     test/gtest/test_online_steps.cpp
+    test/gtest/test_session_model.cpp
     test/gtest/test_action_selection.cpp)
   target_link_libraries(test_planner_core prismbot_planner_core)
   catkin_add_gtest(test_control_core

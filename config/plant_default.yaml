@@ -109,6 +109,7 @@ lurch:
 session:
   yaw_offset: 0.0  # rad, Motive's rigid-body x axis less the robot's forward direction
   grip: 1.0        # motion scale against the collection's floor
+  turn_bias: 0.0   # rad/m, a steady curvature of the walk (a worn leg, a sloping rig)
 
 # Motion capture as the host sees it. OptiTrack's "0.5 mm per marker" is its
 # accuracy: a smooth error over the volume (calibration), not frame-to-frame

@@ -252,8 +252,7 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
       held = online_ ? online_->current(last_action_) : nominal_steps_[a];
     }
     const std::size_t before = session_->accepted();
-    session_window_.onPose(t, pose, last_action_ >= 0 ? &held : nullptr, params_.step,
-                           *session_);
+    session_window_.onPose(t, pose, last_action_ >= 0 ? &held : nullptr, params_.step, *session_);
     rebuild = session_->accepted() != before;
   }
   if (online_ && learnFrom(t, pose)) rebuild = true;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "prismbot/common/twist.h"
+
 namespace prismbot {
 namespace planner {
 
@@ -16,8 +18,7 @@ void validate(const SessionModelParams& p) {
   auto nonnegative = [](double v) { return std::isfinite(v) && v >= 0; };
   check(positive(p.prior_rotation_sd) && p.prior_rotation_sd <= M_PI, "prior_rotation_sd",
         "must be in (0, pi] rad");
-  check(positive(p.prior_scale_sd) && p.prior_scale_sd <= 1, "prior_scale_sd",
-        "must be in (0, 1]");
+  check(positive(p.prior_scale_sd) && p.prior_scale_sd <= 1, "prior_scale_sd", "must be in (0, 1]");
   check(positive(p.prior_curvature_sd) && p.prior_curvature_sd <= 100, "prior_curvature_sd",
         "must be in (0, 100] rad/m");
   check(nonnegative(p.drift_rotation), "drift_rotation", "must be >= 0 rad per step");
@@ -38,8 +39,8 @@ SessionModel::SessionModel(const SessionModelParams& params) : params_(params) {
   x_ << 1.0, 0.0, 1.0, 0.0;
   // At theta 0 and s 1, a moves with the scale and b with the rotation.
   const double ss = params_.prior_scale_sd, sr = params_.prior_rotation_sd;
-  p_ = Eigen::Vector4d(ss * ss, sr * sr, ss * ss, params_.prior_curvature_sd *
-                                                      params_.prior_curvature_sd)
+  p_ = Eigen::Vector4d(ss * ss, sr * sr, ss * ss,
+                       params_.prior_curvature_sd * params_.prior_curvature_sd)
            .asDiagonal();
 }
 
@@ -78,8 +79,7 @@ bool SessionModel::observe(const Eigen::Vector3d& predicted,
   x_ += gain * innovation;
   // Joseph form: stays symmetric and positive however the gain rounds.
   const Eigen::Matrix4d i_kh = Eigen::Matrix4d::Identity() - gain * h;
-  p_ = i_kh * p_ * i_kh.transpose() +
-       gain * Eigen::Matrix3d(r.asDiagonal()) * gain.transpose();
+  p_ = i_kh * p_ * i_kh.transpose() + gain * Eigen::Matrix3d(r.asDiagonal()) * gain.transpose();
   ++accepted_;
   return true;
 }
@@ -150,24 +150,24 @@ bool SessionWindow::onPose(double t, const Pose2D& pose, const StepGaussian* hel
     openAt(t, pose);
     return false;
   }
-  // This interval's share of the held step, turned by the heading the robot
-  // had at its start relative to the window's (the offset cancels in it).
+  // This interval's share of the held step: its twist held for dt (the
+  // robot's frame at the interval's start), turned by the heading the robot
+  // had then relative to the window's start (the rigid body's offset cancels).
   const double share = dt / step;
   const double turn = wrapAngle(last_.yaw - start_.yaw);
   const double co = std::cos(turn), si = std::sin(turn);
-  const Eigen::Vector3d m = held->mean * share;
+  const Eigen::Vector3d m = stepForTwist(twistForStep(held->mean, step), dt);
   predicted_ += Eigen::Vector3d(co * m.x() - si * m.y(), si * m.x() + co * m.y(), m.z());
   const Eigen::Vector3d v = held->stddev.cwiseProduct(held->stddev) * share;
-  variance_ += Eigen::Vector3d(co * co * v.x() + si * si * v.y(), si * si * v.x() + co * co * v.y(),
-                               v.z());
+  variance_ +=
+      Eigen::Vector3d(co * co * v.x() + si * si * v.y(), si * si * v.x() + co * co * v.y(), v.z());
   travel_ += m.head<2>().norm();
   t_last_ = t;
   last_ = pose;
   // A window of (nearly) `window` seconds: a pose a little early still closes it.
   if (t - t0_ < model.params().window - 0.05 * step) return false;
   const Pose2D d = stepBetween(start_, pose);
-  model.observe(predicted_, variance_, Eigen::Vector3d(d.x, d.y, d.yaw), (t - t0_) / step,
-                travel_);
+  model.observe(predicted_, variance_, Eigen::Vector3d(d.x, d.y, d.yaw), (t - t0_) / step, travel_);
   openAt(t, pose);
   return true;
 }

@@ -145,6 +145,7 @@ PlantConfig loadPlantConfig(const std::string& file) {
     const YamlField f = root["session"];
     c.session.yaw_offset = f.getDouble("yaw_offset", c.session.yaw_offset, -M_PI, M_PI);
     c.session.grip = f.getDouble("grip", c.session.grip, 0.1, 3.0);
+    c.session.turn_bias = f.getDouble("turn_bias", c.session.turn_bias, -10.0, 10.0);
   }
   if (root.has("firmware")) {
     const YamlField f = root["firmware"];

@@ -46,6 +46,7 @@ const std::vector<Field>& fields() {
       PRISMBOT_FIELD(legs.right_gain, noEffect),
       PRISMBOT_FIELD(session.yaw_offset, noEffect),
       PRISMBOT_FIELD(session.grip, noEffect),
+      PRISMBOT_FIELD(session.turn_bias, noEffect),
       PRISMBOT_FIELD(mocap.position_noise, noEffect),
       PRISMBOT_FIELD(mocap.yaw_noise, noEffect),
       PRISMBOT_FIELD(mocap.calibration_error, noEffect),

@@ -10,17 +10,6 @@ namespace prismbot {
 namespace sim {
 namespace {
 
-// (sin t / t, (1 - cos t) / t), with series near zero.
-void arcFactors(double t, double& s, double& c) {
-  if (std::abs(t) < 1e-6) {
-    s = 1.0 - t * t / 6.0;
-    c = t / 2.0;
-  } else {
-    s = std::sin(t) / t;
-    c = (1.0 - std::cos(t)) / t;
-  }
-}
-
 // A table whose spreads, injected as the OU velocity disturbance, give each step
 // the measured spreads as motion capture sees them. Yaw noise turns the forward motion: a yaw-rate
 // disturbance g*sd_yaw*xi(u) at time u moves the robot sideways by
@@ -59,23 +48,6 @@ MotionTable injectedNoise(const MotionTable& table, double gain, double tau,
 }
 
 }  // namespace
-
-Eigen::Vector3d stepForTwist(const Eigen::Vector3d& twist, double dt) {
-  const double th = twist.z() * dt;
-  double s = 0.0, c = 0.0;
-  arcFactors(th, s, c);
-  const double vx = twist.x() * dt, vy = twist.y() * dt;
-  return Eigen::Vector3d(s * vx - c * vy, c * vx + s * vy, th);
-}
-
-Eigen::Vector3d twistForStep(const Eigen::Vector3d& delta, double dt) {
-  double s = 0.0, c = 0.0;
-  arcFactors(delta.z(), s, c);
-  const double det = s * s + c * c;  // never 0 for |dyaw| < 2 pi
-  const double vx = (s * delta.x() + c * delta.y()) / det;
-  const double vy = (-c * delta.x() + s * delta.y()) / det;
-  return Eigen::Vector3d(vx, vy, delta.z()) / dt;
-}
 
 PrismPlant::PrismPlant(const PlantConfig& config, std::uint64_t seed, const Pose2D& start)
     : config_(config), rng_(splitmix(seed)), pose_(start) {
@@ -186,7 +158,8 @@ void PrismPlant::step() {
   const Eigen::VectorXd pwm = effectivePwm();
   Eigen::Vector3d twist = twistForStep(steady_.mean(pwm.data()), steady_.stepDt());
   twist *= floorGrip(pose_.x, pose_.y) * lurchFactor(time_) * config_.session.grip;
-  twist.z() += floorTurnBias(pose_.x, pose_.y) * std::hypot(twist.x(), twist.y());
+  twist.z() += (floorTurnBias(pose_.x, pose_.y) + config_.session.turn_bias) *
+               std::hypot(twist.x(), twist.y());
   if (config_.noise.enabled) {
     const double a = std::exp(-h / config_.noise.tau);
     const double b = std::sqrt(1.0 - a * a);

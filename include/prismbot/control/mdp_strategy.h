@@ -141,7 +141,7 @@ class MdpStrategy : public Strategy {
   // model), and its stencils and solver on them.
   void rebuildSteps();
   std::vector<planner::StepGaussian> nominal_steps_;  // the model's, for the kept actions
-  double base_travel_offset_ = 0.0;  // rad: travel_offset_ of the model itself
+  double base_travel_offset_ = 0.0;                   // rad: travel_offset_ of the model itself
   std::unique_ptr<planner::SessionModel> session_;
   planner::SessionWindow session_window_;
   // decision instant: the action at grid cell (x, y) and heading bin h.

@@ -90,6 +90,10 @@ struct SessionConfig {
   // re-glued) between sessions, the reported heading is off by this.
   double yaw_offset = 0.0;
   double grip = 1.0;  // motion scale against the collection's floor (another surface, worn legs)
+  // rad/m: a steady curvature added to the robot's walk (one leg worn, a
+  // floor that slopes across the rig), unlike the floor's turn bias, which
+  // changes from place to place and averages out.
+  double turn_bias = 0.0;
 };
 
 // How far a measurement is from the observed table: the largest difference of a

@@ -8,16 +8,14 @@
 
 #include "prismbot/common/motor_pwm.h"
 #include "prismbot/common/pose2d.h"
+#include "prismbot/common/twist.h"
 #include "prismbot/sim/plant_config.h"
 
 namespace prismbot {
 namespace sim {
 
-// Body twist (vx, vy in m/s, wz in rad/s) held constant over `dt` that moves
-// the robot by `delta` (dx, dy in the frame at the start, dyaw): the SE(2) log map.
-Eigen::Vector3d twistForStep(const Eigen::Vector3d& delta, double dt);
-// The inverse: displacement in the start frame after holding `twist` for `dt`.
-Eigen::Vector3d stepForTwist(const Eigen::Vector3d& twist, double dt);
+using prismbot::stepForTwist;  // common/twist.h: the SE(2) maps
+using prismbot::twistForStep;
 
 class PrismPlant {
  public:
