@@ -68,6 +68,7 @@ add_library(prismbot_planner_core
   src/planner/two_scale_solver.cpp
   src/planner/online_steps.cpp
   src/planner/session_model.cpp
+  src/planner/body_calibration.cpp
   src/planner/action_selection.cpp
   src/planner/between_levels.cpp)
 target_link_libraries(prismbot_planner_core prismbot_common)
@@ -132,6 +133,7 @@ target_link_libraries(prismbot_mocap_core prismbot_common Threads::Threads)
 # The evaluator: closed-loop episodes of a strategy on the simulated robot.
 add_library(prismbot_eval_core
   src/eval/episode.cpp
+  src/eval/calibration.cpp
   src/eval/batch.cpp
   src/eval/trajectory.cpp
   src/eval/eval_options.cpp
@@ -191,6 +193,7 @@ target_link_libraries(fleet_manager ${catkin_LIBRARIES})
 target_include_directories(fleet_manager SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 set(PRISMBOT_PROGRAMS ${PRISMBOT_PROGRAMS} fleet_manager)
 prismbot_program(prismbot_eval prismbot_eval_core)
+prismbot_program(prismbot_calibrate_body prismbot_eval_core)
 prismbot_program(prismbot_tune_diff_drive prismbot_eval_core)
 prismbot_program(prismbot_bench_mdp prismbot_eval_core)
 prismbot_program(prismbot_fleet_run prismbot_eval_core)

@@ -185,15 +185,28 @@ bool MdpStrategy::learnFrom(double t, const Pose2D& pose) {
   return true;
 }
 
-void MdpStrategy::rebuildSteps() {
-  steps_ = online_ ? online_->all() : nominal_steps_;
+void MdpStrategy::rebuildSteps(bool learnt) {
+  std::vector<planner::StepGaussian> steps = online_ ? online_->all() : nominal_steps_;
   if (session_) {
-    for (planner::StepGaussian& s : steps_) s = session_->apply(s);
+    for (planner::StepGaussian& s : steps) s = session_->apply(s);
+    // Unless learning changed them, the stencils stand while no step has
+    // moved by the tolerance: a rebuild costs about a solve.
+    const double tol = params_.session.rebuild_tolerance;
+    const double xy = tol * problem_.grid.cell, yaw = tol * problem_.grid.headingBin();
+    bool moved = learnt;
+    for (std::size_t a = 0; a < steps.size() && !moved; ++a) {
+      const Eigen::Vector3d dm = (steps[a].mean - steps_[a].mean).cwiseAbs();
+      const Eigen::Vector3d ds = (steps[a].stddev - steps_[a].stddev).cwiseAbs();
+      moved = dm.x() > xy || dm.y() > xy || dm.z() > yaw || ds.x() > xy || ds.y() > xy ||
+              ds.z() > yaw;
+    }
+    if (!moved) return;
     travel_offset_ = base_travel_offset_ + session_->rotation();
     mean_travel_ = 0.0;
-    for (const planner::StepGaussian& s : steps_)
+    for (const planner::StepGaussian& s : steps)
       mean_travel_ = std::max(mean_travel_, s.mean.head<2>().norm());
   }
+  steps_ = std::move(steps);
   problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
   solver_ = std::make_unique<planner::TwoScaleSolver>(problem_, steps_, params_.coarse);
 }
@@ -243,7 +256,7 @@ int MdpStrategy::instantAction(int x, int y, int h) const {
 
 MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
                              const Path& path) {
-  bool rebuild = false;
+  bool rebuild = false, learnt = false;
   if (session_) {
     // The model's step (learnt, where learning is on) of the action held since the last pose.
     planner::StepGaussian held;
@@ -255,8 +268,8 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
     session_window_.onPose(t, pose, last_action_ >= 0 ? &held : nullptr, params_.step, *session_);
     rebuild = session_->accepted() != before;
   }
-  if (online_ && learnFrom(t, pose)) rebuild = true;
-  if (rebuild) rebuildSteps();
+  if (online_ && learnFrom(t, pose)) rebuild = learnt = true;
+  if (rebuild) rebuildSteps(learnt);
   const planner::GridSpec& g = problem_.grid;
   if (params_.bias_tau > 0) {
     const double dt = std::isfinite(last_t_) ? std::clamp(t - last_t_, 0.0, params_.bias_tau) : 0.0;

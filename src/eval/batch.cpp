@@ -126,7 +126,19 @@ void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
           << ", \"mean_cross_track_m\": " << r.mean_cross_track
           << ", \"mean_speed_mps\": " << r.mean_speed << ", \"laps\": " << r.laps
           << ", \"completed\": " << (r.completed ? "true" : "false")
-          << ", \"sim_time_s\": " << r.sim_time << "}";
+          << ", \"sim_time_s\": " << r.sim_time;
+      if (r.calibration.steps > 0) {
+        out << ", \"calibration\": {\"yaw_offset_rad\": " << r.calibration.yaw_offset
+            << ", \"yaw_offset_sd_rad\": " << r.calibration.yaw_offset_sd
+            << ", \"robot_time_s\": " << r.calibration.robot_time << "}";
+      }
+      if (!r.session.empty()) {
+        const SessionPoint& e = r.session.back();
+        out << ", \"session\": {\"rotation_rad\": " << e.rotation
+            << ", \"rotation_sd_rad\": " << e.rotation_sd << ", \"scale\": " << e.scale
+            << ", \"curvature_per_m\": " << e.curvature << "}";
+      }
+      out << "}";
     }
     out << "], \"mean\": {\"rms_cross_track_m\": " << s.mean_rms_cross_track
         << ", \"rms_heading_rad\": " << s.mean_rms_heading

@@ -4,6 +4,8 @@
 #include <random>
 
 #include "prismbot/common/travel_direction.h"
+#include "prismbot/control/mdp_strategy.h"
+#include "prismbot/eval/calibration.h"
 #include "prismbot/sim/sim_rig.h"
 
 namespace prismbot {
@@ -29,6 +31,12 @@ double travelDirection(const sim::PlantConfig& plant) {
 }
 
 EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std::uint64_t seed) {
+  EpisodeResult r;
+  double yaw_correction = spec.yaw_correction;
+  if (spec.calibration_model) {
+    r.calibration = calibrateOnPlant(spec.plant, *spec.calibration_model, seed + 7000003);
+    yaw_correction = r.calibration.yaw_offset;
+  }
   sim::SimRig rig(spec.plant, seed, startPose(path, spec, seed));
   std::unique_ptr<control::Strategy> strategy = control::makeStrategy(spec.strategy);
   ChargedPlanner* planner = nullptr;  // owned by the follower
@@ -37,6 +45,11 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
     planner = charged.get();
     strategy = std::move(charged);
   }
+  // The MDP itself, to read its session estimate (owned by the follower).
+  const control::MdpStrategy* mdp = dynamic_cast<const control::MdpStrategy*>(
+      planner ? &planner->inner() : strategy.get());
+  const planner::SessionModel* session = mdp ? mdp->session() : nullptr;
+  unsigned long session_seen = 0;
   control::PathFollower follower(path, std::move(strategy), spec.follower);
 
   const double goal = spec.laps * path.length();
@@ -45,7 +58,6 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
   double progress = 0.0, next_tick = 0.0, signed_sum = 0.0, next_trace = 0.0;
   long samples = 0;
   MotorPwm last_command = MotorPwm::zeros(spec.plant.table.motors());
-  EpisodeResult r;
   r.seed = seed;
   while (rig.time() < max_time && !r.completed) {
     const std::vector<sim::MocapSample> frames = rig.step();
@@ -58,8 +70,15 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
       }
       planner->setNow(now);  // the host clock of this step's poses
     }
-    for (const sim::MocapSample& f : frames) {
+    for (sim::MocapSample f : frames) {
+      f.pose.yaw = wrapAngle(f.pose.yaw - yaw_correction);
       const control::FollowerOutput out = follower.onPose(f.stamp, now, f.pose);
+      if (session && session->accepted() + session->rejected() != session_seen) {
+        session_seen = session->accepted() + session->rejected();
+        r.session.push_back(SessionPoint{f.stamp, session->rotation(), session->rotationSd(),
+                                         session->scale(), session->scaleSd(),
+                                         session->curvature(), session->curvatureSd()});
+      }
       if (out.command) rig.sendCommand(now, *out.command), last_command = *out.command;
       if (!out.accepted) continue;
       cte.add(out.tracking.cross_track);

@@ -8,6 +8,7 @@
 
 #include "prismbot/control/strategy_factory.h"
 #include "prismbot/eval/trajectory.h"
+#include "prismbot/planner/motion_model.h"
 #include "prismbot/sim/plant_solver.h"
 
 namespace prismbot {
@@ -99,6 +100,10 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       o.start_facing_travel = v == "travel";
     } else if (a == "--trajectory" && !tuner) {
       o.trajectory_file = value();
+    } else if (a == "--session-trace" && !tuner) {
+      o.session_file = value();
+    } else if (a == "--calibrate") {
+      o.calibration_model = value();
     } else if (a == "--write" && tuner) {
       o.write_file = value();
     } else if (a == "--min-speed" && tuner) {
@@ -155,6 +160,8 @@ EpisodeSpec makeSpec(const EvalOptions& o) {
     spec.start_yaw_offset = travelDirection(spec.plant);
   }
   if (!o.trajectory_file.empty()) spec.trace_period = kTracePeriod;
+  if (!o.calibration_model.empty())
+    spec.calibration_model = planner::loadMotionModel(o.calibration_model);
   spec.planner_time = parsePlannerTime(o.planner_time);
   // The robot is the plant: its motor count is every command's (a family's
   // members are thesis robots).

@@ -7,6 +7,23 @@
 namespace prismbot {
 namespace eval {
 
+void writeSessionTraces(const std::string& file, const std::vector<BatchSummary>& batches) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("--session-trace: cannot write " + file);
+  out << "label,seed,t,rotation,rotation_sd,scale,scale_sd,curvature,curvature_sd\n"
+      << std::setprecision(7);
+  for (const BatchSummary& b : batches) {
+    for (const EpisodeResult& r : b.runs) {
+      for (const SessionPoint& p : r.session) {
+        out << b.label << "," << r.seed << "," << p.t << "," << p.rotation << "," << p.rotation_sd
+            << "," << p.scale << "," << p.scale_sd << "," << p.curvature << "," << p.curvature_sd
+            << "\n";
+      }
+    }
+  }
+  if (!out.flush()) throw std::runtime_error("--session-trace: cannot write " + file);
+}
+
 void writeTrajectories(const std::string& file, const control::Path& path,
                        const std::vector<BatchSummary>& batches) {
   std::ofstream out(file);

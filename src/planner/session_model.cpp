@@ -32,6 +32,8 @@ void validate(const SessionModelParams& p) {
         "must be in (0, 1) rad");
   check(positive(p.gate), "gate", "must be a positive number of sigma");
   check(p.window > 0 && p.window <= 60, "window", "must be in (0, 60] s");
+  check(nonnegative(p.rebuild_tolerance) && p.rebuild_tolerance <= 10, "rebuild_tolerance",
+        "must be in [0, 10] cells");
 }
 
 SessionModel::SessionModel(const SessionModelParams& params) : params_(params) {

@@ -40,7 +40,10 @@ const char* const kUsage =
     "                         and report each, their mean and the worst member\n"
     "  --members K            members of the family to run      [the family file's]\n"
     "  --json                 print JSON instead of a table\n"
-    "  --trajectory FILE      write every run's poses (and the path) to FILE as CSV\n";
+    "  --trajectory FILE      write every run's poses (and the path) to FILE as CSV\n"
+    "  --session-trace FILE   write the MDP's session estimates (session_model) to FILE as CSV\n"
+    "  --calibrate MODEL      calibrate the rig before each run against MODEL (the body's\n"
+    "                         heading offset, eval/calibration.h) and correct the poses by it\n";
 
 // Each member of the family, then their mean and the worst member (by RMS
 // cross-track error): a controller that wins only on one guessed robot shows.
@@ -84,6 +87,7 @@ int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::Episod
   worst.label =
       o.controller + " worst member (" + worst.label.substr(worst.label.rfind(' ') + 1) + ")";
   std::vector<eval::BatchSummary> all = members;
+  if (!o.session_file.empty()) eval::writeSessionTraces(o.session_file, members);
   all.push_back(mean);
   all.push_back(worst);
   if (o.json) {
@@ -125,6 +129,7 @@ int main(int argc, char** argv) {
       }
     }
     if (!o.trajectory_file.empty()) eval::writeTrajectories(o.trajectory_file, path, batches);
+    if (!o.session_file.empty()) eval::writeSessionTraces(o.session_file, batches);
     if (o.json) {
       eval::printJson(std::cout, batches);
       return 0;

@@ -138,8 +138,9 @@ class MdpStrategy : public Strategy {
   // when enough was learnt to plan on it.
   bool learnFrom(double t, const Pose2D& pose);
   // The planner's steps from the model's (learnt, and through the session
-  // model), and its stencils and solver on them.
-  void rebuildSteps();
+  // model), and its stencils and solver on them; `learnt`: learning changed
+  // them (else only a session estimate that moved a step far enough rebuilds).
+  void rebuildSteps(bool learnt);
   std::vector<planner::StepGaussian> nominal_steps_;  // the model's, for the kept actions
   double base_travel_offset_ = 0.0;                   // rad: travel_offset_ of the model itself
   std::unique_ptr<planner::SessionModel> session_;

@@ -75,6 +75,7 @@ void readMdpParams(const Source& s, MdpParams& p) {
   m.gate = s.getDouble("session_gate", m.gate, 1e-3, 1e3);
   m.plan_with_uncertainty = s.getBool("session_plan_with_uncertainty", m.plan_with_uncertainty);
   m.window = s.getDouble("session_window", m.window, 1e-3, 60);
+  m.rebuild_tolerance = s.getDouble("session_rebuild_tolerance", m.rebuild_tolerance, 0, 10);
 }
 
 }  // namespace control

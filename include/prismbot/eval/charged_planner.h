@@ -54,6 +54,7 @@ class ChargedPlanner : public control::Strategy {
   std::string name() const override { return inner_->name(); }
   int motors() const override { return inner_->motors(); }
   const PlannerTiming& timing() const { return timing_; }
+  const control::Strategy& inner() const { return *inner_; }
 
  private:
   struct Request {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "prismbot/control/path_follower.h"
 #include "prismbot/control/strategy_factory.h"
 #include "prismbot/eval/charged_planner.h"
+#include "prismbot/planner/body_calibration.h"
 #include "prismbot/sim/plant_config.h"
 
 namespace prismbot {
@@ -31,6 +33,21 @@ struct EpisodeSpec {
   PlannerTime planner_time;
   // s between the poses kept in EpisodeResult::trace (0: none kept).
   double trace_period = 0.0;
+  // rad subtracted from every reported yaw: a rig calibration's yaw_offset,
+  // as the mocap listener applies it (0: uncalibrated).
+  double yaw_correction = 0.0;
+  // When set: before each run the rig is calibrated against this model on the
+  // same robot (eval/calibration.h, another seed's placement), and its
+  // yaw_offset is the run's yaw_correction.
+  std::shared_ptr<const planner::MotionModel> calibration_model;
+};
+
+// The MDP's session estimate after one of its observations (session_model.h).
+struct SessionPoint {
+  double t;                        // s
+  double rotation, rotation_sd;    // rad
+  double scale, scale_sd;          // against the model's
+  double curvature, curvature_sd;  // rad/m
 };
 
 // One pose of a run as the follower saw it, for trajectory plots.
@@ -52,6 +69,10 @@ struct EpisodeResult {
   bool completed = false;
   PlannerTiming planner;          // empty for a strategy answered in the pose callback
   std::vector<TracePoint> trace;  // every spec.trace_period s of the run
+  // The MDP's session estimate at each change (empty without a session model).
+  std::vector<SessionPoint> session;
+  // The rig calibration's before the run (yaw_offset 0 and steps 0 without one).
+  planner::BodyCalibration calibration;
 };
 
 // The start pose for a seed: the path's start, offset across it and turned a

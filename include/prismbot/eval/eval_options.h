@@ -32,6 +32,8 @@ struct EvalOptions {
   bool json = false;
   bool start_facing_travel = false;  // --start-facing travel (else body)
   std::string trajectory_file;       // --trajectory: every run's poses as CSV (trajectory.h)
+  std::string session_file;          // --session-trace: the MDP's session estimates as CSV
+  std::string calibration_model;     // --calibrate MODEL: calibrate the rig against it first
   std::string write_file;            // tuner: where to write the tuned parameters
   double min_speed = 0.02;           // tuner: m/s the chosen gains must reach on average
 };

@@ -17,6 +17,12 @@ namespace eval {
 
 constexpr double kTracePeriod = 0.1;  // s between the poses kept of a run
 
+// Every run's session estimates (prismbot_eval --session-trace), SI units:
+//   label,seed,t,rotation,rotation_sd,scale,scale_sd,curvature,curvature_sd
+// rotation: the rad the robot's steps are turned in the tracked frame against
+// the model's (a rigid body off by +o shows as -o); curvature in rad/m.
+void writeSessionTraces(const std::string& file, const std::vector<BatchSummary>& batches);
+
 // Throws std::runtime_error naming the file when it cannot be written.
 void writeTrajectories(const std::string& file, const control::Path& path,
                        const std::vector<BatchSummary>& batches);

@@ -48,6 +48,10 @@ struct SessionModelParams {
   // s: the motion over at least this long makes one observation (it must span
   // a model step or more: the model predicts whole steps).
   double window = 0.5;
+  // The planner's stencils are rebuilt when a step's mean or spread has moved
+  // by more than this fraction of a grid cell (translation) or heading bin
+  // (turn) since they were built: a rebuild costs about a solve.
+  double rebuild_tolerance = 0.1;
 };
 // Throws std::invalid_argument naming the parameter (mdp/session_<name>).
 void validate(const SessionModelParams& p);
