@@ -276,7 +276,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_param_defaults prismbot_sim_core prismbot_collect_core
     prismbot_control_core prismbot_radio_core prismbot_mocap_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp
-    test/gtest/test_charged_planner.cpp)
+    test/gtest/test_charged_planner.cpp
+    test/gtest/test_session_eval.cpp)
   target_link_libraries(test_eval prismbot_eval_core)
   catkin_add_gtest(test_mocap test/gtest/gtest_main.cpp test/gtest/test_natnet_captures.cpp
     test/gtest/test_natnet_versions.cpp
