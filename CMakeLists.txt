@@ -229,7 +229,7 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Every script: a thin entry point to src/prismbot/<name>.py.
 catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
   scripts/evaluate_run scripts/fit_models scripts/fleet_check scripts/fleet_experiment scripts/fleet_launch scripts/fit_plant scripts/radio_failures scripts/slider_sim
-  scripts/mdp_floor scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
+  scripts/mdp_floor scripts/session_experiment scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
   scripts/tracking_monitor scripts/trajectory_error scripts/tune_mdp scripts/validate_plant
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -283,7 +283,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_natnet_versions.cpp
     test/gtest/test_natnet_session.cpp
     test/gtest/test_pose_stream_stats.cpp
-    test/gtest/test_natnet_foreign.cpp)
+    test/gtest/test_natnet_foreign.cpp
+    test/gtest/test_body_map.cpp)
   target_link_libraries(test_mocap prismbot_mocap_core)
   catkin_add_gtest(test_radio test/gtest/gtest_main.cpp test/gtest/test_radio.cpp)
   catkin_add_gtest(test_collect test/gtest/gtest_main.cpp test/gtest/test_excitation_schedule.cpp)

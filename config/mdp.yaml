@@ -50,3 +50,23 @@ mdp:
   between_levels: []  # PWM levels to plan at between the levels of the grid the model was fitted on (its pwm_levels; not `levels` above), its steps interpolated there (planner/between_levels.h); []: only the model's own
   action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)
   min_travel: 0  # m per step: leave out actions predicted to travel less (0: every action)
+  # The session model (planner/session_model.h): what changed since the
+  # collection, four numbers shared by every action, estimated from every
+  # step the robot makes and applied to the planner's steps at once. Today's
+  # robot makes translation s R(theta) p_xy and turn c p_yaw + k |p_xy| of the
+  # model's step p; (s cos theta, s sin theta, c, k) are a Kalman filter's
+  # state, starting from the collection's robot (0 rad, scales 1, no bias).
+  session_model: true  # false: plan on the model as it was fitted
+  session_prior_rotation_sd: 0.5  # rad: how far off the rigid body may be at the start
+  session_prior_scale_sd: 0.2  # relative: speed and turn scales against the model's
+  session_prior_curvature_sd: 0.5  # rad/m: a steady turn bias
+  session_drift_rotation: 0.002  # rad per step: how fast the rotation may drift
+  session_drift_scale: 0.002  # per step: the scales' drift (the battery drains)
+  session_drift_curvature: 0.005  # rad/m per step
+  session_noise_inflation: 1.5  # an observation's noise is the model's spread times this (its disturbance is correlated from step to step)
+  session_noise_floor_xy: 0.0005  # m per step: no observation is trusted more
+  session_noise_floor_yaw: 0.01  # rad per step
+  session_gate: 6  # sigma: an observation farther from the prediction is rejected (a tracking glitch)
+  session_plan_with_uncertainty: true  # the steps' spreads widened by the posterior's width (false: its mean only)
+  session_window: 0.5  # s of motion per observation, at least mdp/step (with a new command at every pose, the poses' shares of their steps)
+  session_rebuild_tolerance: 0.1  # the stencils are rebuilt when a step moved by this fraction of a cell or heading bin

@@ -37,3 +37,4 @@ mdp:
   levels: [0, 5000, 10000, 15000, 20000, 25000, 30000]
   action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)
   min_travel: 0
+  session_model: true  # the session model (every session_* field: config/mdp.yaml)

@@ -49,3 +49,4 @@ mdp:
   learn_max_shift_xy: 0.01
   learn_max_shift_yaw: 0.3
   learn_rebuild_every: 8
+  session_model: true  # the session model (every session_* field: config/mdp.yaml)

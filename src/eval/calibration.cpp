@@ -29,8 +29,8 @@ planner::BodyCalibration calibrateOnPlant(const sim::PlantConfig& plant,
         steps.push_back({commands[boundary - 1], Eigen::Vector3d(d.x, d.y, d.yaw)});
       }
       last = f.pose;
-      rig.sendCommand(rig.time(), boundary < n ? commands[boundary]
-                                               : MotorPwm::zeros(commands[0].motors()));
+      rig.sendCommand(rig.time(),
+                      boundary < n ? commands[boundary] : MotorPwm::zeros(commands[0].motors()));
       ++boundary;
     }
   }

@@ -46,8 +46,8 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
     strategy = std::move(charged);
   }
   // The MDP itself, to read its session estimate (owned by the follower).
-  const control::MdpStrategy* mdp = dynamic_cast<const control::MdpStrategy*>(
-      planner ? &planner->inner() : strategy.get());
+  const control::MdpStrategy* mdp =
+      dynamic_cast<const control::MdpStrategy*>(planner ? &planner->inner() : strategy.get());
   const planner::SessionModel* session = mdp ? mdp->session() : nullptr;
   unsigned long session_seen = 0;
   control::PathFollower follower(path, std::move(strategy), spec.follower);
@@ -76,8 +76,8 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, const control::Path& path, std
       if (session && session->accepted() + session->rejected() != session_seen) {
         session_seen = session->accepted() + session->rejected();
         r.session.push_back(SessionPoint{f.stamp, session->rotation(), session->rotationSd(),
-                                         session->scale(), session->scaleSd(),
-                                         session->curvature(), session->curvatureSd()});
+                                         session->scale(), session->scaleSd(), session->curvature(),
+                                         session->curvatureSd()});
       }
       if (out.command) rig.sendCommand(now, *out.command), last_command = *out.command;
       if (!out.accepted) continue;

@@ -1,5 +1,6 @@
 #include "prismbot/mocap/body_map.h"
 
+#include <cmath>
 #include <set>
 
 #include "prismbot/common/yaml_fields.h"
@@ -29,6 +30,7 @@ BodyMap BodyMap::loadFile(const std::string& file) {
     if (b.has("id")) e.id = static_cast<int>(b["id"].asInt(0, 1 << 30));
     if (e.name.empty() && e.id < 0) b.fail("needs the rigid body's name (or its NatNet id)");
     e.robot = b["robot"].asString();
+    e.yaw_offset = b.getDouble("yaw_offset", 0.0, -M_PI, M_PI);
     if (e.robot.empty() || e.robot.find_first_of(" \t") != std::string::npos) {
       b["robot"].fail("must be a ROS namespace");
     }

@@ -33,5 +33,14 @@ void yUpToZUp(BodyPose& p) {
   p.orientation = {{q[0], q[1], q[2], p.orientation[3]}};
 }
 
+void removeYawOffset(BodyPose& p, double yaw_offset) {
+  if (yaw_offset == 0.0) return;
+  // q' = q * (0, 0, sin(-o/2), cos(-o/2)): a rotation in the body's own frame.
+  const double s = std::sin(-0.5 * yaw_offset), c = std::cos(-0.5 * yaw_offset);
+  const double x = p.orientation[0], y = p.orientation[1], z = p.orientation[2],
+               w = p.orientation[3];
+  p.orientation = {{x * c + y * s, y * c - x * s, z * c + w * s, w * c - z * s}};
+}
+
 }  // namespace mocap
 }  // namespace prismbot

@@ -169,6 +169,7 @@ void MocapNodelet::onPose(const BodyPose& in) {
   }
   BodyPose p = in;
   if (params_.y_up) yUpToZUp(p);
+  removeYawOffset(p, e->yaw_offset);
   geometry_msgs::PoseStamped msg;
   msg.header.stamp = ros::Time(p.stamp_s);
   msg.header.frame_id = params_.world_frame;

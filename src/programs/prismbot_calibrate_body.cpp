@@ -63,8 +63,7 @@ std::vector<prismbot::planner::CalibrationStep> readSteps(const std::string& fil
     std::stringstream row(line);
     std::string cell[4];
     for (std::string& c : cell) {
-      if (!std::getline(row, c, ','))
-        throw std::invalid_argument(where + ": needs pwm,dx,dy,dyaw");
+      if (!std::getline(row, c, ',')) throw std::invalid_argument(where + ": needs pwm,dx,dy,dyaw");
     }
     prismbot::planner::CalibrationStep s;
     s.command = parseCommand(cell[0], motors, where);

@@ -1,5 +1,6 @@
 #include "prismbot/sim/plant_family.h"
 
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <utility>
@@ -8,6 +9,7 @@
 #include "prismbot/common/yaml_fields.h"
 #include "prismbot/sim/plant_solver.h"
 #include "prismbot/sim/seed_mix.h"
+#include "prismbot/sim/solved_plant_cache.h"
 
 namespace prismbot {
 namespace sim {
@@ -126,7 +128,18 @@ FamilyMember drawMember(const PlantFamily& family, int k) {
       m.values.push_back(v);
     }
     m.plant.name = family.base.name + " member " + std::to_string(k);
-    solvePlant(m.plant);
+    // Kept like a plant file's solve, keyed by the base file and the values drawn.
+    std::vector<std::string> drawn;
+    for (std::size_t i = 0; i < family.ranges.size(); ++i) {
+      char v[40];
+      std::snprintf(v, sizeof v, "%.17g", m.values[i]);
+      drawn.push_back("member draw " + family.ranges[i].name + " = " + v);
+    }
+    const std::string cache = solvedPlantCacheFile(family.base_file, drawn);
+    if (!readSolvedPlant(cache, m.plant)) {
+      solvePlant(m.plant);
+      writeSolvedPlant(cache, m.plant);
+    }
     if (m.plant.solve.holds()) return m;
     ++m.rejected;
   }

@@ -14,6 +14,9 @@ struct BodyEntry {
   std::string name;   // Motive's rigid-body name; "" when matched by id
   int id = -1;        // NatNet id; -1 when matched by name
   std::string robot;  // namespace: <robot>/pose, TF world -> <robot>/base_link
+  // rad: the rigid body's x axis less the robot's forward (scripts/calibrate_body
+  // writes it); removed from every pose before it is published.
+  double yaw_offset = 0.0;
 };
 
 class BodyMap {

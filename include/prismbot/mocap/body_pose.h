@@ -53,5 +53,10 @@ class ClockMapper {
 // (x, y, z) -> (x, -z, y), for the position and the quaternion's vector part.
 void yUpToZUp(BodyPose& p);
 
+// Turns the body frame about its own z axis by -yaw_offset (rad): a rigid body
+// whose x axis is yaw_offset left of the robot's forward (a rig calibration's
+// finding, scripts/calibrate_body) then reports the robot's heading. Z-up poses.
+void removeYawOffset(BodyPose& p, double yaw_offset);
+
 }  // namespace mocap
 }  // namespace prismbot

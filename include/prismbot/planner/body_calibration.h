@@ -20,13 +20,14 @@ namespace prismbot {
 namespace planner {
 
 struct CalibrationDesign {
-  int steps = 40;                      // held commands (of the model's dt each: 20 s at 0.5 s)
-  double min_travel_fraction = 0.5;    // commands that travel at least this share of the fastest
+  int steps = 40;                    // held commands (of the model's dt each: 20 s at 0.5 s)
+  double min_travel_fraction = 0.5;  // commands that travel at least this share of the fastest
 };
 
 // The commands to hold, one a step: the model's commands (a table's cells, a
 // network's grid) that travel far enough, ordered by where they go and cycled.
-std::vector<MotorPwm> calibrationCommands(const MotionModel& model, const CalibrationDesign& design);
+std::vector<MotorPwm> calibrationCommands(const MotionModel& model,
+                                          const CalibrationDesign& design);
 
 struct CalibrationStep {
   MotorPwm command;
@@ -37,13 +38,13 @@ struct BodyCalibration {
   // rad: the tracked body's x axis less the model's x axis; the mocap listener
   // subtracts it from every yaw (config/mocap_bodies.yaml: yaw_offset).
   double yaw_offset = 0.0;
-  double yaw_offset_sd = 0.0;  // rad, one standard deviation
-  double scale = 1.0, scale_sd = 0.0;  // speed against the model's
+  double yaw_offset_sd = 0.0;                  // rad, one standard deviation
+  double scale = 1.0, scale_sd = 0.0;          // speed against the model's
   double curvature = 0.0, curvature_sd = 0.0;  // rad/m, a steady turn bias
   // rad from the tracked body x axis: where the robot walks when it goes straight.
   double walking_direction = 0.0;
   int steps = 0, rejected = 0;
-  double inflation = 1.0;  // what the residuals widened the posterior by
+  double inflation = 1.0;   // what the residuals widened the posterior by
   double robot_time = 0.0;  // s
 };
 

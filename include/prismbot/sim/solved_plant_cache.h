@@ -16,6 +16,7 @@ namespace prismbot {
 namespace sim {
 
 // The file the solve of (plant file, disabled effects) is kept in; "" when off.
+// `disabled` enters the key line by line: a family member gives its drawn values there.
 std::string solvedPlantCacheFile(const std::string& plant_file,
                                  const std::vector<std::string>& disabled);
 // Fills config.steady and config.solve from the kept solve; false when there is
