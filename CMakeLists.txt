@@ -30,9 +30,11 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
-# shared/ (the thesis' data and captures) sits beside the repository.
+# The thesis' measurements (data/thesis) and the real Motive captures the tests
+# decode (test/data), both in the repository.
 get_filename_component(PRISMBOT_REAL_SOURCE_DIR "${PROJECT_SOURCE_DIR}" REALPATH)
-set(PRISMBOT_SHARED_DIR "${PRISMBOT_REAL_SOURCE_DIR}/../shared" CACHE PATH "the project's shared/ folder")
+set(PRISMBOT_DATA_DIR "${PRISMBOT_REAL_SOURCE_DIR}/data")
+set(PRISMBOT_TESTDATA_DIR "${PRISMBOT_REAL_SOURCE_DIR}/test/data")
 
 set(PRISMBOT_WARNINGS -Wall -Wextra -Werror)
 include_directories(include)
@@ -207,7 +209,7 @@ add_dependencies(prismbot_sim_collect ${PROJECT_NAME}_generate_messages_cpp)
 foreach(tool natnet_dump natnet_test_server vrpn_test_server bench_mocap)
   prismbot_program(${tool} prismbot_mocap_core)
 endforeach()
-target_compile_definitions(bench_mocap PRIVATE PRISMBOT_SHARED_DIR="${PRISMBOT_SHARED_DIR}")
+target_compile_definitions(bench_mocap PRIVATE PRISMBOT_TESTDATA_DIR="${PRISMBOT_TESTDATA_DIR}")
 
 set(PRISMBOT_CORES prismbot_common prismbot_sim_core prismbot_planner_core prismbot_collect_core
   prismbot_control_core prismbot_radio_core prismbot_radio_usb prismbot_mocap_core prismbot_eval_core)
@@ -229,14 +231,15 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Every script: a thin entry point to src/prismbot/<name>.py.
 catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
   scripts/evaluate_run scripts/fit_models scripts/fleet_check scripts/fleet_experiment scripts/fleet_launch scripts/fit_plant scripts/radio_failures scripts/slider_sim
-  scripts/mdp_floor scripts/session_experiment scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
+  scripts/mdp_floor scripts/session_experiment scripts/calibrate_body scripts/plot_session scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
   scripts/tracking_monitor scripts/trajectory_error scripts/tune_mdp scripts/validate_plant
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests -------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  set(PRISMBOT_TEST_DEFS PRISMBOT_SHARED_DIR="${PRISMBOT_SHARED_DIR}"
+  set(PRISMBOT_TEST_DEFS PRISMBOT_DATA_DIR="${PRISMBOT_DATA_DIR}"
+    PRISMBOT_TESTDATA_DIR="${PRISMBOT_TESTDATA_DIR}"
       PRISMBOT_CONFIG_DIR="${PRISMBOT_REAL_SOURCE_DIR}/config"
       PRISMBOT_TEST_DIR="${PRISMBOT_REAL_SOURCE_DIR}/test")
   catkin_add_gtest(test_sim_core

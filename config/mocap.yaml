@@ -13,6 +13,10 @@ local_address: ""
 # whose pose goes to this nodelet's namespace (hardware.launch does that).
 bodies_file: ""
 rigid_body: ""
+# rad: with rigid_body, the body's x axis less the robot's forward, removed
+# from every pose (scripts/calibrate_body measures it; a bodies_file gives
+# each body its own yaw_offset).
+yaw_offset: 0.0
 # Motive streams Y-up by default ("y": converted to Z-up, REP 103); "z" when
 # Motive's streaming up axis is set to Z.
 up_axis: y

@@ -10,6 +10,7 @@
   <arg name="bag" default="$(env HOME)/.ros/prismbot_collect.bag" doc="bag to record"/>
   <arg name="record" default="true"/>
   <arg name="repeats" default=""/>
+  <arg name="commands_file" default="" doc="a design's commands instead of the levels' grid (each sent repeats times)"/>
   <arg name="levels" default=""/>
   <arg name="seed" default=""/>
   <arg name="plant_file" default="$(find prismbot)/config/plant_default.yaml"/>
@@ -28,6 +29,7 @@
   <arg name="vrpn_port" default=""/>
   <arg name="up_axis" default="" doc="hardware: Motive's streaming up axis"/>
   <arg name="rigid_body" default="$(arg robot)" doc="hardware: the robot's rigid-body name in Motive"/>
+  <arg name="yaw_offset" default="" doc="hardware: rad: the rigid body's x axis less the robot's forward (scripts/calibrate_body)"/>
 
   <param if="$(arg sim)" name="/use_sim_time" value="true"/>
   <group ns="$(arg robot)">
@@ -57,11 +59,13 @@
         <arg name="vrpn_port" value="$(arg vrpn_port)"/>
         <arg name="up_axis" value="$(arg up_axis)"/>
         <arg name="rigid_body" value="$(arg rigid_body)"/>
+        <arg name="yaw_offset" value="$(arg yaw_offset)"/>
       </include>
     </group>
     <include file="$(find prismbot)/launch/include/collector.launch">
       <arg name="robot_file" value="$(arg robot_file)"/>
       <arg name="repeats" value="$(arg repeats)"/>
+      <arg name="commands_file" value="$(arg commands_file)"/>
       <arg name="levels" value="$(arg levels)"/>
       <arg name="seed" value="$(arg seed)"/>
       <arg name="exit_when_done" value="$(arg exit_when_done)"/>

@@ -16,6 +16,7 @@
   <arg name="vrpn_port" default=""/>
   <arg name="up_axis" default="" doc="Motive's streaming up axis: y (default) or z"/>
   <arg name="rigid_body" default="$(arg robot)" doc="the robot's rigid-body name in Motive"/>
+  <arg name="yaw_offset" default="" doc="rad: the rigid body's x axis less the robot's forward (scripts/calibrate_body)"/>
   <arg name="controller" default="diff_drive" doc="diff_drive or mdp"/>
   <arg name="params_file" default="$(find prismbot)/config/$(arg controller).yaml"/>
   <arg name="model_file" default="" doc="learned model for mdp (from fit_models)"/>
@@ -41,6 +42,7 @@
       <arg name="vrpn_port" value="$(arg vrpn_port)"/>
       <arg name="up_axis" value="$(arg up_axis)"/>
       <arg name="rigid_body" value="$(arg rigid_body)"/>
+      <arg name="yaw_offset" value="$(arg yaw_offset)"/>
     </include>
     <include file="$(find prismbot)/launch/include/controller.launch">
       <arg name="robot_file" value="$(arg robot_file)"/>

@@ -32,7 +32,7 @@ common=("$src/natnet_parse.cpp" "$src/natnet_encode.cpp" "$src/natnet_client.cpp
 
 # Seeds: the captures behind a version byte (5 = NatNet 3.0), and VRPN messages.
 mkdir -p "$work/natnet" "$work/vrpn"
-captures="$repo/../shared/testdata/natnet-3.0-motive-2.1"
+captures="$repo/test/data/natnet-3.0-motive-2.1"
 for f in "$captures"/*.bin; do
   { printf '\x05'; cat "$f"; } > "$work/natnet/$(basename "$f")"
   { printf '\x00'; cat "$f"; } > "$work/natnet/learn_$(basename "$f")"

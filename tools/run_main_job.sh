@@ -54,7 +54,7 @@ family=(--plant-family "$repo/config/plant_family.yaml" --members 8 --seeds 5 --
   >"$out/eval/family_mdp_gaussian.json"
 "$prismbot_eval" "${family[@]}" --controller mdp --model "$out/models/mlp.yaml" \
   >"$out/eval/family_mdp_network.json"
-python3 "$repo/scripts/thesis_table" --thesis "$repo/../shared/data/README.md" \
+python3 "$repo/scripts/thesis_table" --thesis "$repo/data/thesis/README.md" \
   --diff-drive "$out/eval/diff_drive.json" --mdp-gaussian "$out/eval/mdp_gaussian.json" \
   --mdp-network "$out/eval/mdp_network.json" \
   --family "$out/eval/family_diff_drive.json" "$out/eval/family_mdp_gaussian.json" \

@@ -7,6 +7,7 @@
   <arg name="robot_file" default="" doc="the robot description, config/robots/*.yaml (empty: the thesis robot)"/>
   <arg name="levels" default="" doc="PWM levels on each motor, e.g. [0, 15000, 30000]"/>
   <arg name="repeats" default="" doc="usable steps per PWM pair"/>
+  <arg name="commands_file" default="" doc="a design's commands instead of the levels' grid"/>
   <arg name="step" default="" doc="s each command is held (the model's dt)"/>
   <arg name="seed" default="" doc="shuffle seed"/>
   <arg name="x_min" default="" doc="tracked area, m, world frame"/>
@@ -23,6 +24,7 @@
     <param if="$(eval robot_file != '')" name="robot" value="$(arg robot_file)"/>
     <rosparam if="$(eval levels != '')" param="levels" subst_value="true">$(arg levels)</rosparam>
     <param if="$(eval repeats != '')" name="repeats" value="$(arg repeats)"/>
+    <param if="$(eval commands_file != '')" name="commands_file" type="str" value="$(arg commands_file)"/>
     <param if="$(eval step != '')" name="step" value="$(arg step)"/>
     <param if="$(eval seed != '')" name="seed" value="$(arg seed)"/>
     <param if="$(eval x_min != '')" name="area/x_min" value="$(arg x_min)"/>

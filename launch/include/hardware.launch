@@ -17,6 +17,7 @@
   <arg name="vrpn_port" default=""/>
   <arg name="up_axis" default="" doc="Motive's streaming up axis"/>
   <arg name="rigid_body" default="$(arg robot)" doc="the robot's rigid-body name in Motive"/>
+  <arg name="yaw_offset" default="" doc="rad: the rigid body's x axis less the robot's forward (scripts/calibrate_body)"/>
 
   <include file="$(find prismbot)/launch/include/radio.launch">
     <arg name="robot_file" value="$(arg robot_file)"/>
@@ -35,5 +36,6 @@
     <arg name="up_axis" value="$(arg up_axis)"/>
     <arg name="bodies_file" value=""/>
     <arg name="rigid_body" value="$(arg rigid_body)"/>
+    <arg name="yaw_offset" value="$(arg yaw_offset)"/>
   </include>
 </launch>

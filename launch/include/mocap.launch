@@ -7,6 +7,7 @@
   <arg name="params_file" default="$(find prismbot)/config/mocap.yaml" doc="the parameters"/>
   <arg name="bodies_file" default="$(find prismbot)/config/mocap_bodies.yaml" doc="rigid bodies to robots; empty: rigid_body"/>
   <arg name="rigid_body" default="" doc="with bodies_file empty: the one rigid body, published in this namespace"/>
+  <arg name="yaw_offset" default="" doc="rad, with rigid_body: its x axis less the robot's forward (scripts/calibrate_body)"/>
   <arg name="stream" default="" doc="natnet or vrpn"/>
   <arg name="server" default="" doc="Motive's PC"/>
   <arg name="local_address" default="" doc="this PC's IP on the mocap network"/>
@@ -23,6 +24,7 @@
     <rosparam command="load" file="$(arg params_file)"/>
     <param name="bodies_file" type="str" value="$(arg bodies_file)"/>
     <param name="rigid_body" type="str" value="$(arg rigid_body)"/>
+    <param if="$(eval yaw_offset != '')" name="yaw_offset" value="$(arg yaw_offset)"/>
     <param if="$(eval stream != '')" name="stream" value="$(arg stream)"/>
     <param if="$(eval server != '')" name="server" type="str" value="$(arg server)"/>
     <param if="$(eval local_address != '')" name="local_address" type="str" value="$(arg local_address)"/>

@@ -139,6 +139,7 @@ void ControllerNodelet::onInit() {
       const std::string mismatch =
           planner::robotMismatch(mdp->model(), ros_util::robotNameFromNamespace(nh.getNamespace()));
       if (!mismatch.empty()) NODELET_WARN_STREAM("controller: " << mismatch);
+      mdp_ = mdp;
     }
     if (plansAsynchronously(params_.strategy.name)) {
       auto async = std::make_unique<AsyncStrategy>(
@@ -326,6 +327,19 @@ void ControllerNodelet::publishDiagnostics(const ros::TimerEvent&) {
       st.message = std::to_string(overruns) + " poses came while the planner was still solving";
     }
     last_stats_ = now;
+  }
+  if (mdp_) {
+    const SessionSnapshot s = mdp_->sessionSnapshot();
+    if (s.enabled) {
+      add("session steps (accepted, rejected)",
+          std::to_string(s.accepted) + ", " + std::to_string(s.rejected));
+      add("session rotation rad (sd)",
+          number(s.rotation, "%.4f") + " (" + number(s.rotation_sd, "%.4f") + ")");
+      add("session speed scale (sd)",
+          number(s.scale, "%.3f") + " (" + number(s.scale_sd, "%.3f") + ")");
+      add("session turn bias rad/m (sd)",
+          number(s.curvature, "%.3f") + " (" + number(s.curvature_sd, "%.3f") + ")");
+    }
   }
   array.status.push_back(st);
   diag_pub_.publish(array);

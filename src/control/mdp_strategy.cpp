@@ -146,6 +146,7 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
   nominal_steps_ = steps_;
   if (params_.session.enabled) {
     session_ = std::make_unique<planner::SessionModel>(params_.session);
+    snapshot_.enabled = true;
     for (std::size_t a = 0; a < steps_.size(); ++a) steps_[a] = session_->apply(nominal_steps_[a]);
   }
   problem_.grid = params_.grid;
@@ -267,6 +268,18 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
     const std::size_t before = session_->accepted();
     session_window_.onPose(t, pose, last_action_ >= 0 ? &held : nullptr, params_.step, *session_);
     rebuild = session_->accepted() != before;
+    if (rebuild || session_->rejected() != snapshot_.rejected) {
+      std::lock_guard<std::mutex> lock(snapshot_mutex_);
+      snapshot_ = SessionSnapshot{true,
+                                  session_->accepted(),
+                                  session_->rejected(),
+                                  session_->rotation(),
+                                  session_->rotationSd(),
+                                  session_->scale(),
+                                  session_->scaleSd(),
+                                  session_->curvature(),
+                                  session_->curvatureSd()};
+    }
   }
   if (online_ && learnFrom(t, pose)) rebuild = learnt = true;
   if (rebuild) rebuildSteps(learnt);

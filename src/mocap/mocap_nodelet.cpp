@@ -75,6 +75,7 @@ MocapParams readParams(const ros::NodeHandle& pnh) {
   c.y_up = up == "y";
   c.bodies_file = p.text("bodies_file");
   c.rigid_body = p.text("rigid_body");
+  c.yaw_offset = p.number("yaw_offset");
   if (c.bodies_file.empty() && c.rigid_body.empty()) {
     p.fail("bodies_file", "is needed (or rigid_body, for one robot in this namespace)");
   }
@@ -114,7 +115,7 @@ void MocapNodelet::onInit() {
                               << "' is robot 'prismbot' (/prismbot/pose); __ns:=NAME for another");
         }
         bodies_ = std::make_unique<BodyMap>(
-            std::vector<BodyEntry>{BodyEntry{params_.rigid_body, -1, robot}});
+            std::vector<BodyEntry>{BodyEntry{params_.rigid_body, -1, robot, params_.yaw_offset}});
       } else {
         bodies_ = std::make_unique<BodyMap>(BodyMap::loadFile(params_.bodies_file));
       }

@@ -15,6 +15,7 @@ const ParamTable& mocapParamTable() {
           {"local_address", n.local_address},
           {"bodies_file", d.bodies_file},
           {"rigid_body", d.rigid_body},
+          {"yaw_offset", d.yaw_offset, -M_PI, M_PI},
           {"up_axis", std::string(d.y_up ? "y" : "z")},
           {"world_frame", d.world_frame},
           {"publish_tf", d.publish_tf},

@@ -122,7 +122,8 @@ std::string toYaml(const BodyCalibration& c) {
     << "scale_sd: " << c.scale_sd << "\n"
     << "curvature: " << c.curvature << "  # rad/m, a steady turn bias\n"
     << "curvature_sd: " << c.curvature_sd << "\n"
-    << "steps: " << c.steps << "  # used; " << c.rejected << " rejected\n"
+    << "steps: " << c.steps << "  # used\n"
+    << "rejected: " << c.rejected << "  # steps the gate left out\n"
     << "inflation: " << c.inflation << "  # the residuals' widening of the posterior\n"
     << "robot_time: " << c.robot_time << "  # s\n";
   return o.str();

@@ -170,7 +170,7 @@ def main(argv=None):
                    help="steps the Gaussian process is fitted on, at most [600]")
     p.add_argument("--reference", help="the table to print beside the fit and check it against: a CSV of Table 5.1's "
                    "columns, or a plant file (config/plant_*.yaml) whose observed table the "
-                   "robot's collection should give back [shared/data's Table 5.1]")
+                   "robot's collection should give back [data/thesis's Table 5.1]")
     args = p.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
     try:
         settings = MlpSettings(hidden=[int(h) for h in args.hidden.split(",")], epochs=args.epochs,

@@ -129,7 +129,7 @@ def _name(key):
 
 def default_thesis_table():
     here = os.path.dirname(os.path.realpath(__file__))
-    path = os.path.join(here, "..", "..", "..", "shared", "data", "prism_bot_gaussian_table_5_1.csv")
+    path = os.path.join(here, "..", "..", "data", "thesis", "prism_bot_gaussian_table_5_1.csv")
     return path if os.path.exists(path) else None
 
 
@@ -178,7 +178,7 @@ def compare_to_reference(cells, reference):
 
 
 # What "reproduces the reference" means (the fidelity issue's test, the same as
-# shared/tools/plant_vs_table51): each mean within 4 standard errors of the fit
+# an outside tool, plant_vs_table51): each mean within 4 standard errors of the fit
 # (sigma / sqrt(n)) or 0.1 mm / 0.003 rad where that is larger; each spread
 # within 4 standard errors of a spread (sigma / sqrt(2 (n - 1))), plus half the
 # reference's last printed digit.

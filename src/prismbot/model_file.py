@@ -1,4 +1,4 @@
-"""The learned-model file (format prismbot-model/1, see shared/ARCHITECTURE.md):
+"""The learned-model file (format prismbot-model/1, see docs/ARCHITECTURE.md):
 written atomically, so an interrupted fit never leaves half a file."""
 import datetime
 import math

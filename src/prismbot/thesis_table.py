@@ -1,6 +1,6 @@
 """The main job's results in the layout of the thesis' Table 5.2 (figure-8,
 RMS cross-track and orientation error per method), with the thesis' numbers
-(read from shared/data/README.md) beside ours (from prismbot_eval --json), and,
+(read from data/thesis/README.md) beside ours (from prismbot_eval --json), and,
 given family runs (prismbot_eval --plant-family ... --json), the mean and the
 worst member of the plant family beside the nominal robot's."""
 import argparse
@@ -100,7 +100,7 @@ def render(thesis, ours, regime, family=None):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--thesis", required=True, help="shared/data/README.md")
+    p.add_argument("--thesis", required=True, help="data/thesis/README.md")
     p.add_argument("--diff-drive", required=True, help="prismbot_eval --json of the baseline")
     p.add_argument("--mdp-gaussian", required=True, help="... of the MDP on the Gaussian table")
     p.add_argument("--mdp-network", required=True, help="... of the MDP on the network")

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   double seconds = 2;
   // The shared capture of a real Motive 2.1 (NatNet 3.0) frame.
   std::string capture =
-      std::string(PRISMBOT_SHARED_DIR) + "/testdata/natnet-3.0-motive-2.1/mocapframe_packet_v3.bin";
+      std::string(PRISMBOT_TESTDATA_DIR) + "/natnet-3.0-motive-2.1/mocapframe_packet_v3.bin";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) {
       seconds = std::atof(argv[++i]);

@@ -9,7 +9,9 @@
 //   --plant FILE    or: run the calibration on this simulated robot
 //   --seed K        its seed [1]
 //   --design-steps N  held commands of the design [40]
-//   --print-design  print the design's commands, one a line, and exit
+//   --print-design  print the design as the collector's commands file (and the
+//                   repeats to collect it with), and exit
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -114,8 +116,21 @@ int main(int argc, char** argv) {
     if (model_file.empty()) throw std::invalid_argument("--model FILE is required");
     const auto model = planner::loadMotionModel(model_file);
     if (print_design) {
-      for (const MotorPwm& c : planner::calibrationCommands(*model, design))
-        std::cout << c.toString() << "\n";
+      // The collector's commands file: its distinct commands, each sent `repeats` times.
+      const std::vector<MotorPwm> all = planner::calibrationCommands(*model, design);
+      std::vector<MotorPwm> distinct;
+      for (const MotorPwm& c : all) {
+        if (std::find(distinct.begin(), distinct.end(), c) == distinct.end())
+          distinct.push_back(c);
+      }
+      const std::size_t repeats = (all.size() + distinct.size() - 1) / distinct.size();
+      std::cout << "# prismbot_calibrate_body's design for " << model_file << ": collect it with "
+                << "repeats:=" << repeats << " (" << repeats * distinct.size() * model->dt()
+                << " s of robot time)\n";
+      for (const MotorPwm& c : distinct) {
+        for (int m = 0; m < c.motors(); ++m) std::cout << (m ? " " : "") << c[m];
+        std::cout << "\n";
+      }
       return 0;
     }
     if (steps_file.empty() == plant_file.empty())

@@ -16,9 +16,9 @@ namespace {
 
 std::string modelDir() { return std::string(PRISMBOT_CONFIG_DIR) + "/models/"; }
 
-// Thesis Table 5.1 from shared/data, SI: the independent expectation.
+// Thesis Table 5.1 from data/thesis, SI: the independent expectation.
 std::map<std::pair<unsigned, unsigned>, std::pair<Eigen::Vector3d, Eigen::Vector3d>> thesisTable() {
-  std::ifstream in(std::string(PRISMBOT_SHARED_DIR) + "/data/prism_bot_gaussian_table_5_1.csv");
+  std::ifstream in(std::string(PRISMBOT_DATA_DIR) + "/thesis/prism_bot_gaussian_table_5_1.csv");
   std::string line;
   std::getline(in, line);
   std::map<std::pair<unsigned, unsigned>, std::pair<Eigen::Vector3d, Eigen::Vector3d>> t;

@@ -1,4 +1,4 @@
-// The real Motive 2.1 (NatNet 3.0) captures of shared/testdata decode to the
+// The real Motive 2.1 (NatNet 3.0) captures of test/data decode to the
 // values in its README, which come from the capturing project's own tests.
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace mocap {
 namespace natnet {
 namespace {
 
-const std::string kCaptures = std::string(PRISMBOT_SHARED_DIR) + "/testdata/natnet-3.0-motive-2.1/";
+const std::string kCaptures = std::string(PRISMBOT_TESTDATA_DIR) + "/natnet-3.0-motive-2.1/";
 
 Bytes readFile(const std::string& name) {
   std::ifstream in(kCaptures + name, std::ios::binary);

@@ -177,7 +177,7 @@ TEST(NatNet41, HandWrittenFrameWithAnAsset) {
   EXPECT_EQ(f.precision_fraction, 2u);
 }
 
-// A NatNet 2.5 frame (Motive 1.5) written by hand from shared/PROTOCOLS.md 4,
+// A NatNet 2.5 frame (Motive 1.5) written by hand from docs/protocols.md 4,
 // not by the encoder: no rigid-body or marker params, no timestamp, no frame
 // params; the software latency, the timecode and its sub, the end-of-data tag.
 ByteWriter frame25(bool with_old_timestamp) {

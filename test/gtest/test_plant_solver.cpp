@@ -1,5 +1,5 @@
 // The plant is its observations: solved, the simulated robot measured the
-// thesis' way gives Table 5.1 back (read from shared/data, not from the plant
+// thesis' way gives Table 5.1 back (read from data/thesis, not from the plant
 // file), and a plant whose carry-over the 0/0 rows rule out cannot be solved.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>

@@ -1,4 +1,4 @@
-// The radio core against the reference vectors of shared/PROTOCOLS.md and a
+// The radio core against the reference vectors of docs/protocols.md and a
 // scripted fake dongle (the emulated USB path is tested by the rostests).
 #include <gtest/gtest.h>
 
@@ -185,7 +185,7 @@ TEST(Crazyradio, InitSequenceThenOnlyChanges) {
   Crazyradio radio(fakeOpener(d)(DongleSelector{}));
   RadioSettings s;  // 80 / 2M / E7E7E7E7E7, 0 dBm, ARC 3, ARD 0x80 + 32
   radio.configure(s);
-  // The usual init (shared/PROTOCOLS.md 3): data rate, channel, carrier off,
+  // The usual init (docs/protocols.md 3): data rate, channel, carrier off,
   // address, power, ARC, ARD, ack on.
   const std::vector<std::pair<int, int>> expected = {
       {0x03, 2}, {0x01, 80}, {0x20, 0}, {0x02, 0}, {0x04, 3}, {0x06, 3}, {0x05, 0xA0}, {0x10, 1}};
@@ -387,7 +387,7 @@ TEST(StockFirmware, EnablesOncePerConnectionSetsM4LeftM1RightAndDisablesOnStop) 
 }
 
 // cflib's Param.set_value_raw for "motorPowerSet.m<k>" of type uint16, spelled
-// from the packet layout (shared/PROTOCOLS.md 2): header 0x2F (port 2, channel
+// from the packet layout (docs/protocols.md 2): header 0x2F (port 2, channel
 // 3), 0x00 (set by name), the group and name each NUL-terminated, the type
 // byte 0x09 (uint16) and the value little-endian.
 Bytes cflibMotorSet(int k, unsigned pwm) {

@@ -1,4 +1,4 @@
-// Thesis Table 5.1 read straight from shared/data (mm -> m): the independent
+// Thesis Table 5.1 read straight from data/thesis (mm -> m): the independent
 // expectation the plant tests compare against.
 #pragma once
 
@@ -17,7 +17,7 @@ struct ThesisCell {
 
 inline std::vector<ThesisCell> loadThesisTable() {
   const std::string file =
-      std::string(PRISMBOT_SHARED_DIR) + "/data/prism_bot_gaussian_table_5_1.csv";
+      std::string(PRISMBOT_DATA_DIR) + "/thesis/prism_bot_gaussian_table_5_1.csv";
   std::ifstream in(file);
   EXPECT_TRUE(in.good()) << "cannot open " << file;
   std::vector<ThesisCell> cells;

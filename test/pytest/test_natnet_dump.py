@@ -9,7 +9,7 @@ import pytest
 import roslib.packages
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
-CAPTURE = os.path.join(REPO, "..", "shared", "testdata", "natnet-3.0-motive-2.1", "traffic.pcapng")
+CAPTURE = os.path.join(REPO, "test", "data", "natnet-3.0-motive-2.1", "traffic.pcapng")
 
 
 def dump(*args):

@@ -1,6 +1,6 @@
 """The simulated robot measured as the thesis measured the real one: a
 collection of the default plant, fitted, is Table 5.1 (read here from
-shared/data, with the issue's criterion written out again), on the default
+data/thesis, with the issue's criterion written out again), on the default
 collection and a long one; and fit_plant recovers plants whose hidden
 parameters are drawn at random, closely enough that the tuned baseline does as
 well on the identified plant as on the hidden one."""
@@ -17,7 +17,7 @@ import yaml
 from built_tools import tool
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
-TABLE = os.path.join(REPO, "..", "shared", "data", "prism_bot_gaussian_table_5_1.csv")
+TABLE = os.path.join(REPO, "data", "thesis", "prism_bot_gaussian_table_5_1.csv")
 DEFAULT = os.path.join(REPO, "config", "plant_default.yaml")
 
 

@@ -1,6 +1,6 @@
 """The plant generator from motor placements (scripts/plant_from_placement)
 against expectations that do not come from it: the thesis placement gives
-thesis Table 5.1 (shared/data's CSV) back; crossing the thesis robot's wires
+thesis Table 5.1 (data/thesis's CSV) back; crossing the thesis robot's wires
 swaps its table's arguments; turning every motor of a robot about its centre
 turns every step (beyond the robot's own at rest) by the same angle and keeps
 its turn; a four-motor robot with
@@ -21,7 +21,7 @@ from prismbot.robot_description import RobotError, load_robot
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 CONFIG = os.path.join(REPO, "config")
-CSV = os.path.join(REPO, "..", "shared", "data", "prism_bot_gaussian_table_5_1.csv")
+CSV = os.path.join(REPO, "data", "thesis", "prism_bot_gaussian_table_5_1.csv")
 LEVELS = [0, 10000, 20000, 30000]
 
 
@@ -44,7 +44,6 @@ def write_robot(tmp_path, doc, name="robot.yaml"):
     return str(path)
 
 
-@pytest.mark.skipif(not os.path.exists(CSV), reason="shared/data not next to the repository")
 def test_the_thesis_placement_gives_table_5_1_back():
     m = model_of(thesis())
     with open(CSV) as f:

@@ -12,7 +12,7 @@ from prismbot.bag_steps import StepExtractor, read_bags
 from prismbot.gaussian_fit import fit_gaussian_table, read_thesis_table
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
-THESIS = os.path.join(REPO, "..", "shared", "data", "prism_bot_gaussian_table_5_1.csv")
+THESIS = os.path.join(REPO, "data", "thesis", "prism_bot_gaussian_table_5_1.csv")
 ONLY_TABLE_AND_NOISE = ["--disable", "spin_up", "--disable", "latency", "--disable", "battery",
                         "--disable", "floor", "--disable", "lurch"]
 

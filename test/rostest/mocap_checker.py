@@ -2,8 +2,8 @@
 """rostest node: the mocap nodelet against test servers on loopback.
 
 Expectations come from outside the code under test: the capture's README
-(shared/testdata/natnet-3.0-motive-2.1) for the replayed Motive session, the
-Y-up to Z-up rule of shared/PROTOCOLS.md, and what the test servers are told
+(test/data/natnet-3.0-motive-2.1) for the replayed Motive session, the
+Y-up to Z-up rule of docs/protocols.md, and what the test servers are told
 to send (circles of 0.5 m at 0.02 m height, a clock offset for VRPN).
 """
 import math
@@ -17,7 +17,7 @@ from prismbot_test_tools import Diagnostics, TopicLog, built_tool
 from geometry_msgs.msg import PoseStamped
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-CAPTURE = os.path.join(REPO, "..", "shared", "testdata", "natnet-3.0-motive-2.1",
+CAPTURE = os.path.join(REPO, "test", "data", "natnet-3.0-motive-2.1",
                        "traffic.pcapng")
 
 

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "prismbot/common/motor_pwm.h"
@@ -99,6 +100,16 @@ struct MdpParams {
 
 void validate(const MdpParams& p);  // throws std::invalid_argument naming the parameter
 
+// The session model's estimate at its last observation, for another thread
+// (the controller's diagnostics) to read while the planner runs.
+struct SessionSnapshot {
+  bool enabled = false;
+  unsigned long accepted = 0, rejected = 0;
+  double rotation = 0, rotation_sd = 0;    // rad
+  double scale = 1, scale_sd = 0;          // against the model's
+  double curvature = 0, curvature_sd = 0;  // rad/m
+};
+
 class MdpStrategy : public Strategy {
  public:
   MdpStrategy(const MdpParams& params, std::shared_ptr<const planner::MotionModel> model);
@@ -115,7 +126,12 @@ class MdpStrategy : public Strategy {
     session_window_.restart();
   }
   const planner::OnlineSteps* online() const { return online_.get(); }
+  // The planner's thread only; sessionSnapshot() from any thread.
   const planner::SessionModel* session() const { return session_.get(); }
+  SessionSnapshot sessionSnapshot() const {
+    std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    return snapshot_;
+  }
   // The planner's steps now (the session model's and learning's applied), in action order.
   const std::vector<planner::StepGaussian>& steps() const { return steps_; }
   // The mean path predicted under the policy from the last decision (world frame).
@@ -145,6 +161,8 @@ class MdpStrategy : public Strategy {
   double base_travel_offset_ = 0.0;                   // rad: travel_offset_ of the model itself
   std::unique_ptr<planner::SessionModel> session_;
   planner::SessionWindow session_window_;
+  mutable std::mutex snapshot_mutex_;
+  SessionSnapshot snapshot_;
   // decision instant: the action at grid cell (x, y) and heading bin h.
   int instantAction(int x, int y, int h) const;
   std::unique_ptr<planner::OnlineSteps> online_;

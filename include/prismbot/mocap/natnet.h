@@ -1,4 +1,4 @@
-// NatNet, OptiTrack Motive's own stream (shared/PROTOCOLS.md 4): the packets
+// NatNet, OptiTrack Motive's own stream (docs/protocols.md 4): the packets
 // as plain structs, a parser for every version from 2.5 to 4.1+, and an
 // encoder that writes the same packets (for the test server and round trips).
 // No sockets, no ROS.

@@ -1,5 +1,5 @@
 // VRPN, the stream the thesis used (Motive's VRPN server, port 3883;
-// shared/PROTOCOLS.md 5): the cookie, message framing, descriptions and the
+// docs/protocols.md 5): the cookie, message framing, descriptions and the
 // tracker's Pos_Quat message, big-endian. No sockets, no ROS.
 #pragma once
 

@@ -11,7 +11,7 @@
 namespace prismbot {
 namespace radio {
 
-// Vendor request codes (shared/PROTOCOLS.md 3).
+// Vendor request codes (docs/protocols.md 3).
 enum class VendorRequest : std::uint8_t {
   SetRadioChannel = 0x01,
   SetRadioAddress = 0x02,

@@ -1,5 +1,5 @@
 // CRTP, the Crazyflie's packet protocol, and the packets the Prism bot needs
-// (shared/PROTOCOLS.md sections 1 and 2). Pure functions on bytes, no I/O.
+// (docs/protocols.md sections 1 and 2). Pure functions on bytes, no I/O.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // What a Crazyradio link is set to: parsed from the ecosystem's URIs
 // radio://<dongle index>/<channel>/<250K|1M|2M>[/<hex address>], and the
-// status byte the dongle puts in front of every reply (shared/PROTOCOLS.md 3).
+// status byte the dongle puts in front of every reply (docs/protocols.md 3).
 #pragma once
 
 #include <array>
