@@ -198,8 +198,8 @@ void MdpStrategy::rebuildSteps(bool learnt) {
     for (std::size_t a = 0; a < steps.size() && !moved; ++a) {
       const Eigen::Vector3d dm = (steps[a].mean - steps_[a].mean).cwiseAbs();
       const Eigen::Vector3d ds = (steps[a].stddev - steps_[a].stddev).cwiseAbs();
-      moved = dm.x() > xy || dm.y() > xy || dm.z() > yaw || ds.x() > xy || ds.y() > xy ||
-              ds.z() > yaw;
+      moved =
+          dm.x() > xy || dm.y() > xy || dm.z() > yaw || ds.x() > xy || ds.y() > xy || ds.z() > yaw;
     }
     if (!moved) return;
     travel_offset_ = base_travel_offset_ + session_->rotation();

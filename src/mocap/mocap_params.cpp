@@ -1,5 +1,7 @@
 #include "prismbot/mocap/mocap_params.h"
 
+#include <cmath>
+
 namespace prismbot {
 namespace mocap {
 

@@ -120,8 +120,7 @@ int main(int argc, char** argv) {
       const std::vector<MotorPwm> all = planner::calibrationCommands(*model, design);
       std::vector<MotorPwm> distinct;
       for (const MotorPwm& c : all) {
-        if (std::find(distinct.begin(), distinct.end(), c) == distinct.end())
-          distinct.push_back(c);
+        if (std::find(distinct.begin(), distinct.end(), c) == distinct.end()) distinct.push_back(c);
       }
       const std::size_t repeats = (all.size() + distinct.size() - 1) / distinct.size();
       std::cout << "# prismbot_calibrate_body's design for " << model_file << ": collect it with "

@@ -19,8 +19,8 @@
 
 #include "prismbot/common/motor_pwm.h"
 #include "prismbot/control/async_strategy.h"
-#include "prismbot/control/mdp_strategy.h"
 #include "prismbot/control/controller_params.h"
+#include "prismbot/control/mdp_strategy.h"
 #include "prismbot/control/path_follower.h"
 #include "prismbot/control/strategy_factory.h"
 

@@ -18,7 +18,7 @@ struct MocapParams {
   VrpnClientConfig vrpn;
   bool y_up = true;  // Motive's default; false when Motive streams Z-up
   std::string bodies_file;
-  std::string rigid_body;  // without bodies_file: the one robot, in this namespace
+  std::string rigid_body;   // without bodies_file: the one robot, in this namespace
   double yaw_offset = 0.0;  // rad, rigid_body's (a bodies_file gives each body its own)
   std::string world_frame = "world";
   bool publish_tf = true;
