@@ -25,16 +25,8 @@ import tempfile
 
 import yaml
 
+from prismbot import built
 from prismbot.bag_steps import BagError, StepExtractor, read_bags
-
-
-def find_program():
-    import roslib.packages
-    found = roslib.packages.find_node("prismbot", "prismbot_calibrate_body")
-    if not found:
-        raise SystemExit("calibrate_body: prismbot_calibrate_body not found; build the "
-                         "workspace and source its setup.bash, or give --program")
-    return found[0]
 
 
 def write_steps(steps, file):
@@ -121,7 +113,7 @@ def main(argv=None):
     p.add_argument("--pose-topic", default="pose")
     a = p.parse_args(argv)
     try:
-        c = calibrate(a.bag, a.model, a.program or find_program(), a.dt, a.command_topic,
+        c = calibrate(a.bag, a.model, a.program or built.program("prismbot_calibrate_body", "calibrate_body"), a.dt, a.command_topic,
                       a.pose_topic)
     except (BagError, ValueError, OSError) as e:
         print("calibrate_body: %s" % e, file=sys.stderr)

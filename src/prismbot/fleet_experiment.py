@@ -28,17 +28,12 @@ import tempfile
 
 import yaml
 
-from prismbot import fleet_file
+from prismbot import built, fleet_file
 
 
 def tool(name):
     """A built program of this package."""
-    import roslib.packages
-    found = roslib.packages.find_node("prismbot", name)
-    if not found:
-        raise SystemExit("fleet_experiment: %s is not built (bash tools/build.sh, then source "
-                         "the workspace's setup.bash)" % name)
-    return found[0]
+    return built.program(name, "fleet_experiment")
 
 
 def run_file(robots, duration, command_period=None, deadline=1 / 120.0):

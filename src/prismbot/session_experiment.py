@@ -17,6 +17,8 @@ import platform
 import subprocess
 import sys
 
+from prismbot import built
+
 CONFIG = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "config")
 PATHS = {
     "figure-8": None,
@@ -33,15 +35,6 @@ MODELS = {
 }
 CONTROLLERS = ["diff_drive", "mdp_table", "mdp_network"]
 MARGIN = 0.25  # the MDP's error at least this fraction below the baseline's
-
-
-def find_eval():
-    import roslib.packages
-    found = roslib.packages.find_node("prismbot", "prismbot_eval")
-    if not found:
-        raise SystemExit("session_experiment: prismbot_eval not found; build the workspace "
-                         "and source its setup.bash, or give --eval")
-    return found[0]
 
 
 def cell_args(family, path, period, controller, calibrate, members, seeds):
@@ -152,7 +145,7 @@ def main(argv=None):
     p.add_argument("--calibration", default="off,on", help="off, on or both")
     p.add_argument("--jobs", type=int, default=2, help="evaluations at once")
     a = p.parse_args(argv)
-    binary = a.eval or find_eval()
+    binary = a.eval or built.program("prismbot_eval", "session_experiment")
     families = [f for f in a.families.split(",") if f]
     paths = [x for x in a.paths.split(",") if x]
     for name, known in (("--families", FAMILIES), ("--paths", PATHS)):
