@@ -19,6 +19,7 @@ import tempfile
 import threading
 import time
 
+from prismbot import processes
 from prismbot.bench_radio import EMU, free_port, wait_for_master
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -62,16 +63,9 @@ class Links:
                 self.cond.wait(min(left, 0.1))
 
 
-def driver_pids():
-    out = subprocess.run(["pgrep", "-f", "radio_node.*__name:=radio"], stdout=subprocess.PIPE,
-                         universal_newlines=True).stdout.split()
-    return [int(p) for p in out]
-
-
-def launcher_pids():
-    out = subprocess.run(["pgrep", "-f", "roslaunch " + LAUNCH], stdout=subprocess.PIPE,
-                         universal_newlines=True).stdout.split()
-    return [int(p) for p in out]
+def driver_pids(session):
+    """The radio drivers of this session's launch (never another run's)."""
+    return processes.below(session.proc.pid, "radio_node", "__name:=radio")
 
 
 def driving(m, after):
@@ -88,10 +82,11 @@ class Session:
     driver submitted and never reaped, which can upset a second successor."""
 
     def __init__(self, log):
+        # A process group of its own: stop() ends it whole, and nothing else.
         self.proc = subprocess.Popen(
             ["umockdev-run", "-d", os.path.join(EMU, "crazyradio.umockdev"),
              "-i", "/dev/bus/usb/001/002=" + os.path.join(EMU, "crazyradio.ioctl"), "--",
-             "roslaunch", LAUNCH], stdout=log, stderr=subprocess.STDOUT)
+             "roslaunch", LAUNCH], stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
 
     def stop(self):
         self.proc.send_signal(signal.SIGINT)
@@ -99,11 +94,12 @@ class Session:
             self.proc.wait(30)
         except subprocess.TimeoutExpired:
             self.proc.kill()
-        # An emulator that died leaves its roslaunch behind, respawning drivers.
-        for pid in launcher_pids():
-            os.kill(pid, signal.SIGKILL)
-        for pid in driver_pids():
-            os.kill(pid, signal.SIGKILL)
+        # An emulator that died leaves its roslaunch behind, respawning
+        # drivers: the session's whole process group goes.
+        try:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
 
 
 def main(argv=None):
@@ -143,7 +139,7 @@ def main(argv=None):
             started = time.time()
             links.wait_for(lambda m: driving(m, started), args.timeout, "the driver to drive",
                            session)
-            pids = driver_pids()
+            pids = driver_pids(session)
             if len(pids) != 1:
                 raise RuntimeError("expected one radio_node, found %s (log %s)" % (pids, log.name))
             killed = time.time()
