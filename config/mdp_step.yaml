@@ -15,6 +15,7 @@ mdp:
   model_file: ""
   step: 0.5
   w1: 100
+  w1_squared: 100000  # 1/m^2: the squared cross-track term (the score is an RMS); chosen on the tuning paths, docs/results/2026-12-22-session-model.md
   w2: 20000
   w_heading: 1
   bias_tau: 0
@@ -36,5 +37,5 @@ mdp:
   heading_from: body
   levels: [0, 5000, 10000, 15000, 20000, 25000, 30000]
   action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)
-  min_travel: 0
+  min_travel: 0.004  # m per step: without the standing and near-standing actions a robot that has not yet learnt its session cannot stall (docs/results/2026-12-22-session-model.md)
   session_model: true  # the session model (every session_* field: config/mdp.yaml)
