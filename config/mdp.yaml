@@ -14,7 +14,7 @@ mdp:
   model_file: ""  # prismbot-model/1 file from fit_models (a Gaussian table or a network); required
   step: 0.5  # s per planning step; the model's dt must equal it
   w1: 300  # 1/m: cross-track weight against the heading error (rad)
-  w1_squared: 0  # 1/m^2: weight of the squared cross-track error, beyond the thesis' linear one (0: the thesis' cost); the score is an RMS, which a linear cost undervalues
+  w1_squared: 100000  # 1/m^2: weight of the squared cross-track error, beyond the thesis' linear one (0: the thesis' cost); the score is an RMS, which a linear cost undervalues. Chosen on the tuning paths: docs/results/2026-12-22-session-model.md
   w2: 30000  # PWM: the speed term exp(w2 / (left + right)); larger favours faster pairs
   w_heading: 1  # weight of the heading error, rad (1: the thesis' cost)
   bias_tau: 2  # s: integral action, the aim shifted by the integrated cross-track error over this (0: off, the thesis)
@@ -49,7 +49,7 @@ mdp:
   levels: [0, 10000, 20000, 30000]  # PWM levels whose pairs a network plans over ([]: the levels its file says it was fitted on, pwm_levels; a table: its measured pairs)
   between_levels: []  # PWM levels to plan at between the levels of the grid the model was fitted on (its pwm_levels; not `levels` above), its steps interpolated there (planner/between_levels.h); []: only the model's own
   action_count: 0  # 0: every action; n: the n whose predicted steps cover the rest (robots of 3-4 motors)
-  min_travel: 0  # m per step: leave out actions predicted to travel less (0: every action)
+  min_travel: 0.004  # m per step: leave out actions predicted to travel less (0: every action); without standing still, a robot that has not yet learnt its session cannot stall
   # The session model (planner/session_model.h): what changed since the
   # collection, four numbers shared by every action, estimated from every
   # step the robot makes and applied to the planner's steps at once. Today's
