@@ -33,18 +33,18 @@ std::vector<MotorPwm> calibrationCommands(const MotionModel& model,
   struct Candidate {
     MotorPwm command;
     double heading;  // rad, where its step goes
+    double travel;   // m per step
   };
   std::vector<Candidate> all;
   double fastest = 0.0;
   for (const MotorPwm& c : modelCommands(model)) {
     const StepGaussian s = model.predict(c);
-    fastest = std::max(fastest, s.mean.head<2>().norm());
-    all.push_back({c, std::atan2(s.mean.y(), s.mean.x())});
+    fastest = std::max(fastest, s.mean.head<2>().norm());  // m per step
+    all.push_back({c, std::atan2(s.mean.y(), s.mean.x()), s.mean.head<2>().norm()});
   }
   std::vector<Candidate> kept;
   for (const Candidate& c : all) {
-    if (model.predict(c.command).mean.head<2>().norm() >= design.min_travel_fraction * fastest)
-      kept.push_back(c);
+    if (c.travel >= design.min_travel_fraction * fastest) kept.push_back(c);
   }
   if (kept.empty() || fastest <= 0) {
     throw std::invalid_argument(model.file() + ": no command is predicted to move the robot");

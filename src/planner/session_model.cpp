@@ -36,6 +36,19 @@ void validate(const SessionModelParams& p) {
         "must be in [0, 10] cells");
 }
 
+namespace {
+
+// How today's step (x, y, yaw) depends on the state (a, b, c, k) for the
+// model's step (px, py, pz) over `d` m of travel: the observation's matrix,
+// exact, since the step is linear in the state.
+Eigen::Matrix<double, 3, 4> jacobian(double px, double py, double pz, double d) {
+  Eigen::Matrix<double, 3, 4> h;
+  h << px, -py, 0, 0, py, px, 0, 0, 0, 0, pz, d;
+  return h;
+}
+
+}  // namespace
+
 SessionModel::SessionModel(const SessionModelParams& params) : params_(params) {
   validate(params_);
   x_ << 1.0, 0.0, 1.0, 0.0;
@@ -57,8 +70,7 @@ bool SessionModel::observe(const Eigen::Vector3d& predicted,
                                            params_.drift_curvature * params_.drift_curvature);
   const double px = predicted.x(), py = predicted.y(), pz = predicted.z();
   const double d = std::isfinite(travel) ? travel : std::hypot(px, py);
-  Eigen::Matrix<double, 3, 4> h;
-  h << px, -py, 0, 0, py, px, 0, 0, 0, 0, pz, d;
+  const Eigen::Matrix<double, 3, 4> h = jacobian(px, py, pz, d);
   const double fxy = params_.noise_floor_xy * params_.noise_floor_xy * steps;
   const double fyaw = params_.noise_floor_yaw * params_.noise_floor_yaw * steps;
   const double k2 = params_.noise_inflation * params_.noise_inflation;
@@ -100,8 +112,7 @@ StepGaussian SessionModel::apply(const StepGaussian& nominal) const {
   Eigen::Vector3d var(s2 * (co * co * vx + si * si * vy), s2 * (si * si * vx + co * co * vy),
                       c * c * nominal.stddev.z() * nominal.stddev.z());
   if (params_.plan_with_uncertainty) {
-    Eigen::Matrix<double, 3, 4> j;
-    j << px, -py, 0, 0, py, px, 0, 0, 0, 0, pz, d;
+    const Eigen::Matrix<double, 3, 4> j = jacobian(px, py, pz, d);
     var += (j * p_ * j.transpose()).diagonal();
   }
   out.stddev = var.cwiseSqrt();
