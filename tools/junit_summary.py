@@ -21,6 +21,17 @@ def tests_that_ran_nothing(root):
     return {"test" + m.group(1) for m in EMPTY_RESULT.finditer(out.text or "")} if out is not None else set()
 
 
+def why(case, lines=12):
+    """The failure's message and the last lines of its text (the assertion), indented:
+    enough for a CI log that keeps only this summary to say what failed."""
+    out = []
+    for child in case:
+        if child.tag in ("failure", "error"):
+            text = ((child.get("message") or "") + "\n" + (child.text or "")).strip()
+            out += text.splitlines()[-lines:]
+    return "\n".join("    " + l for l in out)
+
+
 def count(folder):
     passed = failed = skipped = 0
     failures = []
@@ -37,7 +48,7 @@ def count(folder):
             name = "%s.%s" % (case.get("classname", "?"), case.get("name", "?"))
             if kinds & {"failure", "error"}:
                 failed += 1
-                failures.append("%s: %s" % (os.path.basename(path), name))
+                failures.append("%s: %s\n%s" % (os.path.basename(path), name, why(case)))
             elif case.get("name") in empty:
                 failed += 1
                 failures.append("%s: %s ran no test (did a required node die?)" % (
