@@ -9,12 +9,13 @@
     motion models, and the tools to record and fit those models.
   </description>
   <maintainer email="dev@prismbot.invalid">prismbot developers</maintainer>
-  <license>BSD-3-Clause</license>
+  <license file="LICENSE">BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>message_generation</build_depend>
-  <build_depend>eigen</build_depend>
-  <build_depend>yaml-cpp</build_depend>
+  <!-- the installed headers include Eigen and yaml-cpp: users build against them too -->
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
   <build_depend>pkg-config</build_depend>
   <depend>libusb-1.0-dev</depend>
 

@@ -24,14 +24,14 @@ defaults:
   controller_params: {trail_length: 400, trail_decimation: 30}
 
 radio:
-  dongle_capacity: 500       # exchanges/s one Crazyradio PA carries (README: Radio capacity)
+  dongle_capacity: 500       # exchanges/s one Crazyradio PA carries (docs/fleet.md: Radio capacity)
   command_timeout: 0.2       # s: the radio's deadman (config/radio.yaml)
 
 # Two paths must stay this far apart beyond both footprints (m).
 clearance: 0.02
 
 # Where controllers run (roslaunch <machine>). A robot on another machine needs
-# ROS_MASTER_URI pointing here, ROS_IP set on both, and clocks in sync (README: Fleet).
+# ROS_MASTER_URI pointing here, ROS_IP set on both, and clocks in sync (docs/fleet.md).
 machines:
   local: {address: localhost}
 

@@ -3,13 +3,9 @@
 # g = w1 * |cross-track error| + |heading error| + exp(w2 / (PWM_left + PWM_right));
 # discount and horizon as the thesis. With a new command at every pose an
 # action lasts one pose, not a step, so the action is picked by `decision:
-# instant` (below). Tuned by hand-run candidates of `prismbot_eval --params`
-# on the tuning peanut (config/paths/tuning_peanut.csv), tuning seeds 101-104,
-# never the figure-8, the other paths or the evaluation seeds: 0.92 mm at
-# 27.4 mm/s against the tuned diff drive's 0.89 mm at 22.4 mm/s there (the
-# held decision's best was 0.99 mm at 27.4 mm/s against 0.92 at 22.6, seeds
-# 101-102).
-# config/mdp_step.yaml holds the parameters for one command per model step.
+# instant` (below). config/mdp_step.yaml holds the parameters for one command
+# per model step. How the values were chosen (paths, seeds, candidates):
+# docs/results/2026-12-22-config-tuning.md.
 mdp:
   model_file: ""  # prismbot-model/1 file from fit_models (a Gaussian table or a network); required
   step: 0.5  # s per planning step; the model's dt must equal it
@@ -40,7 +36,7 @@ mdp:
   # the controller's solve from 2.2-2.6 ms to 0.8-0.9 ms (this file) and from
   # 3.2/8.2 ms to 1.2/2.3 ms (mdp_step.yaml, table/network) with the same
   # path error on the tuning peanut, seeds 101-104, with the solve time
-  # charged (prismbot_eval --planner-time measured; see README "Planner speed").
+  # charged (prismbot_eval --planner-time measured; see docs/planner_speed.md).
   coarse_from: 3  # steps; in [0, horizon - 1]
   coarse_cell_factor: 2  # in [1, 8]
   coarse_heading_factor: 2  # divides nh

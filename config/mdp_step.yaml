@@ -1,16 +1,7 @@
 # The MDP controller with one command per model step (the thesis' regime,
-# command_period = mdp/step), tuned by
-#   scripts/tune_mdp output/models/gaussian_table.yaml --path config/paths/tuning_peanut.csv \
-#       --command-period 0.5 --seeds 3 --w1 50,100,200,300 --w2 10000,20000,30000 \
-#       --cell 0.003,0.006 --n 41 --nh 36,72
-# on the tuning peanut (turns both ways), tuning seeds 101-103, never the
-# figure-8 or the evaluation seeds. Re-run on the corrected plant (issue 16,
-# the model of its main-job collection): the same candidate wins, margin
-# +0.65 over the re-tuned diff drive there (1.33 mm at 37.4 mm/s against
-# 1.40 mm at 22.7 mm/s; on the first plant +0.40). The network's
-# levels (steps of 5000, 49 pairs) were chosen on the same path and seeds
-# (1.69 mm against 1.85 mm with the 16 pairs it was trained on). Every field
-# is described in config/mdp.yaml.
+# command_period = mdp/step). Every field is described in config/mdp.yaml; how
+# the values were chosen (on the tuning paths and seeds, never the figure-8 or
+# the evaluation seeds): docs/results/2026-12-22-config-tuning.md.
 mdp:
   model_file: ""
   step: 0.5

@@ -1,19 +1,11 @@
 # config/mdp_step_any_robot.yaml for robots of three or four motors: the
 # weights that file had before its squared cross-track term (w_heading 1,
-# bias_tau 2, horizon 10; the three- and four-motor rows of the morphology
-# experiment come from these). Horizon 16 over 32 actions took a median 9.6 ms
-# a solve on the four-motor table here (another run beside it), over the
-# frame, and that file's new weights stalled the four-motor table on the
-# tuning peanut and ellipse (0 of 3 laps, seeds 101-103). It plans over the
-# 32 actions whose predicted steps cover what the robot can do (of the 64 or
-# 81 commands of the collection's grid, a table's cells or the network's
-# grid) and 36 heading bins: a solve's time grows with both, and these keep every shipped robot's median within one 120 Hz frame
-# here (4.0-5.2 ms on this 2-core AMD EPYC; with 48 actions and 72 bins 14-18
-# ms; tools/morphology_experiment.sh prints the solve times). The network plans
-# over the levels it was trained on (levels: [], its file's pwm_levels): over 7
-# levels per motor it extrapolated, and failed the four-motor robot (34.4 mm at
-# 11.6 mm/s). Not tuned per robot.
-# Every field is described in config/mdp.yaml.
+# bias_tau 2, horizon 10). It plans over the 32 actions whose predicted steps
+# cover what the robot can do (of the 64 or 81 commands of the collection's
+# grid) and 36 heading bins: a solve's time grows with both. The network plans
+# over the levels it was trained on (levels: [], its file's pwm_levels). Not
+# tuned per robot. Every field is described in config/mdp.yaml; how the values
+# were chosen: docs/results/2026-12-22-config-tuning.md.
 mdp:
   model_file: ""
   step: 0.5

@@ -43,7 +43,7 @@ TOP = {"format", "defaults", "radio", "clearance", "machines", "robots"}
 RADIO_DEFAULTS = {
     # Exchanges per second one Crazyradio PA carries for robots on different
     # addresses: each one is a USB control transfer (the address) plus a bulk
-    # OUT and IN at full speed (1 ms frames). See README "Radio capacity".
+    # OUT and IN at full speed (1 ms frames). See docs/fleet.md, "Radio capacity".
     "dongle_capacity": 500.0,
     "command_timeout": 0.2,  # s: the radio's deadman; a robot needs two sends within it
 }

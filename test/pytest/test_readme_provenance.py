@@ -1,13 +1,18 @@
-"""Every number the README quotes comes from a command it names: each quoted
+"""Every number the README and the docs quote comes from a command they name
+(the README's summaries also from a results page they link): each quoted
 output (a fenced block that is not commands) starts with `$ COMMAND`, and each
 table of measured numbers has, in the paragraph before it, a command in
 backticks. The commands named exist: a script in tools/ or scripts/, or a
 program built from src/programs/."""
+import glob
 import os
 import re
 
+import pytest
+
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 README = os.path.join(REPO, "README.md")
+PAGES = [README] + sorted(glob.glob(os.path.join(REPO, "docs", "**", "*.md"), recursive=True))
 COMMAND = re.compile(r"(bash tools/[\w.]+|scripts/\w+|\.ws/devel/lib/prismbot/\w+|prismbot_\w+)")
 COMMAND_LINE = re.compile(r"^(\$ |\.ws/|scripts/|bash |roslaunch |rosrun |sudo |source |#)")
 
@@ -34,21 +39,29 @@ def exists(command):
     return os.path.exists(os.path.join(REPO, "src", "programs", name + ".cpp"))
 
 
-def test_every_quoted_output_starts_with_the_command_that_printed_it():
-    lines = open(README).read().splitlines()
+def name(page):
+    return os.path.relpath(page, REPO)
+
+
+@pytest.mark.parametrize("page", PAGES, ids=name)
+def test_every_quoted_output_starts_with_the_command_that_printed_it(page):
+    lines = open(page).read().splitlines()
     wrong = []
     for start, info, body in blocks(lines):
-        if info == "sh" or all(COMMAND_LINE.match(l) or not l.strip() for l in body):
+        # sh: commands; text: a diagram or a quoted file, each naming its own command
+        if info in ("sh", "text", "yaml") or all(COMMAND_LINE.match(l) or not l.strip() for l in body):
             continue  # commands to run, not output
         first = body[0] if body else ""
         named = COMMAND.search(first) if first.startswith("$ ") else None
         if not named or not exists(named.group(1)):
-            wrong.append("README.md:%d: output without its `$ command` line: %r" % (start + 1, first))
+            wrong.append("%s:%d: output without its `$ command` line: %r"
+                         % (name(page), start + 1, first))
     assert not wrong, "\n".join(wrong)
 
 
-def test_every_table_of_measurements_names_its_command():
-    lines = open(README).read().splitlines()
+@pytest.mark.parametrize("page", PAGES, ids=name)
+def test_every_table_of_measurements_names_its_command(page):
+    lines = open(page).read().splitlines()
     wrong = []
     i = 0
     while i < len(lines):
@@ -66,9 +79,27 @@ def test_every_table_of_measurements_names_its_command():
                     paragraph.insert(0, l)
                 named = [m for m in COMMAND.findall(" ".join(paragraph)) if exists(m)]
                 if not named:
-                    wrong.append("README.md:%d: a table of numbers with no command before it"
-                                 % (i + 1))
+                    wrong.append("%s:%d: a table of numbers with no command before it"
+                                 % (name(page), i + 1))
             i = end
         else:
             i += 1
     assert not wrong, "\n".join(wrong)
+
+
+def test_the_readme_is_short_and_its_links_resolve():
+    text = open(README).read()
+    assert len(text.splitlines()) < 250
+    for page in PAGES:
+        here = os.path.dirname(page)
+        for target in re.findall(r"\]\(([^)#]+)\)", open(page).read()):
+            if "://" not in target:
+                assert os.path.exists(os.path.join(here, target)), (name(page), target)
+
+
+def test_every_results_page_says_its_command_commit_and_machine():
+    for page in glob.glob(os.path.join(REPO, "docs", "results", "*.md")):
+        text = open(page).read()
+        assert COMMAND.search(text), (name(page), "no command")
+        assert re.search(r"\b[0-9a-f]{7,40}\b", text), (name(page), "no commit")
+        assert re.search(r"core|CPU|EPYC|machine", text), (name(page), "no machine")
