@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 set(PRISMBOT_ROS_DEPS roscpp roslib nodelet pluginlib std_msgs geometry_msgs nav_msgs
-    visualization_msgs diagnostic_msgs rosgraph_msgs tf2_ros tf2_msgs rosbag_storage)
+    visualization_msgs diagnostic_msgs rosgraph_msgs tf2_ros tf2_msgs rosbag_storage
+    dynamic_reconfigure diagnostic_updater)
 find_package(catkin REQUIRED COMPONENTS ${PRISMBOT_ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -21,6 +22,8 @@ catkin_python_setup()
 add_message_files(FILES ExcitationStep.msg MotorCommand.msg PlannerAnswer.msg RadioLink.msg
   Tracking.msg)
 generate_messages(DEPENDENCIES std_msgs)
+# What a user retunes live: the baseline's gains, the MDP's cost weights.
+generate_dynamic_reconfigure_options(cfg/DiffDrive.cfg cfg/Mdp.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -156,12 +159,13 @@ set(PRISMBOT_NODELETS)
 function(prismbot_nodelet name source)
   add_library(${name} ${source})
   target_link_libraries(${name} ${ARGN} prismbot_ros_util ${catkin_LIBRARIES})
-  add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
   set(PRISMBOT_NODELETS ${PRISMBOT_NODELETS} ${name} PARENT_SCOPE)
 endfunction()
 prismbot_nodelet(prismbot_sim_nodelet src/sim/sim_bot_nodelet.cpp prismbot_sim_core)
 prismbot_nodelet(prismbot_fleet_sim_nodelet src/sim/fleet_sim_nodelet.cpp prismbot_sim_core)
 prismbot_nodelet(prismbot_controller_nodelet src/control/controller_nodelet.cpp prismbot_control_core)
+target_sources(prismbot_controller_nodelet PRIVATE src/control/ros_live_tuning.cpp)
 prismbot_nodelet(prismbot_collector_nodelet src/collect/collector_nodelet.cpp prismbot_collect_core)
 prismbot_nodelet(prismbot_radio_nodelet src/radio/radio_nodelet.cpp prismbot_radio_usb prismbot_radio_core)
 prismbot_nodelet(prismbot_mocap_nodelet src/mocap/mocap_nodelet.cpp prismbot_mocap_core)
@@ -306,6 +310,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/shutdown_stops.test)
   add_rostest(test/rostest/collect_run.test)
   add_rostest(test/rostest/mdp_lap.test)
+  add_rostest(test/rostest/live_tuning.test)
+  add_rostest(test/rostest/live_tuning_mdp.test)
   add_rostest(test/rostest/lockstep.test)
   add_rostest(test/rostest/radio_emulated.test)
   add_rostest(test/rostest/radio_fleet.test)

@@ -32,6 +32,8 @@
   <depend>tf2_ros</depend>
   <depend>tf2_msgs</depend>
   <depend>rosbag_storage</depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>diagnostic_updater</depend>
 
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rospy</exec_depend>

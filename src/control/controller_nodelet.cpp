@@ -102,6 +102,7 @@ ControllerNodelet::~ControllerNodelet() {
     std::lock_guard<std::mutex> lock(mutex_);
     shutting_down_ = true;
   }
+  tuning_.reset();    // no retune reaches a strategy being destroyed
   follower_.reset();  // stops the planner's worker first
   // Leave the robot stopped when the controller goes away (the radio's own
   // command timeout covers a controller that dies without getting here).
@@ -130,7 +131,8 @@ void ControllerNodelet::onInit() {
     const Eigen::Vector2d offset(params_.path_offset[0], params_.path_offset[1]);
     path_ = std::make_unique<Path>(offset.isZero() ? std::move(path) : path.shifted(offset));
     std::unique_ptr<Strategy> strategy = makeStrategy(params_.strategy);
-    if (const auto* mdp = dynamic_cast<const MdpStrategy*>(strategy.get())) {
+    diff_drive_ = dynamic_cast<DiffDriveStrategy*>(strategy.get());
+    if (auto* mdp = dynamic_cast<MdpStrategy*>(strategy.get())) {
       const std::string wrong = planner::motorCountMismatch(mdp->model(), params_.motors);
       if (!wrong.empty()) {
         throw ros_util::ParameterError("parameter " + pnh.resolveName("mdp/model_file") + ": " +
@@ -150,6 +152,7 @@ void ControllerNodelet::onInit() {
       strategy = std::move(async);
     }
     follower_ = std::make_unique<PathFollower>(*path_, std::move(strategy), params_.follower);
+    tuning_ = std::make_unique<LiveTuning>(pnh, mutex_, diff_drive_, mdp_);
   } catch (const std::exception& e) {
     NODELET_FATAL_STREAM("controller not started: " << e.what());
     throw;

@@ -32,6 +32,14 @@ DiffDriveStrategy::DiffDriveStrategy(const DiffDriveParams& params) : params_(pa
   validate(params_);
 }
 
+void DiffDriveStrategy::setParams(const DiffDriveParams& params) {
+  DiffDriveParams next = params;
+  next.motors = params_.motors;
+  next.left_motor = params_.left_motor, next.right_motor = params_.right_motor;
+  validate(next);
+  params_ = next;
+}
+
 MotorPwm DiffDriveStrategy::decide(double, const Pose2D&, const TrackingError& error, const Path&) {
   const double e = params_.steer_sign * (-params_.scale_factor * error.cross_track - error.heading);
   auto clampPwm = [&](double v) {

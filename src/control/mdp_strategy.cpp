@@ -22,12 +22,7 @@ void validate(const MdpParams& p) {
   auto check = [](bool ok, const char* name, const char* why) {
     if (!ok) throw std::invalid_argument(std::string("mdp/") + name + ": " + why);
   };
-  check(std::isfinite(p.w1) && p.w1 >= 0, "w1", "must be a finite number >= 0");
-  check(std::isfinite(p.w2) && p.w2 >= 0, "w2", "must be a finite number >= 0");
-  check(std::isfinite(p.w1_squared) && p.w1_squared >= 0, "w1_squared",
-        "must be a finite number >= 0");
-  check(std::isfinite(p.w_heading) && p.w_heading >= 0, "w_heading",
-        "must be a finite number >= 0");
+  validate(costWeights(p));  // w1, w1_squared, w_heading, w2
   check(p.bias_tau >= 0 && p.bias_tau <= 1e4, "bias_tau", "must be in [0, 1e4] s");
   check(p.bias_limit >= 0 && p.bias_limit <= 0.1, "bias_limit", "must be in [0, 0.1] m");
   check(std::isfinite(p.w_progress) && p.w_progress >= 0, "w_progress",
@@ -153,12 +148,8 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
   problem_.actions = static_cast<int>(steps_.size());
   problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
   problem_.state_cost.assign(static_cast<std::size_t>(problem_.grid.states()), 0.0);
-  for (const MotorPwm& a : params_.actions) {
-    const double sum = a.total();
-    // The thesis' speed term; standing still (sum 0) costs as much as a double can hold sensibly.
-    problem_.action_cost.push_back(sum > 0 ? std::exp(std::min(params_.w2 / sum, 50.0))
-                                           : std::exp(50.0));
-  }
+  setActionCosts();
+  weights_ = prismbot::control::costWeights(params_);
   if (params_.w_progress > 0 || params_.w_terminal > 0) {
     problem_.terminal.assign(problem_.state_cost.size(), 0.0);
   }
@@ -167,6 +158,42 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
   solver_ = std::make_unique<planner::TwoScaleSolver>(problem_, steps_, params_.coarse);
   if (params_.learn.enabled)
     online_ = std::make_unique<planner::OnlineSteps>(nominal_steps_, params_.learn);
+}
+
+void MdpStrategy::setActionCosts() {
+  problem_.action_cost.clear();
+  for (const MotorPwm& a : params_.actions) {
+    const double sum = a.total();
+    // The thesis' speed term; standing still (sum 0) costs as much as a double can hold sensibly.
+    problem_.action_cost.push_back(sum > 0 ? std::exp(std::min(params_.w2 / sum, 50.0))
+                                           : std::exp(50.0));
+  }
+}
+
+MdpCostWeights costWeights(const MdpParams& p) {
+  return MdpCostWeights{p.w1, p.w1_squared, p.w_heading, p.w2};
+}
+
+void validate(const MdpCostWeights& w) {
+  auto check = [](double v, const char* name) {
+    if (!std::isfinite(v) || v < 0) {
+      throw std::invalid_argument(std::string("mdp/") + name + ": must be a finite number >= 0");
+    }
+  };
+  check(w.w1, "w1"), check(w.w1_squared, "w1_squared"), check(w.w_heading, "w_heading");
+  check(w.w2, "w2");
+}
+
+void MdpStrategy::setCostWeights(const MdpCostWeights& w) {
+  validate(w);
+  std::lock_guard<std::mutex> lock(weights_mutex_);
+  new_weights_ = w;
+  weights_ = w;
+}
+
+MdpCostWeights MdpStrategy::costWeights() const {
+  std::lock_guard<std::mutex> lock(weights_mutex_);
+  return weights_;
 }
 
 bool MdpStrategy::learnFrom(double t, const Pose2D& pose) {
@@ -257,6 +284,15 @@ int MdpStrategy::instantAction(int x, int y, int h) const {
 
 MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
                              const Path& path) {
+  {
+    std::lock_guard<std::mutex> lock(weights_mutex_);
+    if (new_weights_) {  // a live change: this decision's costs are built with it
+      params_.w1 = new_weights_->w1, params_.w1_squared = new_weights_->w1_squared;
+      params_.w_heading = new_weights_->w_heading;
+      if (params_.w2 != new_weights_->w2) params_.w2 = new_weights_->w2, setActionCosts();
+      new_weights_.reset();
+    }
+  }
   bool rebuild = false, learnt = false;
   if (session_) {
     // The model's step (learnt, where learning is on) of the action held since the last pose.

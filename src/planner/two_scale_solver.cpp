@@ -105,6 +105,7 @@ void TwoScaleSolver::deriveCoarseCosts() {
 void TwoScaleSolver::costsChanged() {
   fine_->costsChanged();
   if (!coarse_.enabled()) return;
+  coarse_problem_.action_cost = p_.action_cost;  // a live change of the speed term
   deriveCoarseCosts();
   coarse_solver_->costsChanged();
 }

@@ -163,3 +163,33 @@ TEST(DiffDrive, OnARobotOfFourMotorsItsTwoSidesAreTheAssignedMotors) {
   p.right_motor = 4;
   EXPECT_THROW(DiffDriveStrategy{p}, std::invalid_argument);  // no such motor
 }
+
+// A live retune: the next command follows the new gains (the hand-computed
+// case above at twice the gain), a bad set is refused by name and the running
+// gains stay, and the motor sides cannot be changed by it.
+TEST(DiffDrive, RetunedGainsReachTheNextCommand) {
+  DiffDriveParams p;
+  p.pwm_nominal = 20000, p.gain = 10000, p.scale_factor = 20;
+  DiffDriveStrategy s(p);
+  TrackingError e;
+  e.cross_track = 0.005;  // e = -0.1 rad
+  const Path path({{0, 0}, {1, 0}}, false);
+  DiffDriveParams q = p;
+  q.gain = 20000;
+  q.left_motor = 1, q.right_motor = 0;  // ignored: the robot's sides are not a gain
+  s.setParams(q);
+  MotorPwm m = s.decide(0.0, Pose2D{}, e, path);
+  EXPECT_EQ(m[0], 22000u);
+  EXPECT_EQ(m[1], 18000u);
+  DiffDriveParams bad = s.params();
+  bad.pwm_nominal = 40000;  // above pwm_max
+  try {
+    s.setParams(bad);
+    ADD_FAILURE() << "a nominal PWM above pwm_max was taken";
+  } catch (const std::invalid_argument& x) {
+    EXPECT_NE(std::string(x.what()).find("diff_drive/pwm_nominal"), std::string::npos) << x.what();
+  }
+  m = s.decide(0.0, Pose2D{}, e, path);
+  EXPECT_EQ(m[0], 22000u);
+  EXPECT_EQ(m[1], 18000u);
+}

@@ -137,3 +137,37 @@ TEST(MdpStrategy, EmptyLevelsPlanOverTheNetworksOwnGrid) {
   }
   EXPECT_EQ(MdpStrategy(params("held"), planner::loadMotionModel(file)).problem().actions, 16);
 }
+
+// A live retune (dynamic_reconfigure) reaches the next decision: the speed
+// term exp(w2 / sum of PWM) at w2 = 1e6 outweighs any path cost (exp(1e6 /
+// 60000) against exp(1e6 / 50000)), so the fastest pair is all that is left;
+// with coarse stages too (their action costs follow the problem's). A bad
+// weight is refused by name and changes nothing.
+TEST(MdpStrategy, ChangedCostWeightsChangeTheNextDecision) {
+  for (int coarse_from : {0, 4}) {
+    MdpParams p = params("held");
+    p.coarse.from = coarse_from;
+    MdpStrategy mdp(p, thesisTable());
+    const Path path({{-1.0, 0.0}, {1.0, 0.0}}, false);
+    PathTracker tracker(path);
+    const Pose2D pose{0.0, 0.004, 0.3};  // beside the path, aimed away: it would turn
+    const MotorPwm before = mdp.decide(0.0, pose, tracker.update(pose), path);
+    EXPECT_NE(before[0], before[1]) << "turns back at first";
+    MdpCostWeights w = mdp.costWeights();
+    EXPECT_EQ(w.w2, 30000);
+    w.w2 = 1e6;
+    mdp.setCostWeights(w);
+    const MotorPwm after = mdp.decide(0.0, pose, tracker.update(pose), path);
+    EXPECT_EQ(after[0], 30000u) << coarse_from;
+    EXPECT_EQ(after[1], 30000u) << coarse_from;
+    MdpCostWeights bad = w;
+    bad.w1 = -1;
+    try {
+      mdp.setCostWeights(bad);
+      ADD_FAILURE() << "a negative w1 was taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("mdp/w1:"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(mdp.costWeights().w1, p.w1);
+  }
+}

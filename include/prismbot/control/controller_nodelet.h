@@ -22,6 +22,7 @@
 #include "prismbot/control/controller_params.h"
 #include "prismbot/control/mdp_strategy.h"
 #include "prismbot/control/path_follower.h"
+#include "prismbot/control/ros_live_tuning.h"
 #include "prismbot/control/strategy_factory.h"
 
 namespace prismbot {
@@ -51,7 +52,9 @@ class ControllerNodelet : public nodelet::Nodelet {
   std::unique_ptr<PathFollower> follower_;
   std::mutex mutex_;
   AsyncStrategy* planner_ = nullptr;  // owned by follower_; set for the MDP
-  const MdpStrategy* mdp_ = nullptr;  // owned by follower_ (inside planner_): its session estimate
+  MdpStrategy* mdp_ = nullptr;        // owned by follower_ (inside planner_): its session estimate
+  DiffDriveStrategy* diff_drive_ = nullptr;  // owned by follower_, for the diff drive
+  std::unique_ptr<LiveTuning> tuning_;       // dynamic_reconfigure of the strategy's gains
   ros::Publisher cmd_pub_, tracking_pub_, path_pub_, trail_pub_, marker_pub_, plan_pub_, diag_pub_,
       answer_pub_;
   ros::Subscriber pose_sub_;

@@ -39,6 +39,10 @@ class DiffDriveStrategy : public Strategy {
   std::string name() const override { return "diff_drive"; }
   int motors() const override { return params_.motors; }
   const DiffDriveParams& params() const { return params_; }
+  // New gains (a live retune): validated first, so a bad set throws
+  // std::invalid_argument naming the parameter and the old ones stay.
+  // The motor count and sides cannot change.
+  void setParams(const DiffDriveParams& params);
 
  private:
   DiffDriveParams params_;

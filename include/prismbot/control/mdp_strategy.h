@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "prismbot/common/motor_pwm.h"
@@ -100,6 +101,16 @@ struct MdpParams {
 
 void validate(const MdpParams& p);  // throws std::invalid_argument naming the parameter
 
+// The cost weights a user retunes live (dynamic_reconfigure): the stage cost's
+// and the speed term's. The rest of MdpParams shapes the problem (its grid,
+// actions, horizon, terminal) and is read once at start.
+struct MdpCostWeights {
+  double w1 = 0, w1_squared = 0, w_heading = 0, w2 = 0;  // as MdpParams
+};
+MdpCostWeights costWeights(const MdpParams& p);
+// Throws std::invalid_argument naming the weight ("mdp/w1: ...").
+void validate(const MdpCostWeights& w);
+
 // The session model's estimate at its last observation, for another thread
 // (the controller's diagnostics) to read while the planner runs.
 struct SessionSnapshot {
@@ -132,6 +143,10 @@ class MdpStrategy : public Strategy {
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
     return snapshot_;
   }
+  // New cost weights from any thread (validated here: throws
+  // std::invalid_argument naming the weight), taken by the next decide().
+  void setCostWeights(const MdpCostWeights& w);
+  MdpCostWeights costWeights() const;
   // The planner's steps now (the session model's and learning's applied), in action order.
   const std::vector<planner::StepGaussian>& steps() const { return steps_; }
   // The mean path predicted under the policy from the last decision (world frame).
@@ -140,6 +155,11 @@ class MdpStrategy : public Strategy {
  private:
   MdpParams params_;
   std::shared_ptr<const planner::MotionModel> model_;
+  // The speed term of each action, exp(w2 / sum of its PWM), from params_.w2.
+  void setActionCosts();
+  mutable std::mutex weights_mutex_;
+  std::optional<MdpCostWeights> new_weights_;  // under weights_mutex_, until the next decide()
+  MdpCostWeights weights_;                     // under weights_mutex_: the latest set
   std::vector<planner::StepGaussian> steps_;
   planner::GridProblem problem_;
   std::unique_ptr<planner::TwoScaleSolver> solver_;

@@ -46,6 +46,7 @@ class TwoScaleSolver {
   void solve();
   // The exact solver's policy iteration (only without coarse stages).
   int solvePolicyIteration();
+  // After the problem's state, terminal or action costs changed.
   void costsChanged();
 
   const std::vector<float>& value() const { return fine_->value(); }
