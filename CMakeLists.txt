@@ -47,8 +47,11 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 # Layers: common <- sim, planner, collect, radio, mocap; planner <- control;
 # control, sim <- eval. Nothing includes a layer above its own.
 add_library(prismbot_common src/common/yaml_fields.cpp src/common/param_table.cpp
-                            src/common/robot_description.cpp src/common/level_interpolation.cpp)
+                            src/common/robot_description.cpp src/common/level_interpolation.cpp
+  src/common/share_dir.cpp)
 target_link_libraries(prismbot_common yaml-cpp)
+# The source tree: where a program run from the devel space finds config/ and data/.
+target_compile_definitions(prismbot_common PRIVATE PRISMBOT_SOURCE_DIR="${PRISMBOT_REAL_SOURCE_DIR}")
 
 add_library(prismbot_sim_core
   src/sim/motion_table.cpp
@@ -146,8 +149,6 @@ add_library(prismbot_eval_core
   src/eval/planner_bench.cpp
   src/eval/fleet_run.cpp)
 target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core Threads::Threads)
-target_compile_definitions(prismbot_eval_core PRIVATE
-  PRISMBOT_CONFIG_DIR="${PRISMBOT_REAL_SOURCE_DIR}/config")
 
 # --- nodelets: the thin ROS wrappers ------------------------------------------
 add_library(prismbot_ros_util src/common/ros_params.cpp src/common/ros_diagnostics.cpp
@@ -203,8 +204,6 @@ prismbot_program(prismbot_calibrate_body prismbot_eval_core)
 prismbot_program(prismbot_tune_diff_drive prismbot_eval_core)
 prismbot_program(prismbot_bench_mdp prismbot_eval_core)
 prismbot_program(prismbot_fleet_run prismbot_eval_core)
-target_compile_definitions(prismbot_bench_mdp PRIVATE
-  PRISMBOT_SCRIPTS_DIR="${PRISMBOT_REAL_SOURCE_DIR}/scripts")
 prismbot_program(prismbot_model_predict prismbot_planner_core)
 prismbot_program(prismbot_solve_plant prismbot_sim_core)
 prismbot_program(prismbot_sim_collect prismbot_eval_core prismbot_collect_core ${catkin_LIBRARIES})
@@ -230,7 +229,8 @@ install(TARGETS ${PRISMBOT_CORES} prismbot_ros_util ${PRISMBOT_NODELETS}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS ${PRISMBOT_PROGRAMS} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config launch udev DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch udev data cfg DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES LICENSE DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Every script: a thin entry point to src/prismbot/<name>.py.
 catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report

@@ -56,6 +56,8 @@
   <test_depend>python3-pytest</test_depend>
   <test_depend>umockdev</test_depend>
   <test_depend>iproute2</test_depend>
+  <!-- tools/test_install.sh: that the install opens no file of the source tree -->
+  <test_depend>strace</test_depend>
   <!-- the tests' tools: style checks, a virtual display for rviz, the parsers' fuzzers -->
   <test_depend>python3-catkin-lint</test_depend>
   <test_depend>clang-format</test_depend>

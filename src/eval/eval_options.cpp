@@ -6,6 +6,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "prismbot/common/share_dir.h"
 #include "prismbot/control/strategy_factory.h"
 #include "prismbot/eval/trajectory.h"
 #include "prismbot/planner/motion_model.h"
@@ -16,7 +17,7 @@ namespace eval {
 
 std::string defaultConfigDir() {
   const char* env = std::getenv("PRISMBOT_CONFIG_DIR");
-  return env ? env : PRISMBOT_CONFIG_DIR;
+  return env ? env : shareDir() + "/config";
 }
 
 EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bool tuner) {

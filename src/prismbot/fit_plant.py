@@ -16,6 +16,7 @@ import yaml
 
 from prismbot.bag_steps import BagError, StepExtractor, read_bags, wrap_angle
 from prismbot.gaussian_fit import fit_gaussian_table
+from prismbot import share
 
 MOVING = 0.010  # m/s: a pair moving faster than this carries the delay estimates
 
@@ -401,8 +402,7 @@ def main(argv=None):
     p.add_argument("--command-topic", default="cmd")
     p.add_argument("--pose-topic", default="pose")
     args = p.parse_args(argv)
-    here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    base_file = args.base or os.path.join(here, "config", "plant_default.yaml")
+    base_file = args.base or share.config("plant_default.yaml")
     try:
         with open(base_file) as f:
             base = yaml.safe_load(f)

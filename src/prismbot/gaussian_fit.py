@@ -7,6 +7,7 @@ import os
 import numpy as np
 
 from prismbot.model_file import new_model
+from prismbot import share
 
 class Cell(collections.namedtuple("Cell", "left right n mean std pwm", defaults=(None,))):
     """One command's fitted step. left, right: its first two motors' PWM (the
@@ -128,8 +129,7 @@ def _name(key):
 
 
 def default_thesis_table():
-    here = os.path.dirname(os.path.realpath(__file__))
-    path = os.path.join(here, "..", "..", "data", "thesis", "prism_bot_gaussian_table_5_1.csv")
+    path = share.data("thesis", "prism_bot_gaussian_table_5_1.csv")
     return path if os.path.exists(path) else None
 
 

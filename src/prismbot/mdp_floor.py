@@ -17,8 +17,9 @@ import rospy
 import yaml
 
 from prismbot.tune_mdp import candidates, first_batch, named, numbers
+from prismbot import share
 
-CONFIG = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "config")
+CONFIG = share.config()
 # The finest planning the evaluator can afford when its solves are not charged
 # (--planner-time 0): 1.5 mm cells over the same 120 mm, 2.5-degree headings,
 # 24 steps, every step on the fine grid.

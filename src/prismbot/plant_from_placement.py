@@ -52,9 +52,10 @@ import numpy as np
 import yaml
 
 from prismbot.robot_description import RobotError, load_robot
+from prismbot import share
 
-HERE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-CONFIG = os.path.join(HERE, "config")
+HERE = share.share_dir()
+CONFIG = share.config()
 class ThesisTable:
     """The observed table of a plant file (the thesis robot's): per (left, right)
     PWM level pair, the mean and variance of one step (dx, dy m; dyaw rad)."""

@@ -3,12 +3,11 @@ bot's motors in command order, the Crazyflie output each is wired to, the
 firmware and the learned PWM range. The C++ side reads the same file with the
 same rules (src/common/robot_description.cpp)."""
 import math
-import os
 
 import yaml
+from prismbot import share
 
-HERE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-THESIS_ROBOT = os.path.join(HERE, "config", "robots", "prism_thesis.yaml")
+THESIS_ROBOT = share.config("robots", "prism_thesis.yaml")
 OUTPUTS = ("M1", "M2", "M3", "M4")
 
 

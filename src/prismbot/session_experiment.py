@@ -18,8 +18,9 @@ import subprocess
 import sys
 
 from prismbot import built
+from prismbot import share
 
-CONFIG = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "config")
+CONFIG = share.config()
 PATHS = {
     "figure-8": None,
     "rounded_square": os.path.join(CONFIG, "paths", "rounded_square.csv"),

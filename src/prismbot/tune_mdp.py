@@ -13,6 +13,7 @@ import sys
 import tempfile
 
 import rospy
+from prismbot import share
 
 
 def margin(candidate, baseline):
@@ -88,7 +89,7 @@ def tune(binary, model, grid, path, seeds, first_seed, command_period, log=print
     best = max(rows, key=lambda r: r[2])
     return best[0], best[1], baseline, rows
 
-CONFIG = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "config")
+CONFIG = share.config()
 
 
 def numbers(text):

@@ -174,12 +174,13 @@ def draw(out, cells, steps, s_steps, ac, s_ac, ol, s_ol):
 
 
 def default_sim_collect():
-    here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    for d in [os.environ.get("PRISMBOT_LIB", ""), os.path.join(here, ".ws", "devel", "lib", "prismbot")]:
-        p = os.path.join(d, "prismbot_sim_collect")
-        if d and os.access(p, os.X_OK):
-            return p
-    return "prismbot_sim_collect"
+    """PRISMBOT_LIB's prismbot_sim_collect, else the sourced workspace's (rosrun's way)."""
+    d = os.environ.get("PRISMBOT_LIB", "")
+    if d and os.access(os.path.join(d, "prismbot_sim_collect"), os.X_OK):
+        return os.path.join(d, "prismbot_sim_collect")
+    import roslib.packages
+    found = roslib.packages.find_node("prismbot", "prismbot_sim_collect")
+    return found[0] if found else "prismbot_sim_collect"
 
 
 def main(argv=None):

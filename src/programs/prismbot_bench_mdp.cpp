@@ -19,6 +19,7 @@
 #include <map>
 #include <string>
 
+#include "prismbot/common/share_dir.h"
 #include "prismbot/eval/eval_options.h"
 #include "prismbot/eval/planner_bench.h"
 #include "prismbot/planner/grid_solver.h"
@@ -85,10 +86,9 @@ Baselines runBaselines(const planner::GridProblem& p, int repeats, int numpy_rep
   const std::string dir = made;
   eval::exportForNumpy(p, values, dir);
   // One core for numpy too (it inherits this process's affinity).
-  const std::string cmd =
-      "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 /usr/bin/python3 " PRISMBOT_SCRIPTS_DIR
-      "/bench_mdp_numpy " +
-      dir + " " + std::to_string(numpy_repeats);
+  const std::string cmd = "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 /usr/bin/python3 " +
+                          programDir() + "/bench_mdp_numpy " + dir + " " +
+                          std::to_string(numpy_repeats);
   FILE* py = popen(cmd.c_str(), "r");
   if (!py) throw std::runtime_error("cannot run the numpy baseline");
   char buffer[1024] = {0};
