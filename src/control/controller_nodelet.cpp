@@ -1,6 +1,5 @@
 #include "prismbot/control/controller_nodelet.h"
 
-#include <diagnostic_msgs/DiagnosticArray.h>
 #include <visualization_msgs/Marker.h>
 
 #include <pluginlib/class_list_macros.hpp>
@@ -98,6 +97,7 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
 }  // namespace
 
 ControllerNodelet::~ControllerNodelet() {
+  diagnostics_.reset();  // no report of a half-destroyed nodelet
   {
     std::lock_guard<std::mutex> lock(mutex_);
     shutting_down_ = true;
@@ -165,9 +165,11 @@ void ControllerNodelet::onInit() {
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("robot_marker", 1, true);
   plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1);
   if (planner_) answer_pub_ = nh.advertise<PlannerAnswer>("planner_answer", 50);
-  diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
-  diag_timer_ = nh.createTimer(ros::Duration(params_.diagnostics_period),
-                               &ControllerNodelet::publishDiagnostics, this);
+  diagnostics_ = std::make_unique<ros_util::DiagnosticsTask>(
+      getNodeHandle(), getPrivateNodeHandle(), getName(), "controller",
+      ros_util::robotNameFromNamespace(getNodeHandle().getNamespace()), params_.diagnostics_period,
+      [this](diagnostic_updater::DiagnosticStatusWrapper& st) { fillDiagnostics(st); },
+      ros_util::DiagnosticsTask::Clock::ros);
   trail_.header.frame_id = params_.world_frame;
   publishReferencePath();
   publishRobotMarker();
@@ -294,12 +296,7 @@ void ControllerNodelet::onPlan(const MotorPwm& action, const std::vector<Pose2D>
   plan_pub_.publish(msg);
 }
 
-void ControllerNodelet::publishDiagnostics(const ros::TimerEvent&) {
-  diagnostic_msgs::DiagnosticArray array;
-  array.header.stamp = ros::Time::now();
-  diagnostic_msgs::DiagnosticStatus st;
-  st.name = getName() + ": controller";
-  st.hardware_id = ros_util::robotNameFromNamespace(getNodeHandle().getNamespace());
+void ControllerNodelet::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
   auto add = [&st](const std::string& key, const std::string& value) {
     ros_util::addValue(st, key, value);
   };
@@ -344,8 +341,6 @@ void ControllerNodelet::publishDiagnostics(const ros::TimerEvent&) {
           number(s.curvature, "%.3f") + " (" + number(s.curvature_sd, "%.3f") + ")");
     }
   }
-  array.status.push_back(st);
-  diag_pub_.publish(array);
 }
 
 void ControllerNodelet::publishReferencePath() {

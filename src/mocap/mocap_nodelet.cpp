@@ -89,6 +89,7 @@ MocapParams readParams(const ros::NodeHandle& pnh) {
 }  // namespace
 
 MocapNodelet::~MocapNodelet() {
+  diagnostics_.reset();  // no report of a half-destroyed nodelet
   if (natnet_) natnet_->stop();
   if (vrpn_) vrpn_->stop();
 }
@@ -134,7 +135,6 @@ void MocapNodelet::onInit() {
       if (!e.name.empty()) params_.vrpn.trackers.push_back(e.name);  // VRPN has no ids
     }
     tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
-    diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
     auto sink = [this](const BodyPose& p) { onPose(p); };
     if (params_.stream == "natnet") {
       natnet_ = std::make_unique<NatNetClient>(params_.natnet, sink, log);
@@ -147,8 +147,11 @@ void MocapNodelet::onInit() {
     NODELET_FATAL_STREAM("mocap not started: " << e.what());
     throw;
   }
-  diag_timer_ = getNodeHandle().createWallTimer(ros::WallDuration(params_.diagnostics_period),
-                                                &MocapNodelet::publishDiagnostics, this);
+  diagnostics_ = std::make_unique<ros_util::DiagnosticsTask>(
+      getNodeHandle(), getPrivateNodeHandle(), getName(), "mocap", params_.stream,
+      params_.diagnostics_period,
+      [this](diagnostic_updater::DiagnosticStatusWrapper& st) { fillDiagnostics(st); },
+      ros_util::DiagnosticsTask::Clock::wall);
   NODELET_INFO_STREAM(
       "mocap: " << params_.stream << " from "
                 << (params_.stream == "natnet"
@@ -197,14 +200,10 @@ void MocapNodelet::onPose(const BodyPose& in) {
   r.stats.add(p.arrival_s, p.latency_s, net::wallNow() - p.arrival_s);
 }
 
-void MocapNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
+void MocapNodelet::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
   const double now = net::wallNow();
   const double elapsed = last_report_ > 0 ? now - last_report_ : 0;
   StreamCounters& c = counters();
-  diagnostic_msgs::DiagnosticArray array;
-  array.header.stamp = ros::Time::now();
-  diagnostic_msgs::DiagnosticStatus st;
-  st.name = getName() + ": mocap";
   st.hardware_id = params_.stream == "natnet"
                        ? natnet_->serverAddress()
                        : params_.vrpn.server + ":" + std::to_string(params_.vrpn.port);
@@ -266,8 +265,6 @@ void MocapNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
   }
   last_frames_ = frames;
   last_report_ = now;
-  array.status.push_back(st);
-  diag_pub_.publish(array);
 }
 
 }  // namespace mocap

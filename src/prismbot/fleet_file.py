@@ -18,10 +18,10 @@ import numpy as np
 import yaml
 
 from prismbot import robot_description
+from prismbot import share
 
 FORMAT = "prismbot-fleet/1"
-HERE = robot_description.HERE
-CONFIG = os.path.join(HERE, "config")
+CONFIG = share.config()
 
 # What a robot entry may say; `defaults:` may say the same except the robot's own
 # identity (name, uri, rigid_body, path_offset, seed, start).

@@ -89,13 +89,16 @@ std::uint8_t diagnosticLevel(LinkLevel l) {
 }  // namespace
 
 RadioNodelet::~RadioNodelet() {
+  diagnostics_.reset();  // no report of a half-destroyed nodelet
   running_ = false;
-  if (sender_.joinable()) sender_.join();
+  if (sender_.joinable()) sender_.join();  // within one send period
+  // The way out (unload, SIGINT and SIGTERM through the node shim): zeros
+  // until the robot acknowledges them, before waiting for the master watch
+  // (asleep for up to master_check_period, or in a slow master call): the
+  // zeros follow the last command within one send period.
+  const bool acked = link_ && link_->stopMotors(SteadyClock::now(), params_.stop_tries);
   if (master_watch_.joinable()) master_watch_.join();
   if (!link_) return;
-  // The way out (unload, SIGINT and SIGTERM through the node shim): zeros
-  // until the robot acknowledges them.
-  const bool acked = link_->stopMotors(SteadyClock::now(), params_.stop_tries);
   if (acked) {
     NODELET_INFO("motors stopped: the robot acknowledged zeros");
   } else {
@@ -138,11 +141,13 @@ void RadioNodelet::onInit() {
         "robot is powered off. Flash the Prism bot firmware for anything unattended.");
   }
   link_pub_ = nh.advertise<RadioLink>("radio_link", 100);
-  diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   cmd_sub_ =
       nh.subscribe("cmd", 10, &RadioNodelet::onCommand, this, ros::TransportHints().tcpNoDelay());
-  diag_timer_ = nh.createWallTimer(ros::WallDuration(params_.diagnostics_period),
-                                   &RadioNodelet::publishDiagnostics, this);
+  diagnostics_ = std::make_unique<ros_util::DiagnosticsTask>(
+      getNodeHandle(), getPrivateNodeHandle(), getName(), "radio link", params_.uri,
+      params_.diagnostics_period,
+      [this](diagnostic_updater::DiagnosticStatusWrapper& st) { fillDiagnostics(st); },
+      ros_util::DiagnosticsTask::Clock::wall);
   running_ = true;
   sender_ = std::thread(&RadioNodelet::sendLoop, this);
   if (params_.master_check_period > 0)
@@ -212,14 +217,9 @@ void RadioNodelet::sendLoop() {
   }
 }
 
-void RadioNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
+void RadioNodelet::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
   const auto now = SteadyClock::now();
   const LinkSummary s = link_->summary(now);
-  diagnostic_msgs::DiagnosticArray array;
-  array.header.stamp = ros::Time::now();
-  diagnostic_msgs::DiagnosticStatus st;
-  st.name = getName() + ": radio link";
-  st.hardware_id = params_.uri;
   st.level = diagnosticLevel(s.level);
   st.message = s.message;
   auto add = [&st](const std::string& key, const std::string& value) {
@@ -263,8 +263,7 @@ void RadioNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
   add("ROS master", params_.master_check_period <= 0 ? "not checked"
                     : master_ok_                     ? "answers"
                                                      : "does not answer: commands ignored");
-  array.status.push_back(st);
-  diag_pub_.publish(array);
+
   last_ticks_ = ticks;
   last_exchanges_ = exchanges;
   last_report_ = now;

@@ -1,6 +1,5 @@
 #include "prismbot/sim/fleet_sim_nodelet.h"
 
-#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 
@@ -16,6 +15,7 @@ namespace prismbot {
 namespace sim {
 
 FleetSimNodelet::~FleetSimNodelet() {
+  diagnostics_.reset();  // no report of a half-destroyed nodelet
   running_ = false;
   if (thread_.joinable()) thread_.join();
 }
@@ -49,9 +49,11 @@ void FleetSimNodelet::onInit() {
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
   }
   if (params_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
-  diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
-  diag_timer_ = nh.createWallTimer(ros::WallDuration(params_.diagnostics_period),
-                                   &FleetSimNodelet::publishDiagnostics, this);
+  diagnostics_ = std::make_unique<ros_util::DiagnosticsTask>(
+      getNodeHandle(), getPrivateNodeHandle(), getName(), "fleet sim", params_.robots_file,
+      params_.diagnostics_period,
+      [this](diagnostic_updater::DiagnosticStatusWrapper& st) { fillDiagnostics(st); },
+      ros_util::DiagnosticsTask::Clock::wall);
   NODELET_INFO_STREAM("fleet sim: " << fleet_->size() << " robots from " << params_.robots_file
                                     << ", one clock (wall time)");
   running_ = true;
@@ -122,12 +124,7 @@ void FleetSimNodelet::run() {
   }
 }
 
-void FleetSimNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
-  diagnostic_msgs::DiagnosticArray array;
-  array.header.stamp = ros::Time::now();
-  diagnostic_msgs::DiagnosticStatus st;
-  st.name = getName() + ": fleet sim";
-  st.hardware_id = params_.robots_file;
+void FleetSimNodelet::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
   std::size_t contacts = 0;
   double contact_s = 0.0, now = 0.0;
   PairApproach closest;
@@ -156,8 +153,6 @@ void FleetSimNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
   st.level = contacts > 0 ? diagnostic_msgs::DiagnosticStatus::WARN
                           : diagnostic_msgs::DiagnosticStatus::OK;
   st.message = contacts > 0 ? std::to_string(contacts) + " contacts between robots" : "no contacts";
-  array.status.push_back(st);
-  diag_pub_.publish(array);
 }
 
 }  // namespace sim

@@ -1,6 +1,5 @@
 #include "prismbot/sim/sim_bot_nodelet.h"
 
-#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <rosgraph_msgs/Clock.h>
@@ -18,6 +17,7 @@ namespace prismbot {
 namespace sim {
 
 SimBotNodelet::~SimBotNodelet() {
+  diagnostics_.reset();  // no report of a half-destroyed nodelet
   running_ = false;
   if (thread_.joinable()) thread_.join();
 }
@@ -69,9 +69,11 @@ void SimBotNodelet::onInit() {
     answer_sub_ = nh.subscribe("planner_answer", 100, &SimBotNodelet::onAnswer, this,
                                ros::TransportHints().tcpNoDelay());
   }
-  diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
-  diag_timer_ =
-      nh.createWallTimer(ros::WallDuration(1.0), &SimBotNodelet::publishDiagnostics, this);
+  diagnostics_ = std::make_unique<ros_util::DiagnosticsTask>(
+      getNodeHandle(), getPrivateNodeHandle(), getName(), "sim bot lockstep",
+      ros_util::robotNameFromNamespace(getNodeHandle().getNamespace()), 1.0,
+      [this](diagnostic_updater::DiagnosticStatusWrapper& st) { fillDiagnostics(st); },
+      ros_util::DiagnosticsTask::Clock::wall);
 
   NODELET_INFO_STREAM("sim bot '" << plant.name << "' from " << params_.plant_file << ", seed "
                                   << params_.seed << ", speed-up " << params_.speedup << ", "
@@ -162,12 +164,7 @@ void SimBotNodelet::applyAnswers() {
   }
 }
 
-void SimBotNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
-  diagnostic_msgs::DiagnosticArray array;
-  array.header.stamp = ros::Time::now();
-  diagnostic_msgs::DiagnosticStatus st;
-  st.name = getName() + ": sim bot lockstep";
-  st.hardware_id = ros_util::robotNameFromNamespace(getNodeHandle().getNamespace());
+void SimBotNodelet::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st) {
   LockstepStats now;
   {
     std::lock_guard<std::mutex> lock(answer_mutex_);
@@ -187,8 +184,6 @@ void SimBotNodelet::publishDiagnostics(const ros::WallTimerEvent&) {
   st.message = now.overruns > 0 ? std::to_string(now.overruns) +
                                       " poses came while the planner's last solve still ran"
                                 : (lockstep_ ? "in step with the planner" : "lockstep off");
-  array.status.push_back(st);
-  diag_pub_.publish(array);
 }
 
 void SimBotNodelet::publish(const MocapSample& s) {

@@ -65,7 +65,8 @@ class Hardware(unittest.TestCase):
         grid = {(l, r) for l in (0, 10000, 20000, 30000) for r in (0, 10000, 20000, 30000)}
         self.assertEqual(pairs, grid)
         self.assertTrue(all(m.sent and m.acked for m in links.msgs))
-        radio = [st for d in diags.msgs for st in d.status if st.name == "/%s/radio: radio link" % robot]
+        name = "%s/radio: radio link" % robot.strip("/")  # diagnostic_updater's: no leading /
+        radio = [st for d in diags.msgs for st in d.status if st.name == name]
         self.assertTrue(radio)
         values = diagnostic_values(radio[-1])
         self.assertEqual(values["usb errors"], "0")

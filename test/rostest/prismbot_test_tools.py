@@ -57,7 +57,7 @@ class TopicLog:
 
 class Diagnostics:
     """The latest /diagnostics status whose name starts with `name` (a nodelet's
-    resolved name), with waits on its values."""
+    resolved name, with or without its leading /), with waits on its values."""
 
     def __init__(self, name):
         from diagnostic_msgs.msg import DiagnosticArray
@@ -68,7 +68,8 @@ class Diagnostics:
 
     def _on(self, msg):
         for st in msg.status:
-            if st.name.startswith(self.name):
+            # diagnostic_updater names a status "<node name without its leading />: <task>"
+            if st.name.startswith(self.name.lstrip("/")):
                 with self.cond:
                     self.latest = st
                     self.cond.notify_all()

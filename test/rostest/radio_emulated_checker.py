@@ -90,7 +90,7 @@ class Recorder:
     def _on_diag(self, msg):
         with self.cond:
             for st in msg.status:
-                if st.name.startswith(self.ns + "/radio"):
+                if st.name.startswith((self.ns + "/radio").lstrip("/")):
                     self.diags.append(st)
             self.cond.notify_all()
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "prismbot/common/motor_pwm.h"
+#include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/control/async_strategy.h"
 #include "prismbot/control/controller_params.h"
 #include "prismbot/control/mdp_strategy.h"
@@ -42,7 +43,7 @@ class ControllerNodelet : public nodelet::Nodelet {
   // no solve) and whether it was sent. Called with mutex_ held.
   void publishAnswer(const ros::Time& pose_stamp, const MotorPwm* action, double solve_seconds,
                      bool sent);
-  void publishDiagnostics(const ros::TimerEvent&);
+  void fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   void sendCommand(const MotorPwm& pwm, const ros::Time& stamp);
   void publishReferencePath();
   void publishRobotMarker();
@@ -55,10 +56,10 @@ class ControllerNodelet : public nodelet::Nodelet {
   MdpStrategy* mdp_ = nullptr;        // owned by follower_ (inside planner_): its session estimate
   DiffDriveStrategy* diff_drive_ = nullptr;  // owned by follower_, for the diff drive
   std::unique_ptr<LiveTuning> tuning_;       // dynamic_reconfigure of the strategy's gains
-  ros::Publisher cmd_pub_, tracking_pub_, path_pub_, trail_pub_, marker_pub_, plan_pub_, diag_pub_,
+  ros::Publisher cmd_pub_, tracking_pub_, path_pub_, trail_pub_, marker_pub_, plan_pub_,
       answer_pub_;
   ros::Subscriber pose_sub_;
-  ros::Timer tick_timer_, diag_timer_;
+  ros::Timer tick_timer_;
   bool shutting_down_ = false;  // under mutex_: late plans are dropped
   PlannerStats last_stats_;     // at the previous diagnostics report
   nav_msgs::Path trail_;
@@ -67,6 +68,7 @@ class ControllerNodelet : public nodelet::Nodelet {
   std::optional<MotorPwm> last_command_;
   ros::Time last_command_time_;
   bool had_pose_ = false;
+  std::unique_ptr<ros_util::DiagnosticsTask> diagnostics_;  // /diagnostics
 };
 
 }  // namespace control

@@ -3,7 +3,6 @@
 // in the ROS-free clients; this reads parameters, converts axes, publishes.
 #pragma once
 
-#include <diagnostic_msgs/DiagnosticArray.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -12,6 +11,7 @@
 #include <memory>
 #include <mutex>
 
+#include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/mocap/body_map.h"
 #include "prismbot/mocap/latency_stats.h"
 #include "prismbot/mocap/mocap_params.h"
@@ -34,7 +34,7 @@ class MocapNodelet : public nodelet::Nodelet {
 
   void onInit() override;
   void onPose(const BodyPose& pose);
-  void publishDiagnostics(const ros::WallTimerEvent&);
+  void fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   StreamCounters& counters();
 
   MocapParams params_;
@@ -46,10 +46,9 @@ class MocapNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
   std::unique_ptr<NatNetClient> natnet_;
   std::unique_ptr<VrpnClient> vrpn_;
-  ros::Publisher diag_pub_;
-  ros::WallTimer diag_timer_;
   double last_report_ = 0;
   unsigned long last_frames_ = 0;
+  std::unique_ptr<ros_util::DiagnosticsTask> diagnostics_;  // /diagnostics
 };
 
 }  // namespace mocap

@@ -4,7 +4,6 @@
 // reads parameters, runs the send thread and publishes diagnostics.
 #pragma once
 
-#include <diagnostic_msgs/DiagnosticArray.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 
@@ -13,6 +12,7 @@
 #include <thread>
 
 #include "prismbot/MotorCommand.h"
+#include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/radio/radio_params.h"
 #include "prismbot/radio/robot_link.h"
 
@@ -28,14 +28,13 @@ class RadioNodelet : public nodelet::Nodelet {
   void onCommand(const MotorCommand::ConstPtr& msg);
   void sendLoop();
   void watchMaster();  // master_check_period: is the ROS master there?
-  void publishDiagnostics(const ros::WallTimerEvent&);
+  void fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
 
   RadioNodeletParams params_;
   std::shared_ptr<SharedDongle> dongle_;
   std::unique_ptr<RobotLink> link_;
   ros::Subscriber cmd_sub_;
-  ros::Publisher link_pub_, diag_pub_;
-  ros::WallTimer diag_timer_;
+  ros::Publisher link_pub_;
   std::thread sender_, master_watch_;
   std::atomic<bool> master_ok_{true};
   std::atomic<bool> running_{false};
@@ -44,6 +43,7 @@ class RadioNodelet : public nodelet::Nodelet {
   unsigned long last_ticks_ = 0;
   unsigned long last_exchanges_ = 0;
   SteadyClock::time_point last_report_{};
+  std::unique_ptr<ros_util::DiagnosticsTask> diagnostics_;  // /diagnostics
 };
 
 }  // namespace radio

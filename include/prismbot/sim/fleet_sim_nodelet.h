@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "prismbot/MotorCommand.h"
+#include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/sim/fleet_sim.h"
 #include "prismbot/sim/fleet_sim_params.h"
 
@@ -30,7 +31,7 @@ class FleetSimNodelet : public nodelet::Nodelet {
   void onInit() override;
   void run();
   void onCommand(std::size_t robot, const MotorCommand::ConstPtr& msg);
-  void publishDiagnostics(const ros::WallTimerEvent&);
+  void fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   ros::Time toRos(double t) const { return ros::Time(base_time_ + t); }
 
   FleetSimParams params_;
@@ -47,12 +48,11 @@ class FleetSimNodelet : public nodelet::Nodelet {
   std::vector<ros::Publisher> pose_pubs_;
   std::vector<ros::Subscriber> cmd_subs_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
-  ros::Publisher diag_pub_;
-  ros::WallTimer diag_timer_;
   std::atomic<unsigned long> dropped_commands_{0};
   std::atomic<double> max_lag_{0.0};
   std::atomic<bool> running_{false};
   std::thread thread_;
+  std::unique_ptr<ros_util::DiagnosticsTask> diagnostics_;  // /diagnostics
 };
 
 }  // namespace sim

@@ -18,6 +18,7 @@
 
 #include "prismbot/MotorCommand.h"
 #include "prismbot/PlannerAnswer.h"
+#include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/sim/sim_bot_params.h"
 #include "prismbot/sim/sim_rig.h"
 #include "std_msgs/Bool.h"
@@ -44,7 +45,7 @@ class SimBotNodelet : public nodelet::Nodelet {
   void awaitAnswer(double newest_stamp);
   // The answers received: each solve's command at the sim time its solve ends.
   void applyAnswers();
-  void publishDiagnostics(const ros::WallTimerEvent&);
+  void fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
   ros::Time toRos(double t) const { return ros::Time(base_time_ + t); }
 
   SimBotParams params_;
@@ -71,8 +72,7 @@ class SimBotNodelet : public nodelet::Nodelet {
     double max_solve = 0.0;  // s
   } stats_;                  // under answer_mutex_
   ros::Subscriber answer_sub_;
-  ros::Publisher diag_pub_;
-  ros::WallTimer diag_timer_;
+  std::unique_ptr<ros_util::DiagnosticsTask> diagnostics_;  // /diagnostics
 };
 
 }  // namespace sim
