@@ -59,6 +59,45 @@ Bytes paramSetByName(const std::string& group, const std::string& name, ParamTyp
   return p;
 }
 
+std::optional<ParamSetAnswer> parseParamSetAnswer(const Bytes& packet) {
+  // Header: port in the high nibble, channel in the low two bits (the link
+  // bits between may be anything on the downlink).
+  if (packet.size() < 2 || (packet[0] >> 4) != crtp::kPortParam ||
+      (packet[0] & 0x03) != crtp::kParamChannelMisc || packet[1] != 0x00) {
+    return std::nullopt;
+  }
+  ParamSetAnswer a;
+  std::size_t i = 2;
+  auto text = [&](std::string& out) {
+    const std::size_t start = i;
+    while (i < packet.size() && packet[i] != 0) ++i;
+    if (i >= packet.size()) return false;
+    out.assign(packet.begin() + static_cast<long>(start), packet.begin() + static_cast<long>(i));
+    ++i;
+    return true;
+  };
+  if (!text(a.group) || !text(a.name) || i >= packet.size()) return std::nullopt;
+  a.result = packet[i];
+  return a;
+}
+
+std::string paramErrorName(int result) {
+  switch (result) {
+    case 0:
+      return "ok";
+    case 2:
+      return "no such parameter";
+    case 1:
+      return "not permitted";
+    case 22:
+      return "invalid argument (a wrong type)";
+    case 30:
+      return "read-only";
+    default:
+      return "error " + std::to_string(result);
+  }
+}
+
 Bytes stockMotorsEnable(bool enable) {
   return paramSetByName("motorPowerSet", "enable", ParamType::UInt8, enable ? 1 : 0);
 }

@@ -252,6 +252,7 @@ void RadioNodelet::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& 
   add("ticks without dongle", std::to_string(s.not_connected));
   add("reconnects", std::to_string(s.reconnects));
   add("clamped commands", std::to_string(s.clamped_commands));
+  add("firmware parameter errors", std::to_string(s.param_errors));
   add("dropped commands (wrong motor count)", std::to_string(bad_commands_.load()));
   std::string outputs;
   for (int o : params_.link.outputs) outputs += (outputs.empty() ? "M" : ", M") + std::to_string(o);

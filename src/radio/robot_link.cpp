@@ -109,6 +109,23 @@ ExchangeResult RobotLink::exchange(const SharedDongle::PacketMaker& make,
       ever_acked_ = true;
     }
     window_.push_back({r.reply.ack.acked, r.reply.ack.retransmits, r.round_trip_s});
+    // A stock firmware's answer to one of our parameter writes: an error
+    // means the robot is not driven (a firmware without motorPowerSet stays
+    // still), which must not go unsaid.
+    if (r.reply.ack.acked && config_.firmware == Firmware::Stock) {
+      if (const auto a = parseParamSetAnswer(r.reply.payload); a && a->result != 0) {
+        ++totals_.param_errors;
+        const std::string what = a->group + "." + a->name + ": " + paramErrorName(a->result);
+        if (what != totals_.last_param_error) {
+          logTo(log_, LogLevel::Error,
+                "the firmware refused the parameter write " + what +
+                    (a->result == 2 ? " (a firmware built without motorPowerSet cannot be "
+                                      "driven: flash one with it, or the Prism firmware)"
+                                    : ""));
+        }
+        totals_.last_param_error = what;
+      }
+    }
     totals_.max_rtt_ms = std::max(totals_.max_rtt_ms, 1e3 * r.round_trip_s);
   }
   while (static_cast<int>(window_.size()) > config_.window) window_.pop_front();
@@ -254,6 +271,10 @@ LinkSummary RobotLink::summary(SteadyClock::time_point now) const {
     s.level = LinkLevel::Error;
     s.message =
         "no dongle: " + (s.last_error.empty() ? std::string("not opened yet") : s.last_error);
+  } else if (s.param_errors > 0) {
+    s.level = LinkLevel::Error;
+    s.message = "the firmware refused a motor parameter (" + s.last_param_error +
+                "): the robot is not driven";
   } else if (window_.size() >= 10 && s.ack_ratio < config_.error_ack_ratio) {
     s.level = LinkLevel::Error;
     std::snprintf(b, sizeof b,

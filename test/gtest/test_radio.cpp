@@ -132,6 +132,7 @@ struct FakeDongle {
   bool fail_next_transfer = false;
   std::uint16_t bcd = 0x9955;
   std::uint8_t status = 0x01;  // reply status for every packet
+  Bytes ack_payload;           // after the status byte of every reply
   int opens = 0;
   std::vector<Call> calls;
   std::vector<Bytes> packets() const {
@@ -157,7 +158,9 @@ class FakeTransport : public UsbTransport {
   }
   Bytes bulkIn(int, int) override {
     check();
-    return Bytes{d_.status};
+    Bytes in = d_.ack_payload;
+    in.insert(in.begin(), d_.status);
+    return in;
   }
 
  private:
@@ -550,6 +553,71 @@ TEST(Config, ValidationNamesTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("retries"), std::string::npos);
   }
+}
+
+// The answer to a set by name, as the firmware's CRTP parameter documentation
+// lays it out (port 2, channel 3: 0x00, group and name NUL-terminated, the
+// result as an errno), spelled here byte by byte.
+Bytes firmwareAnswer(const std::string& group, const std::string& name, std::uint8_t result) {
+  Bytes b{0x2F, 0x00};  // a downlink header may carry other link bits: 0x2F, 0x23 alike
+  for (char c : group) b.push_back(static_cast<std::uint8_t>(c));
+  b.push_back(0);
+  for (char c : name) b.push_back(static_cast<std::uint8_t>(c));
+  b.push_back(0);
+  b.push_back(result);
+  return b;
+}
+
+TEST(Crtp, ParamSetAnswerFromTheFirmwaresLayout) {
+  auto a = parseParamSetAnswer(firmwareAnswer("motorPowerSet", "m4", 2));
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->group, "motorPowerSet");
+  EXPECT_EQ(a->name, "m4");
+  EXPECT_EQ(a->result, 2);
+  EXPECT_EQ(paramErrorName(a->result), "no such parameter");
+  Bytes other_link_bits = firmwareAnswer("motorPowerSet", "enable", 0);
+  other_link_bits[0] = 0x23;
+  a = parseParamSetAnswer(other_link_bits);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->result, 0);
+  // Not an answer: another port, another command, cut short, an empty ack.
+  EXPECT_FALSE(parseParamSetAnswer(hex("3C0000")));
+  EXPECT_FALSE(parseParamSetAnswer(hex("2F01")));
+  Bytes cut = firmwareAnswer("motorPowerSet", "m4", 2);
+  cut.resize(cut.size() - 1);
+  EXPECT_FALSE(parseParamSetAnswer(cut));
+  EXPECT_FALSE(parseParamSetAnswer(Bytes{}));
+}
+
+// A stock firmware built without motorPowerSet answers every write with
+// ENOENT: the link says so, by name, as an error, instead of sending on as if
+// the robot were driven.
+TEST(StockFirmware, AFirmwareThatRefusesTheMotorParameterIsAnError) {
+  FakeDongle d;
+  auto dongle = std::make_shared<SharedDongle>(DongleSelector{}, fakeOpener(d), Logger{});
+  RobotLinkConfig config;
+  config.firmware = Firmware::Stock;
+  std::vector<std::string> errors;
+  Logger log = [&errors](LogLevel level, const std::string& m) {
+    if (level == LogLevel::Error) errors.push_back(m);
+  };
+  RobotLink link(config, dongle, log);
+  const auto t0 = SteadyClock::now();
+  dongle->openNow(t0);
+  link.setCommand(MotorPwm{20000, 30000}, t0);
+  link.tick(t0);
+  EXPECT_EQ(link.summary(t0).level, LinkLevel::Ok);
+  EXPECT_EQ(link.summary(t0).param_errors, 0u);
+  d.ack_payload = firmwareAnswer("motorPowerSet", "m4", 2);
+  link.tick(t0 + milliseconds(10));
+  link.tick(t0 + milliseconds(20));
+  const LinkSummary s = link.summary(t0 + milliseconds(20));
+  EXPECT_EQ(s.level, LinkLevel::Error);
+  EXPECT_GT(s.param_errors, 0u);
+  EXPECT_EQ(s.last_param_error, "motorPowerSet.m4: no such parameter");
+  EXPECT_NE(s.message.find("motorPowerSet.m4"), std::string::npos) << s.message;
+  ASSERT_EQ(errors.size(), 1u) << "said once, not at every packet";
+  EXPECT_NE(errors[0].find("without motorPowerSet"), std::string::npos) << errors[0];
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,18 @@ Bytes motorPacket(std::uint16_t m4, std::uint16_t m1);
 enum class ParamType : std::uint8_t { UInt8 = 0x08, UInt16 = 0x09 };
 Bytes paramSetByName(const std::string& group, const std::string& name, ParamType type,
                      std::uint32_t value);
+
+// The firmware's answer to a set by name, in an ack payload (a CRTP packet:
+// header of port 2, channel 3, then 0x00, "group\0name\0", result): result 0
+// on success, else an error number (2: no such parameter, a firmware built
+// without motorPowerSet). nullopt for any other packet.
+struct ParamSetAnswer {
+  std::string group, name;
+  int result = 0;
+};
+std::optional<ParamSetAnswer> parseParamSetAnswer(const Bytes& packet);
+// "no such parameter" and the like, for an error number of the answer.
+std::string paramErrorName(int result);
 
 // motorPowerSet packets for stock firmware; motor 1..4 is output M1..M4.
 Bytes stockMotorsEnable(bool enable);

@@ -58,6 +58,11 @@ struct LinkSummary {
   bool connected = false;
   unsigned long sent = 0, acked = 0, failed = 0, not_connected = 0, reconnects = 0;
   unsigned long clamped_commands = 0;
+  // Stock firmware: parameter writes the firmware answered with an error
+  // (its answer rides on a later ack), and the last, e.g.
+  // "motorPowerSet.m4: no such parameter".
+  unsigned long param_errors = 0;
+  std::string last_param_error;
   double ack_ratio = 0;     // over the window
   double mean_retries = 0;  // over the acked packets of the window
   double mean_rtt_ms = 0, max_rtt_ms = 0;
