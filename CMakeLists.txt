@@ -13,6 +13,7 @@ set(PRISMBOT_ROS_DEPS roscpp roslib nodelet pluginlib std_msgs geometry_msgs nav
 find_package(catkin REQUIRED COMPONENTS ${PRISMBOT_ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBUSB REQUIRED libusb-1.0)
@@ -148,7 +149,8 @@ add_library(prismbot_eval_core
   src/eval/charged_planner.cpp
   src/eval/planner_bench.cpp
   src/eval/fleet_run.cpp)
-target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core Threads::Threads)
+target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core Threads::Threads
+  nlohmann_json::nlohmann_json)
 
 # --- nodelets: the thin ROS wrappers ------------------------------------------
 add_library(prismbot_ros_util src/common/ros_params.cpp src/common/ros_diagnostics.cpp

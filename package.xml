@@ -17,6 +17,7 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <build_depend>pkg-config</build_depend>
+  <build_depend>nlohmann-json3-dev</build_depend>
   <depend>libusb-1.0-dev</depend>
 
   <depend>roscpp</depend>

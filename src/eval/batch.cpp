@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 namespace prismbot {
@@ -114,47 +115,56 @@ void printPlannerRow(std::ostream& out, const BatchSummary& s) {
 }
 
 void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
-  out << std::setprecision(9) << "{\"runs\": [";
-  for (std::size_t b = 0; b < batches.size(); ++b) {
-    const BatchSummary& s = batches[b];
-    out << (b ? ", " : "") << "{\"label\": \"" << s.label << "\", \"per_seed\": [";
-    for (std::size_t i = 0; i < s.runs.size(); ++i) {
-      const EpisodeResult& r = s.runs[i];
-      out << (i ? ", " : "") << "{\"seed\": " << r.seed
-          << ", \"rms_cross_track_m\": " << r.rms_cross_track
-          << ", \"rms_heading_rad\": " << r.rms_heading
-          << ", \"mean_cross_track_m\": " << r.mean_cross_track
-          << ", \"mean_speed_mps\": " << r.mean_speed << ", \"laps\": " << r.laps
-          << ", \"completed\": " << (r.completed ? "true" : "false")
-          << ", \"sim_time_s\": " << r.sim_time;
+  using nlohmann::json;
+  json runs = json::array();
+  for (const BatchSummary& s : batches) {
+    json per_seed = json::array();
+    for (const EpisodeResult& r : s.runs) {
+      json seed = {{"seed", r.seed},
+                   {"rms_cross_track_m", r.rms_cross_track},
+                   {"rms_heading_rad", r.rms_heading},
+                   {"mean_cross_track_m", r.mean_cross_track},
+                   {"mean_speed_mps", r.mean_speed},
+                   {"laps", r.laps},
+                   {"completed", r.completed},
+                   {"sim_time_s", r.sim_time}};
       if (r.calibration.steps > 0) {
-        out << ", \"calibration\": {\"yaw_offset_rad\": " << r.calibration.yaw_offset
-            << ", \"yaw_offset_sd_rad\": " << r.calibration.yaw_offset_sd
-            << ", \"robot_time_s\": " << r.calibration.robot_time << "}";
+        seed["calibration"] = {{"yaw_offset_rad", r.calibration.yaw_offset},
+                               {"yaw_offset_sd_rad", r.calibration.yaw_offset_sd},
+                               {"robot_time_s", r.calibration.robot_time}};
       }
       if (!r.session.empty()) {
         const SessionPoint& e = r.session.back();
-        out << ", \"session\": {\"rotation_rad\": " << e.rotation
-            << ", \"rotation_sd_rad\": " << e.rotation_sd << ", \"scale\": " << e.scale
-            << ", \"curvature_per_m\": " << e.curvature << "}";
+        seed["session"] = {{"rotation_rad", e.rotation},
+                           {"rotation_sd_rad", e.rotation_sd},
+                           {"scale", e.scale},
+                           {"curvature_per_m", e.curvature}};
       }
-      out << "}";
+      per_seed.push_back(std::move(seed));
     }
-    out << "], \"mean\": {\"rms_cross_track_m\": " << s.mean_rms_cross_track
-        << ", \"rms_heading_rad\": " << s.mean_rms_heading
-        << ", \"mean_speed_mps\": " << s.mean_speed << ", \"laps\": " << s.mean_laps
-        << ", \"sd_rms_cross_track_m\": " << s.sd_rms_cross_track << "}"
-        << ", \"sim_time_s\": " << s.sim_time << ", \"wall_time_s\": " << s.wall_time;
+    json run = {{"label", s.label},
+                {"per_seed", std::move(per_seed)},
+                {"mean",
+                 {{"rms_cross_track_m", s.mean_rms_cross_track},
+                  {"rms_heading_rad", s.mean_rms_heading},
+                  {"mean_speed_mps", s.mean_speed},
+                  {"laps", s.mean_laps},
+                  {"sd_rms_cross_track_m", s.sd_rms_cross_track}}},
+                {"sim_time_s", s.sim_time},
+                {"wall_time_s", s.wall_time}};
     if (s.solves > 0) {
-      out << ", \"planner\": {\"time_charged\": \"" << s.planner_time
-          << "\", \"solves\": " << s.solves << ", \"overruns\": " << s.overruns
-          << ", \"dropped\": " << s.dropped << ", \"solve_median_s\": " << s.solve_time.median
-          << ", \"solve_p95_s\": " << s.solve_time.p95 << ", \"solve_max_s\": " << s.solve_time.max
-          << "}";
+      run["planner"] = {{"time_charged", s.planner_time},
+                        {"solves", s.solves},
+                        {"overruns", s.overruns},
+                        {"dropped", s.dropped},
+                        {"solve_median_s", s.solve_time.median},
+                        {"solve_p95_s", s.solve_time.p95},
+                        {"solve_max_s", s.solve_time.max}};
     }
-    out << "}";
+    runs.push_back(std::move(run));
   }
-  out << "]}\n";
+  // A non-finite figure (a run that never moved) is null, not the invalid `nan`.
+  out << json{{"runs", std::move(runs)}}.dump() << "\n";
 }
 
 }  // namespace eval

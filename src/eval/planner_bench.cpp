@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace prismbot {
@@ -103,10 +104,10 @@ void exportForNumpy(const planner::GridProblem& p, const std::vector<float>& val
   writeRaw(dir + "/state_cost.float64", p.state_cost);
   writeRaw(dir + "/action_cost.float64", p.action_cost);
   writeRaw(dir + "/value_cpp.float64", std::vector<double>(values.begin(), values.end()));
-  std::ofstream(dir + "/meta.json")
-      << "{\"nx\": " << p.grid.nx << ", \"ny\": " << p.grid.ny << ", \"nh\": " << p.grid.nh
-      << ", \"actions\": " << p.actions << ", \"discount\": " << p.discount
-      << ", \"horizon\": " << p.horizon << "}\n";
+  const nlohmann::json meta = {{"nx", p.grid.nx},        {"ny", p.grid.ny},
+                               {"nh", p.grid.nh},        {"actions", p.actions},
+                               {"discount", p.discount}, {"horizon", p.horizon}};
+  std::ofstream(dir + "/meta.json") << meta.dump() << "\n";
 }
 
 }  // namespace eval

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -185,4 +187,18 @@ TEST(Eval, TheStaggeredRobotCompletesTheFigureEightOnlyWithTheCostForAnyPlacemen
     EXPECT_TRUE(any.completed) << "seed " << seed;
     EXPECT_LT(any.rms_cross_track, 4 * 0.0017) << "seed " << seed;
   }
+}
+
+// The evaluator's JSON is JSON whatever the labels and figures: a label with
+// quotes and a backslash comes back as it was, a run that never moved (NaN)
+// is null, not the invalid `nan`.
+TEST(EvalJson, LabelsAreEscapedAndNonFiniteFiguresAreNull) {
+  eval::BatchSummary s;
+  s.label = "mdp \"step\" \\ table";
+  s.mean_rms_cross_track = std::nan("");
+  std::ostringstream out;
+  eval::printJson(out, {s});
+  const nlohmann::json j = nlohmann::json::parse(out.str());
+  EXPECT_EQ(j["runs"][0]["label"], s.label);
+  EXPECT_TRUE(j["runs"][0]["mean"]["rms_cross_track_m"].is_null()) << out.str();
 }
