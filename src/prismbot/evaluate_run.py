@@ -4,10 +4,10 @@ and heading error, mean speed along the path and laps, from the controller's
 and plots of each run over its reference path and of its errors over time.
 Several runs give mean and spread. Reads bags offline: no ROS master."""
 import argparse
-import math
 import os
 import sys
 
+import numpy as np
 import rospy
 
 from prismbot.bag_steps import BagError, resolve_topic, open_bag, quaternion_to_yaw
@@ -68,10 +68,8 @@ def read_run(path, label=None, tracking_topic="tracking", pose_topic="pose",
 
 def spread(values):
     """Mean and sample standard deviation (0 for one value)."""
-    n = len(values)
-    mean = sum(values) / n
-    std = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1)) if n > 1 else 0.0
-    return mean, std
+    mean = float(np.mean(values))
+    return mean, float(np.std(values, ddof=1)) if len(values) > 1 else 0.0
 
 
 def table(runs):

@@ -12,6 +12,7 @@ import os
 import sys
 
 import numpy as np
+import scipy.stats
 import yaml
 
 from prismbot.bag_steps import BagError, StepExtractor, read_bags, wrap_angle
@@ -141,7 +142,7 @@ def onset_and_stop(run, seq, cells, dt):
             continue
         # A robust centre: the steps' own noise has heavy tails.
         med = float(np.median(vals))
-        mad = 1.4826 * float(np.median(np.abs(vals - med)))
+        mad = float(scipy.stats.median_abs_deviation(vals, scale="normal"))
         out.append(Estimate(med, 1.25 * max(mad, 1e-4) / math.sqrt(len(vals)), how, len(vals)))
     return out[0], out[1]
 

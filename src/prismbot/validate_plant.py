@@ -14,6 +14,7 @@ import sys
 import tempfile
 
 import numpy as np
+import scipy.stats
 
 from prismbot.bag_steps import BagError
 from prismbot.fit_plant import identify, onset_and_stop, step_sequence, velocity_residuals
@@ -23,11 +24,7 @@ HORIZON = 10
 
 def wasserstein(a, b):
     """1-D Wasserstein-1 distance between two samples (the area between their CDFs)."""
-    a, b = np.sort(a), np.sort(b)
-    grid = np.sort(np.concatenate([a, b]))
-    ca = np.searchsorted(a, grid[:-1], side="right") / len(a)
-    cb = np.searchsorted(b, grid[:-1], side="right") / len(b)
-    return float(np.sum(np.abs(ca - cb) * np.diff(grid)))
+    return float(scipy.stats.wasserstein_distance(a, b))
 
 
 def autocorrelation(series, lags=30):
