@@ -15,6 +15,29 @@ source_workspace
 # removed at the end: no run reads another's leftovers.
 run_tmp=$(mktemp -d "${TMPDIR:-/tmp}/prismbot_tests.XXXXXX")
 export TMPDIR=$run_tmp TEST_TMPDIR=$run_tmp
+# The loopback ports the mocap and hardware tests serve on: a block of 100
+# free ones for this run (PRISMBOT_TEST_PORT_BASE + 0..99), so that two runs
+# on one machine never meet on a port.
+PRISMBOT_TEST_PORT_BASE=$(/usr/bin/python3 - <<'PY'
+import random, socket
+def free(port):
+    for kind in (socket.SOCK_STREAM, socket.SOCK_DGRAM):
+        s = socket.socket(socket.AF_INET, kind)
+        try:
+            s.bind(("127.0.0.1", port))
+        except OSError:
+            return False
+        finally:
+            s.close()
+    return True
+for base in random.sample(range(20000, 60000, 100), 400):
+    if all(free(base + k) for k in range(100)):
+        print(base)
+        break
+PY
+)
+export PRISMBOT_TEST_PORT_BASE
+echo "tests: loopback ports $PRISMBOT_TEST_PORT_BASE-$((PRISMBOT_TEST_PORT_BASE + 99))"
 # Solved plants are kept for this run only: every test run solves its plants afresh.
 export PRISMBOT_PLANT_CACHE=$run_tmp/solved_plants
 cleanup() {

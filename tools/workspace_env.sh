@@ -11,15 +11,26 @@ source_workspace() {
   set -u
 }
 
-# A virtual display for rviz, on the first free display number (another X
-# server, or a stale lock, may hold one); its pid is in xvfb_pid, for the
-# caller's exit trap to kill.
+# A virtual display for rviz: Xvfb picks a free display number itself
+# (-displayfd writes it once it listens), so two runs starting together on one
+# machine cannot take the same one. Its pid is in xvfb_pid, for the caller's
+# exit trap to kill.
 start_virtual_display() {
-  local display=87
-  while [[ -e /tmp/.X$display-lock || -e /tmp/.X11-unix/X$display ]]; do display=$((display + 1)); done
-  Xvfb ":$display" -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
+  local number_file
+  number_file=$(mktemp "${TMPDIR:-/tmp}/prismbot_xvfb.XXXXXX")
+  Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$number_file" >/dev/null 2>&1 &
   xvfb_pid=$!
-  export DISPLAY=":$display"
+  local tries=0
+  while [[ ! -s $number_file ]] && kill -0 "$xvfb_pid" 2>/dev/null && ((tries++ < 200)); do
+    sleep 0.05  # polling Xvfb's answer, at most 10 s
+  done
+  if [[ ! -s $number_file ]]; then
+    echo "error: Xvfb did not start (rviz's tests need it)" >&2
+    rm -f "$number_file"
+    return 1
+  fi
+  export DISPLAY=":$(head -n1 "$number_file")"
+  rm -f "$number_file"
 }
 
 # ROS reaches its own nodes by this machine's host name; a minimal image or a

@@ -1,11 +1,12 @@
 #include "prismbot/eval/eval_options.h"
 
-#include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/common/share_dir.h"
 #include "prismbot/control/strategy_factory.h"
 #include "prismbot/eval/trajectory.h"
@@ -24,95 +25,77 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
   EvalOptions o;
   o.plant_file = defaultConfigDir() + "/plant_default.yaml";
   if (tuner) o.seeds = 10, o.first_seed = 101;  // tuning seeds never overlap the evaluation's
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++i];
-    };
-    // A whole number in [min, max]: "2.7" or "-1" for a count is an error, not 2 or 2^64 - 1.
-    auto whole = [&](long long min, long long max) {
-      const std::string v = value();
-      char* end = nullptr;
-      errno = 0;
-      const long long n = std::strtoll(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end || errno == ERANGE || n < min || n > max) {
-        throw std::invalid_argument(a + ": '" + v + "' is not a whole number from " +
-                                    std::to_string(min) + " to " + std::to_string(max));
-      }
-      return n;
-    };
-    auto number = [&]() {
-      const std::string v = value();
-      char* end = nullptr;
-      const double d = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end)
-        throw std::invalid_argument(a + ": '" + v + "' is not a number");
-      return d;
-    };
-    if (a == "-h" || a == "--help") {
-      std::cout << usage;
-      std::exit(0);
-    } else if (a == "--controller") {
-      o.controller = value();
-      if (!control::isStrategy(o.controller)) {
-        throw std::invalid_argument("--controller: unknown controller '" + o.controller +
-                                    "' (known: " + control::strategyNames() + ")");
-      }
-    } else if (a == "--params") {
-      o.params_file = value();
-    } else if (a == "--model") {
-      o.model_file = value();
-    } else if (a == "--plant") {
-      o.plant_file = value();
-    } else if (a == "--plant-family" && !tuner) {
-      o.family_file = value();
-    } else if (a == "--members" && !tuner) {
-      o.members = static_cast<int>(whole(1, 1000));
-    } else if (a == "--path") {
-      o.path_file = value();
-    } else if (a == "--closed" || a == "--open") {
-      o.path_closed = a == "--closed";
-    } else if (a == "--figure8-size") {
-      o.figure8_a = number();
-      o.figure8_b = number();
-    } else if (a == "--seeds") {
-      o.seeds = static_cast<int>(whole(1, 100000));
-    } else if (a == "--first-seed") {
-      o.first_seed = static_cast<std::uint64_t>(whole(0, 1LL << 53));
-    } else if (a == "--laps") {
-      o.laps = number();
-      if (!(o.laps > 0)) throw std::invalid_argument("--laps must be positive");
-    } else if (a == "--command-period") {
-      o.command_period = number();
-    } else if (a == "--planner-time") {
-      o.planner_time = value();
-      parsePlannerTime(o.planner_time);  // a bad value stops here, named
-    } else if (a == "--disable") {
-      o.disabled.push_back(value());
-    } else if (a == "--ablation" && !tuner) {
-      o.ablation = true;
-    } else if (a == "--json" && !tuner) {
-      o.json = true;
-    } else if (a == "--start-facing") {
-      const std::string v = value();
-      if (v != "body" && v != "travel")
-        throw std::invalid_argument("--start-facing: '" + v + "' is not body or travel");
-      o.start_facing_travel = v == "travel";
-    } else if (a == "--trajectory" && !tuner) {
-      o.trajectory_file = value();
-    } else if (a == "--session-trace" && !tuner) {
-      o.session_file = value();
-    } else if (a == "--calibrate") {
-      o.calibration_model = value();
-    } else if (a == "--write" && tuner) {
-      o.write_file = value();
-    } else if (a == "--min-speed" && tuner) {
-      o.min_speed = number();
-    } else {
-      throw std::invalid_argument("unknown option '" + a + "' (see --help)");
-    }
+  const auto text = [](std::string& field) {
+    return [&field](const std::string& v) { field = v; };
+  };
+  const double any = HUGE_VAL;
+  CommandLine cl(usage);
+  cl.option("--controller",
+            [&](const std::string& v) {
+              if (!control::isStrategy(v)) {
+                throw std::invalid_argument("--controller: unknown controller '" + v +
+                                            "' (known: " + control::strategyNames() + ")");
+              }
+              o.controller = v;
+            })
+      .option("--params", text(o.params_file))
+      .option("--model", text(o.model_file))
+      .option("--plant", text(o.plant_file))
+      .option("--path", text(o.path_file))
+      .flag("--closed", [&] { o.path_closed = true; })
+      .flag("--open", [&] { o.path_closed = false; })
+      .values("--figure8-size", 2,
+              [&](const std::vector<std::string>& v) {
+                o.figure8_a = realNumber("--figure8-size", v[0], 0, any);
+                o.figure8_b = realNumber("--figure8-size", v[1], 0, any);
+              })
+      .option("--seeds",
+              [&](const std::string& v) {
+                o.seeds = static_cast<int>(wholeNumber("--seeds", v, 1, 100000));
+              })
+      .option("--first-seed",
+              [&](const std::string& v) {
+                o.first_seed =
+                    static_cast<std::uint64_t>(wholeNumber("--first-seed", v, 0, 1LL << 53));
+              })
+      .option("--laps",
+              [&](const std::string& v) {
+                o.laps = realNumber("--laps", v, 0, any);
+                if (!(o.laps > 0)) throw std::invalid_argument("--laps must be positive");
+              })
+      .option("--command-period",
+              [&](const std::string& v) {
+                o.command_period = realNumber("--command-period", v, 0, any);
+              })
+      .option("--planner-time",
+              [&](const std::string& v) {
+                parsePlannerTime(v);  // a bad value stops here, named
+                o.planner_time = v;
+              })
+      .option("--disable", [&](const std::string& v) { o.disabled.push_back(v); })
+      .option("--start-facing",
+              [&](const std::string& v) {
+                if (v != "body" && v != "travel")
+                  throw std::invalid_argument("--start-facing: '" + v + "' is not body or travel");
+                o.start_facing_travel = v == "travel";
+              })
+      .option("--calibrate", text(o.calibration_model));
+  if (tuner) {
+    cl.option("--write", text(o.write_file)).option("--min-speed", [&](const std::string& v) {
+      o.min_speed = realNumber("--min-speed", v, 0, any);
+    });
+  } else {
+    cl.option("--plant-family", text(o.family_file))
+        .option("--members",
+                [&](const std::string& v) {
+                  o.members = static_cast<int>(wholeNumber("--members", v, 1, 1000));
+                })
+        .flag("--ablation", [&] { o.ablation = true; })
+        .flag("--json", [&] { o.json = true; })
+        .option("--trajectory", text(o.trajectory_file))
+        .option("--session-trace", text(o.session_file));
   }
+  if (!cl.parse(argc, argv)) std::exit(0);  // --help
   if (o.members > 0 && o.family_file.empty())
     throw std::invalid_argument("--members needs --plant-family FILE");
   if (!o.family_file.empty() && !o.disabled.empty())

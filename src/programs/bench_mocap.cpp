@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/mocap/natnet.h"
 #include "prismbot/mocap/natnet_client.h"
 
@@ -63,15 +64,16 @@ int main(int argc, char** argv) {
   // The shared capture of a real Motive 2.1 (NatNet 3.0) frame.
   std::string capture =
       std::string(PRISMBOT_TESTDATA_DIR) + "/natnet-3.0-motive-2.1/mocapframe_packet_v3.bin";
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) {
-      seconds = std::atof(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--capture") && i + 1 < argc) {
-      capture = argv[++i];
-    } else {
-      std::printf("usage: bench_mocap [--seconds S] [--capture FRAME.bin (a NatNet 3.0 frame)]\n");
-      return std::strcmp(argv[i], "--help") ? 2 : 0;
-    }
+  prismbot::CommandLine cl(
+      "usage: bench_mocap [--seconds S] [--capture FRAME.bin (a NatNet 3.0 frame)]\n");
+  cl.option("--seconds", [&](const std::string& v) {
+      seconds = prismbot::realNumber("--seconds", v, 0.01, 1e4);
+    }).option("--capture", [&](const std::string& v) { capture = v; });
+  try {
+    if (!cl.parse(argc, argv)) return 0;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "bench_mocap: %s\n", e.what());
+    return 2;
   }
   std::printf("NatNet parser, one core:\n");
   for (const char* ver : {"2.5", "3.0", "4.1"}) {

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/mocap/natnet.h"
 #include "prismbot/mocap/pcapng.h"
 
@@ -129,25 +130,18 @@ void dump(const std::uint8_t* p, std::size_t n, const std::string& where, State&
 int main(int argc, char** argv) {
   State s;
   std::vector<std::string> files;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--version") && i + 1 < argc) {
-      try {
-        s.version = parseVersion(argv[++i]);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "natnet_dump: %s\n", e.what());
-        return 2;
-      }
-    } else if (!std::strcmp(argv[i], "--frames-only")) {
-      s.frames_only = true;
-    } else if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
-      std::printf(
-          "usage: natnet_dump [--version X.Y] [--frames-only] FILE.bin|FILE.pcapng...\n"
-          "Decodes NatNet packets; the version comes from a SERVERINFO in the input\n"
-          "or from --version.\n");
-      return 0;
-    } else {
-      files.push_back(argv[i]);
-    }
+  prismbot::CommandLine cl(
+      "usage: natnet_dump [--version X.Y] [--frames-only] FILE.bin|FILE.pcapng...\n"
+      "Decodes NatNet packets; the version comes from a SERVERINFO in the input\n"
+      "or from --version.\n");
+  cl.option("--version", [&](const std::string& v) { s.version = parseVersion(v); })
+      .flag("--frames-only", [&] { s.frames_only = true; })
+      .positional([&](const std::string& v) { files.push_back(v); });
+  try {
+    if (!cl.parse(argc, argv)) return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "natnet_dump: %s\n", e.what());
+    return 2;
   }
   if (files.empty()) {
     std::fprintf(stderr, "natnet_dump: no input (see --help)\n");

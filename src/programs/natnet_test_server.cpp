@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/mocap/natnet.h"
 #include "prismbot/mocap/net.h"
 #include "prismbot/mocap/pcapng.h"
@@ -47,27 +48,25 @@ struct Options {
   double radius = 0.5;
 };
 
-void usage() {
-  std::printf(
-      "usage: natnet_test_server [options]\n"
-      "  --bind IP              command socket address (127.0.0.1)\n"
-      "  --command-port N       (1510)\n"
-      "  --data-port N          multicast destination port (1511)\n"
-      "  --multicast GROUP      (239.255.42.99)\n"
-      "  --unicast              frames go to each client that connected, not multicast\n"
-      "  --replay FILE.pcapng   replay a capture's frames, server info and models\n"
-      "  --version X.Y          NatNet version of synthesised packets (3.0)\n"
-      "  --bodies a,b,c         synthesised rigid bodies (ids 1, 2, ...)\n"
-      "  --rate HZ              synthesised frame rate (120)\n"
-      "  --speed X              replay speed factor (1)\n"
-      "  --loop                 replay forever\n"
-      "  --frames N             stop after N frames (0: no limit)\n"
-      "  --wait-for-models      send frames only after a client asked for the models\n"
-      "  --garbage              first send a truncated, an oversized-count and a random datagram\n"
-      "  --latency-ms X         synthesised mid-exposure to transmit time (4)\n"
-      "  --occlude-last         the last synthesised body is never tracked\n"
-      "  --radius M             radius of the synthesised bodies' circles (0.5)\n");
-}
+const char* const kUsage =
+    "usage: natnet_test_server [options]\n"
+    "  --bind IP              command socket address (127.0.0.1)\n"
+    "  --command-port N       (1510)\n"
+    "  --data-port N          multicast destination port (1511)\n"
+    "  --multicast GROUP      (239.255.42.99)\n"
+    "  --unicast              frames go to each client that connected, not multicast\n"
+    "  --replay FILE.pcapng   replay a capture's frames, server info and models\n"
+    "  --version X.Y          NatNet version of synthesised packets (3.0)\n"
+    "  --bodies a,b,c         synthesised rigid bodies (ids 1, 2, ...)\n"
+    "  --rate HZ              synthesised frame rate (120)\n"
+    "  --speed X              replay speed factor (1)\n"
+    "  --loop                 replay forever\n"
+    "  --frames N             stop after N frames (0: no limit)\n"
+    "  --wait-for-models      send frames only after a client asked for the models\n"
+    "  --garbage              first send a truncated, an oversized-count and a random datagram\n"
+    "  --latency-ms X         synthesised mid-exposure to transmit time (4)\n"
+    "  --occlude-last         the last synthesised body is never tracked\n"
+    "  --radius M             radius of the synthesised bodies' circles (0.5)\n";
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -85,57 +84,46 @@ std::vector<std::string> split(const std::string& s) {
 
 int main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "natnet_test_server: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
+  const auto text = [](std::string& field) {
+    return [&field](const std::string& v) { field = v; };
+  };
+  const auto on = [](bool& field) { return [&field] { field = true; }; };
+  const auto number = [](double& field, const char* name, double min, double max) {
+    return [&field, name, min, max](const std::string& v) {
+      field = prismbot::realNumber(name, v, min, max);
     };
-    if (a == "--bind")
-      o.bind = next();
-    else if (a == "--command-port")
-      o.command_port = std::stoi(next());
-    else if (a == "--data-port")
-      o.data_port = std::stoi(next());
-    else if (a == "--multicast")
-      o.multicast = next();
-    else if (a == "--unicast")
-      o.unicast = true;
-    else if (a == "--replay")
-      o.replay = next();
-    else if (a == "--version")
-      o.version = next();
-    else if (a == "--bodies")
-      o.bodies = split(next());
-    else if (a == "--rate")
-      o.rate = std::stod(next());
-    else if (a == "--speed")
-      o.speed = std::stod(next());
-    else if (a == "--loop")
-      o.loop = true;
-    else if (a == "--frames")
-      o.frames = std::stol(next());
-    else if (a == "--wait-for-models")
-      o.wait_for_models = true;
-    else if (a == "--garbage")
-      o.garbage = true;
-    else if (a == "--latency-ms")
-      o.exposure_to_transmit_ms = std::stod(next());
-    else if (a == "--occlude-last")
-      o.occlude_last = true;
-    else if (a == "--radius")
-      o.radius = std::stod(next());
-    else if (a == "-h" || a == "--help") {
-      usage();
-      return 0;
-    } else {
-      std::fprintf(stderr, "natnet_test_server: unknown option %s\n", a.c_str());
-      usage();
-      return 2;
-    }
+  };
+  const auto port = [](int& field, const char* name) {
+    return [&field, name](const std::string& v) {
+      field = static_cast<int>(prismbot::wholeNumber(name, v, 0, 65535));
+    };
+  };
+  prismbot::CommandLine cl(kUsage);
+  cl.option("--bind", text(o.bind))
+      .option("--command-port", port(o.command_port, "--command-port"))
+      .option("--data-port", port(o.data_port, "--data-port"))
+      .option("--multicast", text(o.multicast))
+      .flag("--unicast", on(o.unicast))
+      .option("--replay", text(o.replay))
+      .option("--version", text(o.version))
+      .option("--bodies", [&](const std::string& v) { o.bodies = split(v); })
+      .option("--rate", number(o.rate, "--rate", 1e-3, 1e5))
+      .option("--speed", number(o.speed, "--speed", 1e-3, 1e3))
+      .flag("--loop", on(o.loop))
+      .option("--frames",
+              [&](const std::string& v) {
+                o.frames = static_cast<long>(prismbot::wholeNumber("--frames", v, 0, 1LL << 53));
+              })
+      .flag("--wait-for-models", on(o.wait_for_models))
+      .flag("--garbage", on(o.garbage))
+      .option("--latency-ms", number(o.exposure_to_transmit_ms, "--latency-ms", 0, 1e4))
+      .flag("--occlude-last", on(o.occlude_last))
+      .option("--radius", number(o.radius, "--radius", 0, 1e3));
+  try {
+    if (!cl.parse(argc, argv)) return 0;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "natnet_test_server: %s\n", e.what());
+    return 2;
   }
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

@@ -19,6 +19,7 @@
 #include <map>
 #include <string>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/common/share_dir.h"
 #include "prismbot/eval/eval_options.h"
 #include "prismbot/eval/planner_bench.h"
@@ -149,41 +150,23 @@ int main(int argc, char** argv) {
     double every_pose_seconds = 20, step_seconds = 150;
     int repeats = 50, numpy_repeats = 3;
     bool baselines = true;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
+    const auto count = [](int& n, const char* name) {
+      return [&n, name](const std::string& v) {
+        n = static_cast<int>(wholeNumber(name, v, 1, 1000000));
       };
-      auto count = [&]() {
-        const int n = std::atoi(value().c_str());
-        if (n < 1) throw std::invalid_argument(a + ": must be a whole number >= 1");
-        return n;
-      };
-      auto span = [&]() {
-        const double s = std::atof(value().c_str());
-        if (!(s >= 1 && s <= 1e5)) throw std::invalid_argument(a + ": must be in [1, 1e5] s");
-        return s;
-      };
-      if (a == "--table") {
-        table = value();
-      } else if (a == "--network") {
-        network = value();
-      } else if (a == "--seconds") {
-        every_pose_seconds = span();
-      } else if (a == "--step-seconds") {
-        step_seconds = span();
-      } else if (a == "--repeats") {
-        repeats = count();
-      } else if (a == "--numpy-repeats") {
-        numpy_repeats = count();
-      } else if (a == "--no-baselines") {
-        baselines = false;
-      } else {
-        std::cout << kUsage;
-        return a == "-h" || a == "--help" ? 0 : 2;
-      }
-    }
+    };
+    const auto span = [](double& s, const char* name) {
+      return [&s, name](const std::string& v) { s = realNumber(name, v, 1, 1e5); };
+    };
+    CommandLine cl(kUsage);
+    cl.option("--table", [&](const std::string& v) { table = v; })
+        .option("--network", [&](const std::string& v) { network = v; })
+        .option("--seconds", span(every_pose_seconds, "--seconds"))
+        .option("--step-seconds", span(step_seconds, "--step-seconds"))
+        .option("--repeats", count(repeats, "--repeats"))
+        .option("--numpy-repeats", count(numpy_repeats, "--numpy-repeats"))
+        .flag("--no-baselines", [&] { baselines = false; });
+    if (!cl.parse(argc, argv)) return 0;
     // One core, literally: the solves (and numpy, which inherits it) stay on
     // the CPU this started on instead of migrating mid-solve.
     cpu_set_t one;

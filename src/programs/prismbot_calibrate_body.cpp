@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/eval/calibration.h"
 #include "prismbot/planner/body_calibration.h"
 #include "prismbot/sim/plant_config.h"
@@ -88,31 +89,20 @@ int main(int argc, char** argv) {
   planner::CalibrationDesign design;
   bool print_design = false;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + ": needs a value");
-        return argv[++i];
-      };
-      if (a == "-h" || a == "--help") {
-        std::cout << kUsage;
-        return 0;
-      } else if (a == "--model") {
-        model_file = value();
-      } else if (a == "--steps") {
-        steps_file = value();
-      } else if (a == "--plant") {
-        plant_file = value();
-      } else if (a == "--seed") {
-        seed = std::stoull(value());
-      } else if (a == "--design-steps") {
-        design.steps = std::stoi(value());
-      } else if (a == "--print-design") {
-        print_design = true;
-      } else {
-        throw std::invalid_argument("unknown option '" + a + "' (see --help)");
-      }
-    }
+    CommandLine cl(kUsage);
+    cl.option("--model", [&](const std::string& v) { model_file = v; })
+        .option("--steps", [&](const std::string& v) { steps_file = v; })
+        .option("--plant", [&](const std::string& v) { plant_file = v; })
+        .option("--seed",
+                [&](const std::string& v) {
+                  seed = static_cast<std::uint64_t>(wholeNumber("--seed", v, 0, 1LL << 53));
+                })
+        .option("--design-steps",
+                [&](const std::string& v) {
+                  design.steps = static_cast<int>(wholeNumber("--design-steps", v, 1, 100000));
+                })
+        .flag("--print-design", [&] { print_design = true; });
+    if (!cl.parse(argc, argv)) return 0;
     if (model_file.empty()) throw std::invalid_argument("--model FILE is required");
     const auto model = planner::loadMotionModel(model_file);
     if (print_design) {

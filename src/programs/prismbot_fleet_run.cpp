@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/common/yaml_fields.h"
 #include "prismbot/control/controller_params.h"
 #include "prismbot/eval/fleet_run.h"
@@ -107,19 +108,16 @@ void printOutcome(const std::vector<eval::FleetMember>& members, const eval::Fle
 int main(int argc, char** argv) {
   std::string file;
   bool alone = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--alone") {
-      alone = true;
-    } else if (file.empty() && a[0] != '-') {
-      file = a;
-    } else {
-      std::cerr << "prismbot_fleet_run: unknown option " << a << "\n" << kUsage;
-      return 2;
-    }
+  try {
+    prismbot::CommandLine cl(kUsage);
+    cl.flag("--alone", [&] { alone = true; }).positional([&](const std::string& v) {
+      if (!file.empty()) throw std::invalid_argument("one run file, not '" + v + "' too");
+      file = v;
+    });
+    if (!cl.parse(argc, argv)) return 0;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "prismbot_fleet_run: " << e.what() << "\n";
+    return 2;
   }
   if (file.empty()) {
     std::cerr << kUsage;

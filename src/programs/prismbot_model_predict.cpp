@@ -8,40 +8,40 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/planner/motion_model.h"
 
 int main(int argc, char** argv) {
   using prismbot::MotorPwm;
   const std::string usage = "usage: prismbot_model_predict MODEL.yaml [PWM_0 ... PWM_m-1]...\n";
-  if (argc < 2 || std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help") {
-    std::fputs(usage.c_str(), argc == 2 ? stdout : stderr);
-    return argc == 2 ? 0 : 2;
-  }
+  std::string model_file;
+  std::vector<unsigned> values;  // PWMs, m to a command
+  prismbot::CommandLine cl(usage);
+  cl.positional([&](const std::string& v) {
+    if (model_file.empty()) {
+      model_file = v;
+    } else {
+      values.push_back(static_cast<unsigned>(prismbot::wholeNumber("a PWM", v, 0, 65535)));
+    }
+  });
   try {
-    const auto model = prismbot::planner::loadMotionModel(argv[1]);
+    if (!cl.parse(argc, argv)) return 0;
+    if (model_file.empty()) throw std::invalid_argument("a model file is required (see --help)");
+    const auto model = prismbot::planner::loadMotionModel(model_file);
     const int motors = model->robot().motors;
-    if ((argc - 2) % motors != 0) {
-      std::fprintf(stderr, "prismbot_model_predict: %d values do not make commands of %d motors\n",
-                   argc - 2, motors);
+    if (values.size() % static_cast<std::size_t>(motors) != 0) {
+      std::fprintf(stderr, "prismbot_model_predict: %zu values do not make commands of %d motors\n",
+                   values.size(), motors);
       return 2;
     }
     std::vector<MotorPwm> commands;
-    for (int i = 2; i + motors <= argc; i += motors) {
+    for (std::size_t i = 0; i < values.size(); i += static_cast<std::size_t>(motors)) {
       MotorPwm pwm = MotorPwm::zeros(motors);
-      for (int m = 0; m < motors; ++m) {
-        char* end = nullptr;
-        const long v = std::strtol(argv[i + m], &end, 10);
-        if (*end != '\0' || v < 0 || v > 65535) {
-          std::fprintf(stderr,
-                       "prismbot_model_predict: '%s' is not a PWM (a whole number 0..65535)\n",
-                       argv[i + m]);
-          return 2;
-        }
-        pwm[m] = static_cast<unsigned>(v);
-      }
+      for (int m = 0; m < motors; ++m) pwm[m] = values[i + static_cast<std::size_t>(m)];
       commands.push_back(pwm);
     }
     if (commands.empty()) commands = model->measuredPairs();

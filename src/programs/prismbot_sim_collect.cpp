@@ -15,6 +15,7 @@
 #include "prismbot/MotorCommand.h"
 #include "prismbot/collect/command_list.h"
 #include "prismbot/collect/excitation_schedule.h"
+#include "prismbot/common/command_line.h"
 #include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_pose.h"
 #include "prismbot/eval/eval_options.h"
@@ -40,20 +41,6 @@ const char* const kUsage =
     "  --disable EFFECT    switch a plant effect off; repeatable\n"
     "  --quiet             no progress bar\n";
 
-std::vector<double> parseList(const std::string& s, const std::string& what) {
-  std::vector<double> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (end == item.c_str() || *end)
-      throw std::invalid_argument(what + ": '" + item + "' is not a number");
-    out.push_back(v);
-  }
-  return out;
-}
-
 void progress(const prismbot::collect::ExcitationSchedule& s, double t) {
   const double f = static_cast<double>(s.usableSteps()) / static_cast<double>(s.totalUsableSteps());
   const int width = 30, filled = static_cast<int>(f * width);
@@ -75,41 +62,26 @@ int main(int argc, char** argv) {
     collect::ExcitationParams ex;
     std::vector<std::string> disabled;
     bool quiet = false;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "-h" || a == "--help") {
-        std::cout << kUsage;
-        return 0;
-      } else if (a == "--out") {
-        out = value();
-      } else if (a == "--plant") {
-        plant_file = value();
-      } else if (a == "--seed") {
-        ex.seed = static_cast<std::uint64_t>(parseList(value(), a).at(0));
-      } else if (a == "--return") {
-        ex.return_mode = value();
-      } else if (a == "--repeats") {
-        ex.repeats = static_cast<int>(parseList(value(), a).at(0));
-      } else if (a == "--levels") {
-        ex.levels = parseList(value(), a);
-      } else if (a == "--commands") {
-        ex.commands = collect::loadCommandList(value());
-      } else if (a == "--step") {
-        ex.step = parseList(value(), a).at(0);
-      } else if (a == "--robot") {
-        robot = value();
-      } else if (a == "--disable") {
-        disabled.push_back(value());
-      } else if (a == "--quiet") {
-        quiet = true;
-      } else {
-        throw std::invalid_argument("unknown option '" + a + "' (see --help)");
-      }
-    }
+    CommandLine cl(kUsage);
+    cl.option("--out", [&](const std::string& v) { out = v; })
+        .option("--plant", [&](const std::string& v) { plant_file = v; })
+        .option("--seed",
+                [&](const std::string& v) {
+                  ex.seed = static_cast<std::uint64_t>(wholeNumber("--seed", v, 0, 1LL << 53));
+                })
+        .option("--return", [&](const std::string& v) { ex.return_mode = v; })
+        .option("--repeats",
+                [&](const std::string& v) {
+                  ex.repeats = static_cast<int>(wholeNumber("--repeats", v, 1, 100000));
+                })
+        .option("--levels", [&](const std::string& v) { ex.levels = numberList("--levels", v); })
+        .option("--commands",
+                [&](const std::string& v) { ex.commands = collect::loadCommandList(v); })
+        .option("--step", [&](const std::string& v) { ex.step = realNumber("--step", v, 0, 1e4); })
+        .option("--robot", [&](const std::string& v) { robot = v; })
+        .option("--disable", [&](const std::string& v) { disabled.push_back(v); })
+        .flag("--quiet", [&] { quiet = true; });
+    if (!cl.parse(argc, argv)) return 0;
     if (out.empty()) throw std::invalid_argument("--out FILE.bag is required");
     const sim::PlantConfig plant = sim::loadSolvedPlant(plant_file, disabled);
     ex.motors = plant.table.motors();  // the robot is the plant

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/sim/plant_solver.h"
 
 namespace {
@@ -23,21 +24,14 @@ int main(int argc, char** argv) {
     std::string file;
     std::vector<std::string> disabled;
     bool print = false;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a == "-h" || a == "--help") {
-        std::cout << kUsage;
-        return 0;
-      } else if (a == "--disable" && i + 1 < argc) {
-        disabled.push_back(argv[++i]);
-      } else if (a == "--print") {
-        print = true;
-      } else if (!a.empty() && a[0] != '-' && file.empty()) {
-        file = a;
-      } else {
-        throw std::invalid_argument("unknown option '" + a + "' (see --help)");
-      }
-    }
+    prismbot::CommandLine cl(kUsage);
+    cl.option("--disable", [&](const std::string& v) { disabled.push_back(v); })
+        .flag("--print", [&] { print = true; })
+        .positional([&](const std::string& v) {
+          if (!file.empty()) throw std::invalid_argument("one plant file, not '" + v + "' too");
+          file = v;
+        });
+    if (!cl.parse(argc, argv)) return 0;
     if (file.empty()) throw std::invalid_argument("a plant file is required (see --help)");
     const PlantConfig c = loadSolvedPlant(file, disabled);
     if (print) {

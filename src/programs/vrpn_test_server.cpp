@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/mocap/net.h"
 #include "prismbot/mocap/vrpn.h"
 
@@ -35,47 +36,44 @@ int main(int argc, char** argv) {
   int port = 3883;
   std::vector<std::string> trackers{"prismbot"};
   double rate = 120, offset = 0, duration = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "vrpn_test_server: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--bind")
-      bind = next();
-    else if (a == "--port")
-      port = std::stoi(next());
-    else if (a == "--trackers") {
-      trackers.clear();
-      std::string s = next(), part;
-      for (char c : s + ",") {
-        if (c == ',') {
-          if (!part.empty()) trackers.push_back(part);
-          part.clear();
-        } else {
-          part += c;
-        }
-      }
-    } else if (a == "--rate")
-      rate = std::stod(next());
-    else if (a == "--clock-offset")
-      offset = std::stod(next());
-    else if (a == "--duration")
-      duration = std::stod(next());
-    else if (a == "-h" || a == "--help") {
-      std::printf(
-          "usage: vrpn_test_server [--bind IP] [--port 3883] [--trackers a,b] [--rate 120]\n"
-          "                        [--clock-offset S] [--duration S]\n"
-          "  --clock-offset S   stamps are this server's wall clock plus S seconds\n"
-          "  --duration S       exit after S seconds (0: run until SIGINT)\n");
-      return 0;
-    } else {
-      std::fprintf(stderr, "vrpn_test_server: unknown option %s\n", a.c_str());
-      return 2;
-    }
+  const char* const usage =
+      "usage: vrpn_test_server [--bind IP] [--port 3883] [--trackers a,b] [--rate 120]\n"
+      "                        [--clock-offset S] [--duration S]\n"
+      "  --clock-offset S   stamps are this server's wall clock plus S seconds\n"
+      "  --duration S       exit after S seconds (0: run until SIGINT)\n";
+  prismbot::CommandLine cl(usage);
+  cl.option("--bind", [&](const std::string& v) { bind = v; })
+      .option("--port",
+              [&](const std::string& v) {
+                port = static_cast<int>(prismbot::wholeNumber("--port", v, 0, 65535));
+              })
+      .option("--trackers",
+              [&](const std::string& v) {
+                trackers.clear();
+                std::string part;
+                for (char c : v + ",") {
+                  if (c == ',') {
+                    if (!part.empty()) trackers.push_back(part);
+                    part.clear();
+                  } else {
+                    part += c;
+                  }
+                }
+              })
+      .option("--rate",
+              [&](const std::string& v) { rate = prismbot::realNumber("--rate", v, 1e-3, 1e5); })
+      .option("--clock-offset",
+              [&](const std::string& v) {
+                offset = prismbot::realNumber("--clock-offset", v, -1e9, 1e9);
+              })
+      .option("--duration", [&](const std::string& v) {
+        duration = prismbot::realNumber("--duration", v, 0, 1e9);
+      });
+  try {
+    if (!cl.parse(argc, argv)) return 0;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "vrpn_test_server: %s\n", e.what());
+    return 2;
   }
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

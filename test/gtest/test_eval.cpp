@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "prismbot/common/command_line.h"
 #include "prismbot/eval/batch.h"
 #include "prismbot/eval/eval_options.h"
 #include "prismbot/eval/trajectory.h"
@@ -201,4 +202,28 @@ TEST(EvalJson, LabelsAreEscapedAndNonFiniteFiguresAreNull) {
   const nlohmann::json j = nlohmann::json::parse(out.str());
   EXPECT_EQ(j["runs"][0]["label"], s.label);
   EXPECT_TRUE(j["runs"][0]["mean"]["rms_cross_track_m"].is_null()) << out.str();
+}
+
+// The programs' one parser: a misspelt option is named with the nearest
+// known one, a missing value is named, --help prints the usage and stops.
+TEST(CommandLine, MistakesAreNamedAndHelpStops) {
+  EXPECT_EQ(errorOf({"--sedes", "3"}),
+            "unknown option '--sedes' (did you mean --seeds?) (see --help)");
+  EXPECT_EQ(errorOf({"--nonsense"}), "unknown option '--nonsense' (see --help)");
+  EXPECT_EQ(errorOf({"--plant"}), "--plant needs a value");
+  EXPECT_EQ(errorOf({"--figure8-size", "0.3"}), "--figure8-size needs 2 values");
+  EXPECT_EQ(errorOf({"stray"}), "unexpected argument 'stray' (see --help)");
+  const prismbot::eval::EvalOptions o = parse({"--figure8-size", "0.4", "0.2", "--open"});
+  EXPECT_EQ(o.figure8_a, 0.4);
+  EXPECT_EQ(o.figure8_b, 0.2);
+  prismbot::CommandLine cl("usage: x\n");
+  std::string seen;
+  cl.option("--out", [&](const std::string& v) { seen = v; });
+  std::vector<std::string> args{"x", "--out", "a.bag", "--help", "--out", "b.bag"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  std::ostringstream help;
+  EXPECT_FALSE(cl.parse(static_cast<int>(argv.size()), argv.data(), help));
+  EXPECT_EQ(help.str(), "usage: x\n");
+  EXPECT_EQ(seen, "a.bag") << "nothing after --help is taken";
 }

@@ -18,6 +18,7 @@ import unittest
 import rospy
 import rostest
 from prismbot_test_tools import TopicLog, built_tool, diagnostic_values
+from prismbot_test_tools import port as test_port
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 
@@ -33,7 +34,8 @@ def emulated(cmd):
 
 
 class Hardware(unittest.TestCase):
-    def start(self, robot, launch_file, *args, port=15700):
+    def start(self, robot, launch_file, *args, offset=70):
+        port = test_port(offset)
         server = subprocess.Popen([built_tool("natnet_test_server"), "--bodies", robot, "--radius",
                                    "0.1", "--command-port", str(port), "--data-port",
                                    str(port + 10)])
@@ -78,7 +80,7 @@ class Hardware(unittest.TestCase):
         links = TopicLog("/%s/radio_link" % robot, RadioLink)
         tracking = TopicLog("/%s/tracking" % robot, Tracking)
         server, launch, log = self.start(robot, "experiment.launch", "rviz:=false",
-                                         "record:=false", port=15800)
+                                         "record:=false", offset=80)
         try:
             links.wait(lambda: len(links.msgs) >= 10, 60, "radio_link", log)
             # Acked exchanges: the dongle was initialised. (The emulated dongle

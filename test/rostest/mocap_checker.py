@@ -13,7 +13,7 @@ import unittest
 
 import rospy
 import rostest
-from prismbot_test_tools import Diagnostics, TopicLog, built_tool
+from prismbot_test_tools import port, Diagnostics, TopicLog, built_tool
 from geometry_msgs.msg import PoseStamped
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
@@ -27,7 +27,7 @@ class MocapLoopback(unittest.TestCase):
         diag = Diagnostics("/mocap_replay")
         poses.wait_connected()
         server = subprocess.Popen([built_tool("natnet_test_server"), "--replay", CAPTURE, "--unicast",
-                                   "--wait-for-models", "--command-port", "15200"])
+                                   "--wait-for-models", "--command-port", str(port(20))])
         try:
             self.assertEqual(server.wait(120), 0)
             poses.wait(lambda: len(poses.entries) >= 518, 30, "518 poses")
@@ -58,8 +58,8 @@ class MocapLoopback(unittest.TestCase):
         robot1.wait_connected()
         server = subprocess.Popen([built_tool("natnet_test_server"), "--version", "4.1", "--bodies",
                                    "robot1,robot2", "--occlude-last", "--garbage",
-                                   "--wait-for-models", "--command-port", "15300",
-                                   "--data-port", "15310", "--frames", "240"])
+                                   "--wait-for-models", "--command-port", str(port(30)),
+                                   "--data-port", str(port(31)), "--frames", "240"])
         try:
             self.assertEqual(server.wait(120), 0)
             robot1.wait(lambda: len(robot1.entries) >= 240, 30, "240 robot1 poses")
@@ -84,7 +84,7 @@ class MocapLoopback(unittest.TestCase):
         poses = TopicLog("/vrpn/robot1/pose", PoseStamped)
         diag = Diagnostics("/vrpn/mocap_vrpn")
         poses.wait_connected()
-        first = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15400", "--trackers",
+        first = subprocess.Popen([built_tool("vrpn_test_server"), "--port", str(port(40)), "--trackers",
                                   "robot1,robot2", "--clock-offset", "1000", "--duration", "3"])
         try:
             poses.wait(lambda: len(poses.entries) >= 100, 30, "VRPN poses")
@@ -97,7 +97,7 @@ class MocapLoopback(unittest.TestCase):
                                    places=6)
             self.assertAlmostEqual(m.pose.position.z, 0.02, places=9)
         n = len(poses.entries)
-        second = subprocess.Popen([built_tool("vrpn_test_server"), "--port", "15400", "--trackers",
+        second = subprocess.Popen([built_tool("vrpn_test_server"), "--port", str(port(40)), "--trackers",
                                    "robot1,robot2", "--clock-offset", "2000"])
         try:
             poses.wait(lambda: len(poses.entries) >= n + 50, 30, "poses after the server came back")
@@ -123,11 +123,11 @@ class MocapLoopback(unittest.TestCase):
             server.wait(10)
 
     def test_vrpn_udp_callback(self):
-        self.vrpn_poses("/vrpn_callback/robot1/pose", 15500, "robot1", 50,
+        self.vrpn_poses("/vrpn_callback/robot1/pose", port(50), "robot1", 50,
                         "poses by UDP call-back")
 
     def test_one_rigid_body_in_the_root_namespace_is_the_default_robot(self):
-        self.vrpn_poses("/prismbot/pose", 15600, "prismbot", 20, "/prismbot/pose from mocap_root")
+        self.vrpn_poses("/prismbot/pose", port(60), "prismbot", 20, "/prismbot/pose from mocap_root")
 
 if __name__ == "__main__":
     rospy.init_node("mocap_checker")

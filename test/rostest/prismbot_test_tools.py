@@ -6,6 +6,13 @@ import time
 import rospy
 
 
+def port(offset):
+    """A loopback port of this test run: PRISMBOT_TEST_PORT_BASE (tools/run_tests.sh
+    picks a free block for each run, so two runs on one machine do not meet) plus
+    offset (0..99); 15000 + offset when run by hand."""
+    return int(os.environ.get("PRISMBOT_TEST_PORT_BASE", "15000")) + offset
+
+
 def built_tool(name):
     """The path of a prismbot executable in the workspace (devel or install)."""
     for root in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):

@@ -1,0 +1,135 @@
+#include "prismbot/common/command_line.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace prismbot {
+
+CommandLine& CommandLine::option(const std::string& name,
+                                 std::function<void(const std::string&)> take) {
+  return values(name, 1, [take](const std::vector<std::string>& v) { take(v[0]); });
+}
+
+CommandLine& CommandLine::values(const std::string& name, int count,
+                                 std::function<void(const std::vector<std::string>&)> take) {
+  options_[name] = {count, std::move(take)};
+  return *this;
+}
+
+CommandLine& CommandLine::flag(const std::string& name, std::function<void()> take) {
+  flags_[name] = std::move(take);
+  return *this;
+}
+
+CommandLine& CommandLine::positional(std::function<void(const std::string&)> take) {
+  positional_ = std::move(take);
+  return *this;
+}
+
+namespace {
+
+// Edit distance, for the nearest known option to a misspelt one.
+std::size_t distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string CommandLine::nearest(const std::string& unknown) const {
+  std::string best;
+  std::size_t best_d = 3;  // at most two edits away
+  auto consider = [&](const std::string& name) {
+    const std::size_t d = distance(unknown, name);
+    if (d < best_d) best_d = d, best = name;
+  };
+  for (const auto& o : options_) consider(o.first);
+  for (const auto& f : flags_) consider(f.first);
+  return best;
+}
+
+bool CommandLine::parse(int argc, char** argv, std::ostream& help_out) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      help_out << usage_;
+      return false;
+    }
+    if (const auto o = options_.find(a); o != options_.end()) {
+      const int count = o->second.first;
+      if (i + count >= argc) {
+        throw std::invalid_argument(
+            a + (count == 1 ? " needs a value" : " needs " + std::to_string(count) + " values"));
+      }
+      o->second.second(std::vector<std::string>(argv + i + 1, argv + i + 1 + count));
+      i += count;
+    } else if (const auto f = flags_.find(a); f != flags_.end()) {
+      f->second();
+    } else if (a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1]))) {
+      const std::string near = nearest(a);
+      throw std::invalid_argument("unknown option '" + a + "'" +
+                                  (near.empty() ? "" : " (did you mean " + near + "?)") +
+                                  " (see --help)");
+    } else if (positional_) {
+      positional_(a);
+    } else {
+      throw std::invalid_argument("unexpected argument '" + a + "' (see --help)");
+    }
+  }
+  return true;
+}
+
+bool CommandLine::parse(int argc, char** argv) { return parse(argc, argv, std::cout); }
+
+long long wholeNumber(const std::string& option, const std::string& text, long long min,
+                      long long max) {
+  char* end = nullptr;
+  errno = 0;
+  const long long n = std::strtoll(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end || errno == ERANGE || n < min || n > max) {
+    throw std::invalid_argument(option + ": '" + text + "' is not a whole number from " +
+                                std::to_string(min) + " to " + std::to_string(max));
+  }
+  return n;
+}
+
+double realNumber(const std::string& option, const std::string& text, double min, double max) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end || !std::isfinite(v) || v < min || v > max) {
+    std::ostringstream why;
+    why << option << ": '" << text << "' is not a number from " << min << " to " << max;
+    throw std::invalid_argument(why.str());
+  }
+  return v;
+}
+
+std::vector<double> numberList(const std::string& option, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    out.push_back(realNumber(option, item, -HUGE_VAL, HUGE_VAL));
+  }
+  if (out.empty())
+    throw std::invalid_argument(option + ": needs a number or a comma-separated list");
+  return out;
+}
+
+}  // namespace prismbot
