@@ -29,7 +29,6 @@ class ParamTable {
 
   const std::string& owner() const { return owner_; }
   const std::vector<ParamSpec>& specs() const { return specs_; }
-  const std::vector<std::string>& openNamespaces() const { return open_; }
   // Throws std::logic_error: asking for a name the table lacks is a bug.
   const ParamSpec& at(const std::string& name) const;
   template <class T>

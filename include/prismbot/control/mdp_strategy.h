@@ -136,7 +136,6 @@ class MdpStrategy : public Strategy {
     bias_ = 0.0, last_t_ = NAN, last_decision_t_ = NAN;
     session_window_.restart();
   }
-  const planner::OnlineSteps* online() const { return online_.get(); }
   // The planner's thread only; sessionSnapshot() from any thread.
   const planner::SessionModel* session() const { return session_.get(); }
   SessionSnapshot sessionSnapshot() const {

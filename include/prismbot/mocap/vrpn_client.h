@@ -25,7 +25,6 @@ class VrpnSession {
   void reset();
   // Bytes from the stream; poses go to sink. Throws ParseError on a broken stream.
   void feed(const std::uint8_t* data, std::size_t size, double arrival_s, const PoseSink& sink);
-  bool cookieSeen() const { return cookie_seen_; }
   StreamCounters& counters() { return counters_; }
 
  private:

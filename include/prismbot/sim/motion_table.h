@@ -32,7 +32,6 @@ class MotionTable {
   double stepDt() const { return step_dt_; }
   int motors() const { return motors_; }
   const std::vector<double>& levels() const { return levels_; }
-  double maxLevel() const { return levels_.back(); }
   // The grid's cells, in levelGrid order: their command and their Gaussian.
   std::size_t cells() const { return mean_.size(); }
   MotorPwm cellPwm(std::size_t cell) const { return gridCommand(levels_, motors_, cell); }

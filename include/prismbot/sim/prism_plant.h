@@ -33,7 +33,6 @@ class PrismPlant {
   Eigen::VectorXd effectivePwm() const;
   int motors() const { return config_.table.motors(); }
   double batteryFactor() const;
-  double batteryUsed() const { return battery_used_; }
   double floorGrip(double x, double y) const;
   // Curvature (1/m, + = left) that uneven grip under the two sides adds here.
   double floorTurnBias(double x, double y) const;
