@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The package from its install space alone: `make install` of the built
 # workspace into a folder of its own (DESTDIR: the workspace's own install
-# prefix is left alone), then, with only that install's setup.bash sourced (no
+# prefix is left alone), then, with only that install's local_setup.bash
+# sourced (not setup.bash: it chains to the workspaces on CMAKE_PREFIX_PATH at
+# configure time, the devel space among them when the build had it sourced; no
 # devel space, no source tree on any path): a simulated collection, a fit, the
 # evaluator on the fitted model, and a simulated lap through roslaunch on a
 # private ROS master. Each step must take its files from the install (a
@@ -35,7 +37,7 @@ run() {
     ROS_MASTER_URI="http://localhost:$port" ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}" \
     PRISMBOT_PLANT_CACHE="$out/solved_plants" \
     strace -f -qq -e trace=openat,execve -o "$out/trace.$step" \
-    bash -c "source '$prefix/setup.bash' && cd '$out' && $1"
+    bash -c "source '$prefix/local_setup.bash' && cd '$out' && $1"
 }
 share=$(run 'rospack find prismbot')
 [[ $share == "$prefix/share/prismbot" ]] || { echo "rospack finds prismbot at $share, not in the install" >&2; exit 1; }

@@ -235,7 +235,11 @@ class RadioEmulated(unittest.TestCase):
             self.assertGreater(len(m2), 50)
             self.assertTrue(all(m.status == 0x31 for m in m1))
             self.assertTrue(all(m.status == 0x21 for m in m2))
-            rec1.wait(lambda: len(rec1.diags) >= 2 and len(rec2.diags) >= 2, 10,
+            # Two reports of each made while both drive (the first report of a
+            # nodelet has no rate yet, and diagnostic_updater's "Node starting up"
+            # placeholder has no values at all).
+            d1, d2 = len(rec1.diags), len(rec2.diags)
+            rec1.wait(lambda: len(rec1.diags) >= d1 + 2 and len(rec2.diags) >= d2 + 2, 10,
                       "two diagnostics reports from each")
             for d in (diagnostic_values(rec1.diags[-1]), diagnostic_values(rec2.diags[-1])):
                 self.assertEqual(d["usb errors"], "0")

@@ -17,6 +17,17 @@ namespace ros_util {
 // clock timer where the nodelet must report while sim time stands still (a
 // sim waiting in lockstep, a radio or mocap before /clock exists).
 class DiagnosticsTask {
+  // diagnostic_updater's Updater without its "Node starting up" placeholder
+  // (a status with no values, published when a task is added): every status
+  // a prismbot nodelet publishes carries its values.
+  class Updater : public diagnostic_updater::Updater {
+   public:
+    using diagnostic_updater::Updater::Updater;
+
+   private:
+    void addedTaskCallback(DiagnosticTaskInternal&) override {}
+  };
+
  public:
   using Fill = std::function<void(diagnostic_updater::DiagnosticStatusWrapper&)>;
   enum class Clock { ros, wall };
@@ -25,7 +36,7 @@ class DiagnosticsTask {
                   Clock clock);
 
  private:
-  diagnostic_updater::Updater updater_;
+  Updater updater_;
   ros::Timer timer_;
   ros::WallTimer wall_timer_;
 };
