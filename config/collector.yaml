@@ -7,7 +7,7 @@
 
 # The robot file (config/robots/*.yaml) whose motors are excited: the grid is
 # every motor at every level, levels^motors commands. "": the thesis robot.
-robot: ""
+robot_file: ""
 # PWM levels on each motor (raw firmware PWM, 0..65535).
 levels: [0, 10000, 20000, 30000]
 # Instead of the levels' grid: a design's commands, one per line, a PWM per

@@ -9,7 +9,7 @@
 controller: diff_drive
 # The robot file (config/robots/*.yaml): its motor count is every command's;
 # an mdp model of another count is refused. "": the thesis robot.
-robot: ""
+robot_file: ""
 # s each command is held; 0: a new command at every pose. With mdp: 0 or mdp/step.
 command_period: 0.0
 # s without a fresh pose before the motors stop.

@@ -10,7 +10,7 @@ dongle_serial: ""
 # The robot file (config/robots/*.yaml): its motors in command order, the
 # Crazyflie output (M1-M4) each is wired to, and its firmware. "": the thesis
 # robot (left on M4, right on M1, Prism firmware).
-robot: ""
+robot_file: ""
 # The firmware the robot runs; "": the robot file's.
 # prism: the Prism bot firmware fork (legacy commander packet: M4's PWM in
 #        thrust, M1's in yaw; 2 motors only; its watchdog stops the motors 2 s

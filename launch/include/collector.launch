@@ -21,7 +21,7 @@
 
   <node pkg="prismbot" type="collector_node" name="collector" output="screen" required="true">
     <rosparam command="load" file="$(arg params_file)"/>
-    <param if="$(eval robot_file != '')" name="robot" value="$(arg robot_file)"/>
+    <param if="$(eval robot_file != '')" name="robot_file" value="$(arg robot_file)"/>
     <rosparam if="$(eval levels != '')" param="levels" subst_value="true">$(arg levels)</rosparam>
     <param if="$(eval repeats != '')" name="repeats" value="$(arg repeats)"/>
     <param if="$(eval commands_file != '')" name="commands_file" type="str" value="$(arg commands_file)"/>

@@ -23,7 +23,7 @@
         output="screen" required="true">
     <rosparam command="load" file="$(arg controller_params_file)"/>
     <rosparam command="load" file="$(arg params_file)"/>
-    <param if="$(eval robot_file != '')" name="robot" value="$(arg robot_file)"/>
+    <param if="$(eval robot_file != '')" name="robot_file" value="$(arg robot_file)"/>
     <param name="controller" value="$(arg controller)"/>
     <param if="$(eval model_file != '')" name="mdp/model_file" value="$(arg model_file)"/>
     <param if="$(eval path_file != '')" name="path_file" value="$(arg path_file)"/>

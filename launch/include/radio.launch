@@ -20,7 +20,7 @@
   <node pkg="prismbot" type="radio_node" name="radio" output="screen" respawn="true"
         respawn_delay="0">
     <rosparam command="load" file="$(arg params_file)"/>
-    <param if="$(eval robot_file != '')" name="robot" value="$(arg robot_file)"/>
+    <param if="$(eval robot_file != '')" name="robot_file" value="$(arg robot_file)"/>
     <param if="$(eval uri != '')" name="uri" value="$(arg uri)"/>
     <param if="$(eval dongle_serial != '')" name="dongle_serial" type="str" value="$(arg dongle_serial)"/>
     <param if="$(eval firmware != '')" name="firmware" value="$(arg firmware)"/>

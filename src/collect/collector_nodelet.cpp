@@ -25,8 +25,9 @@ void CollectorNodelet::onInit() {
     const ros_util::ParamReader p(pnh, collectorParamTable());
     for (const std::string& w : p.unknown()) NODELET_WARN_STREAM("collector: " << w);
     ExcitationParams& ex = params_.excitation;
-    params_.robot = p.text("robot");
-    ex.motors = ros_util::loadRobot(pnh.resolveName("robot"), params_.robot).motorCount();
+    ros_util::refuseRenamedRobotParameter(pnh);
+    params_.robot = p.text("robot_file");
+    ex.motors = ros_util::loadRobot(pnh.resolveName("robot_file"), params_.robot).motorCount();
     ex.levels = p.numbers("levels");
     params_.commands_file = p.text("commands_file");
     if (!params_.commands_file.empty()) {

@@ -8,7 +8,7 @@ const ParamTable& collectorParamTable() {
   static const ExcitationParams& e = d.excitation;
   static const ParamTable table("prismbot/Collector",
                                 {
-                                    {"robot", d.robot},
+                                    {"robot_file", d.robot},
                                     {"levels", e.levels, 0, 65535},
                                     {"commands_file", d.commands_file},
                                     {"repeats", e.repeats, 1, 100000},

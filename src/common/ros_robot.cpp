@@ -26,5 +26,14 @@ RobotDescription loadRobot(const std::string& param_name, const std::string& rob
   }
 }
 
+void refuseRenamedRobotParameter(const ros::NodeHandle& pnh) {
+  if (pnh.hasParam("robot")) {
+    throw ParameterError("parameter " + pnh.resolveName("robot") + " is now " +
+                         pnh.resolveName("robot_file") +
+                         " (the robot description file; `robot` in the launch files is the "
+                         "robot's namespace)");
+  }
+}
+
 }  // namespace ros_util
 }  // namespace prismbot

@@ -45,8 +45,9 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   for (const std::string& w : p.unknown()) ROS_WARN_STREAM("controller: " << w);
   ControllerParams c;
   c.strategy.name = p.text("controller");
-  c.robot = p.text("robot");
-  c.motors = ros_util::loadRobot(pnh.resolveName("robot"), c.robot).motorCount();
+  ros_util::refuseRenamedRobotParameter(pnh);
+  c.robot = p.text("robot_file");
+  c.motors = ros_util::loadRobot(pnh.resolveName("robot_file"), c.robot).motorCount();
   c.strategy.diff_drive.motors = c.motors;
   readDiffDriveParams(Prefixed{p, "diff_drive/"}, c.strategy.diff_drive);
   readMdpParams(Prefixed{p, "mdp/"}, c.strategy.mdp);
@@ -136,7 +137,8 @@ void ControllerNodelet::onInit() {
       const std::string wrong = planner::motorCountMismatch(mdp->model(), params_.motors);
       if (!wrong.empty()) {
         throw ros_util::ParameterError("parameter " + pnh.resolveName("mdp/model_file") + ": " +
-                                       wrong + " (robot file " + pnh.resolveName("robot") + ")");
+                                       wrong + " (robot file " + pnh.resolveName("robot_file") +
+                                       ")");
       }
       const std::string mismatch =
           planner::robotMismatch(mdp->model(), ros_util::robotNameFromNamespace(nh.getNamespace()));

@@ -8,7 +8,7 @@ const ParamTable& controllerParamTable() {
   static const ParamTable table("prismbot/Controller",
                                 {
                                     {"controller", d.strategy.name},
-                                    {"robot", d.robot},
+                                    {"robot_file", d.robot},
                                     {"command_period", d.follower.command_period, 0, 10},
                                     {"stale_timeout", d.follower.stale_timeout, 1e-3, 5},
                                     {"stop_at_end", d.follower.stop_at_end},

@@ -159,7 +159,7 @@ def _controller_keys():
 
 
 # Set by the fleet file's own fields, not through controller_params.
-OWN_CONTROLLER_KEYS = {"controller", "robot", "path_file", "path_offset", "command_period"}
+OWN_CONTROLLER_KEYS = {"controller", "robot_file", "path_file", "path_offset", "command_period"}
 
 
 def _check_controller_params(name, params):

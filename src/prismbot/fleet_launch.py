@@ -91,7 +91,7 @@ def launch_text(fleet, fleet_path, out_dir):
         L.append('      <rosparam command="load" file=%s/>' % quoteattr(r["params_file"]))
         params = [("controller", r["controller"]), ("command_period", r["command_period"])]
         if r["robot_file"]:
-            params.append(("robot", r["robot_file"]))
+            params.append(("robot_file", r["robot_file"]))
         if r["controller"] == "mdp":
             params.append(("mdp/model_file", r["model_file"]))
         if r["path"] != "figure8":
@@ -144,7 +144,7 @@ def launch_text(fleet, fleet_path, out_dir):
         for r in rs:
             L.append('    <group ns="%s/radio">' % r["name"])
             L.append('      <rosparam command="load" file="%sradio.yaml"/>' % cfg)
-            for k, v in (("uri", r["uri"]), ("robot", r["robot_file"]),
+            for k, v in (("uri", r["uri"]), ("robot_file", r["robot_file"]),
                          ("send_rate", "%.3f" % r["granted_rate"]),
                          ("command_timeout", fleet["radio"]["command_timeout"])):
                 L.append('      <param %s/>' % _attrs(name=k, value=v))

@@ -29,8 +29,9 @@ RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
   c.dongle.serial = p.text("dongle_serial");
   RobotLinkConfig& l = c.link;
   l.radio = uri.settings;
-  c.robot = p.text("robot");
-  const RobotDescription robot = ros_util::loadRobot(pnh.resolveName("robot"), c.robot);
+  ros_util::refuseRenamedRobotParameter(pnh);
+  c.robot = p.text("robot_file");
+  const RobotDescription robot = ros_util::loadRobot(pnh.resolveName("robot_file"), c.robot);
   l.outputs.clear();
   for (const MotorPlacement& m : robot.motors) l.outputs.push_back(m.output);
   const std::string firmware = p.text("firmware");

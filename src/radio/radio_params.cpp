@@ -11,7 +11,7 @@ const ParamTable& radioParamTable() {
       {
           {"uri", d.uri},
           {"dongle_serial", d.dongle.serial},
-          {"robot", d.robot},
+          {"robot_file", d.robot},
           {"firmware", d.firmware},
           {"send_rate", d.send_rate, 10, 1000},
           {"command_timeout", l.command_timeout_s, 0.01, 1.0},

@@ -43,7 +43,7 @@ def test_the_example_fleet_makes_its_graph(tmp_path):
     assert sim["robots"][24]["plant_file"].endswith("plant_four.yaml")
     assert "/rviz" in nodes and not [n for n in nodes if "radio" in n]
     assert params["/prism25/controller/mdp/model_file"].endswith("prism_four_mlp.yaml")
-    assert params["/prism25/controller/robot"].endswith("prism_four.yaml")
+    assert params["/prism25/controller/robot_file"].endswith("prism_four.yaml")
     assert params["/prism02/controller/path_file"].endswith("rounded_square.csv")
     assert params["/prism02/controller/path_offset"] == [-2.8, 1.6]
     assert params["/prism01/controller/trail_length"] == 400  # the fleet's controller_params

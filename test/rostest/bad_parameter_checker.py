@@ -61,6 +61,15 @@ class BadParameter(unittest.TestCase):
         self.assertNotEqual(code, 0, out)
         self.assertIn("unknown parameter 'comand_timeout' (did you mean 'command_timeout'?)", out)
 
+    def test_the_old_robot_parameter_stops_the_node_naming_its_new_name(self):
+        # A robot file under the parameter's old name must not be ignored (the
+        # thesis robot driven in its place): each nodelet that takes one stops.
+        four = os.path.join(CONFIG, "robots", "prism_four.yaml")
+        for node in ("controller_node", "radio_node", "collector_node"):
+            code, out = run_node(node, "_robot:=" + four)
+            self.assertNotEqual(code, 0, out)
+            self.assertIn("/robot is now /badparam/%s_%d/robot_file" % (node, run_node.count), out)
+
     def test_radio_bad_uri(self):
         code, out = run_node("radio_node", "_uri:=radio://0/200/2M")
         self.assertNotEqual(code, 0, out)

@@ -169,7 +169,7 @@ class RadioEmulated(unittest.TestCase):
             ns = "/emu_" + robot
             rec = Recorder(ns)
             radio = Radio(ns, ioctl="stock_motors.ioctl",
-                          params=["_robot:=" + os.path.join(PKG, "config", "robots", robot + ".yaml")])
+                          params=["_robot_file:=" + os.path.join(PKG, "config", "robots", robot + ".yaml")])
             zeros = tuple([0] * len(command))
             try:
                 rec.wait(lambda: len(rec.links) >= 10, 30, robot + " on radio_link\n" + radio.output())
