@@ -236,33 +236,118 @@ def correlation_time(run, seq, cells, dt, jitter, rng_seed=0):
                     "growth of the displacement spread within steps", n)
 
 
-def lurch(series, rate):
-    """A periodic lurch from the pooled spectrum of the velocity residuals: the
-    strongest peak between 1.5 Hz and a third of the frame rate, if it stands
-    out 8 times above the spectrum's median. Returns (period, depth) estimates;
-    depth is the peak's velocity amplitude over the mean forward speed."""
-    if len(series) < 10:
-        none = Estimate(None, None, "fewer than 10 moving steps")
+LURCH_PERIODS = (0.2, 2.0)  # s: the search, wider than the plant family's 0.2-0.4 s
+
+
+def pulse_fundamental(sharpness):
+    """The fundamental's amplitude of the plant's lurch pulse over its mean
+    ((0.5 + 0.5 cos)^sharpness / mean, src/sim/prism_plant.cpp): a lurch of
+    depth d moves the speed by d times this at the lurch's frequency."""
+    theta = (np.arange(4096) + 0.5) * 2 * np.pi / 4096
+    pulse = (0.5 + 0.5 * np.cos(theta)) ** sharpness
+    return float(2 * np.mean(pulse * np.cos(theta)) / np.mean(pulse))
+
+
+def speed_ratio_series(run, seq, cells, dt):
+    """The robot's forward speed over its command's mean speed, frame by frame,
+    inside moving steps (after their first 0.1 s), on the run's own clock:
+    (times, ratio - 1). The lurch's phase runs on that clock through every
+    step, so the whole run is one (gappy) record of it; dividing by the
+    command's mean over the run, not the step's own, keeps a lurch slower
+    than a step in it."""
+    speed = speed_of(cells, dt)
+    ts, vs, keys = [], [], []
+    for t0, l, r, usable in seq:
+        if not usable or speed.get((l, r), 0.0) <= 2 * MOVING:
+            continue
+        t, v = frames_of(run, t0 + 0.1, t0 + dt)
+        if len(t) < 10:
+            continue
+        x = along(v, v[0, 2], v[0])[:, 0]
+        # Central differences over two frames: the jitter's noise stays moderate
+        # below a tenth of the frame rate, where the search looks.
+        vel = (x[2:] - x[:-2]) / (t[2:] - t[:-2])
+        ts.append(t[1:-1])
+        vs.append(vel)
+        keys.append((l, r))
+    if not ts:
+        return np.array([]), np.array([])
+    mean = {}
+    for k, v in zip(keys, vs):
+        mean.setdefault(k, []).append(v)
+    mean = {k: float(np.mean(np.concatenate(v))) for k, v in mean.items()}
+    t = np.concatenate(ts)
+    ratio = np.concatenate([v / mean[k] - 1.0 for k, v in zip(keys, vs)])
+    # The battery's slow drift is no lurch: a cubic in time over the run comes off.
+    ratio = ratio - np.polyval(np.polyfit(t - t[0], ratio, 3), t - t[0])
+    return t, ratio
+
+
+def sinusoid(t, y, f):
+    """Least-squares amplitude of y at frequency f, and its standard error from
+    the residuals (as if independent: the caller keeps its own margin)."""
+    X = np.stack([np.cos(2 * np.pi * f * t), np.sin(2 * np.pi * f * t)], axis=1)
+    coef, *_ = np.linalg.lstsq(X, y, rcond=None)
+    resid = y - X @ coef
+    s2 = float(resid @ resid) / max(len(y) - 2, 1)
+    cov = s2 * np.linalg.inv(X.T @ X)
+    amp = float(np.hypot(*coef))
+    se = float(np.sqrt(max((coef @ cov @ coef) / max(amp * amp, 1e-300), 0.0)))
+    return amp, se
+
+
+LURCH_PEAK = 40.0  # the peak's power over the median of its neighbours' for a lurch
+
+
+def lurch(run, seq, cells, dt, sharpness):
+    """A periodic lurch from the whole run's speed ratio (speed_ratio_series):
+    the Lomb-Scargle periodogram over periods of 0.2 to 2 s, its strongest
+    peak refined and a sinusoid fitted there. The disturbance is coloured, so
+    the peak is measured against its neighbours (within 20 % of its frequency,
+    outside its own width): found when it stands LURCH_PEAK times above their
+    median (noise alone reached 14 here); the amplitude's standard error from
+    the neighbours' power. Otherwise not identifiable, with the smallest depth
+    this bag would have shown: never a confident zero. Returns (period,
+    depth) estimates."""
+    import scipy.signal
+    t, y = speed_ratio_series(run, seq, cells, dt)
+    if len(t) < 200:
+        none = Estimate(None, None, "fewer than 200 frames inside moving steps")
         return none, none
-    n = min(len(s) for s in series)
-    win = np.hanning(n)
-    f = np.fft.rfftfreq(n, 1.0 / rate)
-    power = np.mean([np.abs(np.fft.rfft(s[:n] * win)) ** 2 for s in series], axis=0)
-    band = (f >= 1.5) & (f <= rate / 3)
-    if not band.any():
-        none = Estimate(None, None, "steps too short for a spectrum")
-        return none, none
-    i = np.argmax(np.where(band, power, 0))
-    ratio = power[i] / np.median(power[band])
-    if ratio < 8:
-        return (Estimate(0.0, 0.0, "no peak 8 x above the spectrum's median (best %.1f x at "
-                         "%.1f Hz)" % (ratio, f[i]), len(series)), Estimate(0.0, 0.0, "no lurch",
-                                                                           len(series)))
-    period = 1.0 / f[i]
-    amp = 2 * math.sqrt(power[i]) / np.sum(win)
-    return (Estimate(period, period * (f[1] - f[0]) / f[i] / 2, "spectrum peak", len(series)),
-            Estimate(amp, amp / math.sqrt(len(series)), "velocity amplitude at the peak (m/s)",
-                     len(series)))
+    t = t - t[0]
+    span = float(t[-1])
+    f_lo, f_hi = 1.0 / LURCH_PERIODS[1], 1.0 / LURCH_PERIODS[0]
+    # Frequency steps of a tenth of the run's resolution (1 / span).
+    f = np.arange(f_lo, f_hi, 0.1 / span)
+    power = scipy.signal.lombscargle(t, y, 2 * np.pi * f, precenter=True)
+    i = int(np.argmax(power))
+    fine = np.linspace(f[max(i - 1, 0)], f[min(i + 1, len(f) - 1)], 41)
+    fine_power = scipy.signal.lombscargle(t, y, 2 * np.pi * fine, precenter=True)
+    k = int(np.argmax(fine_power))
+    f_peak, p_peak = float(fine[k]), float(fine_power[k])
+    near = (np.abs(f - f_peak) < 0.2 * f_peak) & (np.abs(f - f_peak) > 10.0 / span)
+    noise = power[near] if near.sum() >= 20 else np.delete(power, i)
+    amp, _ = sinusoid(t, y, f_peak)
+    to_amp2 = amp * amp / max(p_peak, 1e-300)  # periodogram power -> squared amplitude
+    se = math.sqrt(to_amp2 * float(np.mean(noise)) / 2)
+    fundamental = pulse_fundamental(sharpness)
+    ratio = p_peak / float(np.median(noise))
+    searched = "periods %.1f-%.1f s over %.0f s of moving frames" % (
+        LURCH_PERIODS[0], LURCH_PERIODS[1], span)
+    if ratio < LURCH_PEAK:
+        limit = math.sqrt(LURCH_PEAK * float(np.median(noise)) * to_amp2) / fundamental
+        why = ("no peak among %s (best %.2f s, %.0f x its neighbours' median); a lurch "
+               "deeper than %.3f would have shown"
+               % (searched, 1.0 / f_peak, ratio, limit))
+        return Estimate(None, None, why, len(t)), Estimate(None, None, why, len(t))
+    period = 1.0 / f_peak
+    # The peak's frequency to within a tenth of the run's resolution, or its
+    # width over the amplitude's signal to noise, whichever is larger.
+    se_f = max(0.1 / span, (1.0 / span) * se / amp)
+    return (Estimate(period, period ** 2 * se_f, "Lomb-Scargle peak, " + searched, len(t)),
+            Estimate(amp / fundamental, se / fundamental,
+                     "speed amplitude at the peak / the pulse's fundamental (sharpness %g)"
+                     % sharpness, len(t)))
 
 
 def drift(steps, cells, dt):
@@ -289,8 +374,10 @@ def drift(steps, cells, dt):
                     len(t))
 
 
-def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose"):
-    """Everything fit_plant finds in the bags: a dict of Estimates plus the table cells."""
+def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpness=4.0):
+    """Everything fit_plant finds in the bags: a dict of Estimates plus the table
+    cells. lurch_sharpness: the pulse's shape, which the bags do not tell (the
+    base plant's)."""
     run = read_bags(bags, command_topic, pose_topic)
     extractor = StepExtractor(dt)
     steps = extractor.extract(run)
@@ -304,12 +391,11 @@ def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose"):
     seq = step_sequence(run, dt)
     jit_pos, jit_yaw = mocap_jitter(run, seq, dt)
     onset, stop = onset_and_stop(run, seq, cells, dt)
-    series = velocity_residuals(run, seq, cells, dt, rate)
     tau = correlation_time(run, seq, cells, dt, jit_pos)
-    period, depth = lurch(series, rate)
+    period, depth = lurch(run, seq, cells, dt, lurch_sharpness)
     found = {"rate": rate, "onset": onset, "stop": stop, "jitter_position": jit_pos,
              "jitter_yaw": jit_yaw, "noise_tau": tau, "lurch_period": period,
-             "lurch_amplitude": depth, "drift": drift(steps, cells, dt)}
+             "lurch_depth": depth, "drift": drift(steps, cells, dt)}
     return cells, found, steps, run
 
 
@@ -341,11 +427,10 @@ def plant_document(cells, found, base, name, dt, sources):
         doc["noise"] = dict(base.get("noise", {}))
         doc["noise"].update(enabled=True, tau=float(np.clip(found["noise_tau"].value, 0.01, 5.0)))
     doc["lurch"] = dict(base.get("lurch", {}))
-    p, a = found["lurch_period"], found["lurch_amplitude"]
-    if p.known() and p.value > 0:
-        top = max(float(np.hypot(c.mean[0], c.mean[1]) / dt) for c in cells)
+    p, a = found["lurch_period"], found["lurch_depth"]
+    if p.known() and a.known():
         doc["lurch"].update(enabled=True, period=float(p.value),
-                            depth=float(np.clip(2 * a.value / max(top, 1e-6), 0.0, 1.0)))
+                            depth=float(np.clip(a.value, 0.0, 1.0)))
     else:
         doc["lurch"]["enabled"] = False
     doc["battery"] = dict(base.get("battery", {}))
@@ -386,8 +471,8 @@ def summary(found):
         "command to motion (latency + spin-up): %s" % f["onset"].text("ms", 1e3),
         "stop command to still (latency + spin-down): %s" % f["stop"].text("ms", 1e3),
         "disturbance correlation time: %s" % f["noise_tau"].text("s"),
-        "lurch period: %s; amplitude %s" % (f["lurch_period"].text("s"),
-                                             f["lurch_amplitude"].text("mm/s", 1e3)),
+        "lurch period: %s; depth %s" % (f["lurch_period"].text("s"),
+                                         f["lurch_depth"].text("")),
         "drift of the step length: %s" % f["drift"].text("per min", 1.0),
     ])
 
@@ -407,7 +492,9 @@ def main(argv=None):
     try:
         with open(base_file) as f:
             base = yaml.safe_load(f)
-        cells, found, _, _ = identify(args.bags, args.dt, args.command_topic, args.pose_topic)
+        sharpness = float((base.get("lurch") or {}).get("sharpness", 4.0))
+        cells, found, _, _ = identify(args.bags, args.dt, args.command_topic, args.pose_topic,
+                                      sharpness)
     except (BagError, ValueError, OSError, yaml.YAMLError) as e:
         sys.exit("fit_plant: %s" % e)
     name = args.name or os.path.splitext(os.path.basename(args.out))[0]
