@@ -3,8 +3,15 @@ bags it should describe: collects the same design (the bags' PWM levels and
 steps per pair) from the plant with prismbot_sim_collect, and compares the two
 the way fit_plant reads them: per-pair step distributions (mean, spread and
 the Wasserstein distance per axis), the velocity autocorrelation inside steps,
-the command-to-motion and stop delays, and open-loop prediction (the spread of
-where the robot is after 1 to 10 steps about where the table's means put it).
+the command-to-motion and stop delays, the lurch, the speed's autocorrelation
+out to 2 s and its spectrum over the whole run, and open-loop prediction (the
+spread of where the robot is after 1 to 10 steps about where the table's means
+put it). Every statistic gets a verdict: inside or OUTSIDE the uncertainty of
+the two samples (the bags' and the plant's collection): a mean within 2
+combined standard errors, a spread within 2 of its own, a distribution by the
+two-sample Kolmogorov-Smirnov test at 1 %, an estimate within 2 combined
+standard errors (or both not identifiable), an autocorrelation within 2
+standard deviations (Bartlett's, the two records' together) at every lag.
 Writes validate_report.md and plots to one folder. Offline: no ROS master."""
 import argparse
 import math
@@ -17,7 +24,8 @@ import numpy as np
 import scipy.stats
 
 from prismbot.bag_steps import BagError
-from prismbot.fit_plant import identify, onset_and_stop, step_sequence, velocity_residuals
+from prismbot.fit_plant import (LURCH_PERIODS, identify, onset_and_stop, speed_ratio_series,
+                                step_sequence, velocity_residuals)
 
 HORIZON = 10
 
@@ -62,6 +70,62 @@ def open_loop_spread(steps, cells, dt):
     return out
 
 
+def gridded(t, y, rate):
+    """y on a uniform grid at the frame rate over its span, NaN where no frame is."""
+    k = np.round((t - t[0]) * rate).astype(int)
+    out = np.full(k[-1] + 1, np.nan)
+    out[k] = y
+    return out
+
+
+def long_autocorrelation(t, y, rate, seconds=2.0, points=40):
+    """The speed ratio's autocorrelation at lags up to `seconds`, across the
+    gaps between moving steps (pairs of frames both inside some moving step):
+    (lags s, correlation, pairs per lag)."""
+    g = gridded(t, y, rate)
+    g = g - np.nanmean(g)
+    var = np.nanmean(g * g)
+    lags = np.unique(np.round(np.linspace(1, seconds * rate, points)).astype(int))
+    ac, n = [], []
+    for k in lags:
+        a, b = g[:-k], g[k:]
+        ok = ~np.isnan(a) & ~np.isnan(b)
+        n.append(int(ok.sum()))
+        ac.append(float(np.mean(a[ok] * b[ok]) / var) if ok.sum() > 10 else float("nan"))
+    return lags / rate, np.array(ac), np.array(n)
+
+
+def bartlett(lags, ac, pairs, rate):
+    """Bartlett's variance of each lag's autocorrelation, (1 + 2 sum of the
+    squared correlations at the shorter frame lags) / pairs: a correlated
+    record holds fewer independent pairs than it has."""
+    frames = np.round(np.asarray(lags) * rate)
+    spacing = np.diff(np.concatenate([[0.0], frames]))
+    rho2 = np.nan_to_num(np.asarray(ac)) ** 2 * spacing
+    shorter = np.concatenate([[0.0], np.cumsum(rho2)[:-1]])
+    return (1 + 2 * shorter) / np.maximum(pairs, 1)
+
+
+def spectrum(t, y):
+    """The speed ratio's Lomb-Scargle periodogram over the lurch search's band."""
+    import scipy.signal
+    f = np.linspace(1.0 / LURCH_PERIODS[1], 1.0 / LURCH_PERIODS[0], 2000)
+    return f, scipy.signal.lombscargle(t - t[0], y, 2 * np.pi * f, precenter=True)
+
+
+def verdict(ok):
+    return "inside" if ok else "OUTSIDE"
+
+
+def same_estimate(a, b):
+    """Both estimates identified and within 2 combined standard errors, or both not."""
+    if a.known() != b.known():
+        return False
+    if not a.known():
+        return True
+    return abs(a.value - b.value) <= 2 * math.hypot(a.se, b.se)
+
+
 def collect_like(bag_cells, plant, sim_collect, folder, repeats, dt, seed):
     levels = sorted({int(c.left) for c in bag_cells} | {int(c.right) for c in bag_cells})
     out = os.path.join(folder, "plant_collection.bag")
@@ -89,9 +153,12 @@ def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True):
              "prismbot_sim_collect; both read by fit_plant's code." % (repeats, seed), "",
              "## Steps per pair (robot frame): mean and spread, bags vs plant, and the "
              "Wasserstein distance in units of the bags' spread", "",
-             "| left | right | n | dx mm | dy mm | dyaw rad | W1/spread dx, dy, dyaw |",
-             "|---|---|---|---|---|---|---|"]
+             "| left | right | n | dx mm | dy mm | dyaw rad | W1/spread dx, dy, dyaw | "
+             "means, spreads, distributions |",
+             "|---|---|---|---|---|---|---|---|"]
     worst = 0.0
+    outside = []  # every statistic with an OUTSIDE verdict
+    checked = 0
     for c in cells:
         s = s_by.get((c.left, c.right))
         if s is None:
@@ -101,20 +168,59 @@ def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True):
         b = s_steps.delta[(s_steps.left == c.left) & (s_steps.right == c.right)]
         w = [wasserstein(a[:, i], b[:, i]) / max(c.std[i], 1e-12) for i in range(3)]
         worst = max(worst, max(w))
+        marks = []
+        for i, axis in enumerate(("dx", "dy", "dyaw")):
+            mean_ok = abs(c.mean[i] - s.mean[i]) <= 2 * math.hypot(c.std[i] / math.sqrt(c.n),
+                                                                   s.std[i] / math.sqrt(s.n))
+            spread_ok = abs(c.std[i] - s.std[i]) <= 2 * math.hypot(
+                c.std[i] / math.sqrt(2 * max(c.n - 1, 1)), s.std[i] / math.sqrt(2 * max(s.n - 1, 1)))
+            dist_ok = scipy.stats.ks_2samp(a[:, i], b[:, i]).pvalue >= 0.01
+            checked += 3
+            for ok, what in ((mean_ok, "mean"), (spread_ok, "spread"), (dist_ok, "distribution")):
+                if not ok:
+                    outside.append("%d/%d %s %s" % (c.left, c.right, axis, what))
+            marks.append("".join("+" if ok else "X" for ok in (mean_ok, spread_ok, dist_ok)))
         lines.append("| %d | %d | %d | %.3f+-%.3f vs %.3f+-%.3f | %.3f+-%.3f vs %.3f+-%.3f | "
-                     "%.3f+-%.3f vs %.3f+-%.3f | %.2f, %.2f, %.2f |" % (
+                     "%.3f+-%.3f vs %.3f+-%.3f | %.2f, %.2f, %.2f | %s |" % (
                          c.left, c.right, c.n, 1e3 * c.mean[0], 1e3 * c.std[0], 1e3 * s.mean[0],
                          1e3 * s.std[0], 1e3 * c.mean[1], 1e3 * c.std[1], 1e3 * s.mean[1],
-                         1e3 * s.std[1], c.mean[2], c.std[2], s.mean[2], s.std[2], *w))
-    lines += ["", "Largest Wasserstein distance: %.2f of the bags' spread." % worst, ""]
-    on, stop = describe(found)
-    s_on, s_stop = describe(s_found)
-    lines += ["## Delays", "",
-              "| | bags | plant |", "|---|---|---|",
-              "| command to motion | %s | %s |" % (on, s_on),
-              "| stop command to still | %s | %s |" % (stop, s_stop),
-              "| disturbance correlation time | %s | %s |" % (
-                  found["noise_tau"].text("s"), s_found["noise_tau"].text("s")), ""]
+                         1e3 * s.std[1], c.mean[2], c.std[2], s.mean[2], s.std[2], *w,
+                         " ".join(marks)))
+    lines += ["", "Per axis dx, dy, dyaw: mean, spread, distribution; + inside, X OUTSIDE. "
+              "Largest Wasserstein distance: %.2f of the bags' spread." % worst, ""]
+    lines += ["## Effects, as fit_plant reads them", "",
+              "| | bags | plant | verdict |", "|---|---|---|---|"]
+    for key, label, unit, scale in (("onset", "command to motion", "ms", 1e3),
+                                    ("stop", "stop command to still", "ms", 1e3),
+                                    ("noise_tau", "disturbance correlation time", "s", 1.0),
+                                    ("lurch_period", "lurch period", "s", 1.0),
+                                    ("lurch_depth", "lurch depth", "", 1.0),
+                                    ("jitter_position", "motion-capture jitter", "mm", 1e3)):
+        ok = same_estimate(found[key], s_found[key])
+        checked += 1
+        if not ok:
+            outside.append(label)
+        lines.append("| %s | %s | %s | %s |" % (label, found[key].text(unit, scale),
+                                                s_found[key].text(unit, scale), verdict(ok)))
+    lines.append("")
+    bt, by = speed_ratio_series(run, step_sequence(run, dt), cells, dt)
+    st, sy = speed_ratio_series(s_run, step_sequence(s_run, dt), s_cells, dt)
+    lags, lac, ln = long_autocorrelation(bt, by, found["rate"])
+    _, sac, sn = long_autocorrelation(st, sy, s_found["rate"])
+    band = 2 * np.sqrt(bartlett(lags, lac, ln, found["rate"]) +
+                       bartlett(lags, sac, sn, s_found["rate"]))
+    off = [float(l) for l, a, b, w in zip(lags, lac, sac, band) if abs(a - b) > w]
+    checked += 1
+    if off:
+        outside.append("speed autocorrelation at %d of %d lags (first at %.2f s)"
+                       % (len(off), len(lags), off[0]))
+    picks = [i for i, l in enumerate(lags) if i % 8 == 0]
+    lines += ["## Speed autocorrelation across the run, lags to 2 s (%s)" % verdict(not off), "",
+              "| lag s | " + " | ".join("%.2f" % lags[i] for i in picks) + " |",
+              "|---|" + "---|" * len(picks),
+              "| bags | " + " | ".join("%.2f" % lac[i] for i in picks) + " |",
+              "| plant | " + " | ".join("%.2f" % sac[i] for i in picks) + " |", ""]
+    spec = (spectrum(bt, by), spectrum(st, sy))
     ac = autocorrelation(velocity_residuals(run, step_sequence(run, dt), cells, dt, found["rate"]))
     s_ac = autocorrelation(velocity_residuals(s_run, step_sequence(s_run, dt), s_cells, dt,
                                               s_found["rate"]))
@@ -126,11 +232,18 @@ def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True):
               "| k | bags | plant | windows (bags, plant) |", "|---|---|---|---|"]
     for (k, e, n), (_, se, sn) in zip(ol, s_ol):
         lines.append("| %d | %.2f | %.2f | %d, %d |" % (k, 1e3 * e, 1e3 * se, n, sn))
+    head = ["## Verdict", "",
+            ("the plant describes the bags on all %d statistics" % checked) if not outside else
+            "the plant is OUTSIDE the bags' uncertainty on %d of %d statistics (at 2 standard "
+            "errors about 1 in 20 falls outside by chance: %.0f here): %s"
+            % (len(outside), checked, 0.05 * checked, "; ".join(outside)), ""]
+    lines[4:4] = head
     report = os.path.join(out, "validate_report.md")
     with open(report, "w") as f:
         f.write("\n".join(lines) + "\n")
     if plots:
         draw(out, cells, steps, s_steps, ac, s_ac, ol, s_ol)
+        draw_run(out, lags, lac, sac, band, spec)
     return report, lines
 
 
@@ -167,6 +280,28 @@ def draw(out, cells, steps, s_steps, ac, s_ac, ol, s_ol):
     a2.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(out, "dynamics.png"), dpi=80)
+    plt.close(fig)
+
+
+def draw_run(out, lags, lac, sac, band, spec):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.6))
+    a1.fill_between(lags, lac - band, lac + band, alpha=0.2, label="bags +- 2 sd (Bartlett)")
+    a1.plot(lags, lac, "o-", ms=3, label="bags")
+    a1.plot(lags, sac, "s--", ms=3, label="plant")
+    a1.set_xlabel("lag (s)")
+    a1.set_ylabel("speed-ratio autocorrelation")
+    a1.legend(fontsize=8)
+    (f, p), (sf, sp) = spec
+    a2.semilogy(1 / f, p, label="bags")
+    a2.semilogy(1 / sf, sp, "--", label="plant")
+    a2.set_xlabel("period (s)")
+    a2.set_ylabel("Lomb-Scargle power of the speed ratio")
+    a2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "run_spectrum.png"), dpi=80)
     plt.close(fig)
 
 

@@ -130,9 +130,18 @@ def test_validate_plant_reports_every_comparison_with_its_plots(tmp_path):
                    check=True)
     out = script("validate_plant", bag, "--plant", DEFAULT, "--out", str(tmp_path / "v"),
                  "--sim-collect", tool("prismbot_sim_collect"))
-    for section in ("Steps per pair", "Delays", "autocorrelation", "Open loop"):
+    for section in ("Verdict", "Steps per pair", "Effects", "autocorrelation", "Open loop"):
         assert section in out
-    for plot in ("steps_dx.png", "dynamics.png"):
+    # The bag's own plant is inside the bags' uncertainty on all but a few of
+    # the statistics (at 2 standard errors about 1 in 20 falls outside by
+    # chance), and on the effects and the autocorrelation to 2 s.
+    verdict = out.split("## Verdict")[1].split("##")[0]
+    if "OUTSIDE" in verdict:
+        n, of = [int(v) for v in verdict.split("uncertainty on ")[1].split(" statistics")[0]
+                 .split(" of ")]
+        assert n <= 0.1 * of, verdict
+        assert "autocorrelation" not in verdict and "lurch" not in verdict, verdict
+    for plot in ("steps_dx.png", "dynamics.png", "run_spectrum.png"):
         assert os.path.getsize(str(tmp_path / "v" / plot)) > 10000
     # The plant the bag came from predicts one step ahead as well as the bag shows.
     rows = [l for l in out.splitlines() if l.startswith("| 1 |")]
