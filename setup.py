@@ -2,4 +2,7 @@
 from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
-setup(**generate_distutils_setup(packages=["prismbot"], package_dir={"": "src"}))
+setup(**generate_distutils_setup(
+    packages=["prismbot", "prismbot.bags", "prismbot.fitting", "prismbot.plant", "prismbot.fleet",
+              "prismbot.experiments", "prismbot.bench"],
+    package_dir={"": "src"}))

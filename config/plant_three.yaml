@@ -1,5 +1,5 @@
 # A Prism bot predicted from its motors' placement: scripts/plant_from_placement
-# config/robots/prism_three.yaml (the model and its assumptions: src/prismbot/plant_from_placement.py),
+# config/robots/prism_three.yaml (the model and its assumptions: src/prismbot/plant/plant_from_placement.py),
 # from config/plant_default.yaml's observed table (the thesis robot,
 # Table 5.1) and config/robots/prism_thesis.yaml.
 # Every effect other than the table is the base plant's; field meanings:

@@ -6,7 +6,7 @@
 // loop on the simulated robot, its time charged as prismbot_eval does), the
 // same with the exact solve (coarse_from 0), and, on one of its problems, the
 // full solve of every state by the fast solver, by plain C++ loops and by the
-// fastest numpy (src/prismbot/bench_mdp_numpy.py, run in the same process
+// fastest numpy (src/prismbot/bench/bench_mdp_numpy.py, run in the same process
 // tree), with the largest value difference from each. Then the reference
 // problem of earlier versions (6 mm cells, 36 headings, the Table 5.1 model),
 // for continuity.

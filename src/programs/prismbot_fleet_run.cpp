@@ -2,7 +2,7 @@
 // with its own plant, path and controller, without ROS; prints one JSON
 // document of every robot's tracking, solves and commands, the contacts and
 // the CPU used. Its input is a run file (format prismbot-fleet-run/1) that
-// scripts/fleet_experiment writes from the fleet file (src/prismbot/fleet_file.py
+// scripts/fleet_experiment writes from the fleet file (src/prismbot/fleet/fleet_file.py
 // is that file's one reader).
 #include <algorithm>
 #include <cstdio>

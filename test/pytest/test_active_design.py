@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from built_tools import tool
-from prismbot.active_design import PlantTruth, held_out_error, run_active, run_random
-from prismbot.gp_fit import GpSettings
+from prismbot.fitting.active_design import PlantTruth, held_out_error, run_active, run_random
+from prismbot.fitting.gp_fit import GpSettings
 
 CONFIG = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.realpath(__file__)))), "config")

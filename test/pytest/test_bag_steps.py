@@ -7,7 +7,7 @@ import pytest
 import rosbag
 
 from bag_fixtures import write_bag
-from prismbot.bag_steps import BagError, StepExtractor, quaternion_to_yaw, read_bags, wrap_angle
+from prismbot.bags.bag_steps import BagError, StepExtractor, quaternion_to_yaw, read_bags, wrap_angle
 
 # A robot turning at a constant body twist: vx 20 mm/s, vy 4 mm/s, wz 0.5 rad/s, from yaw 3.0,
 # so its yaw crosses +-pi. Its exact pose at any time, by the SE(2) exponential:

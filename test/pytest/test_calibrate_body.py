@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from built_tools import tool
-from prismbot.calibrate_body import body_offset, main, set_body_offset
+from prismbot.experiments.calibrate_body import body_offset, main, set_body_offset
 
 CONFIG = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "config")
 MODEL = os.path.join(CONFIG, "models", "main_job_gaussian_table.yaml")

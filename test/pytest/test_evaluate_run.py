@@ -9,8 +9,8 @@ import rospy
 from nav_msgs.msg import Path
 from geometry_msgs.msg import PoseStamped
 
-from prismbot.bag_steps import BagError
-from prismbot.evaluate_run import plot_runs, read_run, spread, table
+from prismbot.bags.bag_steps import BagError
+from prismbot.bags.evaluate_run import plot_runs, read_run, spread, table
 from prismbot.msg import Tracking
 
 

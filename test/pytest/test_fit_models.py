@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from bag_fixtures import write_bag
-from prismbot.fit_models import fit_models
-from prismbot.mlp_fit import MlpSettings
-from prismbot.model_file import read_model
+from prismbot.fitting.fit_models import fit_models
+from prismbot.fitting.mlp_fit import MlpSettings
+from prismbot.bags.model_file import read_model
 
 # Each pair drives a known arc: forward speed and turn rate per (left, right).
 SPEED = {(0, 0): (0.0, 0.0), (0, 30000): (0.02, 0.4), (30000, 0): (0.02, -0.4),

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 import yaml
 
-from prismbot import model_file
-from prismbot.bag_steps import Steps
-from prismbot.gaussian_fit import fit_gaussian_table, table_model
-from prismbot.mlp_fit import MlpSettings, evaluate_layers, fit_mlp, mlp_model
+from prismbot.bags import model_file
+from prismbot.bags.bag_steps import Steps
+from prismbot.fitting.gaussian_fit import fit_gaussian_table, table_model
+from prismbot.fitting.mlp_fit import MlpSettings, evaluate_layers, fit_mlp, mlp_model
 
 SOURCES = [{"bag": "test.bag", "command_topic": "/prismbot/cmd", "pose_topic": "/prismbot/pose"}]
 
@@ -110,7 +110,7 @@ def test_network_learns_the_function_and_its_file_evaluates(tmp_path):
 
 
 def _cells(table, n, shift=None):
-    from prismbot.gaussian_fit import Cell
+    from prismbot.fitting.gaussian_fit import Cell
     out = []
     for (l, r), (mean, std) in table.items():
         m = mean.copy()
@@ -121,7 +121,7 @@ def _cells(table, n, shift=None):
 
 
 def test_the_reproduction_verdict_follows_the_issues_definition():
-    from prismbot.gaussian_fit import reproduction, reproduction_summary
+    from prismbot.fitting.gaussian_fit import reproduction, reproduction_summary
     # A two-pair reference, by hand: 1 mm spread on x, 100 steps a pair -> SE 0.1 mm.
     ref = {(0, 0): (np.zeros(3), np.array([1e-3, 1e-3, 0.01])),
            (10000, 10000): (np.array([0.01, 0.0, 0.0]), np.array([1e-3, 1e-3, 0.01]))}
@@ -144,7 +144,7 @@ def test_the_reproduction_verdict_follows_the_issues_definition():
 
 
 def test_a_fit_on_fewer_levels_is_checked_on_its_own_levels():
-    from prismbot.gaussian_fit import reproduction, reproduction_summary
+    from prismbot.fitting.gaussian_fit import reproduction, reproduction_summary
     # A 4-level reference (16 pairs); a fit on 0, 20000 and 30000 only (the
     # four-motor collection's grid) holds 9 of them: the 7 with a 10000 are
     # not checked, the 9 are (9 x 6 figures).

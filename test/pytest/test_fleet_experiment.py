@@ -8,7 +8,7 @@ robots are 0.75 m apart (path offsets 0.8 m, the paths' widths), so no contact."
 import json
 import os
 
-from prismbot import fleet_experiment
+from prismbot.fleet import fleet_experiment
 
 
 def test_two_robots_in_real_time_are_each_robot_alone(tmp_path, capsys):

@@ -9,8 +9,8 @@ import os
 import pytest
 import yaml
 
-from prismbot import fleet_check
-from prismbot.fleet_file import FleetError, load_fleet, share_rates
+from prismbot.fleet import fleet_check
+from prismbot.fleet.fleet_file import FleetError, load_fleet, share_rates
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 

@@ -10,7 +10,8 @@ import os
 import roslaunch.config
 import yaml
 
-from prismbot import fleet_file, fleet_launch
+from prismbot.fleet import fleet_file
+from prismbot.fleet import fleet_launch
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 FLEET = os.path.join(REPO, "config", "fleet.yaml")

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from built_tools import tool
-from prismbot.bag_steps import StepExtractor, read_bags
-from prismbot.gp_fit import GpSettings, fit_gp, gp_model
-from prismbot.model_file import write_model
+from prismbot.bags.bag_steps import StepExtractor, read_bags
+from prismbot.fitting.gp_fit import GpSettings, fit_gp, gp_model
+from prismbot.bags.model_file import write_model
 
 
 def collect(bag, *args):

@@ -10,7 +10,7 @@ import sys
 import pytest
 import yaml
 
-from prismbot.mdp_floor import FINEST, floor
+from prismbot.experiments.mdp_floor import FINEST, floor
 
 FAKE = '''#!%s
 import json, sys, yaml

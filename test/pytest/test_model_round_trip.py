@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from built_tools import tool
-from prismbot.mlp_fit import evaluate_layers
-from prismbot.model_file import read_model
+from prismbot.fitting.mlp_fit import evaluate_layers
+from prismbot.bags.model_file import read_model
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 import yaml
 
-from prismbot.gaussian_fit import Cell, read_plant_table, read_reference, reproduction
-from prismbot.morphology_report import Robot, bar, render
-from prismbot.plot_trajectories import plot, read_trajectories
+from prismbot.fitting.gaussian_fit import Cell, read_plant_table, read_reference, reproduction
+from prismbot.experiments.morphology_report import Robot, bar, render
+from prismbot.experiments.plot_trajectories import plot, read_trajectories
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 CONFIG = os.path.join(HERE, "..", "..", "config")
@@ -85,7 +85,7 @@ class FakeRobot(Robot):
         folder.mkdir(parents=True)
         self.name, self.motors, self.minutes, self.fit, self.sides = name, 2, 3.0, "yes", "0/1"
         self.results = {}
-        from prismbot.morphology_report import Result
+        from prismbot.experiments.morphology_report import Result
         for c, (cte, speed, done) in results.items():
             f = folder / ("step_figure8_%s.json" % c)
             write_result(f, cte, speed, done)
@@ -117,7 +117,7 @@ def test_the_bar_is_twice_the_thesis_mdp_and_at_least_the_best_baseline(tmp_path
 
 
 def test_the_error_is_split_at_the_start_over_every_seed(tmp_path):
-    from prismbot.trajectory_error import main, rows
+    from prismbot.bags.trajectory_error import main, rows
     f = tmp_path / "t.csv"
     # Seed 1: 3 mm and -4 mm in its first second, then 1 mm twice; seed 2: 0 at
     # the start, then -1 mm. By hand: start sqrt((9 + 16 + 0) / 3) = 2.887 mm,

@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 import yaml
 
-from prismbot.plant_from_placement import PlacementModel, ThesisTable, plant_document
-from prismbot.robot_description import RobotError, load_robot
+from prismbot.plant.plant_from_placement import PlacementModel, ThesisTable, plant_document
+from prismbot.bags.robot_description import RobotError, load_robot
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 CONFIG = os.path.join(REPO, "config")

@@ -8,8 +8,8 @@ import pytest
 import roslib.packages
 import yaml
 
-from prismbot.bag_steps import StepExtractor, read_bags
-from prismbot.gaussian_fit import fit_gaussian_table, read_thesis_table
+from prismbot.bags.bag_steps import StepExtractor, read_bags
+from prismbot.fitting.gaussian_fit import fit_gaussian_table, read_thesis_table
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 THESIS = os.path.join(REPO, "data", "thesis", "prism_bot_gaussian_table_5_1.csv")

@@ -1,9 +1,10 @@
-"""Every script in scripts/ is a thin entry point to the module of its name,
-whose main() parses its arguments with argparse (description = the module's
+"""Every script in scripts/ is a thin entry point to the module of its name
+in one of the package's concerns (prismbot.<concern>.<name>), whose main() parses its arguments with argparse (description = the module's
 docstring) and answers --help."""
 import ast
 import glob
 import os
+import re
 import subprocess
 import sys
 
@@ -17,7 +18,7 @@ SCRIPTS = sorted(glob.glob(os.path.join(REPO, "scripts", "*")))
 def test_the_script_is_its_modules_main(script):
     name = os.path.basename(script)
     text = open(script).read()
-    assert "from prismbot.%s import main" % name in text
+    assert re.search(r"^from prismbot\.\w+\.%s import main$" % name, text, re.M), text
     tree = ast.parse(text)
     assert ast.get_docstring(tree), "a docstring says what the command does"
     code = [n for n in tree.body[1:] if not isinstance(n, (ast.Import, ast.ImportFrom))]

@@ -4,9 +4,9 @@ import math
 import numpy as np
 import pytest
 
-from prismbot.gaussian_fit import Cell, table_model
-from prismbot.model_file import write_model
-from prismbot.slider_sim import ModelStep, play, read_commands
+from prismbot.fitting.gaussian_fit import Cell, table_model
+from prismbot.bags.model_file import write_model
+from prismbot.plant.slider_sim import ModelStep, play, read_commands
 
 
 @pytest.fixture

@@ -2,7 +2,7 @@ import math
 
 import pytest
 
-from prismbot.tracking_monitor import TrackingSummary
+from prismbot.bags.tracking_monitor import TrackingSummary
 
 
 def test_rms_and_speed_of_hand_computed_samples():
@@ -34,7 +34,7 @@ class _Status:
 
 
 def test_planner_report_from_the_controllers_and_the_sims_diagnostics():
-    from prismbot.tracking_monitor import PlannerReport
+    from prismbot.bags.tracking_monitor import PlannerReport
     r = PlannerReport()
     assert r.report() is None  # no planner: no line
     r.add_status(_Status("/prismbot/radio: radio", {"ack ratio": "1.0"}))

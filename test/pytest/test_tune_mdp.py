@@ -1,7 +1,7 @@
 """The tuner's margin is the issue's test of beating the baseline."""
 import pytest
 
-from prismbot.tune_mdp import candidates, margin
+from prismbot.experiments.tune_mdp import candidates, margin
 
 BASE = (0.002, 0.020)  # 2 mm at 20 mm/s
 

@@ -8,6 +8,7 @@ to send (circles of 0.5 m at 0.02 m height, a clock offset for VRPN).
 """
 import math
 import os
+import signal
 import subprocess
 import unittest
 
@@ -84,10 +85,14 @@ class MocapLoopback(unittest.TestCase):
         poses = TopicLog("/vrpn/robot1/pose", PoseStamped)
         diag = Diagnostics("/vrpn/mocap_vrpn")
         poses.wait_connected()
+        # The first server runs until the client has had 100 poses (a fixed
+        # lifetime failed on a busy machine, where connecting took longer), then
+        # goes as Ctrl-C stops it: the client must come back to the second.
         first = subprocess.Popen([built_tool("vrpn_test_server"), "--port", str(port(40)), "--trackers",
-                                  "robot1,robot2", "--clock-offset", "1000", "--duration", "3"])
+                                  "robot1,robot2", "--clock-offset", "1000"])
         try:
-            poses.wait(lambda: len(poses.entries) >= 100, 30, "VRPN poses")
+            poses.wait(lambda: len(poses.entries) >= 100, 60, "VRPN poses")
+            first.send_signal(signal.SIGINT)
             self.assertEqual(first.wait(30), 0)
         finally:
             first.kill()

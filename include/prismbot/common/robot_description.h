@@ -2,7 +2,7 @@
 // bot's motors in command order, the Crazyflie output each is wired to, the
 // firmware that drives them and the learned PWM range. Every part that needs a
 // motor count reads it from here; the Python side reads the same file
-// (src/prismbot/robot_description.py) with the same rules.
+// (src/prismbot/bags/robot_description.py) with the same rules.
 #pragma once
 
 #include <string>

@@ -30,7 +30,7 @@ planner::GridProblem controllerProblem(const EpisodeSpec& spec);
 // vectors, no pruning, no layout. The baseline a plain C++ port would be.
 std::vector<double> plainLoopSolve(const planner::GridProblem& p);
 
-// Writes the problem for src/prismbot/bench_mdp_numpy.py into `dir`: meta.json,
+// Writes the problem for src/prismbot/bench/bench_mdp_numpy.py into `dir`: meta.json,
 // the separable kernels and the costs, and `values` (the C++ full solve) to compare.
 void exportForNumpy(const planner::GridProblem& p, const std::vector<float>& values,
                     const std::string& dir);

@@ -100,7 +100,7 @@ class MlpModel : public MotionModel {
 };
 
 // A Gaussian process per axis for the mean and one for the log of the step's
-// variance (src/prismbot/gp_fit.py says how they are fitted): it answers any
+// variance (src/prismbot/fitting/gp_fit.py says how they are fitted): it answers any
 // command, with a spread that depends on the command: sqrt(exp(log-variance)
 // + the mean's posterior variance). The file holds the training inputs,
 // targets and hyperparameters; the kernel matrices are built and factorised here.

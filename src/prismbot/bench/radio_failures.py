@@ -20,9 +20,9 @@ import threading
 import time
 
 from prismbot import processes
-from prismbot.bench_radio import EMU, free_port, wait_for_master
+from prismbot.bench.bench_radio import EMU, free_port, wait_for_master
 
-REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 LAUNCH = os.path.join(REPO, "test", "launch", "radio_failures.launch")
 DRIVE = (20000, 30000)  # the command the emulated dongle acks after 3 retries
 

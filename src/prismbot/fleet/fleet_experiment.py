@@ -28,7 +28,8 @@ import tempfile
 
 import yaml
 
-from prismbot import built, fleet_file
+from prismbot import built
+from prismbot.fleet import fleet_file
 
 
 def tool(name):

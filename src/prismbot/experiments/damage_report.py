@@ -5,8 +5,8 @@ the robot time the fresh data took. Rows come from prismbot_eval --json files.""
 import argparse
 import sys
 
-from prismbot.bag_steps import BagError, open_bag
-from prismbot.thesis_table import ours_from_eval
+from prismbot.bags.bag_steps import BagError, open_bag
+from prismbot.experiments.thesis_table import ours_from_eval
 
 
 def robot_minutes(bag_path):

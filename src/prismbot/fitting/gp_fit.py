@@ -20,7 +20,7 @@ import warnings
 
 import numpy as np
 
-from prismbot.model_file import new_model
+from prismbot.bags.model_file import new_model
 
 LOG_CHI2_BIAS = -1.2703628454614782  # E[log z^2] for z ~ N(0, 1)
 # The shortest length scale (scaled PWM: 0.1 = 1000 PWM) of the mean and of the

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from prismbot.motor_command import pwm_of
+from prismbot.bags.motor_command import pwm_of
 
 
 class BagError(Exception):

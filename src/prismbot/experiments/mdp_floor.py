@@ -16,7 +16,7 @@ import roslib.packages
 import rospy
 import yaml
 
-from prismbot.tune_mdp import candidates, first_batch, named, numbers
+from prismbot.experiments.tune_mdp import candidates, first_batch, named, numbers
 from prismbot import share
 
 CONFIG = share.config()

@@ -17,7 +17,7 @@ import sys
 import numpy as np
 import yaml
 
-from prismbot import robot_description
+from prismbot.bags import robot_description
 from prismbot import share
 
 FORMAT = "prismbot-fleet/1"

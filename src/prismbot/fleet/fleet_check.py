@@ -5,7 +5,7 @@ file is not a valid fleet."""
 import argparse
 import os
 
-from prismbot.fleet_file import CONFIG, describe, load_fleet_or_say
+from prismbot.fleet.fleet_file import CONFIG, describe, load_fleet_or_say
 
 
 def main(argv=None):

@@ -6,7 +6,7 @@ import os
 
 import numpy as np
 
-from prismbot.model_file import new_model
+from prismbot.bags.model_file import new_model
 from prismbot import share
 
 class Cell(collections.namedtuple("Cell", "left right n mean std pwm", defaults=(None,))):

@@ -29,7 +29,7 @@ from xml.sax.saxutils import quoteattr
 
 import yaml
 
-from prismbot import fleet_file
+from prismbot.fleet import fleet_file
 
 TOPICS = ("pose", "cmd", "tracking", "radio_link")
 WORKER_THREADS = 8  # per fleet manager

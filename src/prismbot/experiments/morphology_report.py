@@ -14,8 +14,8 @@ import sys
 
 import yaml
 
-from prismbot.bag_steps import BagError
-from prismbot.damage_report import robot_minutes
+from prismbot.bags.bag_steps import BagError
+from prismbot.experiments.damage_report import robot_minutes
 
 CONTROLLERS = ("dd_thesis_sides", "dd_best", "mdp_gaussian_table", "mdp_mlp")
 PATHS = (("figure8", "figure-8"), ("rounded_square", "rounded square"),
@@ -71,7 +71,7 @@ class Robot:
     def __init__(self, name, folder):
         self.name = name
         bag = os.path.join(folder, "collect.bag")
-        from prismbot.bag_steps import read_bags
+        from prismbot.bags.bag_steps import read_bags
         self.motors = read_bags([bag]).commands.values.shape[1]
         self.minutes = robot_minutes(bag)
         self.fit = fit_verdict(os.path.join(folder, "models", "fit_report.txt"))

@@ -26,8 +26,8 @@ import tempfile
 import numpy as np
 import yaml
 
-from prismbot.bag_steps import StepExtractor, read_bags
-from prismbot.gp_fit import GpSettings, fit_gp, rbf
+from prismbot.bags.bag_steps import StepExtractor, read_bags
+from prismbot.fitting.gp_fit import GpSettings, fit_gp, rbf
 
 PRIMES = (2, 3, 5, 7)
 QUANTUM = 500  # PWM: commands are rounded to this

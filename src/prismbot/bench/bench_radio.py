@@ -15,7 +15,7 @@ import tempfile
 import threading
 import time
 
-REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 EMU = os.path.join(REPO, "test", "umockdev")
 
 

@@ -8,9 +8,9 @@ import sys
 import numpy as np
 import rospy
 
-from prismbot.gaussian_fit import interpolate_table
-from prismbot.mlp_fit import evaluate_layers
-from prismbot.model_file import read_model
+from prismbot.fitting.gaussian_fit import interpolate_table
+from prismbot.fitting.mlp_fit import evaluate_layers
+from prismbot.bags.model_file import read_model
 
 
 class ModelStep:

@@ -26,7 +26,7 @@ import tempfile
 import yaml
 
 from prismbot import built
-from prismbot.bag_steps import BagError, StepExtractor, read_bags
+from prismbot.bags.bag_steps import BagError, StepExtractor, read_bags
 
 
 def write_steps(steps, file):

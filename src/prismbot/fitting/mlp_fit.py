@@ -7,7 +7,7 @@ import warnings
 
 import numpy as np
 
-from prismbot.model_file import new_model
+from prismbot.bags.model_file import new_model
 
 
 class MlpSettings:

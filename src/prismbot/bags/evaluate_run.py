@@ -10,8 +10,8 @@ import sys
 import numpy as np
 import rospy
 
-from prismbot.bag_steps import BagError, resolve_topic, open_bag, quaternion_to_yaw
-from prismbot.tracking_monitor import TrackingSummary
+from prismbot.bags.bag_steps import BagError, resolve_topic, open_bag, quaternion_to_yaw
+from prismbot.bags.tracking_monitor import TrackingSummary
 
 
 class Run:

@@ -15,7 +15,7 @@ import math
 import sys
 from collections import defaultdict
 
-from prismbot.plot_trajectories import read_trajectories
+from prismbot.experiments.plot_trajectories import read_trajectories
 
 
 def rms(values):

@@ -23,8 +23,8 @@ import tempfile
 import numpy as np
 import scipy.stats
 
-from prismbot.bag_steps import BagError
-from prismbot.fit_plant import (LURCH_PERIODS, identify, onset_and_stop, speed_ratio_series,
+from prismbot.bags.bag_steps import BagError
+from prismbot.plant.fit_plant import (LURCH_PERIODS, identify, onset_and_stop, speed_ratio_series,
                                 step_sequence, velocity_residuals)
 
 HORIZON = 10

@@ -15,8 +15,8 @@ import numpy as np
 import scipy.stats
 import yaml
 
-from prismbot.bag_steps import BagError, StepExtractor, read_bags, wrap_angle
-from prismbot.gaussian_fit import fit_gaussian_table
+from prismbot.bags.bag_steps import BagError, StepExtractor, read_bags, wrap_angle
+from prismbot.fitting.gaussian_fit import fit_gaussian_table
 from prismbot import share
 
 MOVING = 0.010  # m/s: a pair moving faster than this carries the delay estimates

@@ -8,14 +8,14 @@ import sys
 import numpy as np
 import rospy
 
-from prismbot import fit_plots
-from prismbot.bag_steps import BagError, StepExtractor, read_bags
-from prismbot.gaussian_fit import (compare_to_reference, default_thesis_table, fit_gaussian_table,
+from prismbot.fitting import fit_plots
+from prismbot.bags.bag_steps import BagError, StepExtractor, read_bags
+from prismbot.fitting.gaussian_fit import (compare_to_reference, default_thesis_table, fit_gaussian_table,
                                    format_table, interpolate_table, read_reference,
                                    reproduction_summary, table_model)
-from prismbot.gp_fit import GpSettings, fit_gp, gp_model
-from prismbot.mlp_fit import MlpSettings, fit_mlp, mlp_model
-from prismbot.model_file import grid_levels, write_model
+from prismbot.fitting.gp_fit import GpSettings, fit_gp, gp_model
+from prismbot.fitting.mlp_fit import MlpSettings, fit_mlp, mlp_model
+from prismbot.bags.model_file import grid_levels, write_model
 
 
 def table_predictor(cells):

@@ -51,7 +51,7 @@ import sys
 import numpy as np
 import yaml
 
-from prismbot.robot_description import RobotError, load_robot
+from prismbot.bags.robot_description import RobotError, load_robot
 from prismbot import share
 
 HERE = share.share_dir()

@@ -1,0 +1,1 @@
+"""Benchmarks and failure drills of the radio and the planner."""

@@ -1,0 +1,1 @@
+"""Experiments and reports: the thesis' tables, damage, morphologies, the session model, tuning."""

@@ -1,0 +1,1 @@
+"""Many robots from one file: the fleet file, its launch, its experiment."""

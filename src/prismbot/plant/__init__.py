@@ -1,0 +1,1 @@
+"""Plant identification: a simulated robot from bags, its validation, plants from motor placements."""
