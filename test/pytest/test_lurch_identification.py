@@ -57,6 +57,30 @@ def test_a_lurch_of_any_period_is_found_with_its_depth(tmp_path, draw):
     assert twin["lurch"]["enabled"] and abs(twin["lurch"]["period"] - true_p) < 0.02 * true_p
 
 
+def test_a_found_lurch_no_longer_drags_the_correlation_time_down(tmp_path):
+    # Issue 34: a 0.7 s lurch read the correlation time at a fraction of the
+    # truth. With the identified lurch's own displacement taken off, the
+    # estimate is the one the same robot gives without its lurch (the same
+    # seed, so the same disturbance), to within its standard error.
+    results = {}
+    for name, on in (("with", True), ("without", False)):
+        doc = yaml.safe_load(open(DEFAULT))
+        doc["lurch"].update(enabled=on, period=0.7, depth=0.15)
+        plant = str(tmp_path / ("%s.yaml" % name))
+        yaml.safe_dump(doc, open(plant, "w"))
+        bag = str(tmp_path / ("%s.bag" % name))
+        subprocess.run([tool("prismbot_sim_collect"), "--out", bag, "--plant", plant, "--seed",
+                        "3", "--quiet"], check=True)
+        out = str(tmp_path / ("%s_twin.yaml" % name))
+        subprocess.run([sys.executable, os.path.join(REPO, "scripts", "fit_plant"), bag, "--out",
+                        out], check=True, stdout=subprocess.PIPE)
+        results[name] = yaml.safe_load(open(out))["identified"]["estimates"]["noise_tau"]
+    w, wo = results["with"], results["without"]
+    assert "lurch's own displacement taken off" in w["how"], w
+    assert abs(w["value"] - wo["value"]) <= 2 * max(w["standard_error"], wo["standard_error"]), \
+        (w, wo)
+
+
 def test_no_lurch_is_said_not_identifiable_with_the_depth_it_would_have_shown(tmp_path):
     truth, twin = identify(tmp_path, np.random.default_rng(800), False, 5)
     est = twin["identified"]["estimates"]

@@ -164,9 +164,10 @@ def velocity_residuals(run, seq, cells, dt, rate):
     return series
 
 
-def window_displacements(run, seq, cells, dt, windows, start=0.1):
+def window_displacements(run, seq, cells, dt, windows, start=0.1, correction=None):
     """Per moving pair, each step's forward displacement over [t0 + start,
-    t0 + start + w] for each window w (robot frame at the window's start)."""
+    t0 + start + w] for each window w (robot frame at the window's start),
+    less correction(a, w, speed) where given (a known lurch's own part)."""
     speed = speed_of(cells, dt)
     out = {}
     for t0, l, r, usable in seq:
@@ -182,7 +183,10 @@ def window_displacements(run, seq, cells, dt, windows, start=0.1):
         for w in windows:
             p1 = np.array([np.interp(a + w, t, v[:, 0]), np.interp(a + w, t, v[:, 1])])
             d = p1 - p0
-            row.append(math.cos(yaw0) * d[0] + math.sin(yaw0) * d[1])
+            forward = math.cos(yaw0) * d[0] + math.sin(yaw0) * d[1]
+            if correction is not None:
+                forward -= correction(a, w, speed[(l, r)])
+            row.append(forward)
         out.setdefault((l, r), []).append(row)
     return {k: np.array(v) for k, v in out.items() if len(v) >= 5}
 
@@ -213,13 +217,13 @@ def fit_tau(groups, windows, jitter=0.0):
     return float(grid[int(np.argmin(err))])
 
 
-def correlation_time(run, seq, cells, dt, jitter, rng_seed=0):
+def correlation_time(run, seq, cells, dt, jitter, rng_seed=0, correction=None):
     """The disturbance's correlation time from how the spread of the forward
     displacement grows with the window inside steps (0.05 to 0.35 s after the
     step's first 0.1 s): linear growth for a long tau, square-root for a short
     one. Standard error by resampling the steps."""
     windows = [0.05, 0.1, 0.2, 0.35]
-    groups = window_displacements(run, seq, cells, dt, windows)
+    groups = window_displacements(run, seq, cells, dt, windows, correction=correction)
     if len(groups) < 2:
         return Estimate(None, None, "fewer than two moving pairs with 5 steps")
     j = jitter.value if jitter.known() else 0.0
@@ -232,8 +236,10 @@ def correlation_time(run, seq, cells, dt, jitter, rng_seed=0):
         if t is not None:
             boot.append(t)
     n = sum(len(v) for v in groups.values())
-    return Estimate(tau, float(np.std(boot)) if boot else None,
-                    "growth of the displacement spread within steps", n)
+    how = "growth of the displacement spread within steps"
+    if correction is not None:
+        how += ", the identified lurch's own displacement taken off"
+    return Estimate(tau, float(np.std(boot)) if boot else None, how, n)
 
 
 LURCH_PERIODS = (0.2, 2.0)  # s: the search, wider than the plant family's 0.2-0.4 s
@@ -293,7 +299,7 @@ def sinusoid(t, y, f):
     cov = s2 * np.linalg.inv(X.T @ X)
     amp = float(np.hypot(*coef))
     se = float(np.sqrt(max((coef @ cov @ coef) / max(amp * amp, 1e-300), 0.0)))
-    return amp, se
+    return amp, se, float(math.atan2(coef[1], coef[0]))
 
 
 LURCH_PEAK = 40.0  # the peak's power over the median of its neighbours' for a lurch
@@ -313,8 +319,9 @@ def lurch(run, seq, cells, dt, sharpness):
     t, y = speed_ratio_series(run, seq, cells, dt)
     if len(t) < 200:
         none = Estimate(None, None, "fewer than 200 frames inside moving steps")
-        return none, none
-    t = t - t[0]
+        return none, none, None
+    t0 = float(t[0])
+    t = t - t0
     span = float(t[-1])
     f_lo, f_hi = 1.0 / LURCH_PERIODS[1], 1.0 / LURCH_PERIODS[0]
     # Frequency steps of a tenth of the run's resolution (1 / span).
@@ -327,7 +334,7 @@ def lurch(run, seq, cells, dt, sharpness):
     f_peak, p_peak = float(fine[k]), float(fine_power[k])
     near = (np.abs(f - f_peak) < 0.2 * f_peak) & (np.abs(f - f_peak) > 10.0 / span)
     noise = power[near] if near.sum() >= 20 else np.delete(power, i)
-    amp, _ = sinusoid(t, y, f_peak)
+    amp, _, phase = sinusoid(t, y, f_peak)
     to_amp2 = amp * amp / max(p_peak, 1e-300)  # periodogram power -> squared amplitude
     se = math.sqrt(to_amp2 * float(np.mean(noise)) / 2)
     fundamental = pulse_fundamental(sharpness)
@@ -339,15 +346,32 @@ def lurch(run, seq, cells, dt, sharpness):
         why = ("no peak among %s (best %.2f s, %.0f x its neighbours' median); a lurch "
                "deeper than %.3f would have shown"
                % (searched, 1.0 / f_peak, ratio, limit))
-        return Estimate(None, None, why, len(t)), Estimate(None, None, why, len(t))
+        return Estimate(None, None, why, len(t)), Estimate(None, None, why, len(t)), None
     period = 1.0 / f_peak
+    # The fundamental peaks where the pulse does: the run's clock of one peak.
+    peak_time = t0 + phase / (2 * np.pi * f_peak)
     # The peak's frequency to within a tenth of the run's resolution, or its
     # width over the amplitude's signal to noise, whichever is larger.
     se_f = max(0.1 / span, (1.0 / span) * se / amp)
     return (Estimate(period, period ** 2 * se_f, "Lomb-Scargle peak, " + searched, len(t)),
             Estimate(amp / fundamental, se / fundamental,
                      "speed amplitude at the peak / the pulse's fundamental (sharpness %g)"
-                     % sharpness, len(t)))
+                     % sharpness, len(t)), peak_time)
+
+
+def lurch_displacement(period, depth, peak_time, sharpness):
+    """The displacement a lurch adds over [a, a + w] at mean speed v, as the
+    plant makes it: v times the integral of its speed factor less 1
+    ((1 - depth) + depth pulse / mean, src/sim/prism_plant.cpp)."""
+    theta = (np.arange(4096) + 0.5) * 2 * np.pi / 4096
+    mean = float(np.mean((0.5 + 0.5 * np.cos(theta)) ** sharpness))
+
+    def displacement(a, w, v):
+        t = np.linspace(a, a + w, 64)
+        pulse = (0.5 + 0.5 * np.cos(2 * np.pi * (t - peak_time) / period)) ** sharpness
+        excess = depth * (pulse / mean - 1.0)
+        return v * float(np.trapz(excess, t))
+    return displacement
 
 
 def drift(steps, cells, dt):
@@ -391,8 +415,13 @@ def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpne
     seq = step_sequence(run, dt)
     jit_pos, jit_yaw = mocap_jitter(run, seq, dt)
     onset, stop = onset_and_stop(run, seq, cells, dt)
-    tau = correlation_time(run, seq, cells, dt, jit_pos)
-    period, depth = lurch(run, seq, cells, dt, lurch_sharpness)
+    period, depth, peak_time = lurch(run, seq, cells, dt, lurch_sharpness)
+    # A lurch found is deterministic motion: its own part of each window's
+    # displacement comes off before the spread's growth is read (it would
+    # drag the correlation time down).
+    correction = (lurch_displacement(period.value, depth.value, peak_time, lurch_sharpness)
+                  if period.known() and depth.known() else None)
+    tau = correlation_time(run, seq, cells, dt, jit_pos, correction=correction)
     found = {"rate": rate, "onset": onset, "stop": stop, "jitter_position": jit_pos,
              "jitter_yaw": jit_yaw, "noise_tau": tau, "lurch_period": period,
              "lurch_depth": depth, "drift": drift(steps, cells, dt)}
