@@ -1,6 +1,5 @@
 #include "prismbot/common/command_line.h"
 
-#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -8,6 +7,8 @@
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
+
+#include "prismbot/common/param_table.h"
 
 namespace prismbot {
 
@@ -32,36 +33,11 @@ CommandLine& CommandLine::positional(std::function<void(const std::string&)> tak
   return *this;
 }
 
-namespace {
-
-// Edit distance, for the nearest known option to a misspelt one.
-std::size_t distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-}  // namespace
-
 std::string CommandLine::nearest(const std::string& unknown) const {
-  std::string best;
-  std::size_t best_d = 3;  // at most two edits away
-  auto consider = [&](const std::string& name) {
-    const std::size_t d = distance(unknown, name);
-    if (d < best_d) best_d = d, best = name;
-  };
-  for (const auto& o : options_) consider(o.first);
-  for (const auto& f : flags_) consider(f.first);
-  return best;
+  std::vector<std::string> known;
+  for (const auto& o : options_) known.push_back(o.first);
+  for (const auto& f : flags_) known.push_back(f.first);
+  return nearestName(unknown, known);  // the parameters' own rule (param_table.h)
 }
 
 bool CommandLine::parse(int argc, char** argv, std::ostream& help_out) {
