@@ -14,7 +14,7 @@ import numpy as np
 
 from prismbot import built, share
 from prismbot.bags.bag_steps import read_bags
-from prismbot.plant.fit_plant import MOVING, identify
+from prismbot.plant.fit_plant import MOVING, identify, speed_of
 
 # (estimate key, row label, unit, scale)
 ROWS = (("jitter_position", "motion-capture jitter", "mm", 1e3),
@@ -33,7 +33,8 @@ def budget_column(plant, repeats, seed, folder, sim_collect):
     cells, found, _, _ = identify([bag])
     minutes = read_bags([bag]).command_seconds() / 60.0
     # The table: the median standard error of a moving pair's mean step (mm).
-    moving = [c for c in cells if np.hypot(c.mean[0], c.mean[1]) / 0.5 > 2 * MOVING]
+    speed = speed_of(cells, 0.5)  # identify's step, 0.5 s
+    moving = [c for c in cells if speed[(c.left, c.right)] > 2 * MOVING]
     table_se = float(np.median([c.std[0] / np.sqrt(c.n) for c in moving])) * 1e3
     column = {"table": "%.3f" % table_se}
     for key, _, _, scale in ROWS:

@@ -245,13 +245,21 @@ def correlation_time(run, seq, cells, dt, jitter, rng_seed=0, correction=None):
 LURCH_PERIODS = (0.2, 2.0)  # s: the search, wider than the plant family's 0.2-0.4 s
 
 
-def pulse_fundamental(sharpness):
-    """The fundamental's amplitude of the plant's lurch pulse over its mean
-    ((0.5 + 0.5 cos)^sharpness / mean, src/sim/prism_plant.cpp): a lurch of
-    depth d moves the speed by d times this at the lurch's frequency."""
+def pulse(theta, sharpness):
+    """The plant's lurch pulse at phase theta (src/sim/prism_plant.cpp)."""
+    return (0.5 + 0.5 * np.cos(theta)) ** sharpness
+
+
+def pulse_mean(sharpness):
     theta = (np.arange(4096) + 0.5) * 2 * np.pi / 4096
-    pulse = (0.5 + 0.5 * np.cos(theta)) ** sharpness
-    return float(2 * np.mean(pulse * np.cos(theta)) / np.mean(pulse))
+    return float(np.mean(pulse(theta, sharpness)))
+
+
+def pulse_fundamental(sharpness):
+    """The fundamental's amplitude of the lurch pulse over its mean: a lurch
+    of depth d moves the speed by d times this at the lurch's frequency."""
+    theta = (np.arange(4096) + 0.5) * 2 * np.pi / 4096
+    return float(2 * np.mean(pulse(theta, sharpness) * np.cos(theta)) / pulse_mean(sharpness))
 
 
 def speed_ratio_series(run, seq, cells, dt):
@@ -363,13 +371,11 @@ def lurch_displacement(period, depth, peak_time, sharpness):
     """The displacement a lurch adds over [a, a + w] at mean speed v, as the
     plant makes it: v times the integral of its speed factor less 1
     ((1 - depth) + depth pulse / mean, src/sim/prism_plant.cpp)."""
-    theta = (np.arange(4096) + 0.5) * 2 * np.pi / 4096
-    mean = float(np.mean((0.5 + 0.5 * np.cos(theta)) ** sharpness))
+    mean = pulse_mean(sharpness)
 
     def displacement(a, w, v):
         t = np.linspace(a, a + w, 64)
-        pulse = (0.5 + 0.5 * np.cos(2 * np.pi * (t - peak_time) / period)) ** sharpness
-        excess = depth * (pulse / mean - 1.0)
+        excess = depth * (pulse(2 * np.pi * (t - peak_time) / period, sharpness) / mean - 1.0)
         return v * float(np.trapz(excess, t))
     return displacement
 
