@@ -17,6 +17,10 @@ CommandLine& CommandLine::option(const std::string& name,
   return values(name, 1, [take](const std::vector<std::string>& v) { take(v[0]); });
 }
 
+CommandLine& CommandLine::option(const std::string& name, std::string& field) {
+  return option(name, [&field](const std::string& v) { field = v; });
+}
+
 CommandLine& CommandLine::values(const std::string& name, int count,
                                  std::function<void(const std::vector<std::string>&)> take) {
   options_[name] = {count, std::move(take)};

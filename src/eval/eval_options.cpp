@@ -25,9 +25,6 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
   EvalOptions o;
   o.plant_file = defaultConfigDir() + "/plant_default.yaml";
   if (tuner) o.seeds = 10, o.first_seed = 101;  // tuning seeds never overlap the evaluation's
-  const auto text = [](std::string& field) {
-    return [&field](const std::string& v) { field = v; };
-  };
   const double any = HUGE_VAL;
   CommandLine cl(usage);
   cl.option("--controller",
@@ -38,10 +35,10 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
               }
               o.controller = v;
             })
-      .option("--params", text(o.params_file))
-      .option("--model", text(o.model_file))
-      .option("--plant", text(o.plant_file))
-      .option("--path", text(o.path_file))
+      .option("--params", o.params_file)
+      .option("--model", o.model_file)
+      .option("--plant", o.plant_file)
+      .option("--path", o.path_file)
       .flag("--closed", [&] { o.path_closed = true; })
       .flag("--open", [&] { o.path_closed = false; })
       .values("--figure8-size", 2,
@@ -79,21 +76,21 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
                   throw std::invalid_argument("--start-facing: '" + v + "' is not body or travel");
                 o.start_facing_travel = v == "travel";
               })
-      .option("--calibrate", text(o.calibration_model));
+      .option("--calibrate", o.calibration_model);
   if (tuner) {
-    cl.option("--write", text(o.write_file)).option("--min-speed", [&](const std::string& v) {
+    cl.option("--write", o.write_file).option("--min-speed", [&](const std::string& v) {
       o.min_speed = realNumber("--min-speed", v, 0, any);
     });
   } else {
-    cl.option("--plant-family", text(o.family_file))
+    cl.option("--plant-family", o.family_file)
         .option("--members",
                 [&](const std::string& v) {
                   o.members = static_cast<int>(wholeNumber("--members", v, 1, 1000));
                 })
         .flag("--ablation", [&] { o.ablation = true; })
         .flag("--json", [&] { o.json = true; })
-        .option("--trajectory", text(o.trajectory_file))
-        .option("--session-trace", text(o.session_file));
+        .option("--trajectory", o.trajectory_file)
+        .option("--session-trace", o.session_file);
   }
   if (!cl.parse(argc, argv)) std::exit(0);  // --help
   if (o.members > 0 && o.family_file.empty())

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
       "usage: bench_mocap [--seconds S] [--capture FRAME.bin (a NatNet 3.0 frame)]\n");
   cl.option("--seconds", [&](const std::string& v) {
       seconds = prismbot::realNumber("--seconds", v, 0.01, 1e4);
-    }).option("--capture", [&](const std::string& v) { capture = v; });
+    }).option("--capture", capture);
   try {
     if (!cl.parse(argc, argv)) return 0;
   } catch (const std::invalid_argument& e) {

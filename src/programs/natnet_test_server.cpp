@@ -84,9 +84,6 @@ std::vector<std::string> split(const std::string& s) {
 
 int main(int argc, char** argv) {
   Options o;
-  const auto text = [](std::string& field) {
-    return [&field](const std::string& v) { field = v; };
-  };
   const auto on = [](bool& field) { return [&field] { field = true; }; };
   const auto number = [](double& field, const char* name, double min, double max) {
     return [&field, name, min, max](const std::string& v) {
@@ -99,13 +96,13 @@ int main(int argc, char** argv) {
     };
   };
   prismbot::CommandLine cl(kUsage);
-  cl.option("--bind", text(o.bind))
+  cl.option("--bind", o.bind)
       .option("--command-port", port(o.command_port, "--command-port"))
       .option("--data-port", port(o.data_port, "--data-port"))
-      .option("--multicast", text(o.multicast))
+      .option("--multicast", o.multicast)
       .flag("--unicast", on(o.unicast))
-      .option("--replay", text(o.replay))
-      .option("--version", text(o.version))
+      .option("--replay", o.replay)
+      .option("--version", o.version)
       .option("--bodies", [&](const std::string& v) { o.bodies = split(v); })
       .option("--rate", number(o.rate, "--rate", 1e-3, 1e5))
       .option("--speed", number(o.speed, "--speed", 1e-3, 1e3))

@@ -159,8 +159,8 @@ int main(int argc, char** argv) {
       return [&s, name](const std::string& v) { s = realNumber(name, v, 1, 1e5); };
     };
     CommandLine cl(kUsage);
-    cl.option("--table", [&](const std::string& v) { table = v; })
-        .option("--network", [&](const std::string& v) { network = v; })
+    cl.option("--table", table)
+        .option("--network", network)
         .option("--seconds", span(every_pose_seconds, "--seconds"))
         .option("--step-seconds", span(step_seconds, "--step-seconds"))
         .option("--repeats", count(repeats, "--repeats"))

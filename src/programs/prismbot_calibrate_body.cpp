@@ -90,9 +90,9 @@ int main(int argc, char** argv) {
   bool print_design = false;
   try {
     CommandLine cl(kUsage);
-    cl.option("--model", [&](const std::string& v) { model_file = v; })
-        .option("--steps", [&](const std::string& v) { steps_file = v; })
-        .option("--plant", [&](const std::string& v) { plant_file = v; })
+    cl.option("--model", model_file)
+        .option("--steps", steps_file)
+        .option("--plant", plant_file)
         .option("--seed",
                 [&](const std::string& v) {
                   seed = static_cast<std::uint64_t>(wholeNumber("--seed", v, 0, 1LL << 53));

@@ -63,13 +63,13 @@ int main(int argc, char** argv) {
     std::vector<std::string> disabled;
     bool quiet = false;
     CommandLine cl(kUsage);
-    cl.option("--out", [&](const std::string& v) { out = v; })
-        .option("--plant", [&](const std::string& v) { plant_file = v; })
+    cl.option("--out", out)
+        .option("--plant", plant_file)
         .option("--seed",
                 [&](const std::string& v) {
                   ex.seed = static_cast<std::uint64_t>(wholeNumber("--seed", v, 0, 1LL << 53));
                 })
-        .option("--return", [&](const std::string& v) { ex.return_mode = v; })
+        .option("--return", ex.return_mode)
         .option("--repeats",
                 [&](const std::string& v) {
                   ex.repeats = static_cast<int>(wholeNumber("--repeats", v, 1, 100000));
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
         .option("--commands",
                 [&](const std::string& v) { ex.commands = collect::loadCommandList(v); })
         .option("--step", [&](const std::string& v) { ex.step = realNumber("--step", v, 0, 1e4); })
-        .option("--robot", [&](const std::string& v) { robot = v; })
+        .option("--robot", robot)
         .option("--disable", [&](const std::string& v) { disabled.push_back(v); })
         .flag("--quiet", [&] { quiet = true; });
     if (!cl.parse(argc, argv)) return 0;

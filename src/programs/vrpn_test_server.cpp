@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
       "  --clock-offset S   stamps are this server's wall clock plus S seconds\n"
       "  --duration S       exit after S seconds (0: run until SIGINT)\n";
   prismbot::CommandLine cl(usage);
-  cl.option("--bind", [&](const std::string& v) { bind = v; })
+  cl.option("--bind", bind)
       .option("--port",
               [&](const std::string& v) {
                 port = static_cast<int>(prismbot::wholeNumber("--port", v, 0, 65535));

@@ -18,6 +18,8 @@ class CommandLine {
   explicit CommandLine(std::string usage) : usage_(std::move(usage)) {}
   // --name VALUE: take(VALUE). Several names (aliases) may share one take.
   CommandLine& option(const std::string& name, std::function<void(const std::string&)> take);
+  // --name VALUE into `field` as given (a file, a name).
+  CommandLine& option(const std::string& name, std::string& field);
   // --name V1 ... Vcount: take({V1, ..., Vcount}).
   CommandLine& values(const std::string& name, int count,
                       std::function<void(const std::vector<std::string>&)> take);
