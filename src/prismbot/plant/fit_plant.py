@@ -164,82 +164,69 @@ def velocity_residuals(run, seq, cells, dt, rate):
     return series
 
 
-def window_displacements(run, seq, cells, dt, windows, start=0.1, correction=None):
-    """Per moving pair, each step's forward displacement over [t0 + start,
-    t0 + start + w] for each window w (robot frame at the window's start),
-    less correction(a, w, speed) where given (a known lurch's own part)."""
-    speed = speed_of(cells, dt)
-    out = {}
-    for t0, l, r, usable in seq:
-        if not usable or speed.get((l, r), 0.0) <= 2 * MOVING:
+def lagged_products(t, y, seg, lags, frame):
+    """Per step segment, the sums of y[i] y[i + lag] and their counts for each
+    lag (in frames), over frames evenly spaced within the segment."""
+    n_seg = int(seg.max()) + 1 if len(seg) else 0
+    sums, counts = np.zeros((n_seg, len(lags))), np.zeros((n_seg, len(lags)))
+    bounds = np.flatnonzero(np.diff(seg)) + 1
+    for k, (a, b) in enumerate(zip(np.r_[0, bounds], np.r_[bounds, len(seg)])):
+        ys, ts = y[a:b], t[a:b]
+        if len(ys) < 2 or np.diff(ts).max() > 1.5 * frame:
             continue
-        t, v = frames_of(run, t0 + start - 0.02, t0 + start + max(windows) + 0.02)
-        if len(t) < 10:
-            continue
-        a = t0 + start
-        p0 = np.array([np.interp(a, t, v[:, 0]), np.interp(a, t, v[:, 1])])
-        yaw0 = float(np.interp(a, t, np.unwrap(v[:, 2])))
-        row = []
-        for w in windows:
-            p1 = np.array([np.interp(a + w, t, v[:, 0]), np.interp(a + w, t, v[:, 1])])
-            d = p1 - p0
-            forward = math.cos(yaw0) * d[0] + math.sin(yaw0) * d[1]
-            if correction is not None:
-                forward -= correction(a, w, speed[(l, r)])
-            row.append(forward)
-        out.setdefault((l, r), []).append(row)
-    return {k: np.array(v) for k, v in out.items() if len(v) >= 5}
+        for j, lag in enumerate(lags):
+            if lag < len(ys):
+                sums[k, j] = float(ys[:-lag] @ ys[lag:])
+                counts[k, j] = len(ys) - lag
+    return sums, counts
 
 
-def ou_shape(w, tau):
-    """Variance of an Ornstein-Uhlenbeck velocity's integral over w, up to scale."""
-    return w / tau - 1.0 + np.exp(-w / tau)
+def fit_exponential(lag_s, cov):
+    """The tau of cov = A exp(-lag / tau) (A free: least squares at each tau of a grid)."""
+    grid = np.exp(np.linspace(np.log(0.01), np.log(5.0), 300))
+    best, best_err = None, float("inf")
+    for tau in grid:
+        e = np.exp(-lag_s / tau)
+        a = float(e @ cov) / float(e @ e)
+        err = float(np.sum((cov - a * e) ** 2))
+        if a > 0 and err < best_err:
+            best, best_err = float(tau), err
+    return best
 
 
-def fit_tau(groups, windows, jitter=0.0):
-    """The tau whose OU variance growth over the windows best matches every
-    pair's (pairs weighted equally; each pair's own spread cancels). The two
-    frames bounding a window add 2 jitter^2 to its variance whatever its length."""
-    w = np.asarray(windows)
-    ratios = []
-    for d in groups.values():
-        var = d.var(axis=0) - 2 * jitter ** 2
-        if var.min() <= 0:
-            continue
-        if var[-1] > 0:
-            ratios.append(var / var[-1])
-    if not ratios:
-        return None
-    r = np.mean(ratios, axis=0)
-    grid = np.exp(np.linspace(np.log(0.01), np.log(5.0), 400))
-    err = [np.sum((np.log(np.maximum(r[:-1], 1e-12)) -
-                   np.log(ou_shape(w[:-1], t) / ou_shape(w[-1], t))) ** 2) for t in grid]
-    return float(grid[int(np.argmin(err))])
+def velocity_correlation_time(run, seq, cells, dt, rate, lurch_ratio=None, rng_seed=0):
+    """The disturbance's correlation time from the autocovariance of the
+    forward speed ratio inside moving steps (speed_ratio_series: each pair's
+    run-long mean taken off, not the step's own, which would shorten it), at
+    lags of 3 frames to 0.3 s: the velocity disturbance's exp(-lag / tau);
+    the jitter's differentiated noise reaches 2 frames only. A found lurch's
+    own speed ratio (lurch_ratio(t)) comes off first. Standard error by
+    resampling the steps."""
+    t, y, seg = speed_ratio_series(run, seq, cells, dt, segments=True)
+    if len(t) < 200:
+        return Estimate(None, None, "fewer than 200 frames inside moving steps")
+    if lurch_ratio is not None:
+        y = y - lurch_ratio(t)
+    frame = 1.0 / rate
+    lags = np.arange(3, max(4, int(round(0.3 * rate))) + 1)
+    sums, counts = lagged_products(t, y, seg, lags, frame)
+    keep = counts[:, 0] > 0
+    sums, counts = sums[keep], counts[keep]
+    if len(sums) < 10:
+        return Estimate(None, None, "fewer than 10 moving steps with unbroken frames")
 
-
-def correlation_time(run, seq, cells, dt, jitter, rng_seed=0, correction=None):
-    """The disturbance's correlation time from how the spread of the forward
-    displacement grows with the window inside steps (0.05 to 0.35 s after the
-    step's first 0.1 s): linear growth for a long tau, square-root for a short
-    one. Standard error by resampling the steps."""
-    windows = [0.05, 0.1, 0.2, 0.35]
-    groups = window_displacements(run, seq, cells, dt, windows, correction=correction)
-    if len(groups) < 2:
-        return Estimate(None, None, "fewer than two moving pairs with 5 steps")
-    j = jitter.value if jitter.known() else 0.0
-    tau = fit_tau(groups, windows, j)
+    def tau_of(weights):
+        cov = (weights @ sums) / np.maximum(weights @ counts, 1)
+        return fit_exponential(lags * frame, cov)
+    tau = tau_of(np.ones(len(sums)))
     rng = np.random.default_rng(rng_seed)
-    boot = []
-    for _ in range(30):
-        g = {k: v[rng.integers(0, len(v), len(v))] for k, v in groups.items()}
-        t = fit_tau(g, windows, j)
-        if t is not None:
-            boot.append(t)
-    n = sum(len(v) for v in groups.values())
-    how = "growth of the displacement spread within steps"
-    if correction is not None:
-        how += ", the identified lurch's own displacement taken off"
-    return Estimate(tau, float(np.std(boot)) if boot else None, how, n)
+    boot = [tau_of(np.bincount(rng.integers(0, len(sums), len(sums)), minlength=len(sums))
+                   .astype(float)) for _ in range(50)]
+    boot = [b for b in boot if b is not None]
+    how = "autocovariance of the speed inside steps, lags 3 frames to 0.3 s"
+    if lurch_ratio is not None:
+        how += ", the identified lurch taken off"
+    return Estimate(tau, float(np.std(boot)) if boot else None, how, len(sums))
 
 
 LURCH_PERIODS = (0.2, 2.0)  # s: the search, wider than the plant family's 0.2-0.4 s
@@ -262,7 +249,7 @@ def pulse_fundamental(sharpness):
     return float(2 * np.mean(pulse(theta, sharpness) * np.cos(theta)) / pulse_mean(sharpness))
 
 
-def speed_ratio_series(run, seq, cells, dt):
+def speed_ratio_series(run, seq, cells, dt, segments=False):
     """The robot's forward speed over its command's mean speed, frame by frame,
     inside moving steps (after their first 0.1 s), on the run's own clock:
     (times, ratio - 1). The lurch's phase runs on that clock through every
@@ -285,7 +272,7 @@ def speed_ratio_series(run, seq, cells, dt):
         vs.append(vel)
         keys.append((l, r))
     if not ts:
-        return np.array([]), np.array([])
+        return (np.array([]), np.array([])) + ((np.array([], int),) if segments else ())
     mean = {}
     for k, v in zip(keys, vs):
         mean.setdefault(k, []).append(v)
@@ -294,6 +281,8 @@ def speed_ratio_series(run, seq, cells, dt):
     ratio = np.concatenate([v / mean[k] - 1.0 for k, v in zip(keys, vs)])
     # The battery's slow drift is no lurch: a cubic in time over the run comes off.
     ratio = ratio - np.polyval(np.polyfit(t - t[0], ratio, 3), t - t[0])
+    if segments:
+        return t, ratio, np.concatenate([np.full(len(v), k) for k, v in enumerate(vs)])
     return t, ratio
 
 
@@ -313,7 +302,7 @@ def sinusoid(t, y, f):
 LURCH_PEAK = 40.0  # the peak's power over the median of its neighbours' for a lurch
 
 
-def lurch(run, seq, cells, dt, sharpness):
+def lurch(run, seq, cells, dt, sharpness, periods=LURCH_PERIODS):
     """A periodic lurch from the whole run's speed ratio (speed_ratio_series):
     the Lomb-Scargle periodogram over periods of 0.2 to 2 s, its strongest
     peak refined and a sinusoid fitted there. The disturbance is coloured, so
@@ -331,7 +320,7 @@ def lurch(run, seq, cells, dt, sharpness):
     t0 = float(t[0])
     t = t - t0
     span = float(t[-1])
-    f_lo, f_hi = 1.0 / LURCH_PERIODS[1], 1.0 / LURCH_PERIODS[0]
+    f_lo, f_hi = 1.0 / periods[1], 1.0 / periods[0]
     # Frequency steps of a tenth of the run's resolution (1 / span).
     f = np.arange(f_lo, f_hi, 0.1 / span)
     power = scipy.signal.lombscargle(t, y, 2 * np.pi * f, precenter=True)
@@ -347,8 +336,7 @@ def lurch(run, seq, cells, dt, sharpness):
     se = math.sqrt(to_amp2 * float(np.mean(noise)) / 2)
     fundamental = pulse_fundamental(sharpness)
     ratio = p_peak / float(np.median(noise))
-    searched = "periods %.1f-%.1f s over %.0f s of moving frames" % (
-        LURCH_PERIODS[0], LURCH_PERIODS[1], span)
+    searched = "periods %.2f-%.2f s over %.0f s of moving frames" % (periods[0], periods[1], span)
     if ratio < LURCH_PEAK:
         limit = math.sqrt(LURCH_PEAK * float(np.median(noise)) * to_amp2) / fundamental
         why = ("no peak among %s (best %.2f s, %.0f x its neighbours' median); a lurch "
@@ -367,17 +355,14 @@ def lurch(run, seq, cells, dt, sharpness):
                      % sharpness, len(t)), peak_time)
 
 
-def lurch_displacement(period, depth, peak_time, sharpness):
-    """The displacement a lurch adds over [a, a + w] at mean speed v, as the
-    plant makes it: v times the integral of its speed factor less 1
-    ((1 - depth) + depth pulse / mean, src/sim/prism_plant.cpp)."""
+def lurch_speed_ratio(period, depth, peak_time, sharpness):
+    """The speed ratio a lurch makes, less 1, at run times t: (1 - depth) +
+    depth pulse / its mean, as the plant makes it (src/sim/prism_plant.cpp)."""
     mean = pulse_mean(sharpness)
 
-    def displacement(a, w, v):
-        t = np.linspace(a, a + w, 64)
-        excess = depth * (pulse(2 * np.pi * (t - peak_time) / period, sharpness) / mean - 1.0)
-        return v * float(np.trapz(excess, t))
-    return displacement
+    def ratio(t):
+        return depth * (pulse(2 * np.pi * (t - peak_time) / period, sharpness) / mean - 1.0)
+    return ratio
 
 
 def drift(steps, cells, dt):
@@ -404,10 +389,11 @@ def drift(steps, cells, dt):
                     len(t))
 
 
-def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpness=4.0):
+def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpness=4.0,
+             lurch_periods=LURCH_PERIODS):
     """Everything fit_plant finds in the bags: a dict of Estimates plus the table
     cells. lurch_sharpness: the pulse's shape, which the bags do not tell (the
-    base plant's)."""
+    base plant's); lurch_periods: the search's range (s), None for no search."""
     run = read_bags(bags, command_topic, pose_topic)
     extractor = StepExtractor(dt)
     steps = extractor.extract(run)
@@ -421,13 +407,16 @@ def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpne
     seq = step_sequence(run, dt)
     jit_pos, jit_yaw = mocap_jitter(run, seq, dt)
     onset, stop = onset_and_stop(run, seq, cells, dt)
-    period, depth, peak_time = lurch(run, seq, cells, dt, lurch_sharpness)
-    # A lurch found is deterministic motion: its own part of each window's
-    # displacement comes off before the spread's growth is read (it would
-    # drag the correlation time down).
-    correction = (lurch_displacement(period.value, depth.value, peak_time, lurch_sharpness)
-                  if period.known() and depth.known() else None)
-    tau = correlation_time(run, seq, cells, dt, jit_pos, correction=correction)
+    if lurch_periods is None:
+        none = Estimate(None, None, "not searched")
+        period, depth, peak_time = none, none, None
+    else:
+        period, depth, peak_time = lurch(run, seq, cells, dt, lurch_sharpness, lurch_periods)
+    # A lurch found is deterministic motion: its own speed comes off before the
+    # disturbance's autocovariance is read (it would add its period's cosine).
+    lurch_ratio = (lurch_speed_ratio(period.value, depth.value, peak_time, lurch_sharpness)
+                   if period.known() and depth.known() else None)
+    tau = velocity_correlation_time(run, seq, cells, dt, rate, lurch_ratio)
     found = {"rate": rate, "onset": onset, "stop": stop, "jitter_position": jit_pos,
              "jitter_yaw": jit_yaw, "noise_tau": tau, "lurch_period": period,
              "lurch_depth": depth, "drift": drift(steps, cells, dt)}
@@ -512,6 +501,31 @@ def summary(found):
     ])
 
 
+def joint_document(doc, estimates, table_se, simulations):
+    """The closed-form document with the joint fit's parameters and table: the
+    joint estimates replace the closed-form ones they were matched from (kept
+    under `closed_form`), the table's standard errors beside it."""
+    closed = doc["identified"]["estimates"]
+    out = dict(doc)
+    est = dict(closed)
+    for name, e in estimates.items():
+        est[name] = ({"value": None, "why": e.how} if not e.known() else
+                     {"value": float(e.value), "standard_error": float(e.se), "how": e.how,
+                      "n": int(e.n)})
+    est["mocap_latency"] = {"value": None, "why": "poses are stamped at exposure: a latency "
+                            "shifts both ends of every step alike and cancels"}
+    est["latency_split"] = {"value": None, "why": "the frames give latency + spin-up and "
+                            "latency + spin-down only; the latency is taken as half the shorter"}
+    out["identified"] = {"from": doc["identified"]["from"], "method": "joint",
+                         "simulated_collections": int(simulations), "estimates": est,
+                         "closed_form": closed,
+                         "table_standard_error": [
+                             {"left": float(l), "right": float(r),
+                              "mean": [float(v) for v in se]}
+                             for (l, r), se in sorted(table_se.items())]}
+    return out
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("bags", nargs="+", help="collection bags (collect.launch or prismbot_sim_collect)")
@@ -522,22 +536,50 @@ def main(argv=None):
     p.add_argument("--dt", type=float, default=0.5, help="seconds per step [0.5]")
     p.add_argument("--command-topic", default="cmd")
     p.add_argument("--pose-topic", default="pose")
+    p.add_argument("--closed-form", action="store_true",
+                   help="the closed-form estimators alone, no joint fit (each effect from its "
+                   "own statistic: biased where effects interact; seconds, not minutes)")
+    p.add_argument("--candidates", type=int, default=8,
+                   help="candidate plants per round of the joint fit [8]")
+    p.add_argument("--simulations", type=int, default=3,
+                   help="simulated collections of each candidate [3]")
+    p.add_argument("--rounds", type=int, default=2,
+                   help="rounds of the joint fit, each about the last's answer [2]")
+    p.add_argument("--sim-collect", help="prismbot_sim_collect to simulate with [the built one]")
     args = p.parse_args(argv)
+    if args.simulations < 1 or args.rounds < 1 or args.candidates < 4:
+        p.error("the joint fit needs --simulations >= 1, --rounds >= 1 and --candidates >= 4")
     base_file = args.base or share.config("plant_default.yaml")
     try:
         with open(base_file) as f:
             base = yaml.safe_load(f)
         sharpness = float((base.get("lurch") or {}).get("sharpness", 4.0))
-        cells, found, _, _ = identify(args.bags, args.dt, args.command_topic, args.pose_topic,
-                                      sharpness)
+        cells, found, steps, _ = identify(args.bags, args.dt, args.command_topic,
+                                          args.pose_topic, sharpness)
     except (BagError, ValueError, OSError, yaml.YAMLError) as e:
         sys.exit("fit_plant: %s" % e)
     name = args.name or os.path.splitext(os.path.basename(args.out))[0]
     doc = plant_document(cells, found, base, name, args.dt, args.bags)
-    write_plant(doc, args.out, base_file)
     print(summary(found))
+    if not args.closed_form:
+        from prismbot import built
+        from prismbot.plant import joint_fit
+        sim_collect = args.sim_collect or built.program("prismbot_sim_collect", "fit_plant")
+        doc, estimates, table_se, count = joint_fit.run_match(
+            doc, found, cells, steps, args.dt, sim_collect, args.simulations, args.rounds,
+            args.candidates, sharpness, log=lambda m: print(m, file=sys.stderr))
+        doc = joint_document(doc, estimates, table_se, count)
+        print(joint_summary(estimates))
+    write_plant(doc, args.out, base_file)
     print("wrote %s (%d pairs)" % (args.out, len(cells)))
     return 0
+
+
+def joint_summary(estimates):
+    units = {"noise_tau": ("s", 1.0), "onset": ("ms", 1e3), "stop": ("ms", 1e3),
+             "drain": ("per min", 1.0), "lurch_period": ("s", 1.0), "lurch_depth": ("", 1.0)}
+    return "joint fit:\n" + "\n".join("  %s: %s" % (k, estimates[k].text(*units[k]))
+                                      for k in units if k in estimates)
 
 
 if __name__ == "__main__":

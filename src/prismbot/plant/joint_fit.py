@@ -1,0 +1,433 @@
+"""Joint identification of a plant from its collection bags: indirect
+inference (Gourieroux, Monfort and Renault 1993) with a local linear
+synthetic likelihood (the simulate-and-match idea of BayesSim, Ramos et al.
+2019; Wood 2010).
+
+fit_plant's closed-form estimators are statistics of the bag, each biased by
+the other effects (a lurch drags the correlation time down, a draining
+battery slows the table) and by its own construction (the stop delay reads a
+quarter of the truth). Here they are the summary statistics. Around a
+centre (first the closed-form values), candidate plants are drawn in a box,
+each collected by prismbot_sim_collect with the bag's own command design (its
+levels, its steps per pair, its step length) on a few seeds and identified by
+the same code. A linear model of every statistic on every parameter, fitted
+to those collections, is solved for the parameters whose statistics are the
+bag's: the effects' cross-talk is in the model, so none is counted twice or
+left biased. A second round, centred on that answer in a narrower box,
+refines it. The standard errors are the statistics' scatter about the model
+(what one bag scatters by, had it come from the twin) carried through the
+model's inverse. A parameter whose 2-SE interval spans its whole plausible
+range (PLAUSIBLE), or whose statistic does not move with it, is written as
+unknown with the reason.
+
+The table is matched the same way: each cell's mean moved by the bag's less
+the model's at the answer, its spread scaled by their ratio. The file's table
+then means one thing: the robot at the charge the collection started with
+(the plant's battery drains from there), so that the twin, collected the same
+way, gives the bag's average table back, the drain counted once."""
+import math
+import os
+import subprocess
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import yaml
+
+from prismbot.plant.fit_plant import MOVING, Estimate, identify, speed_of
+
+SEEDS_FROM = 1001  # the simulations' seeds: SEEDS_FROM .. SEEDS_FROM + n - 1
+
+# Plausible ranges (the parameter's own units): an interval wider than the
+# range is no identification. Delays: a radio hop and motor spin-up, up to a
+# few tens of ms on any rig; drain: a full charge in 2 minutes at the most.
+PLAUSIBLE = {"noise_tau": (0.01, 5.0), "onset": (0.0, 0.05), "stop": (0.0, 0.05),
+             "drain": (0.0, 0.5), "lurch_period": (0.2, 2.0), "lurch_depth": (0.0, 1.0)}
+
+
+class Parameter:
+    """One identified parameter: its statistic in fit_plant's estimates, the
+    transform it is matched in (log for a time scale), and its finite-difference step."""
+
+    def __init__(self, name, statistic, step, log=False, sign=1.0):
+        self.name, self.statistic, self.step, self.log, self.sign = (
+            name, statistic, step, log, sign)
+
+    def stat(self, found):
+        """The statistic in the matched space, or nan where the collection cannot tell."""
+        e = found[self.statistic]
+        if not e.known():
+            return float("nan")
+        v = self.sign * e.value
+        if self.log:
+            return math.log(v) if v > 0 else float("nan")
+        return float(v)
+
+    def to_value(self, x):
+        return math.exp(x) if self.log else x
+
+    def to_space(self, v):
+        return math.log(v) if self.log else v
+
+
+def delays(doc, onset, stop):
+    """Latency and spin-up from the two sums the frames give (latency +
+    spin-up, latency + spin-down); the split is not in the frames: the
+    latency is taken as half the shorter sum."""
+    on, off = max(onset, 0.0), max(stop, 0.0)
+    lat = 0.5 * min(on, off)
+    doc.setdefault("latency", {}).update(enabled=True, command=float(lat))
+    doc.setdefault("spin_up", {}).update(enabled=True, tau=float(max(on - lat, 1e-4)),
+                                         tau_down=float(max(off - lat, 1e-4)))
+
+
+def battery(doc, drain):
+    """The battery that slows the step length by `drain` (relative, per
+    minute) from the collection's start: it starts full (the table is the
+    robot at that charge) and its PWM factor falls by (1 - end) * duty /
+    capacity per s; a collection's mean duty is about a half."""
+    b = doc.setdefault("battery", {})
+    if drain <= 1e-5:
+        b["enabled"] = False
+        return
+    duty = 0.5
+    b.update(enabled=True, initial_used=0.0,
+             capacity=float((1 - b.get("end_pwm_factor", 0.8)) * duty * 60.0 / drain))
+
+
+def apply(doc, values):
+    """A plant document with the parameters' values (their own units) set."""
+    doc = yaml.safe_load(yaml.safe_dump(doc))  # a deep copy
+    if "noise_tau" in values:
+        doc.setdefault("noise", {}).update(enabled=True, tau=float(values["noise_tau"]))
+    if "onset" in values or "stop" in values:
+        delays(doc, values["onset"], values["stop"])
+    if "drain" in values:
+        battery(doc, values["drain"])
+    if "lurch_period" in values:
+        doc.setdefault("lurch", {}).update(enabled=True, period=float(values["lurch_period"]),
+                                           depth=float(np.clip(values["lurch_depth"], 0.0, 1.0)))
+    return doc
+
+
+def collection_design(steps, dt):
+    """The bag's command design as prismbot_sim_collect's options: its PWM
+    levels, its usable steps per pair (the fewest any pair has) and its step."""
+    levels = sorted({float(v) for v in steps.left} | {float(v) for v in steps.right})
+    pairs = {}
+    for l, r in zip(steps.left, steps.right):
+        pairs[(l, r)] = pairs.get((l, r), 0) + 1
+    return ["--levels", ",".join("%d" % v for v in levels), "--repeats",
+            str(min(pairs.values())), "--step", "%g" % dt]
+
+
+def collect_and_identify(job):
+    """One simulated collection of a plant file, identified by fit_plant's
+    estimators: (cells, estimates, robot seconds). The bag is removed."""
+    sim_collect, design, dt, sharpness, lurch_periods, plant, seed, bag = job
+    subprocess.run([sim_collect, "--out", bag, "--plant", plant, "--seed", str(seed), "--quiet"] +
+                   design, check=True, stdout=subprocess.DEVNULL)
+    try:
+        cells, found, _, run = identify([bag], dt, lurch_sharpness=sharpness,
+                                        lurch_periods=lurch_periods)
+    finally:
+        os.remove(bag)
+    return cells, found, run.command_seconds()
+
+
+class Simulator:
+    """Collects candidate plants with prismbot_sim_collect and identifies each
+    collection with fit_plant's estimators; every candidate on the same seeds."""
+
+    def __init__(self, sim_collect, design, dt, runs, sharpness, lurch_periods, folder,
+                 workers=None):
+        self.sim_collect, self.design, self.dt, self.runs = sim_collect, design, dt, runs
+        self.sharpness, self.lurch_periods, self.folder = sharpness, lurch_periods, folder
+        self.workers = workers or max(1, os.cpu_count() or 1)
+        self.count = 0
+        self.seconds = 0.0  # robot time simulated
+
+    def collect_many(self, docs, tag, first_seed=SEEDS_FROM):
+        """collect() of several plants, each on its own seeds (from first_seed
+        on): the first of each (which solves and caches its plant) in
+        parallel, then the rest."""
+        plants = []
+        for i, d in enumerate(docs):
+            plants.append(os.path.join(self.folder, "%s_%d.yaml" % (tag, i)))
+            with open(plants[-1], "w") as f:
+                yaml.safe_dump(d, f)
+        jobs = [[(self.sim_collect, self.design, self.dt, self.sharpness, self.lurch_periods,
+                  plant, seed, os.path.join(self.folder, "%s_%d_%d.bag" % (tag, i, seed)))
+                 for seed in range(first_seed + i * self.runs, first_seed + (i + 1) * self.runs)]
+                for i, plant in enumerate(plants)]
+        with ProcessPoolExecutor(self.workers) as pool:
+            first = list(pool.map(collect_and_identify, [j[0] for j in jobs]))
+            rest = list(pool.map(collect_and_identify, [x for j in jobs for x in j[1:]]))
+        out = []
+        for i in range(len(plants)):
+            res = [first[i]] + rest[i * (self.runs - 1):(i + 1) * (self.runs - 1)]
+            self.count += len(res)
+            self.seconds += sum(r[2] for r in res)
+            out.append([(r[0], r[1]) for r in res])
+        return out
+
+
+def table_of(cells):
+    return {(c.left, c.right): (np.asarray(c.mean, float), np.asarray(c.std, float), c.n)
+            for c in cells}
+
+
+def set_table(doc, table):
+    doc = yaml.safe_load(yaml.safe_dump(doc))
+    for c in doc["table"]["cells"]:
+        mean, std = table[(c["left"], c["right"])]
+        c["mean"] = [float(v) for v in mean]
+        c["std"] = [float(v) for v in std]
+    return doc
+
+
+def doc_table(doc):
+    return {(c["left"], c["right"]): (np.array(c["mean"], float), np.array(c["std"], float))
+            for c in doc["table"]["cells"]}
+
+
+def parameters_to_match(found):
+    """The parameters this bag's statistics can move: the correlation time
+    always, the delays where the bag has still-to-moving and stop steps, the
+    drain where the step length drifts down beyond twice its standard error,
+    the lurch where one was found. Returns (parameters, {name: why not})."""
+    params = [Parameter("noise_tau", "noise_tau", 0.4, log=True)]
+    left = {}
+    if found["onset"].known() and found["stop"].known():
+        params += [Parameter("onset", "onset", 0.005), Parameter("stop", "stop", 0.003)]
+    else:
+        left["onset"] = left["stop"] = found["onset"].how if not found["onset"].known() \
+            else found["stop"].how
+    d = found["drift"]
+    if d.known() and d.value < -2 * d.se:
+        params.append(Parameter("drain", "drift", max(0.5 * abs(d.value), 3 * d.se), sign=-1.0))
+    elif d.known():
+        left["drain"] = ("no drift of the step length: %.4f +- %.4f per min, within twice its "
+                         "standard error of none; the battery is off" % (d.value, d.se))
+    else:
+        left["drain"] = d.how
+    if found["lurch_period"].known() and found["lurch_depth"].known():
+        params += [Parameter("lurch_period", "lurch_period",
+                             max(3 * found["lurch_period"].se, 0.02 * found["lurch_period"].value)),
+                   Parameter("lurch_depth", "lurch_depth", 0.05)]
+    else:
+        left["lurch_period"] = left["lurch_depth"] = found["lurch_period"].how
+    return params, left
+
+
+def start_values(params, found):
+    return {p.name: clip(p, p.sign * found[p.statistic].value) for p in params}
+
+
+def clip(p, value):
+    lo, hi = PLAUSIBLE[p.name]
+    return float(np.clip(value, max(lo, 1e-4), hi))
+
+
+def flat_table(cells_table, pairs):
+    """The table as one vector: per pair its mean (3) and spread (3)."""
+    return np.concatenate([np.concatenate([cells_table[k][0], cells_table[k][1]]) for k in pairs])
+
+
+class Round:
+    """One round of the design: candidates in a box about a centre, their
+    collections' statistics, and the linear model of each statistic on the
+    parameters (in their matched spaces)."""
+
+    def __init__(self, params, centre, scale, candidates, rng):
+        self.params = params
+        p = len(params)
+        centre = np.array(centre, float)
+        for j, q in enumerate(params):  # the box inside the plausible range
+            lo, hi = (q.to_space(max(v, 1e-4)) if q.log else v for v in PLAUSIBLE[q.name])
+            half = scale * q.step
+            centre[j] = min(max(centre[j], lo + half), hi - half) if hi - lo > 2 * half \
+                else 0.5 * (lo + hi)
+        self.centre = centre
+        # A Latin hypercube in [-1, 1]^p (each parameter's range cut evenly),
+        # the centre itself the first candidate.
+        z = np.zeros((candidates, p))
+        for j in range(p):
+            z[1:, j] = (rng.permutation(candidates - 1) + 0.5) / (candidates - 1) * 2 - 1
+        self.x = np.array([[centre[j] + scale * params[j].step * z[i, j] for j in range(p)]
+                           for i in range(candidates)])
+
+    def values(self, i):
+        return {q.name: q.to_value(self.x[i, j]) for j, q in enumerate(self.params)}
+
+    def fit(self, rows_x, rows_s):
+        """Least squares of each statistic column on [1, x - centre]; returns
+        (intercept, slopes (stat x param), residual covariance, rows used)."""
+        X = np.hstack([np.ones((len(rows_x), 1)), rows_x - self.centre])
+        ok = np.isfinite(rows_s).all(axis=1)
+        coef, *_ = np.linalg.lstsq(X[ok], rows_s[ok], rcond=None)
+        resid = rows_s[ok] - X[ok] @ coef
+        dof = max(ok.sum() - X.shape[1], 1)
+        cov = resid.T @ resid / dof
+        return coef[0], coef[1:].T, cov, int(ok.sum()), np.linalg.inv(X[ok].T @ X[ok])
+
+
+PRIOR_SLOPE_SD = 0.5  # the binding's prior: a statistic follows its own parameter, slope 1 +- this
+
+
+def binding(params, rows_x, rows_s, centre):
+    """The binding function, linear about `centre`: each statistic on every
+    parameter, fitted to the simulated collections with a Gaussian prior on
+    the slopes (in units of the parameters' design steps: its own parameter
+    1 +- PRIOR_SLOPE_SD, another's 0 +- PRIOR_SLOPE_SD), so that cross-talk
+    the collections do not resolve stays near none. Returns (statistics at
+    the centre, slopes (statistic x parameter), the collections' residual
+    covariance, the slopes' posterior standard deviations, rows used, and the
+    intercept's variance factor)."""
+    steps = np.array([q.step if q.step > 0 else 1.0 for q in params])
+    z = (rows_x - centre) / steps
+    ok = np.isfinite(rows_s).all(axis=1)
+    X = np.hstack([np.ones((ok.sum(), 1)), z[ok]])
+    S = rows_s[ok]
+    p = len(params)
+    coef_ols, *_ = np.linalg.lstsq(X, S, rcond=None)
+    resid = S - X @ coef_ols
+    var = np.maximum(np.sum(resid ** 2, axis=0) / max(len(S) - p - 1, 1), 1e-30)
+    b, A, sd_a = np.zeros(p), np.zeros((p, p)), np.zeros((p, p))
+    for i in range(p):
+        # Prior in the statistic's own step units: slope mean step_i on its own parameter.
+        mean = np.zeros(p + 1)
+        mean[1 + i] = steps[i]
+        prec = np.zeros(p + 1)
+        prec[1:] = 1.0 / (PRIOR_SLOPE_SD * steps[i]) ** 2
+        post_prec = X.T @ X / var[i] + np.diag(prec)
+        post_cov = np.linalg.inv(post_prec)
+        coef = post_cov @ (X.T @ S[:, i] / var[i] + prec * mean)
+        b[i] = coef[0]
+        A[i] = coef[1:] / steps
+        sd_a[i] = np.sqrt(np.diag(post_cov)[1:]) / steps
+    resid = S - b - z[ok] @ (A * steps).T
+    cov = resid.T @ resid / max(len(S) - p - 1, 1)
+    xtx_inv = np.linalg.inv(X.T @ X + 1e-9 * np.eye(p + 1))
+    return b, A, cov, sd_a, int(ok.sum()), float(xtx_inv[0, 0])
+
+
+def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
+    """The joint fit: the plant document matched, per parameter an Estimate
+    (value and standard error in its own units, or unknown and why), and the
+    table's standard errors per pair."""
+    params, left = parameters_to_match(found)
+    names = [p.name for p in params]
+    target = np.array([p.stat(found) for p in params])
+    bag_table = table_of(cells)
+    pairs = sorted(bag_table)
+    bag_flat = flat_table(bag_table, pairs)
+    values = start_values(params, found)
+    centre = np.array([p.to_space(values[p.name]) for p in params])
+    table = {k: (v[0], v[1]) for k, v in bag_table.items()}
+    rng = np.random.default_rng(20)
+    all_x, all_s = [], []  # every round's candidates and statistics: one binding
+    log("joint fit: %s; %d rounds of %d candidates x %d simulated collections"
+        % (", ".join(names), rounds, candidates, simulator.runs))
+    for r in range(rounds):
+        design = Round(params, centre, 1.0 / (1 + r), candidates, rng)
+        centre = design.centre
+        doc = set_table(base_doc, table)
+        docs = [apply(doc, design.values(i)) for i in range(candidates)]
+        results = simulator.collect_many(docs, "round%d" % r,
+                                         SEEDS_FROM + r * candidates * simulator.runs)
+        rows_t, rows_tx = [], []
+        for i, res in enumerate(results):
+            for cells_i, found_i in res:
+                all_x.append(design.x[i])
+                all_s.append([p.stat(found_i) for p in params])
+                rows_tx.append(design.x[i])
+                rows_t.append(flat_table(table_of(cells_i), pairs))
+        rows_x, rows_t = np.array(rows_tx), np.array(rows_t)
+        b, A, cov, sd_a, n, b_var = binding(params, np.array(all_x), np.array(all_s), centre)
+        # A parameter whose own statistic does not move with it (its slope
+        # within twice its posterior spread of none) stays where it is.
+        moving = [j for j in range(len(params)) if abs(A[j, j]) > 2 * sd_a[j, j]]
+        x = centre.copy()
+        if moving:
+            Am = A[np.ix_(moving, moving)]
+            x[moving] = centre[moving] + np.linalg.solve(Am, (target - b)[moving])
+        for j, q in enumerate(params):
+            x[j] = q.to_space(clip(q, q.to_value(x[j])))
+        # The table at the answer, from its own linear model on the same design.
+        tb, tA, tcov, _, _ = design.fit(rows_x, rows_t)
+        predicted = tb + tA @ (x - centre)
+        flat = flat_table(table, pairs)
+        new = flat.copy()
+        for k in range(len(pairs)):
+            m, sd = slice(6 * k, 6 * k + 3), slice(6 * k + 3, 6 * k + 6)
+            new[m] = flat[m] + (bag_flat[m] - predicted[m])
+            new[sd] = flat[sd] * np.clip(bag_flat[sd] / np.maximum(predicted[sd], 1e-9), 0.5, 2)
+        table = {k: (new[6 * i:6 * i + 3], new[6 * i + 3:6 * i + 6]) for i, k in enumerate(pairs)}
+        log("  round %d (%d collections): %s" % (r, n, ", ".join(
+            "%s %.4g" % (q.name, q.to_value(x[j])) for j, q in enumerate(params))))
+        centre = x
+    # Uncertainty: one bag's scatter about the binding (cov) and the binding's
+    # own at the answer (b_var, in collections), through its inverse.
+    estimates = {}
+    if moving:
+        Ainv = np.linalg.inv(A[np.ix_(moving, moving)])
+        cov_x = Ainv @ (cov[np.ix_(moving, moving)] * (1.0 + b_var)) @ Ainv.T
+    for j, q in enumerate(params):
+        lo_hi = PLAUSIBLE[q.name]
+        if j not in moving:
+            estimates[q.name] = Estimate(None, None, "its statistic %s does not move with it "
+                                         "(slope %.2g +- %.2g over %d simulated collections)"
+                                         % (q.statistic, A[j, j], sd_a[j, j], n))
+            continue
+        se_space = math.sqrt(max(cov_x[moving.index(j), moving.index(j)], 0.0))
+        value = q.to_value(x[j])
+        low, high = q.to_value(x[j] - 2 * se_space), q.to_value(x[j] + 2 * se_space)
+        se = (high - low) / 4.0
+        if low <= lo_hi[0] and high >= lo_hi[1]:
+            estimates[q.name] = Estimate(None, None, "%.4g +- %.2g spans the whole plausible "
+                                         "range %g-%g" % (value, se, lo_hi[0], lo_hi[1]))
+            continue
+        estimates[q.name] = Estimate(value, se, "joint: linear synthetic likelihood over %d "
+                                     "simulated collections (statistic %s, slope %.2f +- %.2f)"
+                                     % (n, q.statistic, A[j, j], sd_a[j, j]), n)
+    for name, why in left.items():
+        estimates[name] = Estimate(None, None, why)
+    # The table's standard errors: the bag's own and the model's at the answer.
+    model_var = 1.0 / len(rows_x)  # the table's model at the answer: about its mean
+    table_se = {}
+    for i, k in enumerate(pairs):
+        bag_se = bag_table[k][1] / math.sqrt(max(bag_table[k][2], 1))
+        sim_var = np.diag(tcov)[6 * i:6 * i + 3] * model_var
+        table_se[k] = np.sqrt(bag_se ** 2 + sim_var)
+    final = {q.name: q.to_value(x[j]) for j, q in enumerate(params)}
+    doc = apply(set_table(base_doc, table), final)
+    # A parameter said unknown goes back to the base plant's value.
+    unknown = [nm for nm in final if not estimates[nm].known()]
+    if "onset" in unknown or "stop" in unknown:
+        for key in ("latency", "spin_up"):
+            doc[key] = dict(base_doc.get(key, {}))
+    if "drain" in unknown or "drain" not in final:
+        doc["battery"] = dict(base_doc.get("battery", {}), enabled=False)
+    if "lurch_period" in unknown or "lurch_depth" in unknown or "lurch_period" not in final:
+        doc["lurch"] = dict(base_doc.get("lurch", {}), enabled=False)
+    if "noise_tau" in unknown:
+        doc["noise"] = dict(base_doc.get("noise", {}))
+    return doc, estimates, table_se
+
+
+def run_match(base_doc, found, cells, steps, dt, sim_collect, runs=3, rounds=2, candidates=8,
+              sharpness=4.0, log=print):
+    """match() with a simulator built from the bag's design, in a temporary folder."""
+    design = collection_design(steps, dt)
+    if found["lurch_period"].known():
+        p = found["lurch_period"].value
+        periods = (max(0.8 * p, 0.1), 1.25 * p)
+    else:
+        periods = None  # no lurch in the bag: none is simulated or searched
+    with tempfile.TemporaryDirectory(prefix="fit_plant_joint_") as folder:
+        sim = Simulator(sim_collect, design, dt, runs, sharpness, periods, folder)
+        doc, estimates, table_se = match(base_doc, found, cells, sim, rounds, candidates, log)
+    log("joint fit: %d simulated collections, %.0f min of simulated robot time"
+        % (sim.count, sim.seconds / 60.0))
+    return doc, estimates, table_se, sim.count
