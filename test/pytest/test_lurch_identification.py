@@ -1,7 +1,8 @@
 """fit_plant's lurch: a robot whose speed pulses with a period anywhere from
 0.2 to 2 s (beyond the plant family's 0.2-0.4 s, the thesis gives no bound)
 and a depth drawn at random, the correlation time of its disturbance and its
-battery's drain drawn with it, is found with its period and depth, each
+battery's drain drawn with it, is found by the closed-form estimator
+(fit_plant --closed-form, the joint fit's statistic) with its period and depth, each
 within 3 of its own standard errors of the truth (plus 1 % of the period
 and 0.01 of depth, for what the estimator's model leaves); a robot without
 one is said not identifiable, with the depth it would have shown, never
@@ -40,8 +41,8 @@ def identify(tmp_path, rng, lurch, seed):
     subprocess.run([tool("prismbot_sim_collect"), "--out", bag, "--plant", plant, "--seed",
                     str(seed), "--quiet"], check=True)
     out = str(tmp_path / "twin.yaml")
-    subprocess.run([sys.executable, os.path.join(REPO, "scripts", "fit_plant"), bag, "--out", out],
-                   check=True, stdout=subprocess.PIPE)
+    subprocess.run([sys.executable, os.path.join(REPO, "scripts", "fit_plant"), bag, "--out", out,
+                    "--closed-form"], check=True, stdout=subprocess.PIPE)
     return truth, yaml.safe_load(open(out))
 
 
@@ -59,7 +60,7 @@ def test_a_lurch_of_any_period_is_found_with_its_depth(tmp_path, draw):
 
 def test_a_found_lurch_no_longer_drags_the_correlation_time_down(tmp_path):
     # Issue 34: a 0.7 s lurch read the correlation time at a fraction of the
-    # truth. With the identified lurch's own displacement taken off, the
+    # truth. With the identified lurch's own speed taken off, the
     # estimate is the one the same robot gives without its lurch (the same
     # seed, so the same disturbance), to within its standard error.
     results = {}
@@ -73,10 +74,10 @@ def test_a_found_lurch_no_longer_drags_the_correlation_time_down(tmp_path):
                         "3", "--quiet"], check=True)
         out = str(tmp_path / ("%s_twin.yaml" % name))
         subprocess.run([sys.executable, os.path.join(REPO, "scripts", "fit_plant"), bag, "--out",
-                        out], check=True, stdout=subprocess.PIPE)
+                        out, "--closed-form"], check=True, stdout=subprocess.PIPE)
         results[name] = yaml.safe_load(open(out))["identified"]["estimates"]["noise_tau"]
     w, wo = results["with"], results["without"]
-    assert "lurch's own displacement taken off" in w["how"], w
+    assert "the identified lurch taken off" in w["how"], w
     assert abs(w["value"] - wo["value"]) <= 2 * max(w["standard_error"], wo["standard_error"]), \
         (w, wo)
 

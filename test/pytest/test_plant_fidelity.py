@@ -1,9 +1,9 @@
 """The simulated robot measured as the thesis measured the real one: a
 collection of the default plant, fitted, is Table 5.1 (read here from
 data/thesis, with the issue's criterion written out again), on the default
-collection and a long one; and fit_plant recovers plants whose hidden
-parameters are drawn at random, closely enough that the tuned baseline does as
-well on the identified plant as on the hidden one."""
+collection and a long one; and fit_plant recovers robots with every effect
+drawn at random (scripts/twin_recovery), closely enough that the baseline tuned
+on the twin does on the hidden robot what it did on the twin."""
 import csv
 import math
 import os
@@ -70,58 +70,49 @@ def test_collection_and_fit_of_the_default_plant_is_table_5_1(tmp_path, repeats)
     assert "REPRODUCES thesis Table 5.1" in report and "DOES NOT" not in report
 
 
-def hidden_plant(path, rng):
-    """The default plant with its table scaled and its noise, jitter and
-    correlation time drawn within the documented ranges."""
-    doc = yaml.safe_load(open(DEFAULT))
-    scale = rng.uniform(0.8, 1.2)
-    for c in doc["table"]["cells"]:
-        c["mean"] = [v * scale for v in c["mean"]]
-    doc["noise"]["tau"] = float(rng.uniform(0.1, 0.5))
-    doc["mocap"]["position_noise"] = float(rng.uniform(1e-5, 4e-5))
-    doc["mocap"]["yaw_noise"] = float(rng.uniform(5e-4, 2e-3))
-    with open(path, "w") as f:
-        yaml.safe_dump(doc, f)
-    return doc
-
-
-def baseline_rms(plant):
-    out = subprocess.run([tool("prismbot_eval"), "--plant", plant, "--seeds", "10",
-                          "--command-period", "0.5", "--json"], check=True,
-                         stdout=subprocess.PIPE, universal_newlines=True).stdout
+def twin_recovery(tmp_path, draw, *options):
+    """scripts/twin_recovery on one drawn hidden robot: its JSON row."""
+    out = str(tmp_path / "rows.json")
+    script("twin_recovery", "--draws", "1", "--first-draw", str(draw), "--json", out,
+           "--folder", str(tmp_path / "plants"), *options)
     import json
-    return json.loads(out)["runs"][0]["mean"]["rms_cross_track_m"]
+    return json.load(open(out))[0]
 
 
-@pytest.mark.parametrize("draw", [1, 2])
-def test_fit_plant_recovers_a_hidden_plant(tmp_path, draw):
-    rng = np.random.default_rng(100 + draw)
-    hidden = str(tmp_path / "hidden.yaml")
-    truth = hidden_plant(hidden, rng)
-    bag = str(tmp_path / "c.bag")
-    subprocess.run([tool("prismbot_sim_collect"), "--out", bag, "--plant", hidden, "--repeats",
-                    "60", "--seed", str(draw), "--quiet"], check=True)
-    identified = str(tmp_path / "identified.yaml")
-    script("fit_plant", bag, "--out", identified)
-    got = yaml.safe_load(open(identified))
-    est = got["identified"]["estimates"]
-    # Motion-capture jitter: within 4 standard errors and 10 %.
-    for key, field in (("jitter_position", "position_noise"), ("jitter_yaw", "yaw_noise")):
-        e, true = est[key], truth["mocap"][field]
-        assert abs(e["value"] - true) <= 4 * e["standard_error"] + 0.1 * true, (key, e, true)
-    # The table: every mean within 4 standard errors of the hidden table's (or 0.1 mm).
-    hidden_cells = {(c["left"], c["right"]): c for c in truth["table"]["cells"]}
-    for c in got["table"]["cells"]:
-        h = hidden_cells[(c["left"], c["right"])]
-        for i, floor in enumerate((1e-4, 1e-4, 3e-3)):
-            se = h["std"][i] / math.sqrt(55)
-            assert abs(c["mean"][i] - h["mean"][i]) <= max(4 * se, floor), (c, h)
-    # The correlation time: within 40 % (its estimate reads low by about a fifth).
-    tau = est["noise_tau"]["value"]
-    assert abs(tau - truth["noise"]["tau"]) <= 0.4 * truth["noise"]["tau"], (tau, truth["noise"])
-    # What it is for: the tuned baseline does as well on the twin as on the robot.
-    on_hidden, on_twin = baseline_rms(hidden), baseline_rms(identified)
-    assert abs(on_twin - on_hidden) <= 0.15 * on_hidden, (on_twin, on_hidden)
+@pytest.mark.parametrize("draw", [1, 2, 3])
+def test_the_joint_fit_recovers_a_robot_with_every_effect_drawn(tmp_path, draw):
+    # A hidden robot with every effect drawn at random (config/twin_recovery.yaml:
+    # table per side and spreads, correlation time, lurch and battery each on
+    # in half the draws, latency, spin-up, mocap latency, jitters), collected
+    # the default way (3.5 min of robot time) and fitted jointly. Each
+    # parameter is within 3 of its standard errors of the truth (the full run,
+    # scripts/twin_recovery, counts the 2-SE coverage), or the file says it is
+    # unknown and why; an effect the robot has not is not found; the table's
+    # means inside their 2-SE intervals in at least 85 % of the figures (95 %
+    # expected; the plant solver's own misses and a drain not found take some).
+    row = twin_recovery(tmp_path, draw, "--seeds", "0")
+    for name, e in row["estimates"].items():
+        truth = row["truth"][name]
+        if e.get("value") is None:
+            assert e.get("why") and "0 +- 0" not in e["why"], (name, e)
+            continue
+        assert truth is not None, ("found an effect the robot has not", name, e)
+        assert abs(e["value"] - truth) <= 3 * e["standard_error"], (name, e, truth)
+    covered, total = row["table"]
+    assert covered >= 0.85 * total, row["table"]
+    # Never a confident zero: the correlation time and the jitters are always there.
+    for name in ("noise_tau", "jitter_position", "jitter_yaw"):
+        assert row["verdicts"][name] == "covered", (name, row["estimates"][name])
+
+
+def test_the_baseline_tuned_on_the_twin_does_on_the_robot_what_it_did_on_the_twin(tmp_path):
+    # What a twin is for: the baseline tuned on it (5 tuning seeds here), its
+    # RMS cross-track error on the twin within 15 % of the same gains' on the
+    # hidden robot, on 20 evaluation seeds, in both regimes (the full run holds
+    # it to 10 % on 50 seeds over the draws: docs/results).
+    row = twin_recovery(tmp_path, 4, "--seeds", "20", "--tune-seeds", "5")
+    for regime, rms in row["closed_loop"].items():
+        assert abs(rms["twin"] / rms["hidden"] - 1) <= 0.15, (regime, rms)
 
 
 def test_validate_plant_reports_every_comparison_with_its_plots(tmp_path):

@@ -20,11 +20,15 @@ model's inverse. A parameter whose 2-SE interval spans its whole plausible
 range (PLAUSIBLE), or whose statistic does not move with it, is written as
 unknown with the reason.
 
-The table is matched the same way: each cell's mean moved by the bag's less
-the model's at the answer, its spread scaled by their ratio. The file's table
-then means one thing: the robot at the charge the collection started with
-(the plant's battery drains from there), so that the twin, collected the same
-way, gives the bag's average table back, the drain counted once."""
+The table is the bag's, as the plant solver makes a plant give its table
+back whatever its effects, save one: the battery. The file's table means the
+robot at the charge the collection started with (the plant's battery drains
+from there, and the solver solves without it). So where a drain is
+identified, the twin is collected on the same seeds with its battery on and
+off, and the difference (the drain's share of a collection's table, nearly
+free of the noise both share) is added to the bag's table: the twin,
+collected the same way, gives the bag's average table back, the drain
+counted once."""
 import math
 import os
 import subprocess
@@ -34,7 +38,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import yaml
 
-from prismbot.plant.fit_plant import MOVING, Estimate, identify, speed_of
+from prismbot.plant.fit_plant import Estimate, identify
 
 SEEDS_FROM = 1001  # the simulations' seeds: SEEDS_FROM .. SEEDS_FROM + n - 1
 
@@ -147,10 +151,10 @@ class Simulator:
         self.count = 0
         self.seconds = 0.0  # robot time simulated
 
-    def collect_many(self, docs, tag, first_seed=SEEDS_FROM):
+    def collect_many(self, docs, tag, first_seed=SEEDS_FROM, paired=False):
         """collect() of several plants, each on its own seeds (from first_seed
         on): the first of each (which solves and caches its plant) in
-        parallel, then the rest."""
+        parallel, then the rest. paired: every plant on the same seeds."""
         plants = []
         for i, d in enumerate(docs):
             plants.append(os.path.join(self.folder, "%s_%d.yaml" % (tag, i)))
@@ -158,7 +162,8 @@ class Simulator:
                 yaml.safe_dump(d, f)
         jobs = [[(self.sim_collect, self.design, self.dt, self.sharpness, self.lurch_periods,
                   plant, seed, os.path.join(self.folder, "%s_%d_%d.bag" % (tag, i, seed)))
-                 for seed in range(first_seed + i * self.runs, first_seed + (i + 1) * self.runs)]
+                 for seed in range(first_seed + (0 if paired else i) * self.runs,
+                                   first_seed + ((0 if paired else i) + 1) * self.runs)]
                 for i, plant in enumerate(plants)]
         with ProcessPoolExecutor(self.workers) as pool:
             first = list(pool.map(collect_and_identify, [j[0] for j in jobs]))
@@ -184,11 +189,6 @@ def set_table(doc, table):
         c["mean"] = [float(v) for v in mean]
         c["std"] = [float(v) for v in std]
     return doc
-
-
-def doc_table(doc):
-    return {(c["left"], c["right"]): (np.array(c["mean"], float), np.array(c["std"], float))
-            for c in doc["table"]["cells"]}
 
 
 def parameters_to_match(found):
@@ -229,9 +229,35 @@ def clip(p, value):
     return float(np.clip(value, max(lo, 1e-4), hi))
 
 
-def flat_table(cells_table, pairs):
-    """The table as one vector: per pair its mean (3) and spread (3)."""
-    return np.concatenate([np.concatenate([cells_table[k][0], cells_table[k][1]]) for k in pairs])
+def start_charge_table(doc, bag_table, simulator, log):
+    """The table at the collection's starting charge: the bag's plus the
+    drain's share of a collection's table, from the twin (doc, whose table is
+    the bag's) collected on the same seeds with its battery on and off.
+    Returns (table, its standard errors)."""
+    on, off = doc, yaml.safe_load(yaml.safe_dump(doc))
+    off["battery"]["enabled"] = False
+    runs = simulator.runs
+    simulator.runs = max(runs, 6)
+    try:
+        res_on, res_off = simulator.collect_many([on, off], "battery", paired=True)
+    finally:
+        simulator.runs = runs
+    diffs = {}
+    for (c_on, _), (c_off, _) in zip(res_on, res_off):
+        t_on, t_off = table_of(c_on), table_of(c_off)
+        for k in bag_table:
+            diffs.setdefault(k, []).append(
+                np.concatenate([t_off[k][0] - t_on[k][0], t_off[k][1] - t_on[k][1]]))
+    table, se = {}, {}
+    for k, (mean, std, n) in bag_table.items():
+        d = np.array(diffs[k])
+        table[k] = (mean + d[:, :3].mean(axis=0), std + d[:, 3:].mean(axis=0))
+        se[k] = np.sqrt(std ** 2 / max(n, 1) + d[:, :3].var(axis=0, ddof=1) / len(d))
+    moving = [np.hypot(*bag_table[k][0][:2]) for k in bag_table]
+    k_fast = list(bag_table)[int(np.argmax(moving))]
+    log("  the drain's share of the table: %+.2f %% of the fastest pair's step"
+        % (100 * np.hypot(*(table[k_fast][0][:2])) / np.hypot(*bag_table[k_fast][0][:2]) - 100))
+    return table, se
 
 
 class Round:
@@ -260,26 +286,19 @@ class Round:
     def values(self, i):
         return {q.name: q.to_value(self.x[i, j]) for j, q in enumerate(self.params)}
 
-    def fit(self, rows_x, rows_s):
-        """Least squares of each statistic column on [1, x - centre]; returns
-        (intercept, slopes (stat x param), residual covariance, rows used)."""
-        X = np.hstack([np.ones((len(rows_x), 1)), rows_x - self.centre])
-        ok = np.isfinite(rows_s).all(axis=1)
-        coef, *_ = np.linalg.lstsq(X[ok], rows_s[ok], rcond=None)
-        resid = rows_s[ok] - X[ok] @ coef
-        dof = max(ok.sum() - X.shape[1], 1)
-        cov = resid.T @ resid / dof
-        return coef[0], coef[1:].T, cov, int(ok.sum()), np.linalg.inv(X[ok].T @ X[ok])
 
-
-PRIOR_SLOPE_SD = 0.5  # the binding's prior: a statistic follows its own parameter, slope 1 +- this
+# The binding's prior, in design steps: a statistic follows its own parameter
+# with a slope of 1 +- PRIOR_OWN_SD (the stop delay's is about a third: the
+# collections must be able to say so), another's with 0 +- PRIOR_CROSS_SD.
+PRIOR_OWN_SD = 1.0
+PRIOR_CROSS_SD = 0.5
 
 
 def binding(params, rows_x, rows_s, centre):
     """The binding function, linear about `centre`: each statistic on every
     parameter, fitted to the simulated collections with a Gaussian prior on
     the slopes (in units of the parameters' design steps: its own parameter
-    1 +- PRIOR_SLOPE_SD, another's 0 +- PRIOR_SLOPE_SD), so that cross-talk
+    1 +- PRIOR_OWN_SD, another's 0 +- PRIOR_CROSS_SD), so that cross-talk
     the collections do not resolve stays near none. Returns (statistics at
     the centre, slopes (statistic x parameter), the collections' residual
     covariance, the slopes' posterior standard deviations, rows used, and the
@@ -299,7 +318,8 @@ def binding(params, rows_x, rows_s, centre):
         mean = np.zeros(p + 1)
         mean[1 + i] = steps[i]
         prec = np.zeros(p + 1)
-        prec[1:] = 1.0 / (PRIOR_SLOPE_SD * steps[i]) ** 2
+        prec[1:] = 1.0 / (PRIOR_CROSS_SD * steps[i]) ** 2
+        prec[1 + i] = 1.0 / (PRIOR_OWN_SD * steps[i]) ** 2
         post_prec = X.T @ X / var[i] + np.diag(prec)
         post_cov = np.linalg.inv(post_prec)
         coef = post_cov @ (X.T @ S[:, i] / var[i] + prec * mean)
@@ -320,11 +340,8 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
     names = [p.name for p in params]
     target = np.array([p.stat(found) for p in params])
     bag_table = table_of(cells)
-    pairs = sorted(bag_table)
-    bag_flat = flat_table(bag_table, pairs)
     values = start_values(params, found)
     centre = np.array([p.to_space(values[p.name]) for p in params])
-    table = {k: (v[0], v[1]) for k, v in bag_table.items()}
     rng = np.random.default_rng(20)
     all_x, all_s = [], []  # every round's candidates and statistics: one binding
     log("joint fit: %s; %d rounds of %d candidates x %d simulated collections"
@@ -332,18 +349,13 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
     for r in range(rounds):
         design = Round(params, centre, 1.0 / (1 + r), candidates, rng)
         centre = design.centre
-        doc = set_table(base_doc, table)
-        docs = [apply(doc, design.values(i)) for i in range(candidates)]
+        docs = [apply(base_doc, design.values(i)) for i in range(candidates)]
         results = simulator.collect_many(docs, "round%d" % r,
                                          SEEDS_FROM + r * candidates * simulator.runs)
-        rows_t, rows_tx = [], []
         for i, res in enumerate(results):
-            for cells_i, found_i in res:
+            for _, found_i in res:
                 all_x.append(design.x[i])
                 all_s.append([p.stat(found_i) for p in params])
-                rows_tx.append(design.x[i])
-                rows_t.append(flat_table(table_of(cells_i), pairs))
-        rows_x, rows_t = np.array(rows_tx), np.array(rows_t)
         b, A, cov, sd_a, n, b_var = binding(params, np.array(all_x), np.array(all_s), centre)
         # A parameter whose own statistic does not move with it (its slope
         # within twice its posterior spread of none) stays where it is.
@@ -354,16 +366,6 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
             x[moving] = centre[moving] + np.linalg.solve(Am, (target - b)[moving])
         for j, q in enumerate(params):
             x[j] = q.to_space(clip(q, q.to_value(x[j])))
-        # The table at the answer, from its own linear model on the same design.
-        tb, tA, tcov, _, _ = design.fit(rows_x, rows_t)
-        predicted = tb + tA @ (x - centre)
-        flat = flat_table(table, pairs)
-        new = flat.copy()
-        for k in range(len(pairs)):
-            m, sd = slice(6 * k, 6 * k + 3), slice(6 * k + 3, 6 * k + 6)
-            new[m] = flat[m] + (bag_flat[m] - predicted[m])
-            new[sd] = flat[sd] * np.clip(bag_flat[sd] / np.maximum(predicted[sd], 1e-9), 0.5, 2)
-        table = {k: (new[6 * i:6 * i + 3], new[6 * i + 3:6 * i + 6]) for i, k in enumerate(pairs)}
         log("  round %d (%d collections): %s" % (r, n, ", ".join(
             "%s %.4g" % (q.name, q.to_value(x[j])) for j, q in enumerate(params))))
         centre = x
@@ -393,14 +395,11 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
                                      % (n, q.statistic, A[j, j], sd_a[j, j]), n)
     for name, why in left.items():
         estimates[name] = Estimate(None, None, why)
-    # The table's standard errors: the bag's own and the model's at the answer.
-    model_var = 1.0 / len(rows_x)  # the table's model at the answer: about its mean
-    table_se = {}
-    for i, k in enumerate(pairs):
-        bag_se = bag_table[k][1] / math.sqrt(max(bag_table[k][2], 1))
-        sim_var = np.diag(tcov)[6 * i:6 * i + 3] * model_var
-        table_se[k] = np.sqrt(bag_se ** 2 + sim_var)
     final = {q.name: q.to_value(x[j]) for j, q in enumerate(params)}
+    table = {k: (v[0], v[1]) for k, v in bag_table.items()}
+    table_se = {k: v[1] / math.sqrt(max(v[2], 1)) for k, v in bag_table.items()}
+    if "drain" in final and estimates["drain"].known():
+        table, table_se = start_charge_table(apply(base_doc, final), bag_table, simulator, log)
     doc = apply(set_table(base_doc, table), final)
     # A parameter said unknown goes back to the base plant's value.
     unknown = [nm for nm in final if not estimates[nm].known()]

@@ -1,0 +1,257 @@
+"""Does fit_plant give back the robot it was fitted to? Draws hidden robots
+with every effect fit_plant identifies at random (config/twin_recovery.yaml),
+collects each the default way with prismbot_sim_collect, identifies it with
+fit_plant (the joint fit), and checks each parameter against the truth: its
+2-SE interval covers it, or the file says unknown. Then what a twin is for:
+the differential-drive baseline tuned on the twin (prismbot_tune_diff_drive),
+its RMS cross-track error on the twin against the same gains on the hidden
+robot, on the evaluation seeds, in both regimes (a command at every pose and
+one every 0.5 s). Prints a markdown report and writes every draw's numbers as
+JSON. Offline: no ROS master."""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import yaml
+
+from prismbot import built, share
+from prismbot.plant import fit_plant
+
+PARAMETERS = ("noise_tau", "onset", "stop", "drain", "lurch_period", "lurch_depth",
+              "jitter_position", "jitter_yaw")
+REGIMES = (("every pose", 0.0), ("0.5 s steps", 0.5))
+
+
+def load_ranges(path):
+    with open(path) as f:
+        doc = yaml.safe_load(f)
+    known = {"table.left_scale", "table.right_scale", "table.spread_scale", "noise.tau",
+             "lurch.probability", "lurch.period", "lurch.depth", "latency.command",
+             "spin_up.tau", "spin_up.tau_down", "latency.mocap", "battery.probability",
+             "battery.capacity", "battery.initial_used", "mocap.position_noise",
+             "mocap.yaw_noise"}
+    unknown = sorted(set(doc.get("ranges", {})) - known)
+    if unknown:
+        raise ValueError("%s: unknown range %s (known: %s)" % (path, ", ".join(unknown),
+                                                                ", ".join(sorted(known))))
+    missing = sorted(known - set(doc.get("ranges", {})))
+    if missing:
+        raise ValueError("%s: no range for %s" % (path, ", ".join(missing)))
+    base = os.path.join(os.path.dirname(path), doc.get("base", "plant_default.yaml"))
+    return base, doc["ranges"]
+
+
+def draw_plant(base, ranges, rng):
+    """A hidden robot: the base plant with every effect drawn."""
+    with open(base) as f:
+        doc = yaml.safe_load(f)
+
+    def u(key):
+        lo, hi = ranges[key]
+        return float(rng.uniform(lo, hi))
+    left, right, spread = u("table.left_scale"), u("table.right_scale"), u("table.spread_scale")
+    for c in doc["table"]["cells"]:
+        # A side's motor drives its share of the step: weight the two scales by
+        # the sides' PWM (equal at 0/0).
+        total = c["left"] + c["right"]
+        w = c["left"] / total if total else 0.5
+        scale = w * left + (1 - w) * right
+        c["mean"] = [v * scale for v in c["mean"]]
+        c["std"] = [v * spread for v in c["std"]]
+    doc["noise"].update(enabled=True, tau=u("noise.tau"))
+    doc["latency"].update(enabled=True, command=u("latency.command"), mocap=u("latency.mocap"))
+    doc["spin_up"].update(enabled=True, tau=u("spin_up.tau"), tau_down=u("spin_up.tau_down"))
+    lurch_on = rng.uniform() < ranges["lurch.probability"]
+    doc["lurch"].update(enabled=bool(lurch_on), period=u("lurch.period"), depth=u("lurch.depth"))
+    battery_on = rng.uniform() < ranges["battery.probability"]
+    doc["battery"].update(enabled=bool(battery_on), capacity=u("battery.capacity"),
+                          initial_used=u("battery.initial_used"))
+    doc["mocap"].update(position_noise=u("mocap.position_noise"), yaw_noise=u("mocap.yaw_noise"))
+    doc["name"] = "hidden"
+    return doc
+
+
+def truth_of(doc):
+    """The hidden robot's parameters in fit_plant's terms (None: the effect is off)."""
+    lat, spin = doc["latency"]["command"], doc["spin_up"]
+    b = doc["battery"]
+    drain = None
+    if b["enabled"]:
+        # The twin's measure (joint_fit.battery): the PWM factor's fall per
+        # minute from the run's start, over a collection's duty of a half.
+        k = 1.0 - b.get("end_pwm_factor", 0.8)
+        drain = 60.0 * k * 0.5 / (b["capacity"] * (1.0 - k * b["initial_used"]))
+    lurch = doc["lurch"]
+    return {"noise_tau": doc["noise"]["tau"], "onset": lat + spin["tau"],
+            "stop": lat + spin["tau_down"], "drain": drain,
+            "lurch_period": lurch["period"] if lurch["enabled"] else None,
+            "lurch_depth": lurch["depth"] if lurch["enabled"] else None,
+            "jitter_position": doc["mocap"]["position_noise"],
+            "jitter_yaw": doc["mocap"]["yaw_noise"]}
+
+
+def verdict(estimate, truth):
+    """covered (2-SE interval holds the truth), missed, unknown (the file says
+    so), or absent (neither the robot nor the file has the effect)."""
+    known = estimate.get("value") is not None
+    if truth is None:
+        return "absent" if not known else "missed"
+    if not known:
+        return "unknown"
+    return "covered" if abs(estimate["value"] - truth) <= 2 * estimate["standard_error"] \
+        else "missed"
+
+
+def table_coverage(hidden, twin):
+    """Of the table's means (16 pairs x 3 axes), how many the twin's 2-SE intervals cover."""
+    se = {(c["left"], c["right"]): c["mean"] for c in twin["identified"]["table_standard_error"]}
+    got = {(c["left"], c["right"]): c["mean"] for c in twin["table"]["cells"]}
+    covered = total = 0
+    for c in hidden["table"]["cells"]:
+        k = (c["left"], c["right"])
+        for i in range(3):
+            total += 1
+            covered += abs(got[k][i] - c["mean"][i]) <= 2 * se[k][i]
+    return covered, total
+
+
+def rms_cross_track(evaluate, plant, params, period, seeds):
+    out = subprocess.run([evaluate, "--plant", plant, "--params", params, "--seeds", str(seeds),
+                          "--command-period", "%g" % period, "--json"], check=True,
+                         stdout=subprocess.PIPE, universal_newlines=True).stdout
+    return json.loads(out)["runs"][0]["mean"]["rms_cross_track_m"]
+
+
+def closed_loop(folder, hidden, twin, seeds, tune_seeds):
+    """Per regime: the baseline tuned on the twin, its RMS cross-track on the
+    twin and on the hidden robot (m)."""
+    tune = built.program("prismbot_tune_diff_drive", "twin_recovery")
+    evaluate = built.program("prismbot_eval", "twin_recovery")
+    out = {}
+    for name, period in REGIMES:
+        gains = os.path.join(folder, "gains_%g.yaml" % period)
+        subprocess.run([tune, "--plant", twin, "--command-period", "%g" % period, "--seeds",
+                        str(tune_seeds), "--write", gains], check=True,
+                       stdout=subprocess.DEVNULL)
+        out[name] = {"twin": rms_cross_track(evaluate, twin, gains, period, seeds),
+                     "hidden": rms_cross_track(evaluate, hidden, gains, period, seeds)}
+    return out
+
+
+def run_draw(k, base, ranges, folder, args, log):
+    rng = np.random.default_rng(1000 + k)
+    sim_collect = built.program("prismbot_sim_collect", "twin_recovery")
+    rejected = 0
+    while True:
+        hidden_doc = draw_plant(base, ranges, rng)
+        hidden = os.path.join(folder, "hidden_%d.yaml" % k)
+        with open(hidden, "w") as f:
+            yaml.safe_dump(hidden_doc, f)
+        bag = os.path.join(folder, "collect_%d.bag" % k)
+        r = subprocess.run([sim_collect, "--out", bag, "--plant", hidden, "--seed", str(k),
+                            "--repeats", str(args.repeats), "--quiet"],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                           universal_newlines=True)
+        if r.returncode == 0:
+            break
+        rejected += 1  # the plant solver cannot make this robot give its table
+        if rejected > 20:
+            raise RuntimeError("draw %d: 20 robots in a row the solver rejects: %s"
+                               % (k, r.stderr.strip()))
+    twin = os.path.join(folder, "twin_%d.yaml" % k)
+    fit_args = [bag, "--out", twin] + (["--closed-form"] if args.closed_form else [])
+    devnull = open(os.devnull, "w")
+    stdout, stderr = sys.stdout, sys.stderr
+    sys.stdout, sys.stderr = devnull, devnull
+    try:
+        fit_plant.main(fit_args)
+    finally:
+        sys.stdout, sys.stderr = stdout, stderr
+        devnull.close()
+    with open(twin) as f:
+        twin_doc = yaml.safe_load(f)
+    truth = truth_of(hidden_doc)
+    est = twin_doc["identified"]["estimates"]
+    row = {"draw": k, "rejected": rejected, "truth": truth, "estimates": {
+        p: est.get(p, {"value": None}) for p in PARAMETERS}}
+    row["verdicts"] = {p: verdict(row["estimates"][p], truth[p]) for p in PARAMETERS}
+    row["table"] = table_coverage(hidden_doc, twin_doc)
+    if args.seeds > 0:
+        row["closed_loop"] = closed_loop(folder, hidden, twin, args.seeds, args.tune_seeds)
+    log("draw %d: %s; table %d/%d%s" % (
+        k, ", ".join("%s %s" % (p, v) for p, v in row["verdicts"].items()), row["table"][0],
+        row["table"][1], "".join("; %s twin %.2f / robot %.2f mm" % (
+            n, c["twin"] * 1e3, c["hidden"] * 1e3)
+            for n, c in row.get("closed_loop", {}).items())))
+    os.remove(bag)
+    return row
+
+
+def report(rows):
+    lines = ["| parameter | covered | missed | unknown (file says so) | absent (none, none said) |",
+             "|---|---|---|---|---|"]
+    for p in PARAMETERS:
+        v = [r["verdicts"][p] for r in rows]
+        lines.append("| %s | %d | %d | %d | %d |" % (p, v.count("covered"), v.count("missed"),
+                                                      v.count("unknown"), v.count("absent")))
+    covered = sum(r["table"][0] for r in rows)
+    total = sum(r["table"][1] for r in rows)
+    lines.append("| the table's means | %d of %d | %d | 0 | 0 |" % (covered, total,
+                                                                    total - covered))
+    if any("closed_loop" in r for r in rows):
+        lines += ["", "| regime | twin / robot - 1, mean | worst draw | draws within 10 % |",
+                  "|---|---|---|---|"]
+        for name, _ in REGIMES:
+            gaps = [r["closed_loop"][name]["twin"] / r["closed_loop"][name]["hidden"] - 1
+                    for r in rows if "closed_loop" in r]
+            worst = max(gaps, key=abs)
+            lines.append("| %s | %+.1f %% | %+.1f %% | %d of %d |" % (
+                name, 100 * float(np.mean(gaps)), 100 * worst,
+                sum(abs(g) <= 0.10 for g in gaps), len(gaps)))
+    rejected = sum(r["rejected"] for r in rows)
+    lines += ["", "%d draws; %d robots the plant solver rejected were drawn again."
+              % (len(rows), rejected)]
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--draws", type=int, default=30, help="hidden robots [30]")
+    p.add_argument("--first-draw", type=int, default=1, help="the first draw's number [1]")
+    p.add_argument("--ranges", default=share.config("twin_recovery.yaml"),
+                   help="what is drawn [config/twin_recovery.yaml]")
+    p.add_argument("--repeats", type=int, default=20,
+                   help="collection steps per pair (the default collection: 20) [20]")
+    p.add_argument("--seeds", type=int, default=50,
+                   help="evaluation seeds of the closed loop, 0 for none [50]")
+    p.add_argument("--tune-seeds", type=int, default=10,
+                   help="tuning seeds of the baseline on the twin [10]")
+    p.add_argument("--closed-form", action="store_true",
+                   help="fit with fit_plant --closed-form (the estimators alone)")
+    p.add_argument("--json", help="write every draw's numbers here")
+    p.add_argument("--folder", help="keep the plants here [a temporary folder]")
+    args = p.parse_args(argv)
+    try:
+        base, ranges = load_ranges(args.ranges)
+    except (OSError, ValueError, yaml.YAMLError) as e:
+        sys.exit("twin_recovery: %s" % e)
+    folder = args.folder or tempfile.mkdtemp(prefix="twin_recovery_")
+    os.makedirs(folder, exist_ok=True)
+    rows = []
+    for k in range(args.first_draw, args.first_draw + args.draws):
+        rows.append(run_draw(k, base, ranges, folder, args,
+                             lambda m: print(m, file=sys.stderr, flush=True)))
+        if args.json:
+            with open(args.json, "w") as f:
+                json.dump(rows, f, indent=1)
+    print(report(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
