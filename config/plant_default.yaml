@@ -79,7 +79,10 @@ legs:
 
 # Effects no observation of the thesis shows; off in the nominal robot, ranges
 # in config/plant_family.yaml. When on, the solve still returns the table: the
-# table then is their average over the collection.
+# table then is their average over the collection. The battery excepted: the
+# solve runs without it, so the table is the robot at the charge a run starts
+# with (initial_used), and the battery drains from there (fit_plant adds a
+# drain's share back to the bag's table: docs/simulation.md).
 # Battery: a 250 mAh cell runs the robot about 20 minutes; the PWM the table
 # sees is scaled down linearly with the charge used.
 battery:

@@ -476,12 +476,16 @@ def plant_document(cells, found, base, name, dt, sources):
 
 
 def write_plant(doc, path, base_file):
+    joint = doc["identified"].get("method") == "joint"
     header = ("# A plant identified by scripts/fit_plant from %s.\n"
-              "# table: what the bags measured (collection + Gaussian fit); the effects below\n"
-              "# are what the motion at the motion-capture rate told, with the estimates and\n"
-              "# standard errors under `identified`; every field the data cannot tell is\n"
-              "# %s's. Field meanings: config/plant_default.yaml.\n"
-              % (", ".join(doc["identified"]["from"]), base_file))
+              "# table: what the bags measured (collection + Gaussian fit)%s; the effects\n"
+              "# below are %s, with the estimates and standard errors under `identified`;\n"
+              "# every field the data cannot tell is %s's. Field meanings:\n"
+              "# config/plant_default.yaml.\n"
+              % (", ".join(doc["identified"]["from"]),
+                 ", at the collection's starting charge" if joint else "",
+                 "the joint fit's (simulated collections matched to the bags' statistics)"
+                 if joint else "what the motion at the motion-capture rate told", base_file))
     with open(path, "w") as f:
         f.write(header)
         yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None, width=100)
