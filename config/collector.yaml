@@ -15,6 +15,11 @@ levels: [0, 10000, 20000, 30000]
 commands_file: ""
 # Usable steps per PWM pair (20: 320 steps, about 3.6 minutes of robot time).
 repeats: 20
+# After the design, delay probes: each a still step then one with every motor
+# at the top level, not for the table: a still-to-moving and a moving-to-still
+# change more for fit_plant's delays. Each costs two steps (1 s) of robot time
+# (docs/fitting.md).
+delay_probes: 0
 # s each command is held: the model's dt.
 step: 0.5
 # Shuffle seed.

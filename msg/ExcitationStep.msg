@@ -7,3 +7,7 @@ float64 duration   # s the command is held
 # False when the step steers the robot back from the edge of the tracked area:
 # such steps are not for fitting.
 bool usable
+# True for a delay probe's step (the collection's delay_probes: still, then
+# every motor at the top level): not for the table (usable is false), for the
+# command-to-motion and stop delays.
+bool probe

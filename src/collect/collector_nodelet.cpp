@@ -38,6 +38,7 @@ void CollectorNodelet::onInit() {
       }
     }
     ex.repeats = p.whole("repeats");
+    ex.delay_probes = p.whole("delay_probes");
     ex.step = p.number("step");
     ex.seed = static_cast<std::uint64_t>(p.whole("seed"));
     ex.area.x_min = p.number("area/x_min");
@@ -98,17 +99,19 @@ void CollectorNodelet::onKeepAlive(const ros::TimerEvent&) {
   if (current_) publishCommand(*current_, ros::Time::now());
 }
 
-void CollectorNodelet::send(const MotorPwm& pwm, bool usable) {
+void CollectorNodelet::send(const MotorPwm& pwm, bool usable, bool probe) {
   const ros::Time now = ros::Time::now();
   const MotorCommand cmd = publishCommand(pwm, now);
   prismbot::ExcitationStep step;
   step.header.stamp = now;
   step.index = schedule_
-                   ? static_cast<std::uint32_t>(schedule_->usableSteps() + schedule_->returnSteps())
+                   ? static_cast<std::uint32_t>(schedule_->usableSteps() + schedule_->returnSteps() +
+                                                schedule_->probeSteps())
                    : 0;
   step.pwm = cmd.pwm;
   step.duration = schedule_ ? schedule_->params().step : 0.0;
   step.usable = usable;
+  step.probe = probe;
   step_pub_.publish(step);
 }
 
@@ -158,7 +161,7 @@ void CollectorNodelet::onStep(const ros::TimerEvent&) {
     return;
   }
   const ExcitationStep s = schedule_->next(*pose_);
-  send(s.pwm, s.usable);
+  send(s.pwm, s.usable, s.probe);
   if ((s.index + 1) % 40 == 0) logProgress();
 }
 

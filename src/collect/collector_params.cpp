@@ -12,6 +12,7 @@ const ParamTable& collectorParamTable() {
                                     {"levels", e.levels, 0, 65535},
                                     {"commands_file", d.commands_file},
                                     {"repeats", e.repeats, 1, 100000},
+                                    {"delay_probes", e.delay_probes, 0, 100000},
                                     {"step", e.step, 0.01, 10},
                                     {"seed", static_cast<int>(e.seed), 0, 1 << 30},
                                     {"area/x_min", e.area.x_min, -100, 100},

@@ -39,6 +39,7 @@ void validate(const ExcitationParams& p) {
   if (!(p.return_facing >= 0 && std::isfinite(p.return_facing))) {
     fail("return_facing: must be >= 0");
   }
+  if (p.delay_probes < 0 || p.delay_probes > 100000) fail("delay_probes: must be in [0, 100000]");
 }
 
 ExcitationSchedule::ExcitationSchedule(const ExcitationParams& params) : params_(params) {
@@ -108,6 +109,22 @@ std::optional<MotorPwm> ExcitationSchedule::bestSeenToCentre(const Pose2D& pose)
   return best;
 }
 
+ExcitationStep ExcitationSchedule::probeStep(ExcitationStep s) {
+  // Still, then every motor at the top level: one still-to-moving change and,
+  // with the next probe's still step, one moving-to-still change.
+  const double top = *std::max_element(params_.levels.begin(), params_.levels.end());
+  s.pwm = MotorPwm::zeros(params_.motors);
+  if (!probe_still_) {
+    for (int m = 0; m < params_.motors; ++m) s.pwm[m] = static_cast<unsigned>(top);
+    ++probes_done_;
+  }
+  probe_still_ = !probe_still_;
+  ++probe_steps_;
+  s.usable = false;
+  s.probe = true;
+  return s;
+}
+
 ExcitationStep ExcitationSchedule::next(const Pose2D& pose) {
   const TrackedArea& a = params_.area;
   recordStep(pose);
@@ -119,12 +136,17 @@ ExcitationStep ExcitationSchedule::next(const Pose2D& pose) {
   if (returning_ && inside > 2.0 * a.margin) returning_ = false;
   ExcitationStep s;
   s.index = index_++;
-  if (returning_ || done()) {
+  if (done()) {
+    s.pwm = MotorPwm::zeros(params_.motors);
+    s.usable = false;
+    return s;
+  }
+  if (!returning_ && designDone()) return probeStep(s);
+  probe_still_ = true;  // a probe a return cut starts again from standing
+  if (returning_) {
     std::optional<MotorPwm> seen;
-    if (!done() && params_.return_mode == "seen") seen = bestSeenToCentre(pose);
-    if (done()) {
-      s.pwm = MotorPwm::zeros(params_.motors);
-    } else if (seen) {
+    if (params_.return_mode == "seen") seen = bestSeenToCentre(pose);
+    if (seen) {
       s.pwm = *seen;
     } else if (params_.motors == 2) {
       s.pwm = steerToCentre(pose);
@@ -134,7 +156,7 @@ ExcitationStep ExcitationSchedule::next(const Pose2D& pose) {
       s.pwm = commandPwm(order_[(cursor_ + returns_) % order_.size()]);
     }
     s.usable = false;
-    if (!done()) ++returns_;
+    ++returns_;
     return s;
   }
   const std::size_t pair = order_[cursor_++];

@@ -37,6 +37,9 @@ const char* const kUsage =
     "  --commands FILE     send these commands (one per line, a PWM per motor)\n"
     "                      instead of the levels' grid, each --repeats times\n"
     "  --step S            seconds each command is held      [0.5]\n"
+    "  --delay-probes N    after the design, N delay probes (a still step, then\n"
+    "                      every motor at the top level; 2 steps each, not for\n"
+    "                      the table, for fit_plant's delays) [0]\n"
     "  --robot NAME        namespace of the topics           [prismbot]\n"
     "  --disable EFFECT    switch a plant effect off; repeatable\n"
     "  --quiet             no progress bar\n";
@@ -78,6 +81,10 @@ int main(int argc, char** argv) {
         .option("--commands",
                 [&](const std::string& v) { ex.commands = collect::loadCommandList(v); })
         .option("--step", [&](const std::string& v) { ex.step = realNumber("--step", v, 0, 1e4); })
+        .option("--delay-probes",
+                [&](const std::string& v) {
+                  ex.delay_probes = static_cast<int>(wholeNumber("--delay-probes", v, 0, 100000));
+                })
         .option("--robot", robot)
         .option("--disable", [&](const std::string& v) { disabled.push_back(v); })
         .flag("--quiet", [&] { quiet = true; });
@@ -113,6 +120,7 @@ int main(int argc, char** argv) {
         step.pwm = cmd.pwm;
         step.duration = ex.step;
         step.usable = s.usable;
+        step.probe = s.probe;
         bag.write(ns + "excitation", stamp, step);
         next_step = now + ex.step;
         if (!quiet && ++steps_written % 20 == 0) progress(schedule, now);
@@ -143,7 +151,8 @@ int main(int argc, char** argv) {
     if (!quiet) progress(schedule, rig.time()), std::cerr << "\n";
     std::cout << "wrote " << out << ": " << schedule.totalUsableSteps() << " usable steps ("
               << schedule.commands() << " commands x " << ex.repeats << "), "
-              << schedule.returnSteps() << " return steps, " << rig.time() << " s ("
+              << schedule.returnSteps() << " return steps, " << schedule.probeSteps()
+              << " delay-probe steps, " << rig.time() << " s ("
               << rig.time() / 60.0 << " min) of robot time\n";
   } catch (const std::exception& e) {
     std::cerr << "prismbot_sim_collect: " << e.what() << "\n";

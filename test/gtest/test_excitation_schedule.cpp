@@ -136,6 +136,49 @@ TEST(ExcitationSchedule, OnlyTwoMotorsHaveASideToSteerBy) {
   }
 }
 
+TEST(ExcitationSchedule, DelayProbesFollowTheDesignStillThenFullSpeedAndNeverForTheTable) {
+  // The probes' contract (ExcitationParams::delay_probes): after every usable
+  // step of the design, N pairs of a still step and one with every motor at
+  // the top level, in that order, each marked a probe and not usable; a
+  // return in between starts the probe again from still. A robot standing in
+  // the middle never returns, one at the edge always does first.
+  ExcitationParams p;
+  p.repeats = 2;
+  p.levels = {0, 15000, 25000};
+  p.delay_probes = 4;
+  ExcitationSchedule s(p);
+  const Pose2D middle{0.0, 0.0, 0.0}, edge{p.area.x_max, 0.0, 0.0};
+  std::size_t design = 0;
+  while (s.usableSteps() < s.totalUsableSteps()) {
+    EXPECT_FALSE(s.next(middle).probe);
+    ++design;
+  }
+  EXPECT_EQ(design, 9u * 2u);
+  EXPECT_FALSE(s.done());
+  std::vector<ExcitationStep> probes;
+  // One probe's still step, then a return cuts it: the next probe step is still again.
+  probes.push_back(s.next(middle));
+  const ExcitationStep back = s.next(edge);
+  EXPECT_FALSE(back.probe);
+  EXPECT_FALSE(back.usable);
+  while (!s.done()) probes.push_back(s.next(middle));
+  ASSERT_EQ(probes.size(), 1u + 2u * 4u);
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    EXPECT_TRUE(probes[i].probe) << i;
+    EXPECT_FALSE(probes[i].usable) << i;
+    const bool still = i == 0 || (i - 1) % 2 == 0;
+    for (int m = 0; m < 2; ++m) EXPECT_EQ(probes[i].pwm[m], still ? 0u : 25000u) << i;
+  }
+  EXPECT_EQ(s.probeSteps(), probes.size());
+  EXPECT_DOUBLE_EQ(s.plannedDuration(), (18 + 8) * p.step);
+  // Done: zeros, neither usable nor a probe.
+  const ExcitationStep after = s.next(middle);
+  EXPECT_FALSE(after.probe);
+  EXPECT_EQ(after.pwm[0], 0u);
+  p.delay_probes = -1;
+  EXPECT_THROW(ExcitationSchedule{p}, std::invalid_argument);
+}
+
 TEST(CommandList, ADesignsCommandsAreSentRepeatsTimesEachAndBadLinesNamed) {
   const std::string path = ::testing::TempDir() + "design.txt";
   std::ofstream(path)

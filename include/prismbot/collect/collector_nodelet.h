@@ -27,7 +27,7 @@ class CollectorNodelet : public nodelet::Nodelet {
   void onInit() override;
   void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void onStep(const ros::TimerEvent&);
-  void send(const MotorPwm& pwm, bool usable);
+  void send(const MotorPwm& pwm, bool usable, bool probe = false);
   // Publishes the command and returns it as sent.
   MotorCommand publishCommand(const MotorPwm& pwm, const ros::Time& now);
   void onKeepAlive(const ros::TimerEvent&);

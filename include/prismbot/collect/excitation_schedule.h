@@ -41,6 +41,11 @@ struct ExcitationParams {
   // Instead of the grid: these commands (a design chosen elsewhere, e.g. by
   // scripts/active_design), each sent `repeats` times in a shuffled order.
   std::vector<MotorPwm> commands;
+  // After the design: this many delay probes, each a still step (every motor
+  // at 0) then a full-speed one (every motor at the top level), in that
+  // order, not for the table: each gives fit_plant one still-to-moving and one
+  // moving-to-still change more for the delays. step s of robot time each way.
+  int delay_probes = 0;
 };
 
 void validate(const ExcitationParams& p);  // throws std::invalid_argument naming the field
@@ -49,6 +54,7 @@ struct ExcitationStep {
   std::uint32_t index = 0;
   MotorPwm pwm;
   bool usable = true;
+  bool probe = false;  // a delay probe's step (never usable)
 };
 
 class ExcitationSchedule {
@@ -57,22 +63,27 @@ class ExcitationSchedule {
 
   // The step to send now, given the robot's latest pose. Call once per step.
   ExcitationStep next(const Pose2D& pose);
-  bool done() const { return cursor_ >= order_.size(); }
+  bool done() const { return designDone() && probes_done_ >= params_.delay_probes; }
 
   // Commands in the grid: levels^motors (each motor at each level).
   std::size_t commands() const { return grid_.size(); }
   std::size_t usableSteps() const { return cursor_; }
   std::size_t totalUsableSteps() const { return order_.size(); }
   std::size_t returnSteps() const { return returns_; }
+  std::size_t probeSteps() const { return probe_steps_; }
   // Usable steps sent so far per grid command: index i0 n^(m-1) + ... + i(m-1) for
   // motor k at level ik (two motors: left level i, right level j at i * n + j).
   const std::vector<int>& usableCounts() const { return counts_; }
   const MotorPwm& commandPwm(std::size_t command) const { return grid_.at(command); }
   const ExcitationParams& params() const { return params_; }
   // Seconds of robot time the whole schedule takes without returns.
-  double plannedDuration() const { return static_cast<double>(order_.size()) * params_.step; }
+  double plannedDuration() const {
+    return static_cast<double>(order_.size() + 2 * params_.delay_probes) * params_.step;
+  }
 
  private:
+  bool designDone() const { return cursor_ >= order_.size(); }
+  ExcitationStep probeStep(ExcitationStep s);
   MotorPwm steerToCentre(const Pose2D& pose) const;
   // return_mode "seen": the observed pair that brings the robot closest; none before any is seen.
   std::optional<MotorPwm> bestSeenToCentre(const Pose2D& pose) const;
@@ -84,6 +95,9 @@ class ExcitationSchedule {
   std::size_t cursor_ = 0;
   std::vector<int> counts_;
   std::size_t returns_ = 0;
+  int probes_done_ = 0;          // delay probes whose full-speed step is sent
+  std::size_t probe_steps_ = 0;  // their steps, still and full-speed
+  bool probe_still_ = true;      // the next probe step is the still one
   std::uint32_t index_ = 0;
   bool returning_ = false;
   // The steps seen: per pair the sum of the robot-frame (dx, dy, dyaw) and their count.

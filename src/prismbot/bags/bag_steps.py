@@ -40,7 +40,7 @@ class RecordedRun:
     def __init__(self, commands, poses, excitation, sources):
         self.commands = commands      # t, PWM per motor
         self.poses = poses            # t, (x, y, yaw)
-        self.excitation = excitation  # t, (PWM per motor..., duration, usable) or None
+        self.excitation = excitation  # t, (PWM per motor..., duration, usable, probe) or None
         self.sources = sources        # dicts: bag, topics, time_shift_s, command_span_s
 
     def command_seconds(self):
@@ -112,7 +112,9 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                                        float(quaternion_to_yaw(q.x, q.y, q.z, q.w))))
                     else:
                         ex_t.append(stamp)
-                        ex_v.append(pwm_of(msg) + (msg.duration, msg.usable))
+                        # probe: a field since the delay probes; older bags have none.
+                        ex_v.append(pwm_of(msg) + (msg.duration, msg.usable,
+                                                   getattr(msg, "probe", False)))
             except rosbag.ROSBagException as e:
                 raise BagError("%s: the bag is damaged: %s" % (path, e))
             mine = cmd_t[first[0]:] + pose_t[first[1]:] + ex_t[first[2]:]
@@ -127,7 +129,7 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                             "command_span_s": max(commands) - min(commands) if commands else 0.0})
     if not cmd_t or not pose_t:
         raise BagError("%s: no %s messages" % (", ".join(paths), "command" if not cmd_t else "pose"))
-    counts = sorted({len(v) for v in cmd_v} | {len(v) - 2 for v in ex_v})
+    counts = sorted({len(v) for v in cmd_v} | {len(v) - 3 for v in ex_v})
     if len(counts) != 1:
         raise BagError("%s: commands for robots of %s motors mixed; read one robot's bags"
                        % (", ".join(paths), " and ".join(str(c) for c in counts)))
@@ -195,12 +197,14 @@ class StepExtractor:
         cuts = np.concatenate(([0], np.nonzero((d < 0) | (d > self.jump))[0] + 1, [len(pt)]))
         return [(pt[a:b], pv[a:b]) for a, b in zip(cuts[:-1], cuts[1:]) if b - a > 1]
 
-    def candidate_steps(self, run, segments=None):
-        """(start, PWM tuple, usable) of each step the commands define."""
+    def candidate_steps(self, run, segments=None, probes=False):
+        """(start, PWM tuple, usable) of each step the commands define; with
+        probes, a delay probe's step (ExcitationStep.probe) counts as usable."""
         segments = segments if segments is not None else self._segments(run)
         if run.excitation is not None:
             ex = run.excitation
-            return [(t, tuple(v[:-2]), bool(v[-1])) for t, v in zip(ex.t, ex.values)]
+            return [(t, tuple(v[:-3]), bool(v[-2]) or (probes and bool(v[-1])))
+                    for t, v in zip(ex.t, ex.values)]
         # No collector: every run of a constant command is cut into steps of dt.
         order = np.argsort(run.commands.t, kind="stable")
         t, v = run.commands.t[order], run.commands.values[order]

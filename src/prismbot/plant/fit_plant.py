@@ -52,7 +52,7 @@ def along(values, yaw0, origin):
     return np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1)
 
 
-def step_sequence(run, dt):
+def step_sequence(run, dt, probes=False):
     """Every commanded step in order: (t0, left, right, usable), with the one before it.
     A two-motor robot's: a plant of more motors comes from its placement
     (plant_from_placement), not from a fit."""
@@ -60,7 +60,8 @@ def step_sequence(run, dt):
         raise ValueError("fit_plant identifies two-motor robots; these commands are for %d"
                          % run.commands.values.shape[1])
     ex = StepExtractor(dt)
-    return [(t0, pwm[0], pwm[1], usable) for t0, pwm, usable in ex.candidate_steps(run)]
+    return [(t0, pwm[0], pwm[1], usable)
+            for t0, pwm, usable in ex.candidate_steps(run, probes=probes)]
 
 
 def speed_of(cells, dt):
@@ -406,7 +407,8 @@ def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpne
     rate = 1.0 / float(np.median(np.diff(run.poses.t)))
     seq = step_sequence(run, dt)
     jit_pos, jit_yaw = mocap_jitter(run, seq, dt)
-    onset, stop = onset_and_stop(run, seq, cells, dt)
+    # The delays from every command change, a delay probe's too.
+    onset, stop = onset_and_stop(run, step_sequence(run, dt, probes=True), cells, dt)
     if lurch_periods is None:
         none = Estimate(None, None, "not searched")
         period, depth, peak_time = none, none, None
@@ -558,8 +560,8 @@ def main(argv=None):
         with open(base_file) as f:
             base = yaml.safe_load(f)
         sharpness = float((base.get("lurch") or {}).get("sharpness", 4.0))
-        cells, found, steps, _ = identify(args.bags, args.dt, args.command_topic,
-                                          args.pose_topic, sharpness)
+        cells, found, steps, run = identify(args.bags, args.dt, args.command_topic,
+                                            args.pose_topic, sharpness)
     except (BagError, ValueError, OSError, yaml.YAMLError) as e:
         sys.exit("fit_plant: %s" % e)
     name = args.name or os.path.splitext(os.path.basename(args.out))[0]
@@ -571,7 +573,7 @@ def main(argv=None):
         sim_collect = args.sim_collect or built.program("prismbot_sim_collect", "fit_plant")
         doc, estimates, table_se, count = joint_fit.run_match(
             doc, found, cells, steps, args.dt, sim_collect, args.simulations, args.rounds,
-            args.candidates, sharpness, log=lambda m: print(m, file=sys.stderr))
+            args.candidates, sharpness, log=lambda m: print(m, file=sys.stderr), run=run)
         doc = joint_document(doc, estimates, table_se, count)
         print(joint_summary(estimates))
     write_plant(doc, args.out, base_file)

@@ -114,15 +114,20 @@ def apply(doc, values):
     return doc
 
 
-def collection_design(steps, dt):
+def collection_design(steps, dt, run=None):
     """The bag's command design as prismbot_sim_collect's options: its PWM
-    levels, its usable steps per pair (the fewest any pair has) and its step."""
+    levels, its usable steps per pair (the fewest any pair has), its step and
+    its delay probes (their full-speed steps)."""
     levels = sorted({float(v) for v in steps.left} | {float(v) for v in steps.right})
     pairs = {}
     for l, r in zip(steps.left, steps.right):
         pairs[(l, r)] = pairs.get((l, r), 0) + 1
+    probes = 0
+    if run is not None and run.excitation is not None and len(run.excitation.t):
+        v = run.excitation.values
+        probes = int(np.sum((v[:, -1] > 0) & (v[:, :-3].sum(axis=1) > 0)))
     return ["--levels", ",".join("%d" % v for v in levels), "--repeats",
-            str(min(pairs.values())), "--step", "%g" % dt]
+            str(min(pairs.values())), "--step", "%g" % dt, "--delay-probes", str(probes)]
 
 
 def collect_and_identify(job):
@@ -416,9 +421,10 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
 
 
 def run_match(base_doc, found, cells, steps, dt, sim_collect, runs=3, rounds=2, candidates=8,
-              sharpness=4.0, log=print):
-    """match() with a simulator built from the bag's design, in a temporary folder."""
-    design = collection_design(steps, dt)
+              sharpness=4.0, log=print, run=None):
+    """match() with a simulator built from the bag's design (run: the bag's
+    recorded run, for its delay probes), in a temporary folder."""
+    design = collection_design(steps, dt, run)
     if found["lurch_period"].known():
         p = found["lurch_period"].value
         periods = (max(0.8 * p, 0.1), 1.25 * p)
