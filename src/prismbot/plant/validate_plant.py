@@ -12,6 +12,8 @@ combined standard errors, a spread within 2 of its own, a distribution by the
 two-sample Kolmogorov-Smirnov test at 1 %, an estimate within 2 combined
 standard errors (or both not identifiable), an autocorrelation within 2
 standard deviations (Bartlett's, the two records' together) at every lag.
+With --replay RUN.bag, the closed loop too: the experiment's controller re-run
+on the plant, its RMS errors beside the recorded ones (closed_loop_replay).
 Writes validate_report.md and plots to one folder. Offline: no ROS master."""
 import argparse
 import math
@@ -24,6 +26,7 @@ import numpy as np
 import scipy.stats
 
 from prismbot.bags.bag_steps import BagError
+from prismbot.plant import closed_loop_replay
 from prismbot.plant.fit_plant import (LURCH_PERIODS, identify, onset_and_stop, speed_ratio_series,
                                 step_sequence, velocity_residuals)
 
@@ -141,7 +144,9 @@ def describe(found):
     return ms(found["onset"]), ms(found["stop"])
 
 
-def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True):
+def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True, replays=()):
+    """replays: (run bag, controller, parameters file or None, seeds, prismbot_eval) to
+    re-run on the plant (closed_loop_replay)."""
     os.makedirs(out, exist_ok=True)
     cells, found, steps, run = identify(bags, dt)
     repeats = int(np.median([c.n for c in cells]))
@@ -232,6 +237,14 @@ def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True):
               "| k | bags | plant | windows (bags, plant) |", "|---|---|---|---|"]
     for (k, e, n), (_, se, sn) in zip(ol, s_ol):
         lines.append("| %d | %.2f | %.2f | %d, %d |" % (k, 1e3 * e, 1e3 * se, n, sn))
+    for run_bag, controller, params, seeds, evaluate in replays:
+        result = closed_loop_replay.replay(run_bag, plant, controller, params, seeds, evaluate,
+                                           out)
+        lines += ["## Closed loop: %s re-run on the plant (%s)" % (run_bag, controller), "",
+                  closed_loop_replay.report(result), ""]
+        checked += 1
+        if not result["inside"]:
+            outside.append("the closed-loop replay of %s" % run_bag)
     head = ["## Verdict", "",
             ("the plant describes the bags on all %d statistics" % checked) if not outside else
             "the plant is OUTSIDE the bags' uncertainty on %d of %d statistics (at 2 standard "
@@ -324,10 +337,25 @@ def main(argv=None):
     p.add_argument("--seed", type=int, default=2, help="seed of the plant's collection [2]")
     p.add_argument("--dt", type=float, default=0.5)
     p.add_argument("--no-plots", action="store_true")
+    p.add_argument("--replay", action="append", default=[], metavar="RUN.bag",
+                   help="an experiment bag (tracking, reference_path, cmd) whose controller is "
+                   "re-run on the plant, its RMS errors beside the recorded ones; repeatable")
+    p.add_argument("--controller", default="diff_drive",
+                   help="the replayed runs' controller (prismbot_eval --controller) [diff_drive]")
+    p.add_argument("--params", help="its parameters (prismbot_eval --params) [its default]")
+    p.add_argument("--replay-seeds", type=int, default=20, help="seeds of each replay [20]")
     args = p.parse_args(argv)
     try:
+        replays = []
+        if args.replay:
+            import roslib.packages
+            evaluate = roslib.packages.find_node("prismbot", "prismbot_eval")
+            if not evaluate:
+                raise ValueError("prismbot_eval is not built (the replay runs it)")
+            replays = [(b, args.controller, args.params, args.replay_seeds, evaluate[0])
+                       for b in args.replay]
         report, lines = validate(args.bags, args.plant, args.sim_collect, args.out, args.dt,
-                                 args.seed, not args.no_plots)
+                                 args.seed, not args.no_plots, replays)
     except (BagError, ValueError, OSError, subprocess.CalledProcessError) as e:
         sys.exit("validate_plant: %s" % e)
     print("\n".join(lines))
