@@ -105,8 +105,8 @@ void CollectorNodelet::send(const MotorPwm& pwm, bool usable, bool probe) {
   prismbot::ExcitationStep step;
   step.header.stamp = now;
   step.index = schedule_
-                   ? static_cast<std::uint32_t>(schedule_->usableSteps() + schedule_->returnSteps() +
-                                                schedule_->probeSteps())
+                   ? static_cast<std::uint32_t>(schedule_->usableSteps() +
+                                                schedule_->returnSteps() + schedule_->probeSteps())
                    : 0;
   step.pwm = cmd.pwm;
   step.duration = schedule_ ? schedule_->params().step : 0.0;

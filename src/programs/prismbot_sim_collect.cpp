@@ -152,8 +152,8 @@ int main(int argc, char** argv) {
     std::cout << "wrote " << out << ": " << schedule.totalUsableSteps() << " usable steps ("
               << schedule.commands() << " commands x " << ex.repeats << "), "
               << schedule.returnSteps() << " return steps, " << schedule.probeSteps()
-              << " delay-probe steps, " << rig.time() << " s ("
-              << rig.time() / 60.0 << " min) of robot time\n";
+              << " delay-probe steps, " << rig.time() << " s (" << rig.time() / 60.0
+              << " min) of robot time\n";
   } catch (const std::exception& e) {
     std::cerr << "prismbot_sim_collect: " << e.what() << "\n";
     return 2;
