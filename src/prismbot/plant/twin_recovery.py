@@ -127,12 +127,24 @@ def rms_cross_track(evaluate, plant, params, period, seeds):
     return json.loads(out)["runs"][0]["mean"]["rms_cross_track_m"]
 
 
-def closed_loop(folder, hidden, twin, seeds, tune_seeds):
+def closed_loop(folder, hidden, twin, seeds, tune_seeds, attribute=False):
     """Per regime: the baseline tuned on the twin, its RMS cross-track on the
-    twin and on the hidden robot (m)."""
+    twin and on the hidden robot (m). attribute: also on the hidden robot
+    with the twin's table (all of the hidden robot's effects, the table the
+    collection measured), which splits the gap into the table's sampling
+    error and the effects'."""
     tune = built.program("prismbot_tune_diff_drive", "twin_recovery")
     evaluate = built.program("prismbot_eval", "twin_recovery")
     out = {}
+    mixed = None
+    if attribute:
+        with open(hidden) as f:
+            doc = yaml.safe_load(f)
+        with open(twin) as f:
+            doc["table"] = yaml.safe_load(f)["table"]
+        mixed = os.path.join(folder, os.path.basename(hidden).replace("hidden", "hidden_twin_table"))
+        with open(mixed, "w") as f:
+            yaml.safe_dump(doc, f)
     for name, period in REGIMES:
         gains = os.path.join(folder, "gains_%g.yaml" % period)
         subprocess.run([tune, "--plant", twin, "--command-period", "%g" % period, "--seeds",
@@ -140,6 +152,8 @@ def closed_loop(folder, hidden, twin, seeds, tune_seeds):
                        stdout=subprocess.DEVNULL)
         out[name] = {"twin": rms_cross_track(evaluate, twin, gains, period, seeds),
                      "hidden": rms_cross_track(evaluate, hidden, gains, period, seeds)}
+        if mixed:
+            out[name]["hidden_twin_table"] = rms_cross_track(evaluate, mixed, gains, period, seeds)
     return out
 
 
@@ -182,7 +196,8 @@ def run_draw(k, base, ranges, folder, args, log):
     row["verdicts"] = {p: verdict(row["estimates"][p], truth[p]) for p in PARAMETERS}
     row["table"] = table_coverage(hidden_doc, twin_doc)
     if args.seeds > 0:
-        row["closed_loop"] = closed_loop(folder, hidden, twin, args.seeds, args.tune_seeds)
+        row["closed_loop"] = closed_loop(folder, hidden, twin, args.seeds, args.tune_seeds,
+                                         args.attribute)
     log("draw %d: %s; table %d/%d%s" % (
         k, ", ".join("%s %s" % (p, v) for p, v in row["verdicts"].items()), row["table"][0],
         row["table"][1], "".join("; %s twin %.2f / robot %.2f mm" % (
@@ -206,6 +221,8 @@ def report(rows):
     if any("closed_loop" in r for r in rows):
         lines += ["", "| regime | twin / robot - 1, mean | worst draw | draws within 10 % |",
                   "|---|---|---|---|"]
+        attributed = all("hidden_twin_table" in r["closed_loop"][n] for r in rows
+                         if "closed_loop" in r for n, _ in REGIMES)
         for name, _ in REGIMES:
             gaps = [r["closed_loop"][name]["twin"] / r["closed_loop"][name]["hidden"] - 1
                     for r in rows if "closed_loop" in r]
@@ -213,6 +230,19 @@ def report(rows):
             lines.append("| %s | %+.1f %% | %+.1f %% | %d of %d |" % (
                 name, 100 * float(np.mean(gaps)), 100 * worst,
                 sum(abs(g) <= 0.10 for g in gaps), len(gaps)))
+        if attributed:
+            lines += ["", "The gap split: the hidden robot with the twin's table (every effect "
+                      "the robot's, the table the collection measured) against the twin "
+                      "(the effects' share) and against the robot (the table's share).", "",
+                      "| regime | effects' share, mean (worst) | table's share, mean (worst) |",
+                      "|---|---|---|"]
+            for name, _ in REGIMES:
+                c = [r["closed_loop"][name] for r in rows if "closed_loop" in r]
+                eff = [x["twin"] / x["hidden_twin_table"] - 1 for x in c]
+                tab = [x["hidden_twin_table"] / x["hidden"] - 1 for x in c]
+                lines.append("| %s | %+.1f %% (%+.1f %%) | %+.1f %% (%+.1f %%) |" % (
+                    name, 100 * float(np.mean(eff)), 100 * max(eff, key=abs),
+                    100 * float(np.mean(tab)), 100 * max(tab, key=abs)))
     rejected = sum(r["rejected"] for r in rows)
     lines += ["", "%d draws; %d robots the plant solver rejected were drawn again."
               % (len(rows), rejected)]
@@ -233,6 +263,9 @@ def main(argv=None):
                    help="tuning seeds of the baseline on the twin [10]")
     p.add_argument("--closed-form", action="store_true",
                    help="fit with fit_plant --closed-form (the estimators alone)")
+    p.add_argument("--attribute", action="store_true",
+                   help="also run the gains on the hidden robot with the twin's table: how much "
+                   "of the closed-loop gap is the table's sampling error")
     p.add_argument("--json", help="write every draw's numbers here")
     p.add_argument("--folder", help="keep the plants here [a temporary folder]")
     args = p.parse_args(argv)
