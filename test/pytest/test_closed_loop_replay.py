@@ -4,8 +4,8 @@ errors computed here by brute force against the path polyline), re-run on
 the plant it came from is inside the plant's seeds; on a twin with its sides
 swapped (config/plant_mirrored.yaml, where the same gains steer the wrong
 way) it is OUTSIDE. One run's RMS scatters widely from seed to seed (0.96 to
-3.01 mm over 12 seeds of the nominal plant), so one run tells only a gross
-error. A bag without a reference path is named."""
+3.01 mm over 12 seeds of the nominal plant, prismbot_eval --seeds 12), so one
+run tells only a gross error. A bag without a reference path is named."""
 import math
 import os
 import subprocess
