@@ -10,7 +10,8 @@ put it). Every statistic gets a verdict: inside or OUTSIDE the uncertainty of
 the two samples (the bags' and the plant's collection): a mean within 2
 combined standard errors, a spread within 2 of its own, a distribution by the
 two-sample Kolmogorov-Smirnov test at 1 %, an estimate within 2 combined
-standard errors (or both not identifiable), an autocorrelation within 2
+standard errors (or both not identifiable; where 5 collections of the plant
+scatter wider, within 2 of that scatter), an autocorrelation within 2
 standard deviations (Bartlett's, the two records' together) at every lag.
 With --replay RUN.bag, the closed loop too: the experiment's controller re-run
 on the plant, its RMS errors beside the recorded ones (closed_loop_replay).
@@ -120,18 +121,26 @@ def verdict(ok):
     return "inside" if ok else "OUTSIDE"
 
 
-def same_estimate(a, b):
-    """Both estimates identified and within 2 combined standard errors, or both not."""
+def same_estimate(a, b, scatter=None):
+    """Both estimates identified and within 2 combined standard errors, or
+    both not. scatter: the plant's statistic over several collections (the
+    spread the bag would have, had it come from the plant): then within 2 of
+    that spread of their mean, where it is the wider."""
     if a.known() != b.known():
         return False
     if not a.known():
         return True
+    if scatter is not None and len(scatter) >= 3:
+        sd = float(np.std(scatter, ddof=1)) * math.sqrt(1 + 1.0 / len(scatter))
+        if sd > math.hypot(a.se, b.se):
+            return abs(a.value - float(np.mean(scatter))) <= 2 * sd
     return abs(a.value - b.value) <= 2 * math.hypot(a.se, b.se)
 
 
-def collect_like(bag_cells, plant, sim_collect, folder, repeats, dt, seed):
+def collect_like(bag_cells, plant, sim_collect, folder, repeats, dt, seed,
+                 name="plant_collection.bag"):
     levels = sorted({int(c.left) for c in bag_cells} | {int(c.right) for c in bag_cells})
-    out = os.path.join(folder, "plant_collection.bag")
+    out = os.path.join(folder, name)
     subprocess.run([sim_collect, "--out", out, "--plant", plant, "--repeats", str(repeats),
                     "--levels", ",".join(str(v) for v in levels), "--step", str(dt),
                     "--seed", str(seed), "--quiet"], check=True, stdout=subprocess.DEVNULL)
@@ -144,15 +153,32 @@ def describe(found):
     return ms(found["onset"]), ms(found["stop"])
 
 
-def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True, replays=()):
+def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True, replays=(),
+             effect_collections=5):
     """replays: (run bag, controller, parameters file or None, seeds, prismbot_eval) to
-    re-run on the plant (closed_loop_replay)."""
+    re-run on the plant (closed_loop_replay); effect_collections: collections of the
+    plant whose scatter judges the effects (1: the first alone, its own standard errors)."""
     os.makedirs(out, exist_ok=True)
     cells, found, steps, run = identify(bags, dt)
     repeats = int(np.median([c.n for c in cells]))
     sim_bag = collect_like(cells, plant, sim_collect, out, repeats, dt, seed)
     s_cells, s_found, s_steps, s_run = identify([sim_bag], dt)
     s_by = {(c.left, c.right): c for c in s_cells}
+    # The effects' statistics scatter between collections more than one
+    # collection's own standard error says (the stop delay's by about 3): more
+    # collections of the plant measure that scatter.
+    scatter = {}
+    for k in range(1, effect_collections):
+        extra = collect_like(cells, plant, sim_collect, out, repeats, dt, seed + k,
+                             "plant_collection_%d.bag" % k)
+        e_found = identify([extra], dt)[1]
+        os.remove(extra)
+        for key, e in e_found.items():
+            if hasattr(e, "known") and e.known():
+                scatter.setdefault(key, []).append(e.value)
+    for key, e in s_found.items():
+        if hasattr(e, "known") and e.known() and key in scatter:
+            scatter[key].append(e.value)
     lines = ["# %s beside %s" % (plant, ", ".join(bags)), "",
              "The plant collected the bags' design (%d steps per pair, seed %d) with "
              "prismbot_sim_collect; both read by fit_plant's code." % (repeats, seed), "",
@@ -201,12 +227,17 @@ def validate(bags, plant, sim_collect, out, dt=0.5, seed=2, plots=True, replays=
                                     ("lurch_period", "lurch period", "s", 1.0),
                                     ("lurch_depth", "lurch depth", "", 1.0),
                                     ("jitter_position", "motion-capture jitter", "mm", 1e3)):
-        ok = same_estimate(found[key], s_found[key])
+        ok = same_estimate(found[key], s_found[key], scatter.get(key))
         checked += 1
         if not ok:
             outside.append(label)
-        lines.append("| %s | %s | %s | %s |" % (label, found[key].text(unit, scale),
-                                                s_found[key].text(unit, scale), verdict(ok)))
+        over = scatter.get(key, [])
+        spread = (" (over %d collections: %.4g +- %.2g)" % (
+            len(over), float(np.mean(over)) * scale, float(np.std(over, ddof=1)) * scale)
+            if len(over) >= 3 else "")
+        lines.append("| %s | %s | %s%s | %s |" % (label, found[key].text(unit, scale),
+                                                  s_found[key].text(unit, scale), spread,
+                                                  verdict(ok)))
     lines.append("")
     bt, by = speed_ratio_series(run, step_sequence(run, dt), cells, dt)
     st, sy = speed_ratio_series(s_run, step_sequence(s_run, dt), s_cells, dt)
@@ -337,6 +368,8 @@ def main(argv=None):
     p.add_argument("--seed", type=int, default=2, help="seed of the plant's collection [2]")
     p.add_argument("--dt", type=float, default=0.5)
     p.add_argument("--no-plots", action="store_true")
+    p.add_argument("--collections", type=int, default=5,
+                   help="collections of the plant whose scatter judges the effects [5]")
     p.add_argument("--replay", action="append", default=[], metavar="RUN.bag",
                    help="an experiment bag (tracking, reference_path, cmd) whose controller is "
                    "re-run on the plant, its RMS errors beside the recorded ones; repeatable")
@@ -355,7 +388,7 @@ def main(argv=None):
             replays = [(b, args.controller, args.params, args.replay_seeds, evaluate[0])
                        for b in args.replay]
         report, lines = validate(args.bags, args.plant, args.sim_collect, args.out, args.dt,
-                                 args.seed, not args.no_plots, replays)
+                                 args.seed, not args.no_plots, replays, max(1, args.collections))
     except (BagError, ValueError, OSError, subprocess.CalledProcessError) as e:
         sys.exit("validate_plant: %s" % e)
     print("\n".join(lines))
