@@ -51,8 +51,7 @@ PLAUSIBLE = {"noise_tau": (0.01, 5.0), "onset": (0.0, 0.05), "stop": (0.0, 0.05)
 
 class Parameter:
     """One identified parameter: its statistic in fit_plant's estimates, the
-    transform it is matched in (log for a time scale), and its design step
-    (the half-width of the first round's box, in that space)."""
+    transform it is matched in (log for a time scale), and its finite-difference step."""
 
     def __init__(self, name, statistic, step, log=False, sign=1.0):
         self.name, self.statistic, self.step, self.log, self.sign = (
@@ -117,8 +116,7 @@ def apply(doc, values):
 
 def collection_design(steps, dt, run=None):
     """The bag's command design as prismbot_sim_collect's options: its PWM
-    levels, its usable steps per pair (the most any pair has: the schedule
-    sends each pair as often, the step extraction drops a few), its step and
+    levels, its usable steps per pair (the fewest any pair has), its step and
     its delay probes (their full-speed steps)."""
     levels = sorted({float(v) for v in steps.left} | {float(v) for v in steps.right})
     pairs = {}
@@ -129,7 +127,7 @@ def collection_design(steps, dt, run=None):
         v = run.excitation.values
         probes = int(np.sum((v[:, -1] > 0) & (v[:, :-3].sum(axis=1) > 0)))
     return ["--levels", ",".join("%d" % v for v in levels), "--repeats",
-            str(max(pairs.values())), "--step", "%g" % dt, "--delay-probes", str(probes)]
+            str(min(pairs.values())), "--step", "%g" % dt, "--delay-probes", str(probes)]
 
 
 def collect_and_identify(job):
