@@ -51,7 +51,8 @@ PLAUSIBLE = {"noise_tau": (0.01, 5.0), "onset": (0.0, 0.05), "stop": (0.0, 0.05)
 
 class Parameter:
     """One identified parameter: its statistic in fit_plant's estimates, the
-    transform it is matched in (log for a time scale), and its finite-difference step."""
+    transform it is matched in (log for a time scale), and its design step
+    (the half-width of the first round's box, in that space)."""
 
     def __init__(self, name, statistic, step, log=False, sign=1.0):
         self.name, self.statistic, self.step, self.log, self.sign = (
