@@ -479,15 +479,17 @@ def plant_document(cells, found, base, name, dt, sources):
 
 def write_plant(doc, path, base_file):
     joint = doc["identified"].get("method") == "joint"
-    header = ("# A plant identified by scripts/fit_plant from %s.\n"
-              "# table: what the bags measured (collection + Gaussian fit)%s; the effects\n"
-              "# below are %s, with the estimates and standard errors under `identified`;\n"
-              "# every field the data cannot tell is %s's. Field meanings:\n"
-              "# config/plant_default.yaml.\n"
-              % (", ".join(doc["identified"]["from"]),
-                 ", at the collection's starting charge" if joint else "",
+    lines = ["A plant identified by scripts/fit_plant from %s."
+             % ", ".join(doc["identified"]["from"]),
+             "table: what the bags measured (collection + Gaussian fit)%s."
+             % (", at the collection's starting charge" if joint else ""),
+             "The effects below are %s;" % (
                  "the joint fit's (simulated collections matched to the bags' statistics)"
-                 if joint else "what the motion at the motion-capture rate told", base_file))
+                 if joint else "what the motion at the motion-capture rate told"),
+             "estimates and standard errors under `identified`; every field the data",
+             "cannot tell is %s's." % base_file,
+             "Field meanings: config/plant_default.yaml."]
+    header = "".join("# %s\n" % line for line in lines)
     with open(path, "w") as f:
         f.write(header)
         yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None, width=100)
@@ -507,7 +509,7 @@ def summary(found):
     ])
 
 
-def joint_document(doc, estimates, table_se, simulations):
+def joint_document(doc, estimates, table_se, simulations, posterior=None):
     """The closed-form document with the joint fit's parameters and table: the
     joint estimates replace the closed-form ones they were matched from (kept
     under `closed_form`), the table's standard errors beside it."""
@@ -529,6 +531,10 @@ def joint_document(doc, estimates, table_se, simulations):
                              {"left": float(l), "right": float(r),
                               "mean": [float(v) for v in se]}
                              for (l, r), se in sorted(table_se.items())]}
+    if posterior:
+        # The parameters' joint uncertainty, in the space each is matched in
+        # (log: the parameter's logarithm): what a posterior draw of twins needs.
+        out["identified"]["posterior"] = posterior
     return out
 
 
@@ -571,10 +577,10 @@ def main(argv=None):
         from prismbot import built
         from prismbot.plant import joint_fit
         sim_collect = args.sim_collect or built.program("prismbot_sim_collect", "fit_plant")
-        doc, estimates, table_se, count = joint_fit.run_match(
+        doc, estimates, table_se, count, posterior = joint_fit.run_match(
             doc, found, cells, steps, args.dt, sim_collect, args.simulations, args.rounds,
             args.candidates, sharpness, log=lambda m: print(m, file=sys.stderr), run=run)
-        doc = joint_document(doc, estimates, table_se, count)
+        doc = joint_document(doc, estimates, table_se, count, posterior)
         print(joint_summary(estimates))
     write_plant(doc, args.out, base_file)
     print("wrote %s (%d pairs)" % (args.out, len(cells)))

@@ -340,8 +340,10 @@ def binding(params, rows_x, rows_s, centre):
 
 def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
     """The joint fit: the plant document matched, per parameter an Estimate
-    (value and standard error in its own units, or unknown and why), and the
-    table's standard errors per pair."""
+    (value and standard error in its own units, or unknown and why), the
+    table's standard errors per pair, and the Gaussian posterior of the
+    parameters the bag moves (their names, the space each is matched in,
+    mean and covariance there), or None."""
     params, left = parameters_to_match(found)
     names = [p.name for p in params]
     target = np.array([p.stat(found) for p in params])
@@ -418,7 +420,13 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
         doc["lurch"] = dict(base_doc.get("lurch", {}), enabled=False)
     if "noise_tau" in unknown:
         doc["noise"] = dict(base_doc.get("noise", {}))
-    return doc, estimates, table_se
+    posterior = None
+    if moving:
+        posterior = {"parameters": [params[j].name for j in moving],
+                     "space": ["log" if params[j].log else "value" for j in moving],
+                     "mean": [float(x[j]) for j in moving],
+                     "covariance": [[float(v) for v in row] for row in cov_x]}
+    return doc, estimates, table_se, posterior
 
 
 def run_match(base_doc, found, cells, steps, dt, sim_collect, runs=3, rounds=2, candidates=8,
@@ -433,7 +441,8 @@ def run_match(base_doc, found, cells, steps, dt, sim_collect, runs=3, rounds=2, 
         periods = None  # no lurch in the bag: none is simulated or searched
     with tempfile.TemporaryDirectory(prefix="fit_plant_joint_") as folder:
         sim = Simulator(sim_collect, design, dt, runs, sharpness, periods, folder)
-        doc, estimates, table_se = match(base_doc, found, cells, sim, rounds, candidates, log)
+        doc, estimates, table_se, posterior = match(base_doc, found, cells, sim, rounds,
+                                                    candidates, log)
     log("joint fit: %d simulated collections, %.0f min of simulated robot time"
         % (sim.count, sim.seconds / 60.0))
-    return doc, estimates, table_se, sim.count
+    return doc, estimates, table_se, sim.count, posterior
