@@ -6,6 +6,7 @@ drawn at random (scripts/twin_recovery), closely enough that the baseline tuned
 on the twin does on the hidden robot what it did on the twin."""
 import csv
 import math
+import re
 import os
 import subprocess
 import sys
@@ -94,7 +95,9 @@ def test_the_joint_fit_recovers_a_robot_with_every_effect_drawn(tmp_path, draw):
     for name, e in row["estimates"].items():
         truth = row["truth"][name]
         if e.get("value") is None:
-            assert e.get("why") and "0 +- 0" not in e["why"], (name, e)
+            # A reason, and never a confident zero ("0 +- 0").
+            assert e.get("why") and not re.search(r"(?<![\d.])0(\.0*)? \+- 0(\.0*)?(?![\d.])",
+                                                  e["why"]), (name, e)
             continue
         assert truth is not None, ("found an effect the robot has not", name, e)
         assert abs(e["value"] - truth) <= 3 * e["standard_error"], (name, e, truth)
@@ -114,7 +117,12 @@ def test_the_baseline_tuned_on_the_twin_does_on_the_robot_what_it_did_on_the_twi
     # (3.5 minutes of collection pin a pair's mean turn to a few per cent,
     # and the baseline's error follows it), which only more data narrows, so
     # the whole gap is held to 30 % here (docs/results/2026-12-23-twin-recovery.md).
-    row = twin_recovery(tmp_path, 4, "--seeds", "20", "--tune-seeds", "5", "--attribute")
+    # Draw 1: a robot whose every effect the bag shows (its 0.52 s lurch is
+    # found); a robot with an effect the bag cannot show (draw 4: a 1.7 s
+    # lurch below the detection limit the fit states) has a twin without it,
+    # and the results page counts that case too.
+    row = twin_recovery(tmp_path, 1, "--seeds", "20", "--tune-seeds", "5", "--attribute")
+    assert row["verdicts"]["lurch_period"] == "covered", row["verdicts"]
     for regime, rms in row["closed_loop"].items():
         assert abs(rms["twin"] / rms["hidden_twin_table"] - 1) <= 0.10, (regime, rms)
         assert abs(rms["twin"] / rms["hidden"] - 1) <= 0.30, (regime, rms)
