@@ -6,14 +6,13 @@ issue's own test: 1 - error / baseline error when at least as fast, or speed /
 baseline speed - 1 when at most as wrong; 0.25 beats the baseline by 25 %."""
 import argparse
 import itertools
-import json
 import os
-import subprocess
 import sys
 import tempfile
 
 import rospy
 from prismbot import share
+from prismbot.built import first_batch  # noqa: F401 (mdp_floor takes it from here too)
 
 
 def margin(candidate, baseline):
@@ -28,13 +27,6 @@ def margin(candidate, baseline):
     if e <= eb:
         options.append(v / vb - 1.0)
     return max(options) if options else -max(e / eb - 1.0, 1.0 - v / vb)
-
-
-def first_batch(binary, args):
-    """The first batch of `binary args --json` (prismbot_eval): its per_seed and mean."""
-    out = subprocess.run([binary] + args + ["--json"], check=True, stdout=subprocess.PIPE,
-                         universal_newlines=True).stdout
-    return json.loads(out)["runs"][0]
 
 
 def named(values):

@@ -9,12 +9,11 @@ path as the evaluator does, for as many laps as the recording covered. The
 verdict: the recorded RMS cross-track error inside the seeds' spread (between
 their lowest and highest, widened by one seed standard deviation), or
 OUTSIDE. Offline: no ROS master."""
-import json
 import os
-import subprocess
 
 import numpy as np
 
+from prismbot import built
 from prismbot.bags.bag_steps import BagError, open_bag, resolve_topic
 from prismbot.bags.evaluate_run import read_run
 
@@ -49,14 +48,12 @@ def replay(run_bag, plant, controller, params, seeds, evaluate, folder):
     closed = np.hypot(run.path_x[0] - run.path_x[-1], run.path_y[0] - run.path_y[-1]) < 1e-6
     laps = max(1, int(run.summary.lap)) if closed else 1
     period = command_period(run_bag)
-    cmd = [evaluate, "--plant", plant, "--path", path_csv, "--closed" if closed else "--open",
-           "--controller", controller, "--seeds", str(seeds), "--laps", str(laps),
-           "--command-period", "%g" % period, "--json"]
+    args = ["--plant", plant, "--path", path_csv, "--closed" if closed else "--open",
+            "--controller", controller, "--seeds", str(seeds), "--laps", str(laps),
+            "--command-period", "%g" % period]
     if params:
-        cmd += ["--params", params]
-    out = json.loads(subprocess.run(cmd, check=True, stdout=subprocess.PIPE,
-                                    universal_newlines=True).stdout)
-    per_seed = out["runs"][0]["per_seed"]
+        args += ["--params", params]
+    per_seed = built.first_batch(evaluate, args)["per_seed"]
     cross = np.array([s["rms_cross_track_m"] for s in per_seed])
     heading = np.array([s["rms_heading_rad"] for s in per_seed])
     recorded = run.summary.rms_cross_track

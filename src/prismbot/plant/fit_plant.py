@@ -442,13 +442,7 @@ def plant_document(cells, found, base, name, dt, sources):
     doc["latency"] = dict(base.get("latency", {}))
     doc["spin_up"] = dict(base.get("spin_up", {}))
     if onset.known() and stop.known():
-        # The frames give the sums (latency + spin-up, latency + spin-down) only;
-        # the latency is taken as half the shorter one.
-        on, off = max(onset.value, 0.0), max(stop.value, 0.0)
-        lat = 0.5 * min(on, off)
-        doc["latency"].update(enabled=True, command=float(lat))
-        doc["spin_up"].update(enabled=True, tau=float(max(on - lat, 1e-4)),
-                              tau_down=float(max(off - lat, 1e-4)))
+        set_delays(doc, onset.value, stop.value)
     if found["noise_tau"].known() and np.isfinite(found["noise_tau"].value):
         doc["noise"] = dict(base.get("noise", {}))
         doc["noise"].update(enabled=True, tau=float(np.clip(found["noise_tau"].value, 0.01, 5.0)))
@@ -461,20 +455,57 @@ def plant_document(cells, found, base, name, dt, sources):
         doc["lurch"]["enabled"] = False
     doc["battery"] = dict(base.get("battery", {}))
     d = found["drift"]
-    if d.known() and d.value < 0 and abs(d.value) > 3 * d.se:
-        # Speed falls by |drift| per minute; the plant's PWM factor falls by
-        # (1 - end) * duty / capacity per s, the step length about as fast.
-        b = doc["battery"]
-        duty = 0.5
-        b.update(enabled=True, initial_used=0.0,
-                 capacity=float((1 - b.get("end_pwm_factor", 0.8)) * duty / (abs(d.value) / 60)))
-    else:
-        doc["battery"]["enabled"] = False
+    significant = d.known() and d.value < 0 and abs(d.value) > 3 * d.se
+    set_battery(doc, abs(d.value) if significant else 0.0)
     doc["identified"] = {"from": list(sources), "estimates": {
-        k: ({"value": None, "why": v.how} if not v.known() else
-            {"value": float(v.value), "standard_error": float(v.se), "how": v.how, "n": int(v.n)})
-        for k, v in found.items() if isinstance(v, Estimate)}}
+        k: estimate_entry(v) for k, v in found.items() if isinstance(v, Estimate)}}
     return doc
+
+
+def estimate_entry(e):
+    """An Estimate as the plant file's `identified` holds it."""
+    if not e.known():
+        return {"value": None, "why": e.how}
+    return {"value": float(e.value), "standard_error": float(e.se), "how": e.how, "n": int(e.n)}
+
+
+def set_delays(doc, onset, stop):
+    """Latency and spin-up from the two sums the frames give (latency +
+    spin-up, latency + spin-down, s); the split is not in the frames: the
+    latency is taken as half the shorter sum."""
+    on, off = max(onset, 0.0), max(stop, 0.0)
+    lat = 0.5 * min(on, off)
+    doc.setdefault("latency", {}).update(enabled=True, command=float(lat))
+    doc.setdefault("spin_up", {}).update(enabled=True, tau=float(max(on - lat, 1e-4)),
+                                         tau_down=float(max(off - lat, 1e-4)))
+
+
+# A collection's mean PWM over the battery's full duty: the grid's levels
+# (0 to the top) average about half of it.
+COLLECTION_DUTY = 0.5
+
+
+def set_battery(doc, drain):
+    """The battery that slows the step length by `drain` (relative, per
+    minute) from the run's start: it starts full (the table is the robot at
+    that charge) and its PWM factor falls by (1 - end) * duty / capacity per
+    s, the step length about as fast. drain 0 (or below 1e-5): no battery."""
+    b = doc.setdefault("battery", {})
+    if drain <= 1e-5:
+        b["enabled"] = False
+        return
+    b.update(enabled=True, initial_used=0.0,
+             capacity=float((1 - b.get("end_pwm_factor", 0.8)) * COLLECTION_DUTY * 60.0 / drain))
+
+
+def drain_of(battery):
+    """set_battery's drain of a plant's battery (any starting charge: its PWM
+    factor is relative to the run's start), or None when it is off."""
+    if not battery.get("enabled"):
+        return None
+    k = 1.0 - battery.get("end_pwm_factor", 0.8)
+    return 60.0 * k * COLLECTION_DUTY / (battery["capacity"] *
+                                         (1.0 - k * battery.get("initial_used", 0.0)))
 
 
 def write_plant(doc, path, base_file):
@@ -517,9 +548,7 @@ def joint_document(doc, estimates, table_se, simulations, posterior=None):
     out = dict(doc)
     est = dict(closed)
     for name, e in estimates.items():
-        est[name] = ({"value": None, "why": e.how} if not e.known() else
-                     {"value": float(e.value), "standard_error": float(e.se), "how": e.how,
-                      "n": int(e.n)})
+        est[name] = estimate_entry(e)
     est["mocap_latency"] = {"value": None, "why": "poses are stamped at exposure: a latency "
                             "shifts both ends of every step alike and cancels"}
     est["latency_split"] = {"value": None, "why": "the frames give latency + spin-up and "

@@ -29,6 +29,7 @@ off, and the difference (the drain's share of a collection's table, nearly
 free of the noise both share) is added to the bag's table: the twin,
 collected the same way, gives the bag's average table back, the drain
 counted once."""
+import copy
 import math
 import os
 import subprocess
@@ -38,7 +39,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import yaml
 
-from prismbot.plant.fit_plant import Estimate, identify
+from prismbot.plant.fit_plant import Estimate, identify, set_battery, set_delays
 
 SEEDS_FROM = 1001  # the simulations' seeds: SEEDS_FROM .. SEEDS_FROM + n - 1
 
@@ -75,40 +76,15 @@ class Parameter:
         return math.log(v) if self.log else v
 
 
-def delays(doc, onset, stop):
-    """Latency and spin-up from the two sums the frames give (latency +
-    spin-up, latency + spin-down); the split is not in the frames: the
-    latency is taken as half the shorter sum."""
-    on, off = max(onset, 0.0), max(stop, 0.0)
-    lat = 0.5 * min(on, off)
-    doc.setdefault("latency", {}).update(enabled=True, command=float(lat))
-    doc.setdefault("spin_up", {}).update(enabled=True, tau=float(max(on - lat, 1e-4)),
-                                         tau_down=float(max(off - lat, 1e-4)))
-
-
-def battery(doc, drain):
-    """The battery that slows the step length by `drain` (relative, per
-    minute) from the collection's start: it starts full (the table is the
-    robot at that charge) and its PWM factor falls by (1 - end) * duty /
-    capacity per s; a collection's mean duty is about a half."""
-    b = doc.setdefault("battery", {})
-    if drain <= 1e-5:
-        b["enabled"] = False
-        return
-    duty = 0.5
-    b.update(enabled=True, initial_used=0.0,
-             capacity=float((1 - b.get("end_pwm_factor", 0.8)) * duty * 60.0 / drain))
-
-
 def apply(doc, values):
     """A plant document with the parameters' values (their own units) set."""
-    doc = yaml.safe_load(yaml.safe_dump(doc))  # a deep copy
+    doc = copy.deepcopy(doc)
     if "noise_tau" in values:
         doc.setdefault("noise", {}).update(enabled=True, tau=float(values["noise_tau"]))
     if "onset" in values or "stop" in values:
-        delays(doc, values["onset"], values["stop"])
+        set_delays(doc, values["onset"], values["stop"])
     if "drain" in values:
-        battery(doc, values["drain"])
+        set_battery(doc, values["drain"])
     if "lurch_period" in values:
         doc.setdefault("lurch", {}).update(enabled=True, period=float(values["lurch_period"]),
                                            depth=float(np.clip(values["lurch_depth"], 0.0, 1.0)))
@@ -146,8 +122,8 @@ def collect_and_identify(job):
 
 
 class Simulator:
-    """Collects candidate plants with prismbot_sim_collect and identifies each
-    collection with fit_plant's estimators; every candidate on the same seeds."""
+    """Collects candidate plants with prismbot_sim_collect, with the bag's
+    design, and identifies each collection with fit_plant's estimators."""
 
     def __init__(self, sim_collect, design, dt, runs, sharpness, lurch_periods, folder,
                  workers=None):
@@ -157,10 +133,13 @@ class Simulator:
         self.count = 0
         self.seconds = 0.0  # robot time simulated
 
-    def collect_many(self, docs, tag, first_seed=SEEDS_FROM, paired=False):
-        """collect() of several plants, each on its own seeds (from first_seed
-        on): the first of each (which solves and caches its plant) in
-        parallel, then the rest. paired: every plant on the same seeds."""
+    def collect_many(self, docs, tag, first_seed=SEEDS_FROM, paired=False, runs=None):
+        """Per plant document, its collections (fit_plant's cells and
+        estimates of each): `runs` of them [the simulator's], each plant on
+        its own seeds from first_seed on (paired: every plant on the same
+        seeds). The first of each (which solves and caches its plant) run in
+        parallel, then the rest."""
+        runs = runs or self.runs
         plants = []
         for i, d in enumerate(docs):
             plants.append(os.path.join(self.folder, "%s_%d.yaml" % (tag, i)))
@@ -168,15 +147,15 @@ class Simulator:
                 yaml.safe_dump(d, f)
         jobs = [[(self.sim_collect, self.design, self.dt, self.sharpness, self.lurch_periods,
                   plant, seed, os.path.join(self.folder, "%s_%d_%d.bag" % (tag, i, seed)))
-                 for seed in range(first_seed + (0 if paired else i) * self.runs,
-                                   first_seed + ((0 if paired else i) + 1) * self.runs)]
+                 for seed in range(first_seed + (0 if paired else i) * runs,
+                                   first_seed + ((0 if paired else i) + 1) * runs)]
                 for i, plant in enumerate(plants)]
         with ProcessPoolExecutor(self.workers) as pool:
             first = list(pool.map(collect_and_identify, [j[0] for j in jobs]))
             rest = list(pool.map(collect_and_identify, [x for j in jobs for x in j[1:]]))
         out = []
         for i in range(len(plants)):
-            res = [first[i]] + rest[i * (self.runs - 1):(i + 1) * (self.runs - 1)]
+            res = [first[i]] + rest[i * (runs - 1):(i + 1) * (runs - 1)]
             self.count += len(res)
             self.seconds += sum(r[2] for r in res)
             out.append([(r[0], r[1]) for r in res])
@@ -189,7 +168,7 @@ def table_of(cells):
 
 
 def set_table(doc, table):
-    doc = yaml.safe_load(yaml.safe_dump(doc))
+    doc = copy.deepcopy(doc)
     for c in doc["table"]["cells"]:
         mean, std = table[(c["left"], c["right"])]
         c["mean"] = [float(v) for v in mean]
@@ -240,14 +219,10 @@ def start_charge_table(doc, bag_table, simulator, log):
     drain's share of a collection's table, from the twin (doc, whose table is
     the bag's) collected on the same seeds with its battery on and off.
     Returns (table, its standard errors)."""
-    on, off = doc, yaml.safe_load(yaml.safe_dump(doc))
+    off = copy.deepcopy(doc)
     off["battery"]["enabled"] = False
-    runs = simulator.runs
-    simulator.runs = max(runs, 6)
-    try:
-        res_on, res_off = simulator.collect_many([on, off], "battery", paired=True)
-    finally:
-        simulator.runs = runs
+    res_on, res_off = simulator.collect_many([doc, off], "battery", paired=True,
+                                             runs=max(simulator.runs, 6))
     diffs = {}
     for (c_on, _), (c_off, _) in zip(res_on, res_off):
         t_on, t_off = table_of(c_on), table_of(c_off)

@@ -9,8 +9,8 @@ robot, on the evaluation seeds, in both regimes (a command at every pose and
 one every 0.5 s). Prints a markdown report and writes every draw's numbers as
 JSON. Offline: no ROS master."""
 import argparse
+import contextlib
 import json
-import math
 import os
 import subprocess
 import sys
@@ -79,16 +79,9 @@ def draw_plant(base, ranges, rng):
 def truth_of(doc):
     """The hidden robot's parameters in fit_plant's terms (None: the effect is off)."""
     lat, spin = doc["latency"]["command"], doc["spin_up"]
-    b = doc["battery"]
-    drain = None
-    if b["enabled"]:
-        # The twin's measure (joint_fit.battery): the PWM factor's fall per
-        # minute from the run's start, over a collection's duty of a half.
-        k = 1.0 - b.get("end_pwm_factor", 0.8)
-        drain = 60.0 * k * 0.5 / (b["capacity"] * (1.0 - k * b["initial_used"]))
     lurch = doc["lurch"]
     return {"noise_tau": doc["noise"]["tau"], "onset": lat + spin["tau"],
-            "stop": lat + spin["tau_down"], "drain": drain,
+            "stop": lat + spin["tau_down"], "drain": fit_plant.drain_of(doc["battery"]),
             "lurch_period": lurch["period"] if lurch["enabled"] else None,
             "lurch_depth": lurch["depth"] if lurch["enabled"] else None,
             "jitter_position": doc["mocap"]["position_noise"],
@@ -121,10 +114,9 @@ def table_coverage(hidden, twin):
 
 
 def rms_cross_track(evaluate, plant, params, period, seeds):
-    out = subprocess.run([evaluate, "--plant", plant, "--params", params, "--seeds", str(seeds),
-                          "--command-period", "%g" % period, "--json"], check=True,
-                         stdout=subprocess.PIPE, universal_newlines=True).stdout
-    return json.loads(out)["runs"][0]["mean"]["rms_cross_track_m"]
+    return built.first_batch(evaluate, ["--plant", plant, "--params", params, "--seeds",
+                                        str(seeds), "--command-period", "%g" % period]
+                             )["mean"]["rms_cross_track_m"]
 
 
 def closed_loop(folder, hidden, twin, seeds, tune_seeds, attribute=False):
@@ -179,14 +171,9 @@ def run_draw(k, base, ranges, folder, args, log):
                                % (k, r.stderr.strip()))
     twin = os.path.join(folder, "twin_%d.yaml" % k)
     fit_args = [bag, "--out", twin] + (["--closed-form"] if args.closed_form else [])
-    devnull = open(os.devnull, "w")
-    stdout, stderr = sys.stdout, sys.stderr
-    sys.stdout, sys.stderr = devnull, devnull
-    try:
+    with open(os.devnull, "w") as devnull, contextlib.redirect_stdout(devnull), \
+            contextlib.redirect_stderr(devnull):
         fit_plant.main(fit_args)
-    finally:
-        sys.stdout, sys.stderr = stdout, stderr
-        devnull.close()
     with open(twin) as f:
         twin_doc = yaml.safe_load(f)
     truth = truth_of(hidden_doc)

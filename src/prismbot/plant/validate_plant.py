@@ -26,6 +26,7 @@ import tempfile
 import numpy as np
 import scipy.stats
 
+from prismbot import built
 from prismbot.bags.bag_steps import BagError
 from prismbot.plant import closed_loop_replay
 from prismbot.plant.fit_plant import (LURCH_PERIODS, identify, onset_and_stop, speed_ratio_series,
@@ -381,11 +382,8 @@ def main(argv=None):
     try:
         replays = []
         if args.replay:
-            import roslib.packages
-            evaluate = roslib.packages.find_node("prismbot", "prismbot_eval")
-            if not evaluate:
-                raise ValueError("prismbot_eval is not built (the replay runs it)")
-            replays = [(b, args.controller, args.params, args.replay_seeds, evaluate[0])
+            evaluate = built.program("prismbot_eval", "validate_plant --replay")
+            replays = [(b, args.controller, args.params, args.replay_seeds, evaluate)
                        for b in args.replay]
         report, lines = validate(args.bags, args.plant, args.sim_collect, args.out, args.dt,
                                  args.seed, not args.no_plots, replays, max(1, args.collections))
