@@ -88,7 +88,7 @@ def test_the_joint_fit_recovers_a_robot_with_every_effect_drawn(tmp_path, draw):
     # the default way (3.5 min of robot time) and fitted jointly. Each
     # parameter is within 3 of its standard errors of the truth (the full run,
     # scripts/twin_recovery, counts the 2-SE coverage), or the file says it is
-    # unknown and why; an effect the robot has not is not found; the table's
+    # unknown and why (and a range it gives holds the truth); an effect the robot has not is not found; the table's
     # means inside their 2-SE intervals in at least 85 % of the figures (95 %
     # expected; the plant solver's own misses and a drain not found take some).
     row = twin_recovery(tmp_path, draw, "--seeds", "0")
@@ -98,9 +98,15 @@ def test_the_joint_fit_recovers_a_robot_with_every_effect_drawn(tmp_path, draw):
             # A reason, and never a confident zero ("0 +- 0").
             assert e.get("why") and not re.search(r"(?<![\d.])0(\.0*)? \+- 0(\.0*)?(?![\d.])",
                                                   e["why"]), (name, e)
+            # A range it states holds the truth.
+            if "range" in e and truth is not None:
+                assert e["range"][0] <= truth <= e["range"][1], (name, e, truth)
             continue
         assert truth is not None, ("found an effect the robot has not", name, e)
         assert abs(e["value"] - truth) <= 3 * e["standard_error"], (name, e, truth)
+    # Latency + spin-down is not in the frames (the stop steps weigh them
+    # unequally, test_delay_identifiability): a range, not a value.
+    assert row["estimates"]["stop"]["value"] is None and "range" in row["estimates"]["stop"]
     covered, total = row["table"]
     assert covered >= 0.85 * total, row["table"]
     # Never a confident zero: the correlation time and the jitters are always there.

@@ -23,10 +23,11 @@ MOVING = 0.010  # m/s: a pair moving faster than this carries the delay estimate
 
 
 class Estimate:
-    """A value with its standard error (None: the data cannot tell) and how it was found."""
+    """A value with its standard error (None: the data cannot tell) and how it
+    was found; an unknown one may carry the range (lo, hi) the data leave."""
 
-    def __init__(self, value, se, how, n=0):
-        self.value, self.se, self.how, self.n = value, se, how, n
+    def __init__(self, value, se, how, n=0, bounds=None):
+        self.value, self.se, self.how, self.n, self.bounds = value, se, how, n, bounds
 
     def known(self):
         return self.value is not None and self.se is not None and np.isfinite(self.se)
@@ -465,7 +466,10 @@ def plant_document(cells, found, base, name, dt, sources):
 def estimate_entry(e):
     """An Estimate as the plant file's `identified` holds it."""
     if not e.known():
-        return {"value": None, "why": e.how}
+        entry = {"value": None, "why": e.how}
+        if e.bounds is not None:
+            entry["range"] = [float(e.bounds[0]), float(e.bounds[1])]
+        return entry
     return {"value": float(e.value), "standard_error": float(e.se), "how": e.how, "n": int(e.n)}
 
 

@@ -5,8 +5,8 @@ synthetic likelihood (the simulate-and-match idea of BayesSim, Ramos et al.
 
 fit_plant's closed-form estimators are statistics of the bag, each biased by
 the other effects (a lurch drags the correlation time down, a draining
-battery slows the table) and by its own construction (the stop delay reads a
-quarter of the truth). Here they are the summary statistics. Around a
+battery slows the table) and by their own construction (the stop statistic
+weighs the spin-down at about a third). Here they are the summary statistics. Around a
 centre (first the closed-form values), candidate plants are drawn in a box,
 each collected by prismbot_sim_collect with the bag's own command design (its
 levels, its steps per pair, its step length) on a few seeds and identified by
@@ -174,6 +174,43 @@ def set_table(doc, table):
         c["mean"] = [float(v) for v in mean]
         c["std"] = [float(v) for v in std]
     return doc
+
+
+# The stop statistic (the distance a robot still covers after a stop command,
+# over its speed before) weighs the command latency about STOP_WEIGHTS[0] and
+# the spin-down about STOP_WEIGHTS[1]: the motors' speed decays with tau_down,
+# but the step length is convex in the PWM (Table 5.1: 10000 barely moves), so
+# the robot stands still well before its motors do. So the stop steps pin that
+# weighted carry-over, not latency + spin-down, and the split is not in the
+# frames: the sum is written as the range the carry-over leaves. Measured on
+# the nominal table (test/pytest/test_delay_identifiability.py checks them).
+STOP_WEIGHTS = (0.8, 0.35)
+
+
+def stop_sum_range(stop, onset):
+    """The stop estimate (the twin's latency + spin-down, matched with the
+    latency set_delays takes) as unknown, with the range of sums that give the
+    same carry-over for any latency from 0 to the command-to-motion delay
+    (its upper 2-SE end; unknown: any latency the carry-over allows). Both in
+    s."""
+    w_lat, w_down = STOP_WEIGHTS
+    on = max(onset.value, 0.0) if onset.known() else math.inf
+
+    def carry_over(s):  # set_delays' latency: half the shorter sum
+        lat = 0.5 * min(on, max(s, 0.0))
+        return w_lat * lat + w_down * max(s - lat, 0.0)
+    c_lo, c_hi = carry_over(stop.value - 2 * stop.se), carry_over(stop.value + 2 * stop.se)
+    lat_max = c_lo / w_lat
+    if onset.known():
+        lat_max = min(max(onset.value + 2 * onset.se, 0.0), lat_max)
+    lo = lat_max + (c_lo - w_lat * lat_max) / w_down
+    hi = c_hi / w_down
+    why = ("the stop steps pin a carry-over of %.2f-%.2f ms (the twin's, matched to the bag), "
+           "about %.2f x latency + %.2f x spin-down, not their sum: the robot stands still "
+           "before its motors do, and the split is unknown. With the latency anywhere from 0 "
+           "to the command-to-motion delay, latency + spin-down lies in %.1f-%.1f ms"
+           % (1e3 * c_lo, 1e3 * c_hi, w_lat, w_down, 1e3 * lo, 1e3 * hi))
+    return Estimate(None, None, why, stop.n, bounds=(lo, hi))
 
 
 def parameters_to_match(found):
@@ -379,13 +416,16 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
     for name, why in left.items():
         estimates[name] = Estimate(None, None, why)
     final = {q.name: q.to_value(x[j]) for j, q in enumerate(params)}
+    # A parameter said unknown goes back to the base plant's value; the stop
+    # sum is unknown only as a sum: the twin keeps the carry-over it matched.
+    unknown = [nm for nm in final if not estimates[nm].known()]
+    if estimates.get("stop") is not None and estimates["stop"].known():
+        estimates["stop"] = stop_sum_range(estimates["stop"], estimates["onset"])
     table = {k: (v[0], v[1]) for k, v in bag_table.items()}
     table_se = {k: v[1] / math.sqrt(max(v[2], 1)) for k, v in bag_table.items()}
     if "drain" in final and estimates["drain"].known():
         table, table_se = start_charge_table(apply(base_doc, final), bag_table, simulator, log)
     doc = apply(set_table(base_doc, table), final)
-    # A parameter said unknown goes back to the base plant's value.
-    unknown = [nm for nm in final if not estimates[nm].known()]
     if "onset" in unknown or "stop" in unknown:
         for key in ("latency", "spin_up"):
             doc[key] = dict(base_doc.get(key, {}))

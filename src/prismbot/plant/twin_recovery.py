@@ -100,6 +100,14 @@ def verdict(estimate, truth):
         else "missed"
 
 
+def range_holds(estimate, truth):
+    """Whether an unknown parameter's stated range holds the truth (None: no truth)."""
+    if truth is None:
+        return None
+    lo, hi = estimate["range"]
+    return bool(lo <= truth <= hi)
+
+
 def table_coverage(hidden, twin):
     """Of the table's means (16 pairs x 3 axes), how many the twin's 2-SE intervals cover."""
     se = {(c["left"], c["right"]): c["mean"] for c in twin["identified"]["table_standard_error"]}
@@ -181,6 +189,8 @@ def run_draw(k, base, ranges, folder, args, log):
     row = {"draw": k, "rejected": rejected, "truth": truth, "estimates": {
         p: est.get(p, {"value": None}) for p in PARAMETERS}}
     row["verdicts"] = {p: verdict(row["estimates"][p], truth[p]) for p in PARAMETERS}
+    row["ranges_hold"] = {p: range_holds(row["estimates"][p], truth[p]) for p in PARAMETERS
+                          if "range" in row["estimates"][p]}
     row["table"] = table_coverage(hidden_doc, twin_doc)
     if args.seeds > 0:
         row["closed_loop"] = closed_loop(folder, hidden, twin, args.seeds, args.tune_seeds,
@@ -195,16 +205,19 @@ def run_draw(k, base, ranges, folder, args, log):
 
 
 def report(rows):
-    lines = ["| parameter | covered | missed | unknown (file says so) | absent (none, none said) |",
-             "|---|---|---|---|---|"]
+    lines = ["| parameter | covered | missed | unknown (file says so) | absent (none, none said) "
+             "| unknown with a range: it holds the truth |", "|---|---|---|---|---|---|"]
     for p in PARAMETERS:
         v = [r["verdicts"][p] for r in rows]
-        lines.append("| %s | %d | %d | %d | %d |" % (p, v.count("covered"), v.count("missed"),
-                                                      v.count("unknown"), v.count("absent")))
+        held = [r.get("ranges_hold", {}).get(p) for r in rows]
+        held = [h for h in held if h is not None]
+        lines.append("| %s | %d | %d | %d | %d | %s |" % (
+            p, v.count("covered"), v.count("missed"), v.count("unknown"), v.count("absent"),
+            "%d of %d" % (sum(held), len(held)) if held else "-"))
     covered = sum(r["table"][0] for r in rows)
     total = sum(r["table"][1] for r in rows)
-    lines.append("| the table's means | %d of %d | %d | 0 | 0 |" % (covered, total,
-                                                                    total - covered))
+    lines.append("| the table's means | %d of %d | %d | 0 | 0 | - |" % (covered, total,
+                                                                        total - covered))
     if any("closed_loop" in r for r in rows):
         lines += ["", "| regime | twin / robot - 1, mean | worst draw | draws within 10 % |",
                   "|---|---|---|---|"]
