@@ -113,6 +113,8 @@ target_link_libraries(prismbot_control_core prismbot_planner_core prismbot_commo
 # prismbot_radio_usb alone, and its headers stay private to that library.
 add_library(prismbot_radio_core
   src/radio/crtp.cpp
+  src/radio/crtp_log.cpp
+  src/radio/log_client.cpp
   src/radio/radio_config.cpp
   src/radio/crazyradio.cpp
   src/radio/shared_dongle.cpp
@@ -296,7 +298,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_natnet_foreign.cpp
     test/gtest/test_body_map.cpp)
   target_link_libraries(test_mocap prismbot_mocap_core)
-  catkin_add_gtest(test_radio test/gtest/gtest_main.cpp test/gtest/test_radio.cpp)
+  catkin_add_gtest(test_radio test/gtest/gtest_main.cpp test/gtest/test_radio.cpp
+    test/gtest/test_crtp_log.cpp)
   catkin_add_gtest(test_collect test/gtest/gtest_main.cpp test/gtest/test_excitation_schedule.cpp)
   target_link_libraries(test_collect prismbot_collect_core)
   target_link_libraries(test_radio prismbot_radio_core)
