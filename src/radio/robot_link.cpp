@@ -40,7 +40,20 @@ void validate(const RobotLinkConfig& c) {
           "firmware: the Prism firmware's packet drives exactly M4 and M1; a robot of other "
           "outputs or more motors needs the stock firmware");
   }
+  check(c.log_polls >= 0 && c.log_polls <= 8, "log_polls must be 0..8");
+  if (!c.logging.blocks.empty()) validate(c.logging);
 }
+
+namespace {
+
+double seconds(SteadyClock::time_point t) {
+  return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
+
+// An ack payload that holds a packet (an empty one, or a null packet, holds none).
+bool carriesPacket(const Bytes& payload) { return !payload.empty() && !crtp::isNull(payload[0]); }
+
+}  // namespace
 
 const char* toString(ZeroReason r) {
   switch (r) {
@@ -109,6 +122,9 @@ ExchangeResult RobotLink::exchange(const SharedDongle::PacketMaker& make,
       ever_acked_ = true;
     }
     window_.push_back({r.reply.ack.acked, r.reply.ack.retransmits, r.round_trip_s});
+    if (r.reply.ack.acked && logging_ && carriesPacket(r.reply.payload)) {
+      for (auto& s : logging_->handle(r.reply.payload, seconds(now))) samples_.push_back(s);
+    }
     // A stock firmware's answer to one of our parameter writes: an error
     // means the robot is not driven (a firmware without motorPowerSet stays
     // still), which must not go unsaid.
@@ -201,6 +217,7 @@ LinkTick RobotLink::tick(SteadyClock::time_point now) {
       ++t.packets;
     }
   }
+  logTick(now, t);
   if (t.last.outcome == ExchangeResult::Outcome::NotConnected) {
     t.zero_reason = ZeroReason::AfterReconnect;  // nothing went out; resume only when fresh
     t.pwm = MotorPwm::zeros(motors());
@@ -211,6 +228,31 @@ LinkTick RobotLink::tick(SteadyClock::time_point now) {
   }
   zero_reason_ = t.zero_reason;
   return t;
+}
+
+void RobotLink::logTick(SteadyClock::time_point now, LinkTick& t) {
+  const bool acked = t.last.outcome == ExchangeResult::Outcome::Sent && t.last.reply.ack.acked;
+  if (!config_.logging.blocks.empty() && acked &&
+      (!logging_ || logging_generation_ != t.last.generation)) {
+    // The motor packet's own payload was read before the client existed.
+    logging_ = std::make_unique<LogClient>(config_.logging, log_);
+    logging_generation_ = t.last.generation;
+  }
+  if (logging_ && acked) {
+    ExchangeResult r = t.last;
+    if (const auto request = logging_->nextRequest(seconds(now))) {
+      r = exchange([&request](unsigned long) { return *request; }, now);
+      ++t.log_packets;
+    }
+    for (int i = 0; i < config_.log_polls && r.outcome == ExchangeResult::Outcome::Sent &&
+                    r.reply.ack.acked && carriesPacket(r.reply.payload);
+         ++i) {
+      r = exchange([](unsigned long) { return crtp::ping(); }, now);
+      ++t.log_packets;
+    }
+  }
+  t.samples = std::move(samples_);
+  samples_.clear();
 }
 
 bool RobotLink::stopMotors(SteadyClock::time_point now, int tries) {
@@ -248,6 +290,14 @@ LinkSummary RobotLink::summary(SteadyClock::time_point now) const {
   s.zero_reason = zero_reason_;
   s.command_age_s =
       have_command_ ? std::chrono::duration<double>(now - command_time_).count() : -1.0;
+  if (logging_) {
+    s.logging = LogClient::toString(logging_->state());
+    s.logging_error = logging_->error();
+    s.log_samples = logging_->samples();
+    s.log_malformed = logging_->malformed();
+  } else if (!config_.logging.blocks.empty()) {
+    s.logging = "waiting for the robot";
+  }
   int acked = 0, retries = 0, timed = 0;
   double rtt = 0;
   for (const Sample& x : window_) {
@@ -291,6 +341,10 @@ LinkSummary RobotLink::summary(SteadyClock::time_point now) const {
     std::snprintf(b, sizeof b, "weak link: %.0f%% acked, %.1f retries per packet",
                   100 * s.ack_ratio, s.mean_retries);
     s.message = b;
+  } else if (!s.logging_error.empty()) {
+    // The motors are driven; the robot's senses are not read.
+    s.level = LinkLevel::Warn;
+    s.message = "logging failed: " + s.logging_error;
   } else {
     s.level = LinkLevel::Ok;
     s.message = zero_reason_ == ZeroReason::None

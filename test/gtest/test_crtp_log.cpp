@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -14,6 +15,8 @@
 
 #include "prismbot/radio/crtp_log.h"
 #include "prismbot/radio/log_client.h"
+#include "prismbot/radio/robot_link.h"
+#include "prismbot/radio/shared_dongle.h"
 
 namespace prismbot {
 namespace radio {
@@ -378,6 +381,86 @@ TEST(LogClient, MalformedAndForeignPacketsAreCountedAndDropped) {
   EXPECT_TRUE(client.handle(hex("5201000000000080"), 1.0).empty());
   EXPECT_EQ(client.malformed(), before + 1);
   EXPECT_EQ(client.state(), LogClient::State::Streaming);
+}
+
+// A Crazyradio whose robot runs the fake firmware as the real one talks: each
+// answer and each due data packet waits in the robot's queue, and one rides
+// on each ack (so an answer comes on a later exchange than its request).
+class RobotOnAir : public UsbTransport {
+ public:
+  RobotOnAir(FakeFirmware& fw, std::vector<Bytes>& sent, const double& now_s)
+      : fw_(fw), sent_(sent), now_s_(now_s), info_{1, 2, 0x9955, ""} {}
+  const DongleInfo& info() const override { return info_; }
+  void controlOut(std::uint8_t, std::uint16_t, const Bytes&, int) override {}
+  void bulkOut(const Bytes& data, int) override {
+    sent_.push_back(data);
+    if (auto a = fw_.answer(data)) queue_.push_back(*a);
+    // The firmware's log task: a block's packet every period (its clock: ms
+    // since the robot started, 3 s before the host's clock starts here).
+    const auto tick = static_cast<std::uint32_t>(std::llround(1e3 * (now_s_ + 3.0)));
+    if (tick / 10 != last_ / 10) {
+      for (const auto& p : fw_.data(tick)) {
+        if (p[1] == 1 || tick / 100 != last_ / 100) queue_.push_back(p);  // imu 10 ms, battery 100
+      }
+    }
+    last_ = tick;
+  }
+  Bytes bulkIn(int, int) override {
+    Bytes in{0x01};  // acked at once
+    if (!queue_.empty()) {
+      in.insert(in.end(), queue_.front().begin(), queue_.front().end());
+      queue_.erase(queue_.begin());
+    }
+    return in;
+  }
+
+ private:
+  FakeFirmware& fw_;
+  std::vector<Bytes>& sent_;
+  const double& now_s_;
+  DongleInfo info_;
+  std::vector<Bytes> queue_;
+  std::uint32_t last_ = 0;
+};
+
+TEST(LogClient, LoggingRidesOnTheMotorTicksWithoutDelayingThem) {
+  FakeFirmware fw(crazyflieVars());
+  std::vector<Bytes> sent;
+  double now_s = 0;
+  auto dongle = std::make_shared<SharedDongle>(
+      DongleSelector{},
+      [&](const DongleSelector&) { return std::make_unique<RobotOnAir>(fw, sent, now_s); },
+      Logger{});
+  const auto t0 = SteadyClock::now();
+  dongle->openNow(t0);
+  RobotLinkConfig config;
+  config.logging = imuAndBattery();
+  RobotLink link(config, dongle, Logger{});
+  std::map<std::string, int> late_samples;
+  double first_stream_s = -1;
+  for (int i = 0; i < 300; ++i) {  // 3 s at 100 Hz
+    now_s = 0.01 * i;
+    const auto now = t0 + std::chrono::microseconds(10000 * i);
+    link.setCommand(MotorPwm{20000, 30000}, now);
+    const std::size_t before = sent.size();
+    const LinkTick t = link.tick(now);
+    // Every tick's first packet is its motor packet; logging adds at most a
+    // request and log_polls pings after it.
+    ASSERT_GT(sent.size(), before);
+    EXPECT_EQ(sent[before], motorPacket(20000, 30000)) << i;
+    EXPECT_EQ(t.packets, 1);
+    EXPECT_LE(t.log_packets, 1 + config.log_polls);
+    if (first_stream_s < 0 && link.summary(now).logging == "streaming") first_stream_s = now_s;
+    if (now_s >= 2.0) {
+      for (const auto& s : t.samples) ++late_samples[s.block];
+    }
+  }
+  ASSERT_GE(first_stream_s, 0) << link.summary(t0).logging_error;
+  EXPECT_LT(first_stream_s, 1.0);
+  // The last second: every IMU packet (100) and battery packet (10) read.
+  EXPECT_GE(late_samples["imu"], 98);
+  EXPECT_GE(late_samples["battery"], 9);
+  EXPECT_EQ(link.summary(t0 + std::chrono::seconds(3)).level, LinkLevel::Ok);
 }
 
 TEST(DeviceClock, UnwrapsTheTwentyFourBitTickAndTakesTheLeastDelay) {

@@ -13,6 +13,7 @@
 
 #include "prismbot/common/motor_pwm.h"
 #include "prismbot/common/robot_description.h"
+#include "prismbot/radio/log_client.h"
 #include "prismbot/radio/shared_dongle.h"
 
 namespace prismbot {
@@ -35,6 +36,13 @@ struct RobotLinkConfig {
   double warn_ack_ratio = 0.9;     // below: WARN
   double error_ack_ratio = 0.5;    // below: ERROR (robot out of range or off)
   double no_ack_error_s = 0.5;     // no ack for this long: ERROR
+  // The robot's own senses over CRTP logging (log_client.h); no blocks: off.
+  // Requests go out after a tick's motor packets, one per tick, and only to a
+  // robot that acknowledged them; the motor packets never wait for them.
+  LogClientConfig logging;
+  // Pings after a tick's packets while the robot's answers carry data (the
+  // firmware queues its log packets and sends one per ack), at most this many.
+  int log_polls = 2;
 };
 // Throws std::invalid_argument naming the field (outputs that the firmware
 // cannot drive included: the Prism packet carries M4 and M1 only).
@@ -46,8 +54,11 @@ const char* toString(ZeroReason r);
 struct LinkTick {
   MotorPwm pwm;  // what this tick put on the wire, one per motor (command order)
   ZeroReason zero_reason = ZeroReason::None;
-  ExchangeResult last;  // the tick's last packet
-  int packets = 0;      // packets sent this tick
+  ExchangeResult last;  // the tick's last motor packet
+  int packets = 0;      // motor packets sent this tick
+  int log_packets = 0;  // logging requests and pings sent after them
+  // What the robot's log blocks held, stamped on the steady clock (s since its epoch).
+  std::vector<LogSample> samples;
 };
 
 enum class LinkLevel { Ok, Warn, Error };
@@ -67,6 +78,10 @@ struct LinkSummary {
   double mean_retries = 0;  // over the acked packets of the window
   double mean_rtt_ms = 0, max_rtt_ms = 0;
   double command_age_s = -1;  // -1: no command yet
+  // Logging: "off", the client's state ("streaming", ...), and why it failed.
+  std::string logging = "off";
+  std::string logging_error;
+  unsigned long log_samples = 0, log_malformed = 0;
   ZeroReason zero_reason = ZeroReason::NoCommand;
   std::string dongle;
   double firmware = 0;
@@ -101,6 +116,8 @@ class RobotLink {
   Bytes prismPacket(const MotorPwm& pwm) const;
   // What to send on a dongle opened `generation` times.
   void choose(SteadyClock::time_point now, unsigned long generation, LinkTick& t) const;
+  // The tick's logging exchanges, after its motor packets.
+  void logTick(SteadyClock::time_point now, LinkTick& t);
 
   const RobotLinkConfig config_;
   const std::shared_ptr<SharedDongle> dongle_;
@@ -118,6 +135,11 @@ class RobotLink {
   SteadyClock::time_point last_ack_{};
   bool ever_acked_ = false;
   LinkSummary totals_;
+  // A new client for each connection of the dongle (the robot may have been
+  // restarted meanwhile): its blocks are reset and made again.
+  std::unique_ptr<LogClient> logging_;
+  unsigned long logging_generation_ = 0;
+  std::vector<LogSample> samples_;  // decoded from this tick's ack payloads
 };
 
 }  // namespace radio
