@@ -457,7 +457,7 @@ def plant_document(cells, found, base, name, dt, sources):
     doc["battery"] = dict(base.get("battery", {}))
     d = found["drift"]
     significant = d.known() and d.value < 0 and abs(d.value) > 3 * d.se
-    set_battery(doc, abs(d.value) if significant else 0.0)
+    set_battery(doc, abs(d.value) / DRIFT_PER_DRAIN if significant else 0.0)
     doc["identified"] = {"from": list(sources), "estimates": {
         k: estimate_entry(v) for k, v in found.items() if isinstance(v, Estimate)}}
     return doc
@@ -500,6 +500,20 @@ def set_battery(doc, drain):
         return
     b.update(enabled=True, initial_used=0.0,
              capacity=float((1 - b.get("end_pwm_factor", 0.8)) * COLLECTION_DUTY * 60.0 / drain))
+
+
+# The step length falls about twice as fast as the PWM factor (Table 5.1 is
+# convex in the PWM), so the drift of the step length is about twice the
+# battery's drain (set_battery's): the closed-form drain and the joint fit's
+# first centre.
+DRIFT_PER_DRAIN = 2.0
+
+
+def drain_limit(seconds, end_pwm_factor=0.8):
+    """The drain (set_battery's) at which a full battery reaches its end
+    factor just as a collection of `seconds` at COLLECTION_DUTY ends: above it,
+    the step length stops falling before the run does."""
+    return 60.0 * (1.0 - end_pwm_factor) / seconds
 
 
 def drain_of(battery):

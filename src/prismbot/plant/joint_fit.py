@@ -39,7 +39,8 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import yaml
 
-from prismbot.plant.fit_plant import Estimate, identify, set_battery, set_delays
+from prismbot.plant.fit_plant import (DRIFT_PER_DRAIN, Estimate, drain_limit, identify,
+                                      set_battery, set_delays)
 
 SEEDS_FROM = 1001  # the simulations' seeds: SEEDS_FROM .. SEEDS_FROM + n - 1
 
@@ -55,9 +56,13 @@ class Parameter:
     transform it is matched in (log for a time scale), and its design step
     (the half-width of the first round's box, in that space)."""
 
-    def __init__(self, name, statistic, step, log=False, sign=1.0):
+    def __init__(self, name, statistic, step, log=False, sign=1.0, start=1.0, high=None):
         self.name, self.statistic, self.step, self.log, self.sign = (
             name, statistic, step, log, sign)
+        self.start = start  # the first centre: the statistic times this
+        self.lo, self.hi = PLAUSIBLE[name]
+        if high is not None:
+            self.hi = min(self.hi, high)
 
     def stat(self, found):
         """The statistic in the matched space, or nan where the collection cannot tell."""
@@ -183,8 +188,11 @@ def set_table(doc, table):
 # the robot stands still well before its motors do. So the stop steps pin that
 # weighted carry-over, not latency + spin-down, and the split is not in the
 # frames: the sum is written as the range the carry-over leaves. Measured on
-# the nominal table (test/pytest/test_delay_identifiability.py checks them).
+# the nominal table (test/pytest/test_delay_identifiability.py checks them);
+# another table weighs them otherwise, so the range allows each weight
+# STOP_WEIGHT_SPREAD either way (over the test's robots: 0.77-0.81 and 0.32-0.36).
 STOP_WEIGHTS = (0.8, 0.35)
+STOP_WEIGHT_SPREAD = 0.15
 
 
 def stop_sum_range(stop, onset):
@@ -200,11 +208,14 @@ def stop_sum_range(stop, onset):
         lat = 0.5 * min(on, max(s, 0.0))
         return w_lat * lat + w_down * max(s - lat, 0.0)
     c_lo, c_hi = carry_over(stop.value - 2 * stop.se), carry_over(stop.value + 2 * stop.se)
-    lat_max = c_lo / w_lat
+    # The shortest sum: the most latency the carry-over allows, both weights
+    # at their highest; the longest: no latency, the spin-down's at its lowest.
+    w_lat_hi, w_down_hi = (w * (1 + STOP_WEIGHT_SPREAD) for w in STOP_WEIGHTS)
+    lat_max = c_lo / w_lat_hi
     if onset.known():
         lat_max = min(max(onset.value + 2 * onset.se, 0.0), lat_max)
-    lo = lat_max + (c_lo - w_lat * lat_max) / w_down
-    hi = c_hi / w_down
+    lo = lat_max + (c_lo - w_lat_hi * lat_max) / w_down_hi
+    hi = c_hi / (w_down * (1 - STOP_WEIGHT_SPREAD))
     why = ("the stop steps pin a carry-over of %.2f-%.2f ms (the twin's, matched to the bag), "
            "about %.2f x latency + %.2f x spin-down, not their sum: the robot stands still "
            "before its motors do, and the split is unknown. With the latency anywhere from 0 "
@@ -213,7 +224,7 @@ def stop_sum_range(stop, onset):
     return Estimate(None, None, why, stop.n, bounds=(lo, hi))
 
 
-def parameters_to_match(found):
+def parameters_to_match(found, run_seconds=None):
     """The parameters this bag's statistics can move: the correlation time
     always, the delays where the bag has still-to-moving and stop steps, the
     drain where the step length drifts down beyond twice its standard error,
@@ -227,7 +238,13 @@ def parameters_to_match(found):
             else found["stop"].how
     d = found["drift"]
     if d.known() and d.value < -2 * d.se:
-        params.append(Parameter("drain", "drift", max(0.5 * abs(d.value), 3 * d.se), sign=-1.0))
+        # Drains that empty the battery before the collection ends make the
+        # drift stop following them (a battery runs down to its end factor and
+        # stays there): the box stays below (fit_plant.drain_limit).
+        start = abs(d.value) / DRIFT_PER_DRAIN
+        params.append(Parameter("drain", "drift", max(0.5 * start, 3 * d.se), sign=-1.0,
+                                start=1.0 / DRIFT_PER_DRAIN,
+                                high=drain_limit(run_seconds) if run_seconds else None))
     elif d.known():
         left["drain"] = ("no drift of the step length: %.4f +- %.4f per min, within twice its "
                          "standard error of none; the battery is off" % (d.value, d.se))
@@ -243,12 +260,11 @@ def parameters_to_match(found):
 
 
 def start_values(params, found):
-    return {p.name: clip(p, p.sign * found[p.statistic].value) for p in params}
+    return {p.name: clip(p, p.start * p.sign * found[p.statistic].value) for p in params}
 
 
 def clip(p, value):
-    lo, hi = PLAUSIBLE[p.name]
-    return float(np.clip(value, max(lo, 1e-4), hi))
+    return float(np.clip(value, max(p.lo, 1e-4), p.hi))
 
 
 def start_charge_table(doc, bag_table, simulator, log):
@@ -288,7 +304,7 @@ class Round:
         p = len(params)
         centre = np.array(centre, float)
         for j, q in enumerate(params):  # the box inside the plausible range
-            lo, hi = (q.to_space(max(v, 1e-4)) if q.log else v for v in PLAUSIBLE[q.name])
+            lo, hi = (q.to_space(max(v, 1e-4)) if q.log else v for v in (q.lo, q.hi))
             half = scale * q.step
             centre[j] = min(max(centre[j], lo + half), hi - half) if hi - lo > 2 * half \
                 else 0.5 * (lo + hi)
@@ -350,13 +366,14 @@ def binding(params, rows_x, rows_s, centre):
     return b, A, cov, sd_a, int(ok.sum()), float(xtx_inv[0, 0])
 
 
-def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
+def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print,
+          run_seconds=None):
     """The joint fit: the plant document matched, per parameter an Estimate
     (value and standard error in its own units, or unknown and why), the
     table's standard errors per pair, and the Gaussian posterior of the
     parameters the bag moves (their names, the space each is matched in,
     mean and covariance there), or None."""
-    params, left = parameters_to_match(found)
+    params, left = parameters_to_match(found, run_seconds)
     names = [p.name for p in params]
     target = np.array([p.stat(found) for p in params])
     bag_table = table_of(cells)
@@ -396,7 +413,7 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print):
         Ainv = np.linalg.inv(A[np.ix_(moving, moving)])
         cov_x = Ainv @ (cov[np.ix_(moving, moving)] * (1.0 + b_var)) @ Ainv.T
     for j, q in enumerate(params):
-        lo_hi = PLAUSIBLE[q.name]
+        lo_hi = (q.lo, q.hi)
         if j not in moving:
             estimates[q.name] = Estimate(None, None, "its statistic %s does not move with it "
                                          "(slope %.2g +- %.2g over %d simulated collections)"
@@ -456,8 +473,9 @@ def run_match(base_doc, found, cells, steps, dt, sim_collect, runs=3, rounds=2, 
         periods = None  # no lurch in the bag: none is simulated or searched
     with tempfile.TemporaryDirectory(prefix="fit_plant_joint_") as folder:
         sim = Simulator(sim_collect, design, dt, runs, sharpness, periods, folder)
-        doc, estimates, table_se, posterior = match(base_doc, found, cells, sim, rounds,
-                                                    candidates, log)
+        doc, estimates, table_se, posterior = match(
+            base_doc, found, cells, sim, rounds, candidates, log,
+            run.command_seconds() if run is not None else None)
     log("joint fit: %d simulated collections, %.0f min of simulated robot time"
         % (sim.count, sim.seconds / 60.0))
     return doc, estimates, table_se, sim.count, posterior
