@@ -9,7 +9,7 @@ endif()
 
 set(PRISMBOT_ROS_DEPS roscpp roslib nodelet pluginlib std_msgs geometry_msgs nav_msgs
     visualization_msgs diagnostic_msgs rosgraph_msgs tf2_ros tf2_msgs rosbag_storage
-    dynamic_reconfigure diagnostic_updater)
+    dynamic_reconfigure diagnostic_updater sensor_msgs)
 find_package(catkin REQUIRED COMPONENTS ${PRISMBOT_ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -20,8 +20,8 @@ pkg_check_modules(LIBUSB REQUIRED libusb-1.0)
 
 # Before generate_messages: src/prismbot and the generated messages share one Python package.
 catkin_python_setup()
-add_message_files(FILES ExcitationStep.msg MotorCommand.msg PlannerAnswer.msg RadioLink.msg
-  Tracking.msg)
+add_message_files(FILES ExcitationStep.msg LogValues.msg MotorCommand.msg PlannerAnswer.msg
+  RadioLink.msg Tracking.msg)
 generate_messages(DEPENDENCIES std_msgs)
 # What a user retunes live: the baseline's gains, the MDP's cost weights.
 generate_dynamic_reconfigure_options(cfg/DiffDrive.cfg cfg/Mdp.cfg)
@@ -173,6 +173,7 @@ prismbot_nodelet(prismbot_controller_nodelet src/control/controller_nodelet.cpp 
 target_sources(prismbot_controller_nodelet PRIVATE src/control/ros_live_tuning.cpp)
 prismbot_nodelet(prismbot_collector_nodelet src/collect/collector_nodelet.cpp prismbot_collect_core)
 prismbot_nodelet(prismbot_radio_nodelet src/radio/radio_nodelet.cpp prismbot_radio_usb prismbot_radio_core)
+target_sources(prismbot_radio_nodelet PRIVATE src/radio/ros_senses.cpp)
 prismbot_nodelet(prismbot_mocap_nodelet src/mocap/mocap_nodelet.cpp prismbot_mocap_core)
 
 # --- every command-line program, from src/programs/ -----------------------------

@@ -54,3 +54,17 @@ diagnostics_period: 1.0
 # controller, an operator's rostopic), so the robot stops rather than drive on
 # on the controller's old connection.
 master_check_period: 0.1
+# The robot's own senses over CRTP logging: the robot file's log blocks
+# (without a `logging:` key, its IMU every 10 ms and battery every 100 ms)
+# published on imu (sensor_msgs/Imu), battery (sensor_msgs/BatteryState) and
+# log (prismbot/LogValues). Requests and pings go out after each tick's motor
+# packet, never before it; a robot that does not answer them (a firmware
+# without logging) leaves the motors driven and the diagnostics at WARN.
+logging: true
+# Pings after a tick's packets while the robot's acks carry its log packets (0..8).
+log_polls: 2
+# Where a robot's TOC is kept, by the firmware's CRC ("": $ROS_HOME/prismbot/toc).
+toc_cache: ""
+# frame_id of imu, battery and log ("": <robot name>/base_link, the name being
+# the namespace's last part).
+frame_id: ""

@@ -30,6 +30,7 @@ declare -A DEBIAN=(
   [rosbag_storage]="librosbag-dev"
   [dynamic_reconfigure]="libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure"
   [diagnostic_updater]="libdiagnostic-updater-dev python3-diagnostic-updater"
+  [sensor_msgs]="ros-sensor-msgs libsensor-msgs-dev python3-sensor-msgs"
   [rospy]="python3-rospy"
   [rosbag]="python3-rosbag"
   [roslaunch]="python3-roslaunch python3-rosmaster python3-rosgraph"

@@ -15,6 +15,8 @@ source_workspace
 # removed at the end: no run reads another's leftovers.
 run_tmp=$(mktemp -d "${TMPDIR:-/tmp}/prismbot_tests.XXXXXX")
 export TMPDIR=$run_tmp TEST_TMPDIR=$run_tmp
+# ROS's own files (logs, the radio's TOC cache) in the run's folder, not ~/.ros.
+export ROS_HOME=$run_tmp/ros_home
 # The loopback ports the mocap and hardware tests serve on: a block of 100
 # free ones for this run (PRISMBOT_TEST_PORT_BASE + 0..99), so that two runs
 # on one machine never meet on a port.

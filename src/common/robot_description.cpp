@@ -37,7 +37,31 @@ MotorPlacement readMotor(const YamlField& m) {
   return p;
 }
 
+LogBlockDescription readLogBlock(const YamlField& b) {
+  LogBlockDescription d;
+  d.name = b["name"].asString();
+  d.period_ms = static_cast<int>(b["period_ms"].asInt(10, 2540));
+  if (d.period_ms % 10 != 0)
+    b["period_ms"].fail("must be a multiple of 10 ms (the firmware's unit)");
+  const YamlField vars = b["variables"];
+  if (!vars.node().IsSequence() || vars.size() == 0) vars.fail("must list group.name variables");
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    const std::string v = vars.at(i).asString();
+    const auto dot = v.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == v.size()) {
+      vars.at(i).fail("must be group.name (the firmware's log variable, e.g. gyro.z)");
+    }
+    d.variables.push_back(v);
+  }
+  return d;
+}
+
 }  // namespace
+
+std::vector<LogBlockDescription> defaultLogBlocks() {
+  return {{"imu", 10, {"gyro.x", "gyro.y", "gyro.z", "acc.x", "acc.y", "acc.z"}},
+          {"battery", 100, {"pm.vbat"}}};
+}
 
 int RobotDescription::motorOnOutput(int output) const {
   for (int i = 0; i < motorCount(); ++i) {
@@ -82,6 +106,18 @@ RobotDescription loadRobotDescription(const std::string& file) {
     root["firmware"].fail(
         "the Prism firmware's packet drives exactly M4 and M1; use stock for other wiring or "
         "more motors");
+  }
+  if (root.has("logging")) {
+    const YamlField logging = root["logging"];
+    if (!logging.node().IsSequence()) logging.fail("must list log blocks ([] for none)");
+    r.logging.clear();
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < logging.size(); ++i) {
+      r.logging.push_back(readLogBlock(logging.at(i)));
+      if (!names.insert(r.logging.back().name).second) {
+        logging.at(i)["name"].fail("two log blocks named " + r.logging.back().name);
+      }
+    }
   }
   root.rejectUnknownKeys();
   return r;

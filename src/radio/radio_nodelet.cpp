@@ -2,6 +2,7 @@
 
 #include <ros/master.h>
 
+#include <cstdlib>
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/RadioLink.h"
@@ -64,6 +65,24 @@ RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
   c.publish_link = p.flag("publish_link");
   c.diagnostics_period = p.number("diagnostics_period");
   c.master_check_period = p.number("master_check_period");
+  c.logging = p.flag("logging");
+  l.log_polls = p.whole("log_polls");
+  c.toc_cache = p.text("toc_cache");
+  if (c.toc_cache.empty()) {
+    const char* ros_home = std::getenv("ROS_HOME");
+    const char* home = std::getenv("HOME");
+    c.toc_cache = ros_home ? std::string(ros_home) + "/prismbot/toc"
+                  : home   ? std::string(home) + "/.ros/prismbot/toc"
+                           : "";
+  }
+  c.frame_id = p.text("frame_id");
+  if (c.logging) {
+    for (const LogBlockDescription& b : robot.logging) {
+      l.logging.blocks.push_back({b.name, b.period_ms, b.variables});
+    }
+    l.logging.toc_cache_dir = c.toc_cache;
+  }
+  l.log_budget_s = 0.4 / c.send_rate;  // logging's share of a tick
   if (1.0 / c.send_rate > 0.5 * l.command_timeout_s) {
     p.fail("send_rate", "must send at least twice per command_timeout");
   }
@@ -142,6 +161,12 @@ void RadioNodelet::onInit() {
         "robot is powered off. Flash the Prism bot firmware for anything unattended.");
   }
   link_pub_ = nh.advertise<RadioLink>("radio_link", 100);
+  if (!params_.link.logging.blocks.empty()) {
+    senses_ = std::make_unique<SensePublisher>(
+        nh, params_.frame_id.empty()
+                ? ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link"
+                : params_.frame_id);
+  }
   cmd_sub_ =
       nh.subscribe("cmd", 10, &RadioNodelet::onCommand, this, ros::TransportHints().tcpNoDelay());
   diagnostics_ = std::make_unique<ros_util::DiagnosticsTask>(
@@ -194,6 +219,14 @@ void RadioNodelet::sendLoop() {
     const auto now = SteadyClock::now();
     const LinkTick t = link_->tick(now);
     ++ticks_;
+    if (senses_ && !t.samples.empty()) {
+      // The samples' stamps are on the steady clock: onto ROS time through now.
+      const ros::Time ros_now = ros::Time::now();
+      const double steady_now = std::chrono::duration<double>(now.time_since_epoch()).count();
+      for (const LogSample& s : t.samples) {
+        senses_->publish(s, ros_now - ros::Duration(std::max(0.0, steady_now - s.stamp_s)));
+      }
+    }
     if (params_.publish_link) {
       RadioLink m;
       m.header.stamp = ros::Time::now();
@@ -262,6 +295,9 @@ void RadioNodelet::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& 
   add("zeros because", toString(s.zero_reason));
   add("last usb error", s.last_error);
   add("firmware mode", params_.link.firmware == Firmware::Prism ? "prism" : "stock (NO watchdog)");
+  add("logging", s.logging + (s.logging_error.empty() ? "" : ": " + s.logging_error));
+  add("log samples", std::to_string(s.log_samples));
+  add("log packets malformed", std::to_string(s.log_malformed));
   add("ROS master", params_.master_check_period <= 0 ? "not checked"
                     : master_ok_                     ? "answers"
                                                      : "does not answer: commands ignored");

@@ -28,6 +28,10 @@ const ParamTable& radioParamTable() {
           {"no_ack_error", l.no_ack_error_s, 0.01, 60},
           {"diagnostics_period", d.diagnostics_period, 0.1, 60},
           {"master_check_period", d.master_check_period, 0, 10},
+          {"logging", d.logging},
+          {"log_polls", l.log_polls, 0, 8},
+          {"toc_cache", d.toc_cache},
+          {"frame_id", d.frame_id},
       });
   return table;
 }

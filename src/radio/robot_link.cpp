@@ -41,6 +41,7 @@ void validate(const RobotLinkConfig& c) {
           "outputs or more motors needs the stock firmware");
   }
   check(c.log_polls >= 0 && c.log_polls <= 8, "log_polls must be 0..8");
+  check(c.log_budget_s >= 0, "log_budget_s must not be negative");
   if (!c.logging.blocks.empty()) validate(c.logging);
 }
 
@@ -163,6 +164,7 @@ void RobotLink::choose(SteadyClock::time_point now, unsigned long generation, Li
 }
 
 LinkTick RobotLink::tick(SteadyClock::time_point now) {
+  const auto started = SteadyClock::now();  // the tick's own duration, whatever `now` says
   std::lock_guard<std::mutex> lock(mutex_);
   if (started_ == SteadyClock::time_point{}) started_ = now;
   LinkTick t;
@@ -217,7 +219,7 @@ LinkTick RobotLink::tick(SteadyClock::time_point now) {
       ++t.packets;
     }
   }
-  logTick(now, t);
+  logTick(now, started, t);
   if (t.last.outcome == ExchangeResult::Outcome::NotConnected) {
     t.zero_reason = ZeroReason::AfterReconnect;  // nothing went out; resume only when fresh
     t.pwm = MotorPwm::zeros(motors());
@@ -230,7 +232,14 @@ LinkTick RobotLink::tick(SteadyClock::time_point now) {
   return t;
 }
 
-void RobotLink::logTick(SteadyClock::time_point now, LinkTick& t) {
+void RobotLink::logTick(SteadyClock::time_point now, SteadyClock::time_point started, LinkTick& t) {
+  // Every few ticks a request goes out even past the budget (a slow link
+  // still gets logging set up, at a fifth of the rate).
+  constexpr int kForcedEvery = 5;
+  auto in_budget = [&] {
+    return std::chrono::duration<double>(SteadyClock::now() - started).count() <
+           config_.log_budget_s;
+  };
   const bool acked = t.last.outcome == ExchangeResult::Outcome::Sent && t.last.reply.ack.acked;
   if (!config_.logging.blocks.empty() && acked &&
       (!logging_ || logging_generation_ != t.last.generation)) {
@@ -240,12 +249,15 @@ void RobotLink::logTick(SteadyClock::time_point now, LinkTick& t) {
   }
   if (logging_ && acked) {
     ExchangeResult r = t.last;
-    if (const auto request = logging_->nextRequest(seconds(now))) {
-      r = exchange([&request](unsigned long) { return *request; }, now);
-      ++t.log_packets;
+    if (in_budget() || ++ticks_without_request_ >= kForcedEvery) {
+      if (const auto request = logging_->nextRequest(seconds(now))) {
+        r = exchange([&request](unsigned long) { return *request; }, now);
+        ++t.log_packets;
+        ticks_without_request_ = 0;
+      }
     }
     for (int i = 0; i < config_.log_polls && r.outcome == ExchangeResult::Outcome::Sent &&
-                    r.reply.ack.acked && carriesPacket(r.reply.payload);
+                    r.reply.ack.acked && carriesPacket(r.reply.payload) && in_budget();
          ++i) {
       r = exchange([](unsigned long) { return crtp::ping(); }, now);
       ++t.log_packets;

@@ -406,11 +406,11 @@ class RobotOnAir : public UsbTransport {
     last_ = tick;
   }
   Bytes bulkIn(int, int) override {
-    Bytes in{0x01};  // acked at once
-    if (!queue_.empty()) {
-      in.insert(in.end(), queue_.front().begin(), queue_.front().end());
-      queue_.erase(queue_.begin());
-    }
+    // Acked at once (status 0x01), then the robot's next queued packet.
+    if (queue_.empty()) return Bytes(1, 0x01);
+    Bytes in = queue_.front();
+    queue_.erase(queue_.begin());
+    in.insert(in.begin(), 0x01);
     return in;
   }
 

@@ -23,6 +23,8 @@ import rostest
 from prismbot_test_tools import built_tool, diagnostic_values
 from diagnostic_msgs.msg import DiagnosticArray
 
+from sensor_msgs.msg import Imu
+
 from prismbot.msg import MotorCommand, RadioLink
 
 PKG = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
@@ -158,6 +160,50 @@ class RadioEmulated(unittest.TestCase):
         finally:
             radio.stop(signal.SIGKILL)
             rec.close()
+
+    def test_the_robots_senses_arrive_as_imu_with_the_toc_cached(self):
+        # The script's robot answers the logging conversation (reset, the TOC
+        # of 7 variables with CRC 0x50524953, the imu and battery blocks
+        # created and started) and its zero setpoint's ack carries the imu
+        # block's packet: gyro.z 90 deg/s, acc.z 1 g (test/umockdev/README.md).
+        cache = tempfile.mkdtemp(prefix="toc_cache_")
+        for attempt in ("read", "cached"):
+            got = []
+            cond = threading.Condition()
+
+            def on_imu(msg):
+                with cond:
+                    got.append(msg)
+                    cond.notify_all()
+            sub = rospy.Subscriber("/senses/imu", Imu, on_imu)
+            rec = Recorder("/senses")
+            radio = Radio("/senses", params=["_toc_cache:=" + cache])
+            try:
+                with cond:
+                    self.assertTrue(cond.wait_for(lambda: len(got) >= 10, 60),
+                                    "no imu from the emulated robot\n" + radio.output())
+                m = got[-1]
+                self.assertEqual(m.header.frame_id, "senses/base_link")
+                self.assertAlmostEqual(m.angular_velocity.z, 90 * 3.141592653589793 / 180, 6)
+                self.assertAlmostEqual(m.linear_acceleration.z, 9.80665, 5)
+                self.assertEqual(m.orientation_covariance[0], -1)
+                rec.wait(lambda: any(diagnostic_values(d).get("logging") == "streaming"
+                                     for d in rec.diags), 10, "logging: streaming")
+                self.assertTrue(os.path.exists(os.path.join(cache, "50524953.toc")))
+                # Logging rides on the motor ticks: still 100 Hz (over a
+                # report's interval: not the first report's).
+                n = len(rec.diags)
+                rec.wait(lambda: len(rec.diags) >= n + 2, 10, "two more radio diagnostics")
+                d = diagnostic_values(rec.diags[-1])
+                self.assertAlmostEqual(float(d["send rate Hz"]), 100, delta=5)
+                self.assertEqual(radio.stop(signal.SIGINT), 0, radio.output())
+                # (its output is complete once it has exited)
+                self.assertEqual("(cached)" in radio.output(), attempt == "cached",
+                                 radio.output())
+            finally:
+                radio.stop(signal.SIGKILL)
+                rec.close()
+                sub.unregister()
 
     def test_three_and_four_motors_through_the_stock_path(self):
         # test/umockdev/stock_motors.ioctl holds motorPowerSet packets spelled from

@@ -72,8 +72,24 @@ def write_script(path):
     lines.append(bulk(setpoint(0, 0), 0x01))
     for k in range(1, ROBOTS + 1):
         lines.append(bulk(setpoint(1000 * k, 0), (k << 4) | 1))
+    lines += logging_conversation()
     with open(path, "w") as f:
         f.write("@DEV %s (usbdevfs)\n" % DEVICE + "\n".join(lines) + "\n")
+
+
+def logging_conversation():
+    """The emulated robot's answers to the radio's logging (its TOC and blocks:
+    test/umockdev/README.md), as crazyradio.ioctl holds them: every packet of
+    the logging port (0x5C, 0x5D) and the ping (0xFF), each with its reply."""
+    with open(os.path.join(EMU, "crazyradio.ioctl")) as f:
+        script = f.read().splitlines()
+    out = []
+    for line, reply in zip(script, script[1:]):
+        if line.startswith("USBDEVFS") and line.split()[3] == "1" and \
+                line.split()[-1][:2] in ("5C", "5D", "FF"):
+            out += [line, reply]
+    assert len(out) >= 2 * 13, out  # reset, info, 7 items, 2 creates, 2 starts
+    return out
 
 
 def write_fleet(path):

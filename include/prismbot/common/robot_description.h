@@ -25,12 +25,24 @@ struct MotorPlacement {
   std::string like;               // the thesis motor it is built like: left or right
 };
 
+// A block of the robot's own senses to stream over CRTP logging: variables
+// by their firmware names (group.name), one packet every period_ms.
+struct LogBlockDescription {
+  std::string name;
+  int period_ms = 10;
+  std::vector<std::string> variables;
+};
+// Without a `logging:` key: the IMU (gyro.x/y/z in deg/s, acc.x/y/z in g)
+// every 10 ms and the battery (pm.vbat, V) every 100 ms. `logging: []`: none.
+std::vector<LogBlockDescription> defaultLogBlocks();
+
 struct RobotDescription {
   std::string file;  // where it was read from
   std::string name;
   RobotFirmware firmware = RobotFirmware::Prism;
   unsigned pwm_max = 30000;  // the learned range's top
   std::vector<MotorPlacement> motors;
+  std::vector<LogBlockDescription> logging = defaultLogBlocks();
 
   int motorCount() const { return static_cast<int>(motors.size()); }
   // The motor driven by output M<output>, or -1 when none is.

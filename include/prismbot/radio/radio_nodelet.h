@@ -15,6 +15,7 @@
 #include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/radio/radio_params.h"
 #include "prismbot/radio/robot_link.h"
+#include "prismbot/radio/ros_senses.h"
 
 namespace prismbot {
 namespace radio {
@@ -35,6 +36,7 @@ class RadioNodelet : public nodelet::Nodelet {
   std::unique_ptr<RobotLink> link_;
   ros::Subscriber cmd_sub_;
   ros::Publisher link_pub_;
+  std::unique_ptr<SensePublisher> senses_;  // with logging: imu, battery, log
   std::thread sender_, master_watch_;
   std::atomic<bool> master_ok_{true};
   std::atomic<bool> running_{false};

@@ -24,6 +24,9 @@ struct RadioNodeletParams {
   bool publish_link = true;
   double diagnostics_period = 1.0;   // s
   double master_check_period = 0.1;  // s between checks that the ROS master answers; 0: none
+  bool logging = true;               // stream the robot file's log blocks (its IMU and battery)
+  std::string toc_cache;             // "": $ROS_HOME/prismbot/toc (~/.ros/prismbot/toc)
+  std::string frame_id;              // of imu, battery, log; "": <robot name>/base_link
 };
 
 const ParamTable& radioParamTable();

@@ -43,6 +43,10 @@ struct RobotLinkConfig {
   // Pings after a tick's packets while the robot's answers carry data (the
   // firmware queues its log packets and sends one per ack), at most this many.
   int log_polls = 2;
+  // Logging's share of a tick: no logging exchange starts once the tick has
+  // taken this long (s; the nodelet gives 0.4 of its send period), save one
+  // request every few ticks so that a slow link still sets logging up.
+  double log_budget_s = 0.004;
 };
 // Throws std::invalid_argument naming the field (outputs that the firmware
 // cannot drive included: the Prism packet carries M4 and M1 only).
@@ -117,7 +121,7 @@ class RobotLink {
   // What to send on a dongle opened `generation` times.
   void choose(SteadyClock::time_point now, unsigned long generation, LinkTick& t) const;
   // The tick's logging exchanges, after its motor packets.
-  void logTick(SteadyClock::time_point now, LinkTick& t);
+  void logTick(SteadyClock::time_point now, SteadyClock::time_point started, LinkTick& t);
 
   const RobotLinkConfig config_;
   const std::shared_ptr<SharedDongle> dongle_;
@@ -139,6 +143,7 @@ class RobotLink {
   // restarted meanwhile): its blocks are reset and made again.
   std::unique_ptr<LogClient> logging_;
   unsigned long logging_generation_ = 0;
+  int ticks_without_request_ = 0;
   std::vector<LogSample> samples_;  // decoded from this tick's ack payloads
 };
 

@@ -29,7 +29,7 @@ def load_robot(path):
 
     if not isinstance(doc, dict) or doc.get("format") != "prismbot-robot/1":
         fail("format", "must be prismbot-robot/1")
-    known = {"format", "name", "firmware", "pwm_max", "motors", "notes"}
+    known = {"format", "name", "firmware", "pwm_max", "motors", "notes", "logging"}
     if not isinstance(doc.get("name"), str) or not doc["name"]:
         fail("name", "must be the robot's name")
     for key in doc:
@@ -63,10 +63,38 @@ def load_robot(path):
     if doc.get("firmware", "prism") == "prism" and sorted(m["output"] for m in motors) != ["M1", "M4"]:
         fail("firmware", "the Prism firmware's packet drives exactly M4 and M1; use stock for "
              "other wiring or more motors")
+    check_logging(doc.get("logging", []), fail)
     pwm_max = doc.get("pwm_max", 30000)
     if not (isinstance(pwm_max, (int, float)) and 0 < pwm_max <= 65535):
         fail("pwm_max", "must be in (0, 65535]")
     return doc
+
+
+def check_logging(blocks, fail):
+    """The robot's log blocks (the C++ reader's rules: src/common/robot_description.cpp)."""
+    if not isinstance(blocks, list):
+        fail("logging", "must list log blocks ([] for none)")
+    names = set()
+    for i, b in enumerate(blocks):
+        where = "logging[%d]" % i
+        if not isinstance(b, dict):
+            fail(where, "must be {name, period_ms, variables}")
+        for key in b:
+            if key not in ("name", "period_ms", "variables"):
+                fail("%s.%s" % (where, key), "unknown field")
+        if not isinstance(b.get("name"), str) or not b["name"] or b["name"] in names:
+            fail(where + ".name", "must be a name of its own")
+        names.add(b["name"])
+        period = b.get("period_ms")
+        if not (isinstance(period, int) and 10 <= period <= 2540 and period % 10 == 0):
+            fail(where + ".period_ms", "must be a multiple of 10 ms from 10 to 2540")
+        variables = b.get("variables")
+        if not isinstance(variables, list) or not variables:
+            fail(where + ".variables", "must list group.name variables")
+        for v in variables:
+            group, _, name = str(v).partition(".")
+            if not (isinstance(v, str) and group and name):
+                fail(where + ".variables", "%r must be group.name (e.g. gyro.z)" % (v,))
 
 
 def motor_count(path):
