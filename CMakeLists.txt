@@ -29,7 +29,7 @@ generate_dynamic_reconfigure_options(cfg/DiffDrive.cfg cfg/Mdp.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES prismbot_common prismbot_sim_core prismbot_planner_core prismbot_collect_core
-    prismbot_control_core prismbot_radio_core prismbot_mocap_core
+    prismbot_control_core prismbot_radio_core prismbot_mocap_core prismbot_estimation_core
   CATKIN_DEPENDS ${PRISMBOT_ROS_DEPS} message_runtime
   DEPENDS EIGEN3
 )
@@ -108,6 +108,10 @@ add_library(prismbot_control_core
   src/control/async_strategy.cpp
   src/control/controller_params.cpp)
 target_link_libraries(prismbot_control_core prismbot_planner_core prismbot_common Threads::Threads)
+
+# The robot's pose now: motion capture, gyro and the learned step fused (Eigen and std only).
+add_library(prismbot_estimation_core src/estimation/pose_estimator.cpp)
+target_link_libraries(prismbot_estimation_core prismbot_common)
 
 # The radio: protocol, dongle and link logic without libusb; libusb lives in
 # prismbot_radio_usb alone, and its headers stay private to that library.
@@ -220,7 +224,8 @@ endforeach()
 target_compile_definitions(bench_mocap PRIVATE PRISMBOT_TESTDATA_DIR="${PRISMBOT_TESTDATA_DIR}")
 
 set(PRISMBOT_CORES prismbot_common prismbot_sim_core prismbot_planner_core prismbot_collect_core
-  prismbot_control_core prismbot_radio_core prismbot_radio_usb prismbot_mocap_core prismbot_eval_core)
+  prismbot_control_core prismbot_radio_core prismbot_radio_usb prismbot_mocap_core prismbot_eval_core
+  prismbot_estimation_core)
 foreach(target prismbot_ros_util ${PRISMBOT_NODELETS})
   target_include_directories(${target} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 endforeach()
@@ -299,13 +304,15 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_natnet_foreign.cpp
     test/gtest/test_body_map.cpp)
   target_link_libraries(test_mocap prismbot_mocap_core)
+  catkin_add_gtest(test_estimation test/gtest/gtest_main.cpp test/gtest/test_pose_estimator.cpp)
+  target_link_libraries(test_estimation prismbot_estimation_core)
   catkin_add_gtest(test_radio test/gtest/gtest_main.cpp test/gtest/test_radio.cpp
     test/gtest/test_crtp_log.cpp)
   catkin_add_gtest(test_collect test/gtest/gtest_main.cpp test/gtest/test_excitation_schedule.cpp)
   target_link_libraries(test_collect prismbot_collect_core)
   target_link_libraries(test_radio prismbot_radio_core)
   foreach(t test_sim_core test_planner_core test_control_core test_param_defaults test_eval test_radio
-      test_mocap test_collect)
+      test_mocap test_collect test_estimation)
     target_compile_definitions(${t} PRIVATE ${PRISMBOT_TEST_DEFS})
     target_compile_options(${t} PRIVATE ${PRISMBOT_WARNINGS})
   endforeach()
