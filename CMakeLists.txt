@@ -61,6 +61,7 @@ add_library(prismbot_sim_core
   src/sim/solved_plant_cache.cpp
   src/sim/plant_family.cpp
   src/sim/prism_plant.cpp
+  src/sim/robot_senses.cpp
   src/sim/sim_rig.cpp
   src/sim/sim_bot_params.cpp
   src/sim/fleet_sim_params.cpp
@@ -160,8 +161,9 @@ target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core
 
 # --- nodelets: the thin ROS wrappers ------------------------------------------
 add_library(prismbot_ros_util src/common/ros_params.cpp src/common/ros_diagnostics.cpp
-                              src/common/ros_robot.cpp)
+                              src/common/ros_robot.cpp src/common/ros_senses.cpp)
 target_link_libraries(prismbot_ros_util prismbot_common ${catkin_LIBRARIES})
+add_dependencies(prismbot_ros_util ${PROJECT_NAME}_generate_messages_cpp)  # ros_senses: LogValues
 
 set(PRISMBOT_NODELETS)
 # prismbot_nodelet(<library> <source> <core libraries...>)
@@ -177,7 +179,6 @@ prismbot_nodelet(prismbot_controller_nodelet src/control/controller_nodelet.cpp 
 target_sources(prismbot_controller_nodelet PRIVATE src/control/ros_live_tuning.cpp)
 prismbot_nodelet(prismbot_collector_nodelet src/collect/collector_nodelet.cpp prismbot_collect_core)
 prismbot_nodelet(prismbot_radio_nodelet src/radio/radio_nodelet.cpp prismbot_radio_usb prismbot_radio_core)
-target_sources(prismbot_radio_nodelet PRIVATE src/radio/ros_senses.cpp)
 prismbot_nodelet(prismbot_mocap_nodelet src/mocap/mocap_nodelet.cpp prismbot_mocap_core)
 
 # --- every command-line program, from src/programs/ -----------------------------
@@ -262,6 +263,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_motion_table.cpp
     test/gtest/test_plant_reproduces_table.cpp
     test/gtest/test_plant_effects.cpp
+    test/gtest/test_robot_senses.cpp
     test/gtest/test_plant_config.cpp
     test/gtest/test_plant_solver.cpp
     test/gtest/test_contacts.cpp)

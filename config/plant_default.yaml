@@ -91,6 +91,12 @@ battery:
   initial_used: 0.3    # fraction of the charge used when the run starts
   end_pwm_factor: 0.8  # effective PWM factor of an empty battery
   full_duty_pwm: 30000 # mean PWM counted as full duty for the drain
+  # What pm.vbat reads (V), whether or not the battery drains the motors: full
+  # to empty with the charge used, less the sag at full duty. A one-cell
+  # LiPo's figures; no Prism bot's voltage is measured (family: the sag).
+  voltage_full: 4.2
+  voltage_empty: 3.4
+  voltage_sag: 0.15
 # Floor: grip varying over the floor (a smooth random field) and the curvature
 # uneven grip under the two sides adds. The same floor every run unless `seed` changes.
 floor:
@@ -125,6 +131,24 @@ mocap:
   calibration_error: 0.0005    # m, spread of the smooth error per axis
   calibration_wavelength: 0.4  # m
   drop_probability: 0.0        # chance that a frame is lost
+
+# The Crazyflie's IMU as its firmware logs it (gyro.* deg/s, acc.* g: the
+# radio's imu topic): the body's own turn and acceleration (1 g on z at
+# rest), plus the eccentric masses' shaking, which grows with the motors'
+# duty squared (their centripetal force), plus the sensor's noise and its
+# bias on z, at `rate`, saturated at its range. No IMU log of a Prism bot
+# exists: the shaking and the bias are assumptions, drawn over wide ranges in
+# config/plant_family.yaml.
+imu:
+  enabled: true
+  rate: 100             # Hz, the log block's
+  gyro_noise: 0.3       # deg/s per sample, motors still (the sensor's own)
+  gyro_bias: 0.5        # deg/s on z, constant through a run
+  gyro_vibration: 8.0   # deg/s per axis at full duty
+  gyro_range: 2000      # deg/s
+  acc_noise: 0.004      # g per sample, motors still
+  acc_vibration: 0.6    # g per axis at full duty
+  acc_range: 16         # g
 
 # The Prism bot firmware: PWM below min_pwm is sent as 0, above max_pwm capped;
 # with no setpoint for watchdog_stop seconds it stops the motors (before that it

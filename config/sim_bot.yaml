@@ -34,3 +34,9 @@ lockstep: true
 # s of wall time without an answer before the sim stops waiting (and runs
 # free until answers come again).
 lockstep_timeout: 0.5
+# The simulated robot's own senses, on the topics the radio gives a real one:
+# imu (sensor_msgs/Imu), battery (sensor_msgs/BatteryState) and log
+# (prismbot/LogValues), from the plant file's imu and battery fields.
+senses: true
+# s between battery messages (the radio's default battery block: 100 ms).
+battery_period: 0.1

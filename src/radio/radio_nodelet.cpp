@@ -162,7 +162,7 @@ void RadioNodelet::onInit() {
   }
   link_pub_ = nh.advertise<RadioLink>("radio_link", 100);
   if (!params_.link.logging.blocks.empty()) {
-    senses_ = std::make_unique<SensePublisher>(
+    senses_ = std::make_unique<ros_util::SensePublisher>(
         nh, params_.frame_id.empty()
                 ? ros_util::robotNameFromNamespace(nh.getNamespace()) + "/base_link"
                 : params_.frame_id);

@@ -113,6 +113,22 @@ PlantConfig loadPlantConfig(const std::string& file) {
     c.battery.initial_used = f.getDouble("initial_used", c.battery.initial_used, 0.0, 1.0);
     c.battery.end_pwm_factor = f.getDouble("end_pwm_factor", c.battery.end_pwm_factor, 0.0, 1.0);
     c.battery.full_duty_pwm = f.getDouble("full_duty_pwm", c.battery.full_duty_pwm, 1.0, 65535);
+    c.battery.voltage_full = f.getDouble("voltage_full", c.battery.voltage_full, 0.5, 50.0);
+    c.battery.voltage_empty =
+        f.getDouble("voltage_empty", c.battery.voltage_empty, 0.0, c.battery.voltage_full);
+    c.battery.voltage_sag = f.getDouble("voltage_sag", c.battery.voltage_sag, 0.0, 5.0);
+  }
+  if (root.has("imu")) {
+    const YamlField f = root["imu"];
+    c.imu.enabled = f.getBool("enabled", c.imu.enabled);
+    c.imu.rate = f.getDouble("rate", c.imu.rate, 1.0, 1000.0);
+    c.imu.gyro_noise = f.getDouble("gyro_noise", c.imu.gyro_noise, 0.0, 100.0);
+    c.imu.gyro_bias = f.getDouble("gyro_bias", c.imu.gyro_bias, -100.0, 100.0);
+    c.imu.gyro_vibration = f.getDouble("gyro_vibration", c.imu.gyro_vibration, 0.0, 2000.0);
+    c.imu.gyro_range = f.getDouble("gyro_range", c.imu.gyro_range, 1.0, 10000.0);
+    c.imu.acc_noise = f.getDouble("acc_noise", c.imu.acc_noise, 0.0, 10.0);
+    c.imu.acc_vibration = f.getDouble("acc_vibration", c.imu.acc_vibration, 0.0, 100.0);
+    c.imu.acc_range = f.getDouble("acc_range", c.imu.acc_range, 1.0, 100.0);
   }
   if (root.has("floor")) {
     const YamlField f = root["floor"];

@@ -53,6 +53,10 @@ const std::vector<Field>& fields() {
       PRISMBOT_FIELD(mocap.yaw_noise, noEffect),
       PRISMBOT_FIELD(mocap.calibration_error, noEffect),
       PRISMBOT_FIELD(mocap.drop_probability, noEffect),
+      PRISMBOT_FIELD(imu.gyro_bias, [](PlantConfig& c) { return &c.imu.enabled; }),
+      PRISMBOT_FIELD(imu.gyro_vibration, [](PlantConfig& c) { return &c.imu.enabled; }),
+      PRISMBOT_FIELD(imu.acc_vibration, [](PlantConfig& c) { return &c.imu.enabled; }),
+      PRISMBOT_FIELD(battery.voltage_sag, noEffect),
   };
   return f;
 }

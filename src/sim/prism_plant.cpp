@@ -103,6 +103,11 @@ void PrismPlant::setMotors(const MotorPwm& pwm) {
   for (int i = 0; i < motors(); ++i) target_pwm_[i] = firmware(pwm[i]);
 }
 
+double PrismPlant::duty() const {
+  // The mean over the motors (two: half their sum).
+  return std::min(1.0, motor_pwm_.sum() / motors() / config_.battery.full_duty_pwm);
+}
+
 double PrismPlant::batteryFactor() const {
   if (!config_.battery.enabled) return 1.0;
   // Relative to the charge a run starts with: the table is the robot at that charge.
@@ -167,14 +172,11 @@ void PrismPlant::step() {
     twist += noise_gain_ * injected_noise_.stddev(pwm.data()).cwiseProduct(disturbance_);
   }
 
+  twist_ = twist;
   const Eigen::Vector3d d = stepForTwist(twist, h);
   pose_ = afterStep(pose_, d.x(), d.y(), d.z());
 
-  if (config_.battery.enabled) {
-    // The mean over the motors (two: half their sum).
-    const double duty = std::min(1.0, motor_pwm_.sum() / motors() / config_.battery.full_duty_pwm);
-    battery_used_ += h * duty / config_.battery.capacity;
-  }
+  if (config_.battery.enabled) battery_used_ += h * duty() / config_.battery.capacity;
   time_ += h;
 }
 

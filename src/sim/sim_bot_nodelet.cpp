@@ -46,6 +46,8 @@ void SimBotNodelet::onInit() {
     params_.publish_tf = p.flag("publish_tf");
     params_.lockstep = p.flag("lockstep");
     params_.lockstep_timeout = p.number("lockstep_timeout");
+    params_.senses = p.flag("senses");
+    params_.battery_period = p.number("battery_period");
     if (!params_.publish_clock && params_.speedup != 1.0) {
       p.fail("speedup", "must be 1 when publish_clock is false (the sim then runs on wall time)");
     }
@@ -56,6 +58,10 @@ void SimBotNodelet::onInit() {
   }
 
   rig_ = std::make_unique<SimRig>(plant, static_cast<std::uint64_t>(params_.seed), params_.start);
+  if (params_.senses) {
+    rig_->enableSenses(true);
+    senses_ = std::make_unique<ros_util::SensePublisher>(nh, params_.base_frame);
+  }
   base_time_ = params_.publish_clock ? params_.clock_start : ros::WallTime::now().toSec();
 
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("pose", 10);
@@ -195,6 +201,26 @@ void SimBotNodelet::publish(const MocapSample& s) {
   if (tf_) tf_->sendTransform(ros_util::transformTo(pose, params_.base_frame));
 }
 
+void SimBotNodelet::publishSenses(const std::vector<ImuSample>& imu, double now, double volts) {
+  // As the radio would give them: the firmware's names and units, its tick in ms.
+  for (const ImuSample& s : imu) {
+    LogSample l;
+    l.block = "imu";
+    l.tick_ms = static_cast<std::uint32_t>(std::llround(1e3 * s.t)) & 0xFFFFFF;
+    l.values = {{"gyro.x", s.gyro.x()}, {"gyro.y", s.gyro.y()}, {"gyro.z", s.gyro.z()},
+                {"acc.x", s.acc.x()},   {"acc.y", s.acc.y()},   {"acc.z", s.acc.z()}};
+    senses_->publish(l, toRos(s.t));
+  }
+  if (now + 1e-9 >= next_battery_) {
+    next_battery_ = now + params_.battery_period;
+    LogSample l;
+    l.block = "battery";
+    l.tick_ms = static_cast<std::uint32_t>(std::llround(1e3 * now)) & 0xFFFFFF;
+    l.values = {{"pm.vbat", volts}};
+    senses_->publish(l, toRos(now));
+  }
+}
+
 void SimBotNodelet::run() {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
@@ -202,12 +228,18 @@ void SimBotNodelet::run() {
   double next_clock = 0.0;
   while (running_ && ros::ok()) {
     std::vector<MocapSample> frames;
-    double now = 0.0;
+    std::vector<ImuSample> imu;
+    double now = 0.0, volts = 0.0;
     {
       std::lock_guard<std::mutex> lock(rig_mutex_);
       frames = rig_->step();
       now = rig_->time();
+      if (senses_) {
+        imu = rig_->takeImu();
+        volts = rig_->batteryVoltage();
+      }
     }
+    if (senses_) publishSenses(imu, now, volts);
     if (params_.publish_clock && (now >= next_clock || !frames.empty())) {
       rosgraph_msgs::Clock c;
       c.clock = toRos(now);

@@ -20,6 +20,8 @@ const ParamTable& simBotParamTable() {
                                     {"publish_tf", d.publish_tf},
                                     {"lockstep", d.lockstep},
                                     {"lockstep_timeout", d.lockstep_timeout, 0.01, 60.0},
+                                    {"senses", d.senses},
+                                    {"battery_period", d.battery_period, 0.01, 60.0},
                                 });
   return table;
 }

@@ -8,7 +8,9 @@ namespace prismbot {
 namespace sim {
 
 SimRig::SimRig(const PlantConfig& config, std::uint64_t seed, const Pose2D& start)
-    : plant_(config, seed, start), rng_(seed ^ 0x6d6f636170ull) {
+    : plant_(config, seed, start),
+      rng_(seed ^ 0x6d6f636170ull),
+      senses_(config, seed ^ 0x696d75ull) {
   // The calibration is a property of the mocap system, not of the run: fixed waves.
   std::mt19937_64 cal(0x63616c6962ull);
   const double k = 2.0 * M_PI / config.mocap.calibration_wavelength;
@@ -56,6 +58,9 @@ std::vector<MocapSample> SimRig::step() {
   const Pose2D before = plant_.pose();
   const double then = plant_.time();
   plant_.step();
+  if (senses_on_) {
+    if (auto s = senses_.afterStep(plant_)) imu_.push_back(*s);
+  }
   const double now = plant_.time();
   const PlantConfig& c = plant_.config();
 
@@ -90,6 +95,16 @@ std::vector<MocapSample> SimRig::step() {
     in_flight_.pop_front();
   }
   return arrived;
+}
+
+std::vector<ImuSample> SimRig::takeImu() {
+  std::vector<ImuSample> out;
+  out.swap(imu_);
+  return out;
+}
+
+double SimRig::batteryVoltage() const {
+  return sim::batteryVoltage(plant_.config(), plant_.batteryUsed(), plant_.duty());
 }
 
 }  // namespace sim

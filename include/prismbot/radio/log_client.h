@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "prismbot/common/log_sample.h"
 #include "prismbot/common/logging.h"
 #include "prismbot/radio/crtp_log.h"
 
@@ -57,12 +58,7 @@ struct LogBlockSpec {
   std::vector<std::string> variables;  // "gyro.z", ...
 };
 
-struct LogSample {
-  std::string block;
-  std::uint32_t tick_ms = 0;
-  double stamp_s = 0;  // host time of the robot's tick
-  std::map<std::string, double> values;
-};
+using prismbot::LogSample;  // common/log_sample.h
 
 struct LogClientConfig {
   std::vector<LogBlockSpec> blocks;

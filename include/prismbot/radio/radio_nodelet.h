@@ -13,9 +13,9 @@
 
 #include "prismbot/MotorCommand.h"
 #include "prismbot/common/ros_diagnostics.h"
+#include "prismbot/common/ros_senses.h"
 #include "prismbot/radio/radio_params.h"
 #include "prismbot/radio/robot_link.h"
-#include "prismbot/radio/ros_senses.h"
 
 namespace prismbot {
 namespace radio {
@@ -36,7 +36,7 @@ class RadioNodelet : public nodelet::Nodelet {
   std::unique_ptr<RobotLink> link_;
   ros::Subscriber cmd_sub_;
   ros::Publisher link_pub_;
-  std::unique_ptr<SensePublisher> senses_;  // with logging: imu, battery, log
+  std::unique_ptr<ros_util::SensePublisher> senses_;  // with logging: imu, battery, log
   std::thread sender_, master_watch_;
   std::atomic<bool> master_ok_{true};
   std::atomic<bool> running_{false};

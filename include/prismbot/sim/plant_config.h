@@ -35,6 +35,29 @@ struct BatteryConfig {
   double initial_used = 0.3;     // fraction of the charge already used at start
   double end_pwm_factor = 0.8;   // effective PWM factor of an empty battery
   double full_duty_pwm = 30000;  // PWM counted as full duty for the drain
+  // What pm.vbat reads (V): full to empty as the charge is used, less the
+  // sag under load (at full duty). A one-cell LiPo's; none is measured here.
+  double voltage_full = 4.2;
+  double voltage_empty = 3.4;
+  double voltage_sag = 0.15;
+};
+
+// The Crazyflie's IMU as the firmware logs it (gyro.* deg/s, acc.* g), on a
+// vibrating robot: the body's motion, plus the eccentric masses' shaking
+// (growing with the motors' speed squared: their centripetal force), plus
+// the sensor's own noise and bias, sampled at `rate` and saturated at its
+// range. The sizes are assumptions (no IMU log of a Prism bot exists): the
+// plant family draws them over wide ranges.
+struct ImuConfig {
+  bool enabled = true;
+  double rate = 100.0;          // Hz: the log block's rate
+  double gyro_noise = 0.3;      // deg/s, per sample, motors still
+  double gyro_bias = 0.5;       // deg/s on z, constant through a run
+  double gyro_vibration = 8.0;  // deg/s per axis at full duty
+  double gyro_range = 2000.0;   // deg/s
+  double acc_noise = 0.004;     // g, per sample, motors still
+  double acc_vibration = 0.6;   // g per axis at full duty
+  double acc_range = 16.0;      // g
 };
 
 struct FloorConfig {
@@ -133,6 +156,7 @@ struct PlantConfig {
   LurchConfig lurch;
   MocapConfig mocap;
   FirmwareConfig firmware;
+  ImuConfig imu;
 };
 
 // Throws YamlError naming the file and field when anything is missing or out of range.

@@ -38,6 +38,13 @@ class PrismPlant {
   double floorTurnBias(double x, double y) const;
   double lurchFactor(double t) const;
   const PlantConfig& config() const { return config_; }
+  // The last physics step's body twist (vx, vy m/s, wz rad/s): what an IMU on
+  // the body feels of its motion.
+  const Eigen::Vector3d& bodyTwist() const { return twist_; }
+  // The motors' mean PWM over full duty (the battery's full_duty_pwm), 0..1.
+  double duty() const;
+  // The charge used (0..1; it stays at its start when the battery is off).
+  double batteryUsed() const { return battery_used_; }
 
  private:
   PlantConfig config_;
@@ -54,6 +61,7 @@ class PrismPlant {
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();  // unit OU state per axis
   double noise_gain_ = 0.0;  // turns a step's spread into the OU's velocity scale
   double battery_used_ = 0.0;
+  Eigen::Vector3d twist_ = Eigen::Vector3d::Zero();
   double lurch_phase_ = 0.0;
   double lurch_mean_ = 1.0;
   double floorField(int first_wave, double x, double y) const;

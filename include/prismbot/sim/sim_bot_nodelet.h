@@ -19,6 +19,7 @@
 #include "prismbot/MotorCommand.h"
 #include "prismbot/PlannerAnswer.h"
 #include "prismbot/common/ros_diagnostics.h"
+#include "prismbot/common/ros_senses.h"
 #include "prismbot/sim/sim_bot_params.h"
 #include "prismbot/sim/sim_rig.h"
 #include "std_msgs/Bool.h"
@@ -55,6 +56,9 @@ class SimBotNodelet : public nodelet::Nodelet {
   ros::Publisher pose_pub_, clock_pub_;
   ros::Subscriber cmd_sub_, tracked_sub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
+  std::unique_ptr<ros_util::SensePublisher> senses_;  // imu, battery, log (params_.senses)
+  double next_battery_ = 0.0;                         // s of sim time
+  void publishSenses(const std::vector<ImuSample>& imu, double now, double volts);
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<unsigned long> rejected_commands_{0};

@@ -27,6 +27,10 @@ struct SimBotParams {
   // time, so a fast run is honest about the planner's time.
   bool lockstep = true;
   double lockstep_timeout = 0.5;  // s of wall time without an answer: stop waiting (free run)
+  // The robot's own senses, as the radio publishes a real one's: imu and
+  // battery (the plant file's imu and battery fields).
+  bool senses = true;
+  double battery_period = 0.1;  // s between battery messages (the radio's default block)
 };
 
 const ParamTable& simBotParamTable();

@@ -13,6 +13,7 @@
 #include "prismbot/common/motor_pwm.h"
 #include "prismbot/common/pose2d.h"
 #include "prismbot/sim/prism_plant.h"
+#include "prismbot/sim/robot_senses.h"
 
 namespace prismbot {
 namespace sim {
@@ -39,6 +40,11 @@ class SimRig {
   Eigen::Vector2d calibrationError(double x, double y) const;
   double physicsDt() const { return plant_.config().physics_dt; }
   const PrismPlant& plant() const { return plant_; }
+  // The robot's own senses (its IMU and battery voltage), off unless asked
+  // for (a batch run has no use for them): the IMU samples since the last call.
+  void enableSenses(bool on) { senses_on_ = on; }
+  std::vector<ImuSample> takeImu();
+  double batteryVoltage() const;
 
  private:
   struct PendingCommand {
@@ -56,6 +62,9 @@ class SimRig {
   double next_frame_ = 0.0;
   long frame_index_ = 0;
   bool tracked_ = true;
+  RobotSenses senses_;  // its own random stream: the plant's and the mocap's are untouched
+  bool senses_on_ = false;
+  std::vector<ImuSample> imu_;
 };
 
 }  // namespace sim

@@ -1,4 +1,4 @@
-#include "prismbot/radio/ros_senses.h"
+#include "prismbot/common/ros_senses.h"
 
 #include <sensor_msgs/BatteryState.h>
 #include <sensor_msgs/Imu.h>
@@ -9,7 +9,7 @@
 #include "prismbot/LogValues.h"
 
 namespace prismbot {
-namespace radio {
+namespace ros_util {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
@@ -75,5 +75,5 @@ void SensePublisher::publish(const LogSample& s, const ros::Time& stamp) {
   }
 }
 
-}  // namespace radio
+}  // namespace ros_util
 }  // namespace prismbot

@@ -1,4 +1,5 @@
-// The robot's senses on ROS: each sample of a log block as prismbot/LogValues
+// The robot's senses on ROS (the radio's from the robot, the simulated
+// robot's own): each sample of a log block as prismbot/LogValues
 // on `log`, its IMU variables (gyro.*, acc.*) as sensor_msgs/Imu on `imu` and
 // its battery voltage (pm.vbat) as sensor_msgs/BatteryState on `battery`, in
 // REP 103 units, all in the robot's namespace.
@@ -8,10 +9,10 @@
 
 #include <string>
 
-#include "prismbot/radio/log_client.h"
+#include "prismbot/common/log_sample.h"
 
 namespace prismbot {
-namespace radio {
+namespace ros_util {
 
 class SensePublisher {
  public:
@@ -24,5 +25,5 @@ class SensePublisher {
   ros::Publisher log_, imu_, battery_;
 };
 
-}  // namespace radio
+}  // namespace ros_util
 }  // namespace prismbot
