@@ -30,15 +30,6 @@ ranges:
   # Charge used when a run starts (the table is the robot at that charge; it
   # weakens during the run at the base file's rate).
   battery.initial_used: [0.0, 0.6]
-  # The robot's own senses (the radio's imu and battery topics): no IMU or
-  # voltage log of a Prism bot exists, so wide. deg/s: a MEMS gyro's bias
-  # after the firmware's calibration at rest, and the shaking at full duty of
-  # eccentric masses on a body of a few grams (g for the accelerometer's); V:
-  # a small cell's sag at full load.
-  imu.gyro_bias: [-2.0, 2.0]
-  imu.gyro_vibration: [2.0, 40.0]
-  imu.acc_vibration: [0.1, 3.0]
-  battery.voltage_sag: [0.05, 0.4]
   # The hard members: what changed between the collection and the run.
   # rad. Motive aligns a new rigid body's x axis with the world's x axis at
   # creation, so its heading is off by however the robot was placed then, and
@@ -50,3 +41,14 @@ ranges:
   session.yaw_offset: [-0.45, 0.45]
   # Motion against the collection's floor: another patch of floor, worn legs.
   session.grip: [0.8, 1.1]
+  # (A member draws in this order: a range added here, last, leaves every
+  # earlier draw of every member as it was.)
+  # The robot's own senses (the radio's imu and battery topics): no IMU or
+  # voltage log of a Prism bot exists, so wide. deg/s: a MEMS gyro's bias
+  # after the firmware's calibration at rest, and the shaking at full duty of
+  # eccentric masses on a body of a few grams (g for the accelerometer's); V:
+  # a small cell's sag at full load.
+  imu.gyro_bias: [-2.0, 2.0]
+  imu.gyro_vibration: [2.0, 40.0]
+  imu.acc_vibration: [0.1, 3.0]
+  battery.voltage_sag: [0.05, 0.4]
