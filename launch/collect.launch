@@ -72,6 +72,6 @@
       <arg name="min_subscribers" value="$(eval 1 if record else 0)"/>
     </include>
     <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
-          args="-O $(arg bag) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/excitation /$(arg robot)/radio_link /diagnostics /tf"/>
+          args="-O $(arg bag) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/excitation /$(arg robot)/radio_link /$(arg robot)/imu /$(arg robot)/battery /diagnostics /tf"/>
   </group>
 </launch>

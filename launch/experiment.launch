@@ -53,7 +53,7 @@
       <arg name="command_period" value="$(arg command_period)"/>
     </include>
     <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
-          args="-o $(arg bag_prefix) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/tracking /$(arg robot)/radio_link /$(arg robot)/plan /diagnostics /tf"/>
+          args="-o $(arg bag_prefix) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/tracking /$(arg robot)/radio_link /$(arg robot)/plan /$(arg robot)/imu /$(arg robot)/battery /diagnostics /tf"/>
   </group>
   <include if="$(arg rviz)" file="$(find prismbot)/launch/include/rviz.launch"/>
 </launch>

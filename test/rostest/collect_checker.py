@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest node: during a collection run, every PWM pair of the grid is sent
 `repeats` times as a usable step, each step's command matches its announcement,
-and the run ends with the motors stopped."""
+and the run ends with the motors stopped; the robot's senses come with it
+(imu at the plant file's 100 Hz, battery at 10 Hz, in SI units)."""
 import sys
 import threading
 import time
@@ -9,6 +10,8 @@ import unittest
 
 import rospy
 import rostest
+
+from sensor_msgs.msg import BatteryState, Imu
 
 from prismbot.msg import ExcitationStep, MotorCommand
 
@@ -22,6 +25,11 @@ class CollectChecker(unittest.TestCase):
                          lambda m: (lock.acquire(), steps.append(m), lock.release()))
         rospy.Subscriber("cmd", MotorCommand,
                          lambda m: (lock.acquire(), commands.append(m), lock.release()))
+        imus, batteries = [], []
+        rospy.Subscriber("imu", Imu, lambda m: (lock.acquire(), imus.append(m), lock.release()),
+                         queue_size=1000)
+        rospy.Subscriber("battery", BatteryState,
+                         lambda m: (lock.acquire(), batteries.append(m), lock.release()))
         grid = [(l, r) for l in (0, 10000, 20000, 30000) for r in (0, 10000, 20000, 30000)]
         deadline = time.monotonic() + 200
         while True:
@@ -48,6 +56,16 @@ class CollectChecker(unittest.TestCase):
         self.assertEqual([a for a in announced if a not in sent], [])
         # Between two steps (0.5 s) the command went out again about 9 times.
         self.assertGreater(len(commands), 5 * len(announced))
+        # The senses over the run's own (simulated) time.
+        with lock:
+            span = (commands[-1].header.stamp - first_cmd).to_sec()
+            in_run = [m for m in imus if first_cmd <= m.header.stamp <= commands[-1].header.stamp]
+            volts = [m.voltage for m in batteries]
+        self.assertGreater(len(in_run), 0.9 * 100 * span, (len(in_run), span))
+        self.assertAlmostEqual(sum(m.linear_acceleration.z for m in in_run) / len(in_run),
+                               9.80665, delta=0.2)
+        self.assertGreater(len(volts), 0.9 * 10 * span)
+        self.assertTrue(all(3.0 < v < 4.3 for v in volts), volts[:5])
 
 if __name__ == "__main__":
     rospy.init_node("collect_checker")
