@@ -111,7 +111,8 @@ add_library(prismbot_control_core
 target_link_libraries(prismbot_control_core prismbot_planner_core prismbot_common Threads::Threads)
 
 # The robot's pose now: motion capture, gyro and the learned step fused (Eigen and std only).
-add_library(prismbot_estimation_core src/estimation/pose_estimator.cpp)
+add_library(prismbot_estimation_core src/estimation/pose_estimator.cpp
+  src/estimation/estimator_params.cpp)
 target_link_libraries(prismbot_estimation_core prismbot_common)
 
 # The radio: protocol, dongle and link logic without libusb; libusb lives in
@@ -180,6 +181,8 @@ target_sources(prismbot_controller_nodelet PRIVATE src/control/ros_live_tuning.c
 prismbot_nodelet(prismbot_collector_nodelet src/collect/collector_nodelet.cpp prismbot_collect_core)
 prismbot_nodelet(prismbot_radio_nodelet src/radio/radio_nodelet.cpp prismbot_radio_usb prismbot_radio_core)
 prismbot_nodelet(prismbot_mocap_nodelet src/mocap/mocap_nodelet.cpp prismbot_mocap_core)
+prismbot_nodelet(prismbot_estimator_nodelet src/estimation/estimator_nodelet.cpp
+  prismbot_estimation_core prismbot_planner_core)
 
 # --- every command-line program, from src/programs/ -----------------------------
 set(PRISMBOT_PROGRAMS)
@@ -204,6 +207,7 @@ prismbot_node(sim_bot_node sim_bot prismbot/SimBot)
 prismbot_node(controller_node controller prismbot/Controller)
 prismbot_node(radio_node radio prismbot/Radio)
 prismbot_node(mocap_node mocap prismbot/Mocap)
+prismbot_node(estimator_node estimator prismbot/Estimator)
 # The fleet's manager: loads the nodelets its private `nodelets` list names.
 add_executable(fleet_manager src/programs/fleet_manager.cpp)
 target_link_libraries(fleet_manager ${catkin_LIBRARIES})
@@ -294,7 +298,7 @@ if(CATKIN_ENABLE_TESTING)
   # Each nodelet's parameter table against its documented yaml in config/.
   catkin_add_gtest(test_param_defaults test/gtest/gtest_main.cpp test/gtest/test_param_defaults.cpp)
   target_link_libraries(test_param_defaults prismbot_sim_core prismbot_collect_core
-    prismbot_control_core prismbot_radio_core prismbot_mocap_core)
+    prismbot_control_core prismbot_radio_core prismbot_mocap_core prismbot_estimation_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp
     test/gtest/test_charged_planner.cpp
     test/gtest/test_session_eval.cpp)
@@ -334,4 +338,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/fleet_sim.test)
   add_rostest(test/rostest/mocap_loopback.test)
   add_rostest(test/rostest/hardware_launch.test)
+  add_rostest(test/rostest/estimator_sim.test)
 endif()

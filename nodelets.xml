@@ -55,4 +55,15 @@
       </description>
     </class>
   </library>
+  <library path="lib/libprismbot_estimator_nodelet">
+    <class name="prismbot/Estimator" type="prismbot::estimation::EstimatorNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>
+        The robot's pose now: motion capture (at its exposure stamps), the
+        gyro's yaw rate and the learned model's step for the command fused,
+        latency compensated and predicted through occlusions, with its
+        covariance, on pose_estimate.
+      </description>
+    </class>
+  </library>
 </class_libraries>

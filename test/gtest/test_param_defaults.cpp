@@ -10,6 +10,7 @@
 
 #include "prismbot/collect/collector_params.h"
 #include "prismbot/control/controller_params.h"
+#include "prismbot/estimation/estimator_params.h"
 #include "prismbot/mocap/mocap_params.h"
 #include "prismbot/radio/radio_params.h"
 #include "prismbot/sim/fleet_sim_params.h"
@@ -104,10 +105,15 @@ TEST(ParamDefaults, ControllerYamlIsTheControllersDefaults) {
   expectYamlMatches(control::controllerParamTable(), "controller.yaml");
 }
 
+TEST(ParamDefaults, EstimatorYamlIsTheEstimatorsDefaults) {
+  expectYamlMatches(estimation::estimatorParamTable(), "estimator.yaml");
+}
+
 TEST(ParamDefaults, EveryDefaultIsInItsOwnRange) {
-  for (const ParamTable* t : {&radio::radioParamTable(), &mocap::mocapParamTable(),
-                              &sim::simBotParamTable(), &sim::fleetSimParamTable(),
-                              &collect::collectorParamTable(), &control::controllerParamTable()}) {
+  for (const ParamTable* t :
+       {&radio::radioParamTable(), &mocap::mocapParamTable(), &sim::simBotParamTable(),
+        &sim::fleetSimParamTable(), &collect::collectorParamTable(),
+        &control::controllerParamTable(), &estimation::estimatorParamTable()}) {
     for (const ParamSpec& s : t->specs()) {
       std::vector<double> numbers;
       if (const int* i = std::get_if<int>(&s.fallback)) numbers = {double(*i)};

@@ -17,8 +17,8 @@ namespace prismbot {
 namespace estimation {
 
 struct EstimatorConfig {
-  double pose_sd = 0.0005;           // m, a motion-capture position's noise
-  double yaw_sd = 0.005;             // rad, its yaw's
+  double pose_sd = 0.00005;          // m, a motion-capture position's noise
+  double yaw_sd = 0.002;             // rad, its yaw's
   double yaw_rate_sd = 0.02;         // rad/s, the gyro's noise on a yaw rate
   double yaw_rate_timeout = 0.05;    // s: an older yaw rate is not used (the model's turn is)
   double motion_spread_scale = 1.0;  // the model's step spread is scaled by this
