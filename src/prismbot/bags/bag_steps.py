@@ -37,11 +37,12 @@ Stream = collections.namedtuple("Stream", "t values")
 class RecordedRun:
     """The streams of one or more bags, as arrays."""
 
-    def __init__(self, commands, poses, excitation, sources):
+    def __init__(self, commands, poses, excitation, sources, battery=None):
         self.commands = commands      # t, PWM per motor
         self.poses = poses            # t, (x, y, yaw)
         self.excitation = excitation  # t, (PWM per motor..., duration, usable, probe) or None
         self.sources = sources        # dicts: bag, topics, time_shift_s, command_span_s
+        self.battery = battery        # t, (voltage V,) from sensor_msgs/BatteryState, or None
 
     def command_seconds(self):
         """Robot time under command: each bag's first to last command, summed (the time
@@ -74,8 +75,10 @@ def open_bag(path):
         raise BagError("%s: cannot read the bag (truncated or not a bag?): %s" % (path, e))
 
 
-def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="excitation"):
-    """Reads commands, poses and (if recorded) excitation steps from bags.
+def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="excitation",
+              battery_topic="battery"):
+    """Reads commands, poses and (if recorded) excitation steps and the
+    robot's battery voltage (sensor_msgs/BatteryState) from bags.
 
     Bags whose clocks overlap (simulated collections all start at time 0) would
     interleave their poses into nonsense steps: each such bag is moved, whole,
@@ -84,9 +87,10 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
     import rosbag
 
     cmd_t, cmd_v, pose_t, pose_v, ex_t, ex_v, sources = [], [], [], [], [], [], []
+    bat_t, bat_v = [], []
     spans = []  # (first, last) stamp of each bag read so far, as placed
     for path in paths:
-        first = (len(cmd_t), len(pose_t), len(ex_t))
+        first = (len(cmd_t), len(pose_t), len(ex_t), len(bat_t))
         with open_bag(path) as bag:
             info = bag.get_type_and_topic_info().topics
             available = sorted(info)
@@ -98,7 +102,10 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                     path, " or ".join("'%s'" % m for m in missing),
                     ", ".join("%s (%s)" % (t, info[t].msg_type) for t in available) or "no topics"))
             ex = resolve_topic(available, excitation_topic, path) if excitation_topic else None
-            topics = [cmd, pose] + ([ex] if ex else [])
+            bat = resolve_topic(available, battery_topic, path) if battery_topic else None
+            if bat and info[bat].msg_type != "sensor_msgs/BatteryState":
+                bat = None  # another topic of that name: not the robot's voltage
+            topics = [cmd, pose] + ([ex] if ex else []) + ([bat] if bat else [])
             try:
                 for topic, msg, t in bag.read_messages(topics=topics):
                     stamp = msg.header.stamp.to_sec() or t.to_sec()
@@ -110,6 +117,9 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                         pose_t.append(stamp)
                         pose_v.append((msg.pose.position.x, msg.pose.position.y,
                                        float(quaternion_to_yaw(q.x, q.y, q.z, q.w))))
+                    elif topic == bat:
+                        bat_t.append(stamp)
+                        bat_v.append((float(msg.voltage),))
                     else:
                         ex_t.append(stamp)
                         # probe: a field since the delay probes; older bags have none.
@@ -119,7 +129,8 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                 raise BagError("%s: the bag is damaged: %s" % (path, e))
             mine = cmd_t[first[0]:] + pose_t[first[1]:] + ex_t[first[2]:]
             shift = _shift_after(spans, mine)
-            for stamps, k in ((cmd_t, first[0]), (pose_t, first[1]), (ex_t, first[2])):
+            for stamps, k in ((cmd_t, first[0]), (pose_t, first[1]), (ex_t, first[2]),
+                              (bat_t, first[3])):
                 stamps[k:] = [v + shift for v in stamps[k:]]
             if mine:
                 spans.append((min(mine) + shift, max(mine) + shift))
@@ -134,8 +145,10 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
         raise BagError("%s: commands for robots of %s motors mixed; read one robot's bags"
                        % (", ".join(paths), " and ".join(str(c) for c in counts)))
     excitation = Stream(np.array(ex_t), np.array(ex_v, dtype=float)) if ex_t else None
+    battery = Stream(np.array(bat_t), np.array(bat_v, dtype=float)) if bat_t else None
     return RecordedRun(Stream(np.array(cmd_t), np.array(cmd_v, dtype=float)),
-                       Stream(np.array(pose_t), np.array(pose_v, dtype=float)), excitation, sources)
+                       Stream(np.array(pose_t), np.array(pose_v, dtype=float)), excitation, sources,
+                       battery)
 
 
 BAG_GAP = 10.0  # s between a bag moved in time and the bags before it: no step spans it

@@ -391,6 +391,48 @@ def drift(steps, cells, dt):
                     len(t))
 
 
+def line_fit(x, y):
+    """Slope of y on x by least squares, and its standard error."""
+    a = np.vstack([x, np.ones_like(x)]).T
+    coef, _, _, _ = np.linalg.lstsq(a, y, rcond=None)
+    resid = y - a @ coef
+    s2 = np.sum(resid ** 2) / max(len(x) - 2, 1)
+    return float(coef[0]), math.sqrt(s2 / max(np.sum((x - x.mean()) ** 2), 1e-300))
+
+
+def battery_voltage(run, steps, cells, dt):
+    """The robot's own battery voltage (pm.vbat, a bag's battery topic):
+    its fall per minute over the run, and the step length against it (each
+    moving step's length over its pair's mean, against the voltage at its
+    start: relative per V). The drift identified against the voltage rather
+    than the clock: a battery that sags under load and recovers at rest reads
+    so. (None, None) without a battery topic."""
+    b = run.battery
+    if b is None or len(b.t) < 10:
+        why = "the bags have no battery topic (sensor_msgs/BatteryState)"
+        return Estimate(None, None, why), Estimate(None, None, why)
+    t, v = b.t, b.values[:, 0]
+    slope, se = line_fit((t - t[0]) / 60.0, v)
+    fall = Estimate(slope, se, "battery voltage against time (V per min)", len(t))
+    mean = {(c.left, c.right): c.mean for c in cells}
+    at, rel = [], []
+    for t0, l, r, d in zip(steps.t0, steps.left, steps.right, steps.delta):
+        m = mean.get((l, r))
+        if m is None or np.hypot(m[0], m[1]) / dt <= 2 * MOVING or not t[0] <= t0 <= t[-1]:
+            continue
+        at.append(float(np.interp(t0, t, v)))
+        rel.append(np.hypot(d[0], d[1]) / np.hypot(m[0], m[1]) - 1.0)
+    at = np.array(at)
+    if len(at) < 20 or np.ptp(at) < 1e-3:
+        per_volt = Estimate(None, None, "the voltage hardly changed over the moving steps "
+                            "(%d of them): nothing to set the step length against" % len(at))
+    else:
+        k, k_se = line_fit(at, np.array(rel))
+        per_volt = Estimate(k, k_se, "step length over its pair's mean against the battery "
+                            "voltage (relative per V)", len(at))
+    return fall, per_volt
+
+
 def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpness=4.0,
              lurch_periods=LURCH_PERIODS):
     """Everything fit_plant finds in the bags: a dict of Estimates plus the table
@@ -423,6 +465,7 @@ def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpne
     found = {"rate": rate, "onset": onset, "stop": stop, "jitter_position": jit_pos,
              "jitter_yaw": jit_yaw, "noise_tau": tau, "lurch_period": period,
              "lurch_depth": depth, "drift": drift(steps, cells, dt)}
+    found["voltage_fall"], found["step_per_volt"] = battery_voltage(run, steps, cells, dt)
     return cells, found, steps, run
 
 
@@ -555,6 +598,8 @@ def summary(found):
         "lurch period: %s; depth %s" % (f["lurch_period"].text("s"),
                                          f["lurch_depth"].text("")),
         "drift of the step length: %s" % f["drift"].text("per min", 1.0),
+        "battery voltage: %s; the step length against it: %s" % (
+            f["voltage_fall"].text("V per min"), f["step_per_volt"].text("per V")),
     ])
 
 
