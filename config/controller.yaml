@@ -35,6 +35,14 @@ world_frame: world
 base_frame: ""
 # Hz: how often a stale pose is looked for (at least twice per stale_timeout).
 tick_rate: 50.0
+# Where the pose comes from: mocap (the pose topic) or estimator
+# (pose_estimate, from prismbot/Estimator: latency-compensated, predicted
+# through occlusions). With the estimator an estimate whose position's
+# standard deviation exceeds max_position_sd (m) is not taken: a long
+# occlusion then goes stale after stale_timeout and stops the motors, as a
+# missing pose does.
+pose_source: mocap
+max_position_sd: 0.003
 # Poses kept in the trail, and every n-th pose goes into it.
 trail_length: 2000
 trail_decimation: 6

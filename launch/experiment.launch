@@ -22,6 +22,10 @@
   <arg name="model_file" default="" doc="learned model for mdp (from fit_models)"/>
   <arg name="path_file" default="" doc="path CSV/YAML in the world frame; empty: the figure-8"/>
   <arg name="command_period" default="" doc="s per command; 0: a new one at every pose"/>
+  <arg name="estimator" default="false"
+       doc="drive on the pose estimate (motion capture, gyro and the model fused: through occlusions) rather than the motion capture's pose"/>
+  <arg name="estimator_model_file" default="$(find prismbot)/config/models/main_job_gaussian_table.yaml"
+       doc="the learned model the estimator predicts each command's motion with"/>
   <arg name="record" default="true" doc="record the run with rosbag"/>
   <arg name="bag_prefix" default="$(env HOME)/.ros/prismbot_run" doc="rosbag -o prefix (a date is appended)"/>
   <arg name="rviz" default="true"/>
@@ -44,7 +48,12 @@
       <arg name="rigid_body" value="$(arg rigid_body)"/>
       <arg name="yaw_offset" value="$(arg yaw_offset)"/>
     </include>
+    <include if="$(arg estimator)" file="$(find prismbot)/launch/include/estimator.launch">
+      <arg name="robot_file" value="$(arg robot_file)"/>
+      <arg name="model_file" value="$(arg estimator_model_file)"/>
+    </include>
     <include file="$(find prismbot)/launch/include/controller.launch">
+      <arg name="pose_source" value="$(eval 'estimator' if estimator else '')"/>
       <arg name="robot_file" value="$(arg robot_file)"/>
       <arg name="controller" value="$(arg controller)"/>
       <arg name="params_file" value="$(arg params_file)"/>
@@ -53,7 +62,7 @@
       <arg name="command_period" value="$(arg command_period)"/>
     </include>
     <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
-          args="-o $(arg bag_prefix) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/tracking /$(arg robot)/radio_link /$(arg robot)/plan /$(arg robot)/imu /$(arg robot)/battery /diagnostics /tf"/>
+          args="-o $(arg bag_prefix) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/tracking /$(arg robot)/radio_link /$(arg robot)/plan /$(arg robot)/imu /$(arg robot)/battery /$(arg robot)/pose_estimate /diagnostics /tf"/>
   </group>
   <include if="$(arg rviz)" file="$(find prismbot)/launch/include/rviz.launch"/>
 </launch>

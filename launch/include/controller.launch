@@ -16,6 +16,7 @@
   <arg name="figure8_b" default="" doc="figure-8 height, m"/>
   <arg name="command_period" default="" doc="s to hold each command; 0: a new one at every pose"/>
   <arg name="stale_timeout" default="" doc="s without a fresh pose before the motors stop"/>
+  <arg name="pose_source" default="" doc="mocap (pose) or estimator (pose_estimate)"/>
   <arg name="path_offset" default="" doc="m added to every path point, [x, y] (robots side by side)"/>
   <arg name="world_frame" default=""/>
 
@@ -32,6 +33,7 @@
     <param if="$(eval figure8_b != '')" name="figure8_b" value="$(arg figure8_b)"/>
     <param if="$(eval command_period != '')" name="command_period" value="$(arg command_period)"/>
     <param if="$(eval stale_timeout != '')" name="stale_timeout" value="$(arg stale_timeout)"/>
+    <param if="$(eval pose_source != '')" name="pose_source" value="$(arg pose_source)"/>
     <param if="$(eval world_frame != '')" name="world_frame" value="$(arg world_frame)"/>
     <rosparam if="$(eval path_offset != '')" param="path_offset" subst_value="true">$(arg path_offset)</rosparam>
   </node>

@@ -54,6 +54,11 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   const MdpParams& m = c.strategy.mdp;
   c.follower.command_period = p.number("command_period");
   c.follower.stale_timeout = p.number("stale_timeout");
+  c.pose_source = p.text("pose_source");
+  if (c.pose_source != "mocap" && c.pose_source != "estimator") {
+    p.fail("pose_source", "'" + c.pose_source + "' is not mocap or estimator");
+  }
+  c.max_position_sd = p.number("max_position_sd");
   c.follower.stop_at_end = p.flag("stop_at_end");
   c.path_file = p.text("path_file");
   c.path_closed = p.text("path_closed");
@@ -176,8 +181,13 @@ void ControllerNodelet::onInit() {
   publishReferencePath();
   publishRobotMarker();
 
-  pose_sub_ = nh.subscribe("pose", 10, &ControllerNodelet::onPose, this,
-                           ros::TransportHints().tcpNoDelay());
+  if (params_.pose_source == "estimator") {
+    pose_sub_ = nh.subscribe("pose_estimate", 10, &ControllerNodelet::onEstimate, this,
+                             ros::TransportHints().tcpNoDelay());
+  } else {
+    pose_sub_ = nh.subscribe("pose", 10, &ControllerNodelet::onPose, this,
+                             ros::TransportHints().tcpNoDelay());
+  }
   tick_timer_ =
       nh.createTimer(ros::Duration(1.0 / params_.tick_rate), &ControllerNodelet::onTick, this);
   NODELET_INFO_STREAM("controller '"
@@ -237,6 +247,30 @@ void ControllerNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
     trail_.header.stamp = msg->header.stamp;
     trail_pub_.publish(trail_);
   }
+}
+
+void ControllerNodelet::onEstimate(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
+  // The position's largest standard deviation: the bound a long occlusion
+  // crosses, after which the estimate is not taken and the pose goes stale.
+  const auto& c = msg->pose.covariance;
+  const double a = c[0], b = c[1], d = c[7];
+  const double largest = 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_estimate_sd_ = std::sqrt(std::max(largest, 0.0));
+    if (!(last_estimate_sd_ <= params_.max_position_sd)) {
+      ++estimates_refused_;
+      NODELET_WARN_THROTTLE(1.0,
+                            "pose estimate's doubt %.2f mm above max_position_sd %.2f mm: "
+                            "not taken (the motors stop after stale_timeout)",
+                            1e3 * last_estimate_sd_, 1e3 * params_.max_position_sd);
+      return;
+    }
+  }
+  auto pose = boost::make_shared<geometry_msgs::PoseStamped>();
+  pose->header = msg->header;
+  pose->pose = msg->pose.pose;
+  onPose(pose);
 }
 
 void ControllerNodelet::onTick(const ros::TimerEvent&) {
@@ -309,6 +343,12 @@ void ControllerNodelet::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrap
     add("strategy", params_.strategy.name);
     add("stopped", follower_->stopped() ? "true" : "false");
     add("rejected poses", std::to_string(follower_->rejectedPoses()));
+    add("pose source", params_.pose_source);
+    if (params_.pose_source == "estimator") {
+      add("estimate position sd mm",
+          last_estimate_sd_ < 0 ? "none" : number(1e3 * last_estimate_sd_, "%.3f"));
+      add("estimates above max_position_sd", std::to_string(estimates_refused_));
+    }
   }
   st.level = diagnostic_msgs::DiagnosticStatus::OK;
   st.message = "running";

@@ -21,6 +21,8 @@ const ParamTable& controllerParamTable() {
                                     {"world_frame", d.world_frame},
                                     {"base_frame", d.base_frame},
                                     {"tick_rate", d.tick_rate, 5, 1000},
+                                    {"pose_source", d.pose_source},
+                                    {"max_position_sd", d.max_position_sd, 1e-5, 1.0},
                                     {"trail_length", d.trail_length, 0, 1000000},
                                     {"trail_decimation", d.trail_decimation, 1, 1000},
                                     {"diagnostics_period", d.diagnostics_period, 0.1, 60},

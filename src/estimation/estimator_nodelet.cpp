@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <pluginlib/class_list_macros.hpp>
+#include <set>
 
+#include "prismbot/common/level_interpolation.h"
 #include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_robot.h"
@@ -55,6 +57,24 @@ void EstimatorNodelet::onInit() {
     }
     const std::string why = planner::motorCountMismatch(*model_, motors_);
     if (!why.empty()) p.fail("model_file", why);
+    if (!model_->answersAnyPair()) {
+      levels_ = model_->trainedLevels();
+      if (levels_.empty()) {
+        std::set<double> seen;
+        for (const MotorPwm& m : model_->measuredPairs()) seen.insert(m[0]);
+        levels_.assign(seen.begin(), seen.end());
+      }
+      if (levels_.size() < 2) p.fail("model_file", "a table needs at least two PWM levels");
+      for (const MotorPwm& c : levelGrid(levels_, motors_)) {
+        try {
+          const planner::StepGaussian g = model_->predict(c);
+          grid_mean_.push_back(g.mean);
+          grid_sd_.push_back(g.stddev);
+        } catch (const std::out_of_range&) {
+          p.fail("model_file", "the table has no step for a command of its own grid");
+        }
+      }
+    }
     filter_ = std::make_unique<PoseEstimator>(f);
   } catch (const std::exception& e) {
     NODELET_FATAL_STREAM("estimator not started: " << e.what());
@@ -92,10 +112,20 @@ void EstimatorNodelet::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   filter_->addYawRate(msg->header.stamp.toSec(), msg->angular_velocity.z);
 }
 
+planner::StepGaussian EstimatorNodelet::stepFor(const MotorPwm& pwm) const {
+  if (levels_.empty()) return model_->predict(pwm);
+  std::vector<double> v(static_cast<std::size_t>(motors_));
+  for (int i = 0; i < motors_; ++i) v[static_cast<std::size_t>(i)] = pwm[i];
+  planner::StepGaussian g;
+  g.mean = interpolateOnLevels(levels_, motors_, grid_mean_, v.data());
+  g.stddev = interpolateOnLevels(levels_, motors_, grid_sd_, v.data());
+  return g;
+}
+
 void EstimatorNodelet::onCommand(const MotorCommand::ConstPtr& msg) {
   Eigen::Vector3d twist = Eigen::Vector3d::Zero(), variance = kUnknownMotionVariance;
   try {
-    const planner::StepGaussian step = model_->predict(ros_util::fromPwmField(msg->pwm, motors_));
+    const planner::StepGaussian step = stepFor(ros_util::fromPwmField(msg->pwm, motors_));
     twist = twistForStep(step.mean, model_->dt());
     variance = step.stddev.cwiseProduct(step.stddev) / model_->dt();
   } catch (const std::invalid_argument&) {

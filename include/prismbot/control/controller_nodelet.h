@@ -7,6 +7,7 @@
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -36,6 +37,8 @@ class ControllerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override;
   void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  // pose_source estimator: an estimate within max_position_sd goes on as a pose.
+  void onEstimate(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
   void onTick(const ros::TimerEvent&);
   void onPlan(const MotorPwm& action, const std::vector<Pose2D>& plan, double solve_seconds,
               double pose_time);
@@ -68,6 +71,8 @@ class ControllerNodelet : public nodelet::Nodelet {
   std::optional<MotorPwm> last_command_;
   ros::Time last_command_time_;
   bool had_pose_ = false;
+  double last_estimate_sd_ = -1;         // m, the last pose estimate's (estimator source)
+  unsigned long estimates_refused_ = 0;  // above max_position_sd
   std::unique_ptr<ros_util::DiagnosticsTask> diagnostics_;  // /diagnostics
 };
 

@@ -32,6 +32,12 @@ struct ControllerParams {
   int trail_decimation = 6;         // every n-th pose goes into the trail
   double diagnostics_period = 1.0;  // s between /diagnostics reports
   double command_keepalive = 0.05;  // s: a held command is sent again this often
+  // Where the pose comes from: "mocap" (pose, motion capture) or "estimator"
+  // (pose_estimate: the pose now, driven through occlusions while its
+  // position's standard deviation stays under max_position_sd; above it the
+  // estimate is not taken, so the stale rule stops the motors).
+  std::string pose_source = "mocap";
+  double max_position_sd = 0.003;  // m
 };
 
 const ParamTable& controllerParamTable();
