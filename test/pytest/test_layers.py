@@ -15,6 +15,7 @@ ALLOWED = {
     "radio": {"common"},
     "mocap": {"common"},
     "control": {"common", "planner"},
+    "estimation": {"common", "planner"},
     "eval": {"common", "control", "planner", "sim"},
 }
 ROS = re.compile(r'#include [<"](ros/|nodelet/|pluginlib/|tf2_ros/|rosbag/|prismbot/[A-Z])')
