@@ -49,7 +49,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 # control, sim <- eval. Nothing includes a layer above its own.
 add_library(prismbot_common src/common/yaml_fields.cpp src/common/param_table.cpp
                             src/common/robot_description.cpp src/common/level_interpolation.cpp
-  src/common/share_dir.cpp src/common/command_line.cpp)
+  src/common/share_dir.cpp src/common/command_line.cpp src/common/home_dir.cpp)
 target_link_libraries(prismbot_common yaml-cpp)
 # The source tree: where a program run from the devel space finds config/ and data/.
 target_compile_definitions(prismbot_common PRIVATE PRISMBOT_SOURCE_DIR="${PRISMBOT_REAL_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_robot.h"
 #include "prismbot/common/twist.h"
+#include "prismbot/planner/between_levels.h"
 
 namespace prismbot {
 namespace estimation {
@@ -64,15 +65,15 @@ void EstimatorNodelet::onInit() {
         for (const MotorPwm& m : model_->measuredPairs()) seen.insert(m[0]);
         levels_.assign(seen.begin(), seen.end());
       }
-      if (levels_.size() < 2) p.fail("model_file", "a table needs at least two PWM levels");
-      for (const MotorPwm& c : levelGrid(levels_, motors_)) {
-        try {
-          const planner::StepGaussian g = model_->predict(c);
+      // The table's steps at its own grid (betweenLevels names a missing cell).
+      try {
+        for (const planner::StepGaussian& g :
+             planner::betweenLevels(*model_, levels_, {}, motors_).steps) {
           grid_mean_.push_back(g.mean);
           grid_sd_.push_back(g.stddev);
-        } catch (const std::out_of_range&) {
-          p.fail("model_file", "the table has no step for a command of its own grid");
         }
+      } catch (const std::exception& e) {
+        p.fail("model_file", e.what());
       }
     }
     filter_ = std::make_unique<PoseEstimator>(f);

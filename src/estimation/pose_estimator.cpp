@@ -35,6 +35,11 @@ double PoseEstimate::positionSd() const {
 
 PoseEstimator::PoseEstimator(EstimatorConfig config) : config_(config) { validate(config_); }
 
+Eigen::Matrix3d PoseEstimator::poseCovariance() const {
+  const double p = config_.pose_sd * config_.pose_sd;
+  return Eigen::Vector3d(p, p, config_.yaw_sd * config_.yaw_sd).asDiagonal();
+}
+
 void PoseEstimator::propagate(State& s, double t) const {
   const double h = t - s.t;
   if (h <= 0) return;
@@ -68,9 +73,7 @@ void PoseEstimator::propagate(State& s, double t) const {
 void PoseEstimator::update(State& s, const Eigen::Vector3d& z) const {
   Eigen::Vector3d y = z - s.x;
   y.z() = wrapAngle(y.z());
-  const Eigen::Vector3d r(config_.pose_sd * config_.pose_sd, config_.pose_sd * config_.pose_sd,
-                          config_.yaw_sd * config_.yaw_sd);
-  const Eigen::Matrix3d R = r.asDiagonal();
+  const Eigen::Matrix3d R = poseCovariance();
   const Eigen::Matrix3d S = s.P + R;
   const Eigen::Matrix3d K = s.P * S.inverse();
   s.x += K * y;
@@ -132,9 +135,7 @@ void PoseEstimator::restart(double t, const Pose2D& pose) {
   State s;
   s.t = t;
   s.x = Eigen::Vector3d(pose.x, pose.y, wrapAngle(pose.yaw));
-  s.P = Eigen::Vector3d(config_.pose_sd * config_.pose_sd, config_.pose_sd * config_.pose_sd,
-                        config_.yaw_sd * config_.yaw_sd)
-            .asDiagonal();
+  s.P = poseCovariance();
   s.twist = latest.twist;
   s.variance = latest.variance;
   s.yaw_rate = latest.yaw_rate;
@@ -181,11 +182,7 @@ bool PoseEstimator::addPose(double t, const Pose2D& pose) {
   const State s = replay(t);
   Eigen::Vector3d y = z - s.x;
   y.z() = wrapAngle(y.z());
-  const Eigen::Matrix3d S =
-      s.P + Eigen::Vector3d(config_.pose_sd * config_.pose_sd, config_.pose_sd * config_.pose_sd,
-                            config_.yaw_sd * config_.yaw_sd)
-                .asDiagonal()
-                .toDenseMatrix();
+  const Eigen::Matrix3d S = s.P + poseCovariance();
   const double chi2 = y.dot(S.ldlt().solve(y));
   if (chi2 > config_.gate) {
     ++gated_;

@@ -33,6 +33,15 @@ bool isNull(std::uint8_t h) { return (h & 0xF3) == 0xF3; }
 
 Bytes ping() { return Bytes{0xFF}; }
 
+bool readText(const Bytes& packet, std::size_t& i, std::string& out) {
+  std::size_t end = i;
+  while (end < packet.size() && packet[end] != 0) ++end;
+  if (end >= packet.size()) return false;
+  out.assign(packet.begin() + static_cast<long>(i), packet.begin() + static_cast<long>(end));
+  i = end + 1;
+  return true;
+}
+
 }  // namespace crtp
 
 Bytes motorPacket(std::uint16_t left, std::uint16_t right) {
@@ -68,15 +77,10 @@ std::optional<ParamSetAnswer> parseParamSetAnswer(const Bytes& packet) {
   }
   ParamSetAnswer a;
   std::size_t i = 2;
-  auto text = [&](std::string& out) {
-    const std::size_t start = i;
-    while (i < packet.size() && packet[i] != 0) ++i;
-    if (i >= packet.size()) return false;
-    out.assign(packet.begin() + static_cast<long>(start), packet.begin() + static_cast<long>(i));
-    ++i;
-    return true;
-  };
-  if (!text(a.group) || !text(a.name) || i >= packet.size()) return std::nullopt;
+  if (!crtp::readText(packet, i, a.group) || !crtp::readText(packet, i, a.name) ||
+      i >= packet.size()) {
+    return std::nullopt;
+  }
   a.result = packet[i];
   return a;
 }

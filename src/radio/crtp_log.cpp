@@ -171,15 +171,7 @@ std::optional<TocItem> parseTocItem(const Bytes& p) {
   }
   item.type = static_cast<VarType>(type);
   std::size_t i = 5;
-  auto text = [&](std::string& out) {
-    const std::size_t start = i;
-    while (i < p.size() && p[i] != 0) ++i;
-    if (i >= p.size()) return false;
-    out.assign(p.begin() + static_cast<long>(start), p.begin() + static_cast<long>(i));
-    ++i;
-    return true;
-  };
-  if (!text(item.group) || !text(item.name)) {
+  if (!crtp::readText(p, i, item.group) || !crtp::readText(p, i, item.name)) {
     throw MalformedPacket("log TOC item " + std::to_string(item.id) + ": names not terminated");
   }
   return item;

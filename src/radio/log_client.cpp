@@ -1,14 +1,13 @@
 #include "prismbot/radio/log_client.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
+
+#include "prismbot/common/home_dir.h"
+#include "prismbot/common/param_table.h"
 
 namespace prismbot {
 namespace radio {
@@ -22,32 +21,6 @@ std::string cachePath(const std::string& dir, std::uint32_t crc) {
   char name[16];
   std::snprintf(name, sizeof name, "%08X.toc", crc);
   return dir + "/" + name;
-}
-
-bool makeDirs(const std::string& dir) {
-  std::string part;
-  std::stringstream in(dir);
-  std::string piece;
-  if (!dir.empty() && dir[0] == '/') part = "/";
-  while (std::getline(in, piece, '/')) {
-    if (piece.empty()) continue;
-    part += piece + "/";
-    if (::mkdir(part.c_str(), 0755) != 0 && errno != EEXIST) return false;
-  }
-  return true;
-}
-
-// The TOC name nearest to `name` (the longest common prefix), for an error.
-std::string nearest(const LogToc& toc, const std::string& name) {
-  std::string best;
-  std::size_t best_len = 0;
-  for (const auto& item : toc.items) {
-    const std::string full = item.fullName();
-    std::size_t n = 0;
-    while (n < full.size() && n < name.size() && full[n] == name[n]) ++n;
-    if (n > best_len) best_len = n, best = full;
-  }
-  return best;
 }
 
 }  // namespace
@@ -270,7 +243,9 @@ void LogClient::tocComplete() {
     for (const auto& name : b.spec.variables) {
       const auto* item = toc_.find(name);
       if (!item) {
-        const std::string near = nearest(toc_, name);
+        std::vector<std::string> names;
+        for (const auto& it : toc_.items) names.push_back(it.fullName());
+        const std::string near = nearestName(name, names);
         fail("log block " + b.spec.name + ": the robot has no variable '" + name +
              "' (its TOC has " + std::to_string(toc_.items.size()) +
              (near.empty() ? "" : "; nearest: " + near) + ")");

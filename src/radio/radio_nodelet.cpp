@@ -2,10 +2,10 @@
 
 #include <ros/master.h>
 
-#include <cstdlib>
 #include <pluginlib/class_list_macros.hpp>
 
 #include "prismbot/RadioLink.h"
+#include "prismbot/common/home_dir.h"
 #include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
@@ -68,13 +68,7 @@ RadioNodeletParams readParams(const ros::NodeHandle& pnh) {
   c.logging = p.flag("logging");
   l.log_polls = p.whole("log_polls");
   c.toc_cache = p.text("toc_cache");
-  if (c.toc_cache.empty()) {
-    const char* ros_home = std::getenv("ROS_HOME");
-    const char* home = std::getenv("HOME");
-    c.toc_cache = ros_home ? std::string(ros_home) + "/prismbot/toc"
-                  : home   ? std::string(home) + "/.ros/prismbot/toc"
-                           : "";
-  }
+  if (c.toc_cache.empty()) c.toc_cache = rosHomeDir("toc");
   c.frame_id = p.text("frame_id");
   if (c.logging) {
     for (const LogBlockDescription& b : robot.logging) {

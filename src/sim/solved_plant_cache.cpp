@@ -3,13 +3,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+
+#include "prismbot/common/home_dir.h"
 
 namespace prismbot {
 namespace sim {
@@ -29,22 +30,7 @@ std::uint64_t fnv1a(const std::string& bytes) {
 
 std::string cacheDir() {
   if (const char* dir = std::getenv("PRISMBOT_PLANT_CACHE")) return dir;
-  if (const char* ros_home = std::getenv("ROS_HOME")) {
-    return std::string(ros_home) + "/prismbot/solved_plants";
-  }
-  if (const char* home = std::getenv("HOME"))
-    return std::string(home) + "/.ros/prismbot/solved_plants";
-  return "";
-}
-
-bool makeDirs(const std::string& dir) {
-  for (std::size_t i = 1; i <= dir.size(); ++i) {
-    if (i == dir.size() || dir[i] == '/') {
-      const std::string part = dir.substr(0, i);
-      if (::mkdir(part.c_str(), 0755) != 0 && errno != EEXIST) return false;
-    }
-  }
-  return true;
+  return rosHomeDir("solved_plants");
 }
 
 }  // namespace

@@ -76,7 +76,8 @@ class PoseEstimator {
   void propagate(State& s, double t) const;
   void apply(State& s, const Event& e) const;
   void update(State& s, const Eigen::Vector3d& z) const;
-  State replay(double t) const;  // from the anchor through every event up to t
+  Eigen::Matrix3d poseCovariance() const;  // a motion-capture pose's noise
+  State replay(double t) const;            // from the anchor through every event up to t
   void insert(const Event& e);
   void fold();  // events older than the newest minus history go into the anchor
   void restart(double t, const Pose2D& pose);

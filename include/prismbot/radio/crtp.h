@@ -28,6 +28,10 @@ bool isNull(std::uint8_t header);
 // The one-byte ping (0xFF) that polls an idle link.
 Bytes ping();
 
+// The NUL-terminated text at packet[i] (a TOC item's or a parameter's
+// names): moves i past its NUL; false, i unchanged, when it has none.
+bool readText(const Bytes& packet, std::size_t& i, std::string& out);
+
 }  // namespace crtp
 
 // The Prism bot firmware's motor packet: the legacy commander setpoint

@@ -367,9 +367,8 @@ def lurch_speed_ratio(period, depth, peak_time, sharpness):
     return ratio
 
 
-def drift(steps, cells, dt):
-    """Relative change of the step length per minute over the run (a draining
-    battery): each moving step's length over its pair's mean, against time."""
+def relative_step_lengths(steps, cells, dt):
+    """Each moving step's start (s) and its length over its pair's mean, less 1."""
     mean = {(c.left, c.right): c.mean for c in cells}
     t, rel = [], []
     for t0, l, r, d in zip(steps.t0, steps.left, steps.right, steps.delta):
@@ -378,17 +377,17 @@ def drift(steps, cells, dt):
             continue
         t.append(t0)
         rel.append(np.hypot(d[0], d[1]) / np.hypot(m[0], m[1]) - 1.0)
+    return np.array(t), np.array(rel)
+
+
+def drift(steps, cells, dt):
+    """Relative change of the step length per minute over the run (a draining
+    battery): each moving step's length over its pair's mean, against time."""
+    t, rel = relative_step_lengths(steps, cells, dt)
     if len(t) < 20:
         return Estimate(None, None, "fewer than 20 moving steps")
-    t = (np.array(t) - np.min(t)) / 60.0
-    rel = np.array(rel)
-    a = np.vstack([t, np.ones_like(t)]).T
-    coef, res, _, _ = np.linalg.lstsq(a, rel, rcond=None)
-    resid = rel - a @ coef
-    s2 = np.sum(resid ** 2) / (len(t) - 2)
-    se = math.sqrt(s2 / np.sum((t - t.mean()) ** 2))
-    return Estimate(float(coef[0]), se, "step length over its pair's mean against time (per min)",
-                    len(t))
+    slope, se = line_fit((t - np.min(t)) / 60.0, rel)
+    return Estimate(slope, se, "step length over its pair's mean against time (per min)", len(t))
 
 
 def line_fit(x, y):
@@ -414,20 +413,14 @@ def battery_voltage(run, steps, cells, dt):
     t, v = b.t, b.values[:, 0]
     slope, se = line_fit((t - t[0]) / 60.0, v)
     fall = Estimate(slope, se, "battery voltage against time (V per min)", len(t))
-    mean = {(c.left, c.right): c.mean for c in cells}
-    at, rel = [], []
-    for t0, l, r, d in zip(steps.t0, steps.left, steps.right, steps.delta):
-        m = mean.get((l, r))
-        if m is None or np.hypot(m[0], m[1]) / dt <= 2 * MOVING or not t[0] <= t0 <= t[-1]:
-            continue
-        at.append(float(np.interp(t0, t, v)))
-        rel.append(np.hypot(d[0], d[1]) / np.hypot(m[0], m[1]) - 1.0)
-    at = np.array(at)
+    t0, rel = relative_step_lengths(steps, cells, dt)
+    inside = (t0 >= t[0]) & (t0 <= t[-1])
+    at, rel = np.interp(t0[inside], t, v), rel[inside]
     if len(at) < 20 or np.ptp(at) < 1e-3:
         per_volt = Estimate(None, None, "the voltage hardly changed over the moving steps "
                             "(%d of them): nothing to set the step length against" % len(at))
     else:
-        k, k_se = line_fit(at, np.array(rel))
+        k, k_se = line_fit(at, rel)
         per_volt = Estimate(k, k_se, "step length over its pair's mean against the battery "
                             "voltage (relative per V)", len(at))
     return fall, per_volt
