@@ -112,8 +112,8 @@ target_link_libraries(prismbot_control_core prismbot_planner_core prismbot_commo
 
 # The robot's pose now: motion capture, gyro and the learned step fused (Eigen and std only).
 add_library(prismbot_estimation_core src/estimation/pose_estimator.cpp
-  src/estimation/estimator_params.cpp)
-target_link_libraries(prismbot_estimation_core prismbot_common)
+  src/estimation/estimator_params.cpp src/estimation/model_motion.cpp)
+target_link_libraries(prismbot_estimation_core prismbot_planner_core prismbot_common)
 
 # The radio: protocol, dongle and link logic without libusb; libusb lives in
 # prismbot_radio_usb alone, and its headers stay private to that library.
@@ -156,8 +156,10 @@ add_library(prismbot_eval_core
   src/eval/eval_options.cpp
   src/eval/charged_planner.cpp
   src/eval/planner_bench.cpp
-  src/eval/fleet_run.cpp)
-target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core Threads::Threads
+  src/eval/fleet_run.cpp
+  src/eval/occlusions.cpp)
+target_link_libraries(prismbot_eval_core prismbot_sim_core prismbot_control_core
+  prismbot_estimation_core Threads::Threads
   nlohmann_json::nlohmann_json)
 
 # --- nodelets: the thin ROS wrappers ------------------------------------------
@@ -301,7 +303,7 @@ if(CATKIN_ENABLE_TESTING)
     prismbot_control_core prismbot_radio_core prismbot_mocap_core prismbot_estimation_core)
   catkin_add_gtest(test_eval test/gtest/gtest_main.cpp test/gtest/test_eval.cpp
     test/gtest/test_charged_planner.cpp
-    test/gtest/test_session_eval.cpp)
+    test/gtest/test_session_eval.cpp test/gtest/test_occlusion_eval.cpp)
   target_link_libraries(test_eval prismbot_eval_core)
   catkin_add_gtest(test_mocap test/gtest/gtest_main.cpp test/gtest/test_natnet_captures.cpp
     test/gtest/test_natnet_versions.cpp

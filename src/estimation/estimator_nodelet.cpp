@@ -2,27 +2,14 @@
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 
-#include <cmath>
 #include <pluginlib/class_list_macros.hpp>
-#include <set>
 
-#include "prismbot/common/level_interpolation.h"
 #include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
 #include "prismbot/common/ros_robot.h"
-#include "prismbot/common/twist.h"
-#include "prismbot/planner/between_levels.h"
 
 namespace prismbot {
 namespace estimation {
-namespace {
-
-// Without the model's answer for a command (a pair it never saw), the robot's
-// motion is unknown: no motion, and this spread (m^2/s, rad^2/s), so the
-// estimate's doubt grows fast and a bound on it soon stops the robot.
-const Eigen::Vector3d kUnknownMotionVariance(1e-4, 1e-4, 1e-2);
-
-}  // namespace
 
 EstimatorNodelet::~EstimatorNodelet() { diagnostics_.reset(); }
 
@@ -50,31 +37,11 @@ void EstimatorNodelet::onInit() {
     f.reset_after = p.whole("reset_after");
     const RobotDescription robot =
         ros_util::loadRobot(pnh.resolveName("robot_file"), params_.robot_file);
-    motors_ = robot.motorCount();
     try {
-      model_ = planner::loadMotionModel(params_.model_file);
+      motion_ = std::make_unique<ModelMotion>(planner::loadMotionModel(params_.model_file),
+                                              robot.motorCount());
     } catch (const std::exception& e) {
       p.fail("model_file", e.what());
-    }
-    const std::string why = planner::motorCountMismatch(*model_, motors_);
-    if (!why.empty()) p.fail("model_file", why);
-    if (!model_->answersAnyPair()) {
-      levels_ = model_->trainedLevels();
-      if (levels_.empty()) {
-        std::set<double> seen;
-        for (const MotorPwm& m : model_->measuredPairs()) seen.insert(m[0]);
-        levels_.assign(seen.begin(), seen.end());
-      }
-      // The table's steps at its own grid (betweenLevels names a missing cell).
-      try {
-        for (const planner::StepGaussian& g :
-             planner::betweenLevels(*model_, levels_, {}, motors_).steps) {
-          grid_mean_.push_back(g.mean);
-          grid_sd_.push_back(g.stddev);
-        }
-      } catch (const std::exception& e) {
-        p.fail("model_file", e.what());
-      }
     }
     filter_ = std::make_unique<PoseEstimator>(f);
   } catch (const std::exception& e) {
@@ -113,34 +80,20 @@ void EstimatorNodelet::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   filter_->addYawRate(msg->header.stamp.toSec(), msg->angular_velocity.z);
 }
 
-planner::StepGaussian EstimatorNodelet::stepFor(const MotorPwm& pwm) const {
-  if (levels_.empty()) return model_->predict(pwm);
-  std::vector<double> v(static_cast<std::size_t>(motors_));
-  for (int i = 0; i < motors_; ++i) v[static_cast<std::size_t>(i)] = pwm[i];
-  planner::StepGaussian g;
-  g.mean = interpolateOnLevels(levels_, motors_, grid_mean_, v.data());
-  g.stddev = interpolateOnLevels(levels_, motors_, grid_sd_, v.data());
-  return g;
-}
-
 void EstimatorNodelet::onCommand(const MotorCommand::ConstPtr& msg) {
-  Eigen::Vector3d twist = Eigen::Vector3d::Zero(), variance = kUnknownMotionVariance;
+  CommandMotion m;
   try {
-    const planner::StepGaussian step = stepFor(ros_util::fromPwmField(msg->pwm, motors_));
-    twist = twistForStep(step.mean, model_->dt());
-    variance = step.stddev.cwiseProduct(step.stddev) / model_->dt();
+    m = motion_->forCommand(ros_util::fromPwmField(msg->pwm, motion_->motors()));
   } catch (const std::invalid_argument&) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++bad_commands_;
     return;  // not this robot's command
-  } catch (const std::out_of_range&) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++unanswered_commands_;
   }
   const double t =
       msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec();
   std::lock_guard<std::mutex> lock(mutex_);
-  filter_->setMotion(t, twist, variance);
+  if (!m.known) ++unanswered_commands_;
+  filter_->setMotion(t, m.twist, m.variance_per_s);
 }
 
 void EstimatorNodelet::onTimer(const ros::TimerEvent&) {

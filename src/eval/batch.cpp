@@ -69,6 +69,10 @@ BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
     s.mean_laps += r.laps / n;
     s.sim_time += r.sim_time;
     s.completed += r.completed ? 1 : 0;
+    s.mean_rms_true_cross_track += r.rms_true_cross_track / n;
+    s.stops += r.stops;
+    s.occlusions += r.occlusions;
+    s.stopped_time += r.stopped_time;
   }
   double var = 0.0;
   for (const EpisodeResult& r : s.runs) {
@@ -114,6 +118,13 @@ void printPlannerRow(std::ostream& out, const BatchSummary& s) {
       << " poses never solved); time charged: " << s.planner_time << "\n";
 }
 
+void printStopsRow(std::ostream& out, const BatchSummary& s) {
+  out << std::left << std::setw(28) << ""
+      << "  true pose: rms_cte " << std::fixed << std::setprecision(2)
+      << s.mean_rms_true_cross_track * 1e3 << " mm; " << s.occlusions << " occlusions, " << s.stops
+      << " stops, " << std::setprecision(1) << s.stopped_time << " s stopped (all runs)\n";
+}
+
 void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
   using nlohmann::json;
   json runs = json::array();
@@ -127,7 +138,12 @@ void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
                    {"mean_speed_mps", r.mean_speed},
                    {"laps", r.laps},
                    {"completed", r.completed},
-                   {"sim_time_s", r.sim_time}};
+                   {"sim_time_s", r.sim_time},
+                   {"rms_true_cross_track_m", r.rms_true_cross_track},
+                   {"stops", r.stops},
+                   {"stopped_time_s", r.stopped_time},
+                   {"occlusions", r.occlusions},
+                   {"estimates_refused", r.estimates_refused}};
       if (r.calibration.steps > 0) {
         seed["calibration"] = {{"yaw_offset_rad", r.calibration.yaw_offset},
                                {"yaw_offset_sd_rad", r.calibration.yaw_offset_sd},
@@ -149,7 +165,12 @@ void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
                   {"rms_heading_rad", s.mean_rms_heading},
                   {"mean_speed_mps", s.mean_speed},
                   {"laps", s.mean_laps},
-                  {"sd_rms_cross_track_m", s.sd_rms_cross_track}}},
+                  {"sd_rms_cross_track_m", s.sd_rms_cross_track},
+                  {"rms_true_cross_track_m", s.mean_rms_true_cross_track}}},
+                {"completed", s.completed},
+                {"stops", s.stops},
+                {"stopped_time_s", s.stopped_time},
+                {"occlusions", s.occlusions},
                 {"sim_time_s", s.sim_time},
                 {"wall_time_s", s.wall_time}};
     if (s.solves > 0) {

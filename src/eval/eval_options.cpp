@@ -76,7 +76,29 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
                   throw std::invalid_argument("--start-facing: '" + v + "' is not body or travel");
                 o.start_facing_travel = v == "travel";
               })
-      .option("--calibrate", o.calibration_model);
+      .option("--calibrate", o.calibration_model)
+      .option(
+          "--pose-source",
+          [&](const std::string& v) {
+            if (v != "mocap" && v != "estimator")
+              throw std::invalid_argument("--pose-source: '" + v + "' is not mocap or estimator");
+            o.pose_source = v;
+          })
+      .option("--estimator-model", o.estimator_model)
+      .flag("--no-gyro", [&] { o.use_gyro = false; })
+      .option("--max-position-sd",
+              [&](const std::string& v) {
+                o.max_position_sd = realNumber("--max-position-sd", v, 0.01, 1000);
+              })
+      .option("--occlusion",
+              [&](const std::string& v) { o.occlusion = realNumber("--occlusion", v, 0, 60); })
+      .option("--occlusion-interval",
+              [&](const std::string& v) {
+                o.occlusion_interval = realNumber("--occlusion-interval", v, 1, 3600);
+              })
+      .option("--mocap-latency", [&](const std::string& v) {
+        o.mocap_latency = realNumber("--mocap-latency", v, 0, 1);
+      });
   if (tuner) {
     cl.option("--write", o.write_file).option("--min-speed", [&](const std::string& v) {
       o.min_speed = realNumber("--min-speed", v, 0, any);
@@ -93,6 +115,17 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
         .option("--session-trace", o.session_file);
   }
   if (!cl.parse(argc, argv)) std::exit(0);  // --help
+  const bool estimator = o.pose_source == "estimator";
+  if (!estimator && (!o.estimator_model.empty() || !o.use_gyro || o.max_position_sd >= 0))
+    throw std::invalid_argument(
+        "--estimator-model, --no-gyro and --max-position-sd need --pose-source estimator");
+  if (estimator && o.estimator_model.empty()) o.estimator_model = o.model_file;
+  if (estimator && o.estimator_model.empty())
+    throw std::invalid_argument(
+        "--pose-source estimator: the estimator needs a learned model (--estimator-model FILE, "
+        "or --model FILE)");
+  if (o.mocap_latency >= 0 && !o.family_file.empty())
+    throw std::invalid_argument("--mocap-latency: not with --plant-family (its members draw it)");
   if (o.members > 0 && o.family_file.empty())
     throw std::invalid_argument("--members needs --plant-family FILE");
   if (!o.family_file.empty() && !o.disabled.empty())
@@ -144,6 +177,16 @@ EpisodeSpec makeSpec(const EvalOptions& o) {
   if (!o.calibration_model.empty())
     spec.calibration_model = planner::loadMotionModel(o.calibration_model);
   spec.planner_time = parsePlannerTime(o.planner_time);
+  spec.occlusion.duration = o.occlusion;
+  spec.occlusion.interval = o.occlusion_interval;
+  validate(spec.occlusion);
+  if (o.mocap_latency >= 0) spec.plant.latency.mocap = o.mocap_latency;
+  if (o.pose_source == "estimator") {
+    EstimatorUse u = defaultEstimatorUse(planner::loadMotionModel(o.estimator_model));
+    u.use_gyro = o.use_gyro;
+    if (o.max_position_sd >= 0) u.max_position_sd = 1e-3 * o.max_position_sd;
+    spec.estimator = u;
+  }
   // The robot is the plant: its motor count is every command's (a family's
   // members are thesis robots).
   const int motors = o.family_file.empty() ? spec.plant.table.motors() : 2;

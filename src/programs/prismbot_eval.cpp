@@ -43,7 +43,17 @@ const char* const kUsage =
     "  --trajectory FILE      write every run's poses (and the path) to FILE as CSV\n"
     "  --session-trace FILE   write the MDP's session estimates (session_model) to FILE as CSV\n"
     "  --calibrate MODEL      calibrate the rig before each run against MODEL (the body's\n"
-    "                         heading offset, eval/calibration.h) and correct the poses by it\n";
+    "                         heading offset, eval/calibration.h) and correct the poses by it\n"
+    "  --pose-source S        mocap: the follower takes the motion capture's poses; estimator:\n"
+    "                         the pose estimator's (mocap, gyro and the model's step fused;\n"
+    "                         docs/estimator.md), as experiment.launch estimator:=true [mocap]\n"
+    "  --estimator-model FILE the estimator's learned model              [--model]\n"
+    "  --no-gyro              the estimator without the simulated IMU's yaw rate\n"
+    "  --max-position-sd MM   an estimate more doubtful than this is not taken  [3]\n"
+    "  --occlusion S          hide the markers S seconds at a random time in every interval\n"
+    "                         (0: never)                                [0]\n"
+    "  --occlusion-interval S                                           [5]\n"
+    "  --mocap-latency S      the motion capture's exposure-to-host latency  [the plant's]\n";
 
 // Each member of the family, then their mean and the worst member (by RMS
 // cross-track error): a controller that wins only on one guessed robot shows.
@@ -80,6 +90,10 @@ int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::Episod
     mean.sim_time += b.sim_time;
     mean.wall_time += b.wall_time;
     mean.completed += b.completed;
+    mean.mean_rms_true_cross_track += w * b.mean_rms_true_cross_track;
+    mean.stops += b.stops;
+    mean.occlusions += b.occlusions;
+    mean.stopped_time += b.stopped_time;
     mean.runs.insert(mean.runs.end(), b.runs.begin(), b.runs.end());
     if (b.mean_rms_cross_track > worst.mean_rms_cross_track) worst = b;
   }
@@ -99,9 +113,11 @@ int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::Episod
             << (o.path_file.empty() ? "figure-8" : o.path_file) << ", command period "
             << o.command_period << " s\n";
   eval::printTableHeader(std::cout);
+  const bool senses = o.occlusion > 0 || o.pose_source != "mocap";
   for (const eval::BatchSummary& b : all) {
     eval::printSummaryRow(std::cout, b);
     eval::printPlannerRow(std::cout, b);
+    if (senses) eval::printStopsRow(std::cout, b);
   }
   std::cout << "simulated " << mean.sim_time << " s in " << mean.wall_time << " s\n";
   return 0;
@@ -139,9 +155,11 @@ int main(int argc, char** argv) {
               << " m), command period " << o.command_period << " s\n";
     eval::printTableHeader(std::cout);
     eval::printSeedRows(std::cout, batches.front());
+    const bool senses = o.occlusion > 0 || o.pose_source != "mocap";
     for (const eval::BatchSummary& b : batches) {
       eval::printSummaryRow(std::cout, b);
       eval::printPlannerRow(std::cout, b);
+      if (senses) eval::printStopsRow(std::cout, b);
     }
     double sim = 0, wall = 0;
     for (const eval::BatchSummary& b : batches) sim += b.sim_time, wall += b.wall_time;

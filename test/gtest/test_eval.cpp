@@ -99,6 +99,18 @@ TEST(EvalOptions, CountsAreWholeNumbersInRange) {
   EXPECT_EQ(o.first_seed, 101u);
 }
 
+TEST(EvalOptions, TheEstimatorsOptionsNeedItAndItNeedsAModel) {
+  EXPECT_EQ(errorOf({"--pose-source", "vicon"}),
+            "--pose-source: 'vicon' is not mocap or estimator");
+  EXPECT_NE(errorOf({"--no-gyro"}).find("need --pose-source estimator"), std::string::npos);
+  EXPECT_NE(errorOf({"--pose-source", "estimator"}).find("needs a learned model"),
+            std::string::npos);
+  const prismbot::eval::EvalOptions o =
+      parse({"--controller", "mdp", "--model", "m.yaml", "--pose-source", "estimator"});
+  EXPECT_EQ(o.estimator_model, "m.yaml");  // the MDP's own model unless told
+  EXPECT_NE(errorOf({"--occlusion", "-1"}).find("--occlusion"), std::string::npos);
+}
+
 // The staggered robot's plant (config/plant_staggered.yaml): driven straight
 // (both motors at 30000, a turn of 0.014 rad a step) it goes 4.3 mm forward
 // and 15.1 mm left, 74 degrees off its x axis; the thesis robot's 3 degrees

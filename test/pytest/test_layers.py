@@ -16,7 +16,7 @@ ALLOWED = {
     "mocap": {"common"},
     "control": {"common", "planner"},
     "estimation": {"common", "planner"},
-    "eval": {"common", "control", "planner", "sim"},
+    "eval": {"common", "control", "estimation", "planner", "sim"},
 }
 ROS = re.compile(r'#include [<"](ros/|nodelet/|pluginlib/|tf2_ros/|rosbag/|prismbot/[A-Z])')
 

@@ -11,13 +11,12 @@
 
 #include <memory>
 #include <mutex>
-#include <vector>
 
 #include "prismbot/MotorCommand.h"
 #include "prismbot/common/ros_diagnostics.h"
 #include "prismbot/estimation/estimator_params.h"
+#include "prismbot/estimation/model_motion.h"
 #include "prismbot/estimation/pose_estimator.h"
-#include "prismbot/planner/motion_model.h"
 
 namespace prismbot {
 namespace estimation {
@@ -35,14 +34,7 @@ class EstimatorNodelet : public nodelet::Nodelet {
   void fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& st);
 
   EstimatorNodeletParams params_;
-  std::unique_ptr<planner::MotionModel> model_;
-  int motors_ = 2;
-  // A table answers only at its levels; a command between them (the
-  // baseline's) gets the interpolation of the steps around it, by the rule
-  // the simulator reads its table with (common/level_interpolation.h).
-  std::vector<double> levels_;
-  std::vector<Eigen::Vector3d> grid_mean_, grid_sd_;
-  planner::StepGaussian stepFor(const MotorPwm& pwm) const;
+  std::unique_ptr<ModelMotion> motion_;  // the command's step, from the model
   std::mutex mutex_;
   std::unique_ptr<PoseEstimator> filter_;
   unsigned long bad_commands_ = 0, unanswered_commands_ = 0;

@@ -29,6 +29,9 @@ struct BatchSummary {
   double sim_time = 0.0;   // s, summed
   double wall_time = 0.0;  // s
   int completed = 0;
+  double mean_rms_true_cross_track = 0.0;  // m
+  int stops = 0, occlusions = 0;           // summed over the runs
+  double stopped_time = 0.0;               // s, summed
   // The planner's solves over every run (none for a strategy answered in the pose callback).
   std::string planner_time;  // how its time was charged
   unsigned long solves = 0, overruns = 0, dropped = 0;
@@ -46,6 +49,9 @@ void printSeedRows(std::ostream& out, const BatchSummary& s);
 void printSummaryRow(std::ostream& out, const BatchSummary& s);
 // The planner's line under a summary row (nothing without a planner).
 void printPlannerRow(std::ostream& out, const BatchSummary& s);
+// The true pose's error, the stale rule's stops and the occlusions under a
+// summary row (prismbot_eval prints it with --occlusion or --pose-source).
+void printStopsRow(std::ostream& out, const BatchSummary& s);
 void printJson(std::ostream& out, const std::vector<BatchSummary>& batches);
 
 }  // namespace eval

@@ -4,18 +4,35 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "prismbot/control/path.h"
 #include "prismbot/control/path_follower.h"
 #include "prismbot/control/strategy_factory.h"
+#include "prismbot/estimation/pose_estimator.h"
 #include "prismbot/eval/charged_planner.h"
+#include "prismbot/eval/occlusions.h"
 #include "prismbot/planner/body_calibration.h"
 #include "prismbot/sim/plant_config.h"
 
 namespace prismbot {
 namespace eval {
+
+// The estimator in the loop, as experiment.launch estimator:=true runs it: the
+// follower takes the estimate (published at publish_rate, stamped now) instead
+// of the motion capture's poses, and none whose position's largest standard
+// deviation passes max_position_sd, so a long occlusion goes stale and stops.
+struct EstimatorUse {
+  std::shared_ptr<const planner::MotionModel> model;  // the command's step
+  estimation::EstimatorConfig filter;
+  bool use_gyro = true;            // the simulated IMU's yaw rate
+  double publish_rate = 120;       // Hz
+  double max_position_sd = 0.003;  // m
+};
+// The estimator nodelet's and the controller's parameter defaults, on `model`.
+EstimatorUse defaultEstimatorUse(std::shared_ptr<const planner::MotionModel> model);
 
 struct EpisodeSpec {
   sim::PlantConfig plant;
@@ -40,6 +57,10 @@ struct EpisodeSpec {
   // same robot (eval/calibration.h, another seed's placement), and its
   // yaw_offset is the run's yaw_correction.
   std::shared_ptr<const planner::MotionModel> calibration_model;
+  // The markers hidden at random times (none by default).
+  OcclusionSpec occlusion;
+  // Unset: the follower takes the motion capture's poses.
+  std::optional<EstimatorUse> estimator;
 };
 
 // The MDP's session estimate after one of its observations (session_model.h).
@@ -60,12 +81,19 @@ struct TracePoint {
 
 struct EpisodeResult {
   std::uint64_t seed = 0;
-  double rms_cross_track = 0.0;   // m
-  double rms_heading = 0.0;       // rad
-  double mean_cross_track = 0.0;  // m, signed (left +): the run's bias
-  double mean_speed = 0.0;        // m/s along the path
-  double laps = 0.0;              // path lengths covered
-  double sim_time = 0.0;          // s
+  double rms_cross_track = 0.0;  // m
+  double rms_heading = 0.0;      // rad
+  // m: the robot's true position's cross-track at every frame the motion
+  // capture exposes (occluded or not), the error an occlusion cannot hide.
+  double rms_true_cross_track = 0.0;
+  int stops = 0;              // times the stale rule stopped a driving robot
+  double stopped_time = 0.0;  // s the stale rule held the motors at zero after the first pose
+  int occlusions = 0;         // occlusions begun during the run
+  unsigned long estimates_refused = 0;  // estimates past max_position_sd
+  double mean_cross_track = 0.0;        // m, signed (left +): the run's bias
+  double mean_speed = 0.0;              // m/s along the path
+  double laps = 0.0;                    // path lengths covered
+  double sim_time = 0.0;                // s
   bool completed = false;
   PlannerTiming planner;          // empty for a strategy answered in the pose callback
   std::vector<TracePoint> trace;  // every spec.trace_period s of the run

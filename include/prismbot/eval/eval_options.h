@@ -34,8 +34,17 @@ struct EvalOptions {
   std::string trajectory_file;       // --trajectory: every run's poses as CSV (trajectory.h)
   std::string session_file;          // --session-trace: the MDP's session estimates as CSV
   std::string calibration_model;     // --calibrate MODEL: calibrate the rig against it first
-  std::string write_file;            // tuner: where to write the tuned parameters
-  double min_speed = 0.02;           // tuner: m/s the chosen gains must reach on average
+  // The robot's own senses: where the follower's pose comes from, and
+  // occlusions of its markers (eval/occlusions.h).
+  std::string pose_source = "mocap";  // --pose-source: mocap | estimator
+  std::string estimator_model;        // --estimator-model (default: --model)
+  bool use_gyro = true;               // --no-gyro: the estimator without the IMU
+  double max_position_sd = -1;        // --max-position-sd MM (-1: the controller's default)
+  double occlusion = 0.0;             // --occlusion S, each occlusion's length
+  double occlusion_interval = 5.0;    // --occlusion-interval S
+  double mocap_latency = -1;          // --mocap-latency S (-1: the plant file's)
+  std::string write_file;             // tuner: where to write the tuned parameters
+  double min_speed = 0.02;            // tuner: m/s the chosen gains must reach on average
 };
 
 std::string defaultConfigDir();
