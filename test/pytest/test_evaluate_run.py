@@ -86,3 +86,40 @@ def test_corrupt_bag_is_reported(tmp_path):
         f.write(b"not a bag at all")
     with pytest.raises(BagError, match="not a bag"):
         read_run(junk)
+
+
+def test_the_robots_senses_are_read_and_plotted_beside_the_errors(tmp_path):
+    from sensor_msgs.msg import BatteryState, Imu
+    from prismbot.bags.evaluate_run import senses_line
+
+    path = str(tmp_path / "senses.bag")
+    write_run(path, lambda t: 0.002, 0.0, 0.02)
+    with rosbag.Bag(path, "a") as bag:
+        for k in range(100):  # a yaw rate of +-0.5 rad/s: RMS 0.5
+            m = Imu()
+            m.header.stamp = rospy.Time.from_sec(1.0 + 0.1 * k)
+            m.angular_velocity.z = 0.5 if k % 2 else -0.5
+            bag.write("/prismbot/imu", m, m.header.stamp)
+        gyroless = Imu()  # REP 145: no gyro in this sample
+        gyroless.header.stamp = rospy.Time.from_sec(1.05)
+        gyroless.angular_velocity_covariance[0] = -1
+        gyroless.angular_velocity.z = 100.0
+        bag.write("/prismbot/imu", gyroless, gyroless.header.stamp)
+        for k, v in enumerate((4.10, 4.05, 4.00)):
+            b = BatteryState()
+            b.header.stamp = rospy.Time.from_sec(1.0 + 4 * k)
+            b.voltage = v
+            bag.write("/prismbot/battery", b, b.header.stamp)
+    r = read_run(path, "senses")
+    assert len(r.yaw_rate) == 100 and max(r.yaw_rate) == 0.5
+    assert r.voltage == pytest.approx([4.10, 4.05, 4.00])
+    assert senses_line(r) == ("senses: gyro: 100 samples, yaw rate RMS 0.500 rad/s; "
+                              "battery: 4.100 V to 4.000 V")
+    written = plot_runs([r], str(tmp_path / "plots"))
+    import matplotlib.image
+    errors = matplotlib.image.imread([p for p in written if p.endswith("_errors.png")][0])
+    plain = plot_runs([read_run(str(tmp_path / "senses.bag"), "plain", imu_topic="none",
+                                battery_topic="none")], str(tmp_path / "plain"))
+    without = matplotlib.image.imread([p for p in plain if p.endswith("_errors.png")][0])
+    assert errors.shape[0] > 1.7 * without.shape[0]  # four panels against two
+    assert senses_line(read_run(path, "x", imu_topic="none", battery_topic="none")) is None

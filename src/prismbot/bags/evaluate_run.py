@@ -1,7 +1,10 @@
 """Evaluates recorded runs (real or simulated) from their bags: RMS cross-track
 and heading error, mean speed along the path and laps, from the controller's
 `tracking` messages (the one definition of the errors, the C++ tracking core),
-and plots of each run over its reference path and of its errors over time.
+and plots of each run over its reference path and of its errors over time,
+with the robot's own senses beside them when the bag has them (the gyro's yaw
+rate from `imu`, sensor_msgs/Imu, and the battery's voltage from `battery`,
+sensor_msgs/BatteryState: what the radio logs, or the simulated robot's).
 Several runs give mean and spread. Reads bags offline: no ROS master."""
 import argparse
 import os
@@ -24,10 +27,23 @@ class Run:
         self.t, self.cross_track, self.heading = [], [], []
         self.x, self.y, self.yaw = [], [], []
         self.path_x, self.path_y = [], []
+        self.imu_t, self.yaw_rate = [], []  # s, rad/s (the gyro's z)
+        self.battery_t, self.voltage = [], []  # s, V
+
+
+def senses_line(run):
+    """What the robot's own senses say about the run (None without them)."""
+    parts = []
+    if run.yaw_rate:
+        parts.append("gyro: %d samples, yaw rate RMS %.3f rad/s" % (
+            len(run.yaw_rate), float(np.sqrt(np.mean(np.square(run.yaw_rate))))))
+    if run.voltage:
+        parts.append("battery: %.3f V to %.3f V" % (run.voltage[0], run.voltage[-1]))
+    return "%s: %s" % (run.label, "; ".join(parts)) if parts else None
 
 
 def read_run(path, label=None, tracking_topic="tracking", pose_topic="pose",
-             path_topic="reference_path"):
+             path_topic="reference_path", imu_topic="imu", battery_topic="battery"):
     """Reads one bag; BagError names what is missing or damaged."""
     import rosbag
 
@@ -41,7 +57,9 @@ def read_run(path, label=None, tracking_topic="tracking", pose_topic="pose",
                            % (path, tracking_topic, ", ".join(available) or "no topics"))
         pose = resolve_topic(available, pose_topic, path)
         ref = resolve_topic(available, path_topic, path)
-        topics = [t for t in (tracking, pose, ref) if t]
+        imu = resolve_topic(available, imu_topic, path)
+        battery = resolve_topic(available, battery_topic, path)
+        topics = [t for t in (tracking, pose, ref, imu, battery) if t]
         try:
             for topic, msg, _ in bag.read_messages(topics=topics):
                 if topic == tracking:
@@ -54,6 +72,14 @@ def read_run(path, label=None, tracking_topic="tracking", pose_topic="pose",
                     run.x.append(msg.pose.position.x)
                     run.y.append(msg.pose.position.y)
                     run.yaw.append(float(quaternion_to_yaw(q.x, q.y, q.z, q.w)))
+                elif topic == imu:
+                    # A sample without the gyro says so by a covariance of -1 (REP 145).
+                    if msg.angular_velocity_covariance[0] >= 0:
+                        run.imu_t.append(msg.header.stamp.to_sec())
+                        run.yaw_rate.append(msg.angular_velocity.z)
+                elif topic == battery:
+                    run.battery_t.append(msg.header.stamp.to_sec())
+                    run.voltage.append(msg.voltage)
                 elif not run.path_x:
                     run.path_x = [p.pose.position.x for p in msg.poses]
                     run.path_y = [p.pose.position.y for p in msg.poses]
@@ -140,7 +166,10 @@ def plot_runs(runs, out_dir, title=None):
         fig.savefig(path, dpi=120, bbox_inches="tight")
         plt.close(fig)
         written.append(path)
-        fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 4.5), sharex=True)
+        # The errors, and under them what the robot itself sensed meanwhile.
+        rows = 2 + bool(r.yaw_rate) + bool(r.voltage)
+        fig, axes = plt.subplots(rows, 1, figsize=(7, 2.25 * rows), sharex=True)
+        a1, a2 = axes[0], axes[1]
         t0 = r.t[0]
         a1.plot([t - t0 for t in r.t], [1e3 * c for c in r.cross_track], lw=0.8)
         a1.set_ylabel("cross-track (mm)")
@@ -149,7 +178,15 @@ def plot_runs(runs, out_dir, title=None):
                                                      r.summary.rms_heading))
         a2.plot([t - t0 for t in r.t], r.heading, lw=0.8, color="C1")
         a2.set_ylabel("heading error (rad)")
-        a2.set_xlabel("time (s)")
+        row = 2
+        if r.yaw_rate:
+            axes[row].plot([t - t0 for t in r.imu_t], r.yaw_rate, lw=0.5, color="C2")
+            axes[row].set_ylabel("gyro yaw rate (rad/s)")
+            row += 1
+        if r.voltage:
+            axes[row].plot([t - t0 for t in r.battery_t], r.voltage, lw=0.8, color="C3")
+            axes[row].set_ylabel("battery (V)")
+        axes[-1].set_xlabel("time (s)")
         path = os.path.join(out_dir, "%s_errors.png" % name)
         fig.savefig(path, dpi=120, bbox_inches="tight")
         plt.close(fig)
@@ -163,16 +200,22 @@ def main(argv=None):
     p.add_argument("--out", help="folder for the plots [none: no plots]")
     p.add_argument("--tracking-topic", default="tracking", help="[tracking: any */tracking]")
     p.add_argument("--pose-topic", default="pose", help="[pose: any */pose]")
+    p.add_argument("--imu-topic", default="imu", help="[imu: any */imu]")
+    p.add_argument("--battery-topic", default="battery", help="[battery: any */battery]")
     args = p.parse_args(rospy.myargv(sys.argv if argv is None else argv)[1:])
     labels = args.labels.split(",") if args.labels else [None] * len(args.bags)
     if len(labels) != len(args.bags):
         sys.exit("evaluate_run: %d labels for %d bags" % (len(labels), len(args.bags)))
     try:
-        runs = [read_run(b, l, args.tracking_topic, args.pose_topic)
-                for b, l in zip(args.bags, labels)]
+        runs = [read_run(b, l, args.tracking_topic, args.pose_topic, imu_topic=args.imu_topic,
+                         battery_topic=args.battery_topic) for b, l in zip(args.bags, labels)]
     except BagError as e:
         sys.exit("evaluate_run: %s" % e)
     print(table(runs))
+    for r in runs:
+        line = senses_line(r)
+        if line:
+            print(line)
     if args.out:
         for path in plot_runs(runs, args.out):
             print("wrote " + path)

@@ -13,12 +13,12 @@ import concurrent.futures
 import datetime
 import json
 import os
-import platform
 import subprocess
 import sys
 
 from prismbot import built
 from prismbot import share
+from prismbot.provenance import commit, cpu
 
 CONFIG = share.config()
 PATHS = {
@@ -84,26 +84,6 @@ def verdict(cells, calibrated):
             ok &= worst["rms_mm"] <= (1 - MARGIN) * base_worst["rms_mm"]
             ok &= mean["speed_mm_s"] >= base_mean["speed_mm_s"]
     return ok
-
-
-def cpu():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
-
-
-def commit():
-    here = os.path.dirname(os.path.realpath(__file__))
-    try:
-        return subprocess.run(["git", "-C", here, "rev-parse", "--short", "HEAD"], check=True,
-                              stdout=subprocess.PIPE, universal_newlines=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
 
 
 def table(results, regimes):
