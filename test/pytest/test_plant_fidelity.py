@@ -90,7 +90,8 @@ def test_the_joint_fit_recovers_a_robot_with_every_effect_drawn(tmp_path, draw):
     # scripts/twin_recovery, counts the 2-SE coverage), or the file says it is
     # unknown and why (and a range it gives holds the truth); an effect the robot has not is not found; the table's
     # means inside their 2-SE intervals in at least 85 % of the figures (95 %
-    # expected; the plant solver's own misses and a drain not found take some).
+    # expected; a drain not found takes some), against the hidden robot at its
+    # starting charge as a long collection measures it.
     row = twin_recovery(tmp_path, draw, "--seeds", "0")
     for name, e in row["estimates"].items():
         truth = row["truth"][name]

@@ -2,7 +2,8 @@
 with every effect fit_plant identifies at random (config/twin_recovery.yaml),
 collects each the default way with prismbot_sim_collect, identifies it with
 fit_plant (the joint fit), and checks each parameter against the truth: its
-2-SE interval covers it, or the file says unknown. Then what a twin is for:
+2-SE interval covers it, or the file says unknown. The table's truth is the
+hidden robot at its starting charge as a long collection measures it. Then what a twin is for:
 the differential-drive baseline tuned on the twin (prismbot_tune_diff_drive),
 its RMS cross-track error on the twin against the same gains on the hidden
 robot, on the evaluation seeds, in both regimes (a command at every pose and
@@ -10,7 +11,9 @@ one every 0.5 s). Prints a markdown report and writes every draw's numbers as
 JSON. Offline: no ROS master."""
 import argparse
 import contextlib
+import copy
 import json
+import math
 import os
 import subprocess
 import sys
@@ -20,6 +23,8 @@ import numpy as np
 import yaml
 
 from prismbot import built, share
+from prismbot.bags.bag_steps import StepExtractor, read_bags
+from prismbot.fitting.gaussian_fit import fit_gaussian_table
 from prismbot.plant import fit_plant
 
 PARAMETERS = ("noise_tau", "onset", "stop", "drain", "lurch_period", "lurch_depth",
@@ -108,17 +113,54 @@ def range_holds(estimate, truth):
     return bool(lo <= truth <= hi)
 
 
-def table_coverage(hidden, twin):
-    """Of the table's means (16 pairs x 3 axes), how many the twin's 2-SE intervals cover."""
+def doc_table(hidden):
+    """The hidden robot's table as its file states it (no uncertainty)."""
+    return {(c["left"], c["right"]): (np.asarray(c["mean"], float), np.zeros(3))
+            for c in hidden["table"]["cells"]}
+
+
+def measured_table(hidden, folder, k, repeats):
+    """The table the hidden robot gives, as a collection of `repeats` steps per
+    pair measures it at its starting charge (its battery off), with the
+    means' standard errors. This, not its file's table, is what a fitted
+    table means: the plant solver aims the robot at its file's table only to
+    within its criterion, and the standing pair's carry-over is the robot's
+    delays', which no table sets."""
+    doc = copy.deepcopy(hidden)
+    doc["battery"]["enabled"] = False
+    plant = os.path.join(folder, "hidden_start_charge_%d.yaml" % k)
+    with open(plant, "w") as f:
+        yaml.safe_dump(doc, f)
+    bag = os.path.join(folder, "hidden_long_%d.bag" % k)
+    subprocess.run([built.program("prismbot_sim_collect", "twin_recovery"), "--out", bag,
+                    "--plant", plant, "--seed", str(100000 + k), "--repeats", str(repeats),
+                    "--quiet"], check=True, stdout=subprocess.DEVNULL)
+    try:
+        cells, _ = fit_gaussian_table(StepExtractor(0.5).extract(read_bags([bag])))
+    finally:
+        os.remove(bag)
+    return {(c.left, c.right): (np.asarray(c.mean, float),
+                                np.asarray(c.std, float) / np.sqrt(max(c.n, 1))) for c in cells}
+
+
+def table_coverage(truth, twin):
+    """Of the table's means (16 pairs x 3 axes), how many the twin's 2-SE
+    intervals cover (the truth's own standard error added), and the misses
+    (pair, axis, z)."""
     se = {(c["left"], c["right"]): c["mean"] for c in twin["identified"]["table_standard_error"]}
     got = {(c["left"], c["right"]): c["mean"] for c in twin["table"]["cells"]}
     covered = total = 0
-    for c in hidden["table"]["cells"]:
-        k = (c["left"], c["right"])
+    misses = []
+    for k, (mean, truth_se) in truth.items():
         for i in range(3):
             total += 1
-            covered += abs(got[k][i] - c["mean"][i]) <= 2 * se[k][i]
-    return covered, total
+            both = math.hypot(se[k][i], truth_se[i])
+            z = (got[k][i] - mean[i]) / both if both > 0 else float("inf")
+            if abs(z) <= 2:
+                covered += 1
+            else:
+                misses.append([k[0], k[1], "xyz"[i], round(float(z), 2)])
+    return covered, total, misses
 
 
 def rms_cross_track(evaluate, plant, params, period, seeds):
@@ -191,7 +233,11 @@ def run_draw(k, base, ranges, folder, args, log):
     row["verdicts"] = {p: verdict(row["estimates"][p], truth[p]) for p in PARAMETERS}
     row["ranges_hold"] = {p: range_holds(row["estimates"][p], truth[p]) for p in PARAMETERS
                           if "range" in row["estimates"][p]}
-    row["table"] = table_coverage(hidden_doc, twin_doc)
+    truth_table = (measured_table(hidden_doc, folder, k, args.truth_repeats)
+                   if args.truth_repeats > 0 else doc_table(hidden_doc))
+    covered, total, misses = table_coverage(truth_table, twin_doc)
+    row["table"] = [covered, total]
+    row["table_misses"] = misses
     if args.seeds > 0:
         row["closed_loop"] = closed_loop(folder, hidden, twin, args.seeds, args.tune_seeds,
                                          args.attribute)
@@ -266,6 +312,9 @@ def main(argv=None):
     p.add_argument("--attribute", action="store_true",
                    help="also run the gains on the hidden robot with the twin's table: how much "
                    "of the closed-loop gap is the table's sampling error")
+    p.add_argument("--truth-repeats", type=int, default=100,
+                   help="the table's truth: the hidden robot at its starting charge measured "
+                   "by a collection of this many steps per pair; 0: its file's table [100]")
     p.add_argument("--json", help="write every draw's numbers here")
     p.add_argument("--folder", help="keep the plants here [a temporary folder]")
     args = p.parse_args(argv)
