@@ -24,9 +24,10 @@ def test_the_table_judges_up_to_one_second_only():
         results[("occ", "mdp", 0.0, "estimator", d)] = figures(rms)
     text = occlusion_table(results, [1.0, 2.0], [0.0])
     rows = [line for line in text.splitlines() if line.startswith("| every pose")]
-    assert len(rows) == 2
-    assert rows[0].endswith("| 1.10 | holds |")
-    assert rows[1].endswith("| 5.00 |  |")  # 2 s: reported, no verdict
+    assert len(rows) == 3
+    assert rows[0].endswith("| 1.00 |  |")  # the unoccluded run itself
+    assert rows[1].endswith("| 1.10 | holds |")
+    assert rows[2].endswith("| 5.00 |  |")  # 2 s: reported, no verdict
 
 
 def test_the_estimator_runs_on_the_same_model_as_the_mdp():

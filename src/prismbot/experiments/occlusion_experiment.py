@@ -63,19 +63,19 @@ def holds(cell, clear):
 
 
 def cell(s):
-    return "%d/%d, %d / %d, %.2f" % (s["completed"], s["of"], s["stops"], s["occlusions"],
-                                     s["rms_mm"])
+    return "%d/%d, %d / %d, %.2f, %.1f" % (s["completed"], s["of"], s["stops"], s["occlusions"],
+                                           s["rms_mm"], s["speed_mm_s"])
 
 
 def occlusion_table(results, durations, regimes):
     lines = ["| regime | controller | occlusion (s) | motion capture: laps, stops / occlusions, "
-             "RMS (mm) | estimator: laps, stops / occlusions, RMS (mm) | estimator / unoccluded "
+             "RMS (mm), speed (mm/s) | estimator: the same | estimator's RMS / unoccluded "
              "| bar |",
              "|---|---|---|---|---|---|---|"]
     for period in regimes:
         for c in CONTROLLERS:
             clear = results.get(("occ", c, period, "mocap", 0.0))
-            for d in durations:
+            for d in [0.0] + durations:
                 m = results.get(("occ", c, period, "mocap", d))
                 e = results.get(("occ", c, period, "estimator", d))
                 if not (m and e and clear):
