@@ -373,20 +373,15 @@ SLOPE_DRAWS = 4000  # draws of the binding's slopes for the parameters' interval
 
 def propagate(A, sd_a, b, cov_s, target, centre, x, moving, rng, draws=SLOPE_DRAWS):
     """The parameters' 2-SE half-widths (matched space) and covariance, with
-    the binding's own slopes uncertain: each draw takes each statistic's
-    slope on its own parameter from its posterior (A_jj +- sd_a_jj) and one
-    bag's scatter of the statistics (cov_s), and maps the bag's statistics to
-    parameters. A slope known to +-30 % widens the interval by more than its
-    first-order share (1/slope is convex), which the delta method at the
-    centre misses. The cross slopes stay at their means: the collections
-    hardly resolve them (their spread is the prior's, PRIOR_CROSS_SD), and
-    drawn at that spread they make the inverse near-singular in a few draws,
-    whose tails would widen every interval past its plausible range. The
-    half-width is the larger side of the draws' 2.3-97.7 % interval about x;
-    the covariance keeps the first-order correlations scaled to those widths."""
+    the binding's slopes uncertain: each draw takes the slopes from their
+    posterior (A +- sd_a) and one bag's scatter of the statistics (cov_s),
+    and maps the bag's statistics to parameters. A slope known to +-30 %
+    widens the interval by more than its first-order share (1/slope is
+    convex), which the delta method at the centre would miss. The half-width
+    is the larger side of the draws' 2.3-97.7 % interval about x; the
+    covariance keeps the first-order correlations scaled to those widths."""
     m = list(moving)
-    Am = A[np.ix_(m, m)]
-    sdm = np.diag(np.diag(sd_a[np.ix_(m, m)]))
+    Am, sdm = A[np.ix_(m, m)], sd_a[np.ix_(m, m)]
     cm = cov_s[np.ix_(m, m)]
     chol = np.linalg.cholesky(cm + 1e-30 * np.eye(len(m)))
     d = (target - b)[m]
