@@ -12,9 +12,13 @@
   <arg name="seed" default=""/>
   <arg name="speedup" default="10" doc="sim seconds per wall second"/>
   <arg name="command_period" default=""/>
+  <arg name="estimator" default="false"
+       doc="drive on the pose estimate (motion capture, the simulated gyro and the model fused) rather than the motion capture's pose"/>
+  <arg name="estimator_model_file" default="$(find prismbot)/config/models/main_job_gaussian_table.yaml"
+       doc="the learned model the estimator predicts each command's motion with"/>
   <arg name="rviz" default="true"/>
   <arg name="laps" default="0" doc="stop everything after this many laps and print the result (0: run on)"/>
-  <arg name="record" default="false" doc="record the run with rosbag (cmd, pose, tracking, reference_path, plan)"/>
+  <arg name="record" default="false" doc="record the run with rosbag (cmd, pose, tracking, reference_path, plan, imu, battery, pose_estimate)"/>
   <arg name="bag" default="$(env HOME)/.ros/prismbot_sim.bag" doc="the bag, when record is true"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -33,9 +37,14 @@
       <arg name="model_file" value="$(arg model_file)"/>
       <arg name="path_file" value="$(arg path_file)"/>
       <arg name="command_period" value="$(arg command_period)"/>
+      <arg name="pose_source" value="$(eval 'estimator' if estimator else '')"/>
+    </include>
+    <include if="$(arg estimator)" file="$(find prismbot)/launch/include/estimator.launch">
+      <arg name="manager" value="manager"/>
+      <arg name="model_file" value="$(arg estimator_model_file)"/>
     </include>
     <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
-          args="-O $(arg bag) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/tracking /$(arg robot)/reference_path /$(arg robot)/plan"/>
+          args="-O $(arg bag) /$(arg robot)/cmd /$(arg robot)/pose /$(arg robot)/tracking /$(arg robot)/reference_path /$(arg robot)/plan /$(arg robot)/imu /$(arg robot)/battery /$(arg robot)/pose_estimate"/>
     <node if="$(eval laps > 0)" pkg="prismbot" type="tracking_monitor" name="tracking_monitor"
           args="--laps $(arg laps)" output="screen" required="true"/>
   </group>
