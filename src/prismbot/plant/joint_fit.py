@@ -16,9 +16,7 @@ bag's: the effects' cross-talk is in the model, so none is counted twice or
 left biased. A second round, centred on that answer in a narrower box,
 refines it. The standard errors are the statistics' scatter about the model
 (what one bag scatters by, had it come from the twin) carried through the
-model's inverse, over the posterior of the model's slopes (propagate): a
-statistic that follows its parameter with a slope of 0.77 +- 0.28 says less
-than its scatter over 0.77 alone. A parameter whose 2-SE interval spans its whole plausible
+model's inverse. A parameter whose 2-SE interval spans its whole plausible
 range (PLAUSIBLE), or whose statistic does not move with it, is written as
 unknown with the reason.
 
@@ -368,40 +366,6 @@ def binding(params, rows_x, rows_s, centre):
     return b, A, cov, sd_a, int(ok.sum()), float(xtx_inv[0, 0])
 
 
-SLOPE_DRAWS = 4000  # draws of the binding's slopes for the parameters' intervals
-
-
-def propagate(A, sd_a, b, cov_s, target, centre, x, moving, rng, draws=SLOPE_DRAWS):
-    """The parameters' 2-SE half-widths (matched space) and covariance, with
-    the binding's slopes uncertain: each draw takes the slopes from their
-    posterior (A +- sd_a) and one bag's scatter of the statistics (cov_s),
-    and maps the bag's statistics to parameters. A slope known to +-30 %
-    widens the interval by more than its first-order share (1/slope is
-    convex), which the delta method at the centre would miss. The half-width
-    is the larger side of the draws' 2.3-97.7 % interval about x; the
-    covariance keeps the first-order correlations scaled to those widths."""
-    m = list(moving)
-    Am, sdm = A[np.ix_(m, m)], sd_a[np.ix_(m, m)]
-    cm = cov_s[np.ix_(m, m)]
-    chol = np.linalg.cholesky(cm + 1e-30 * np.eye(len(m)))
-    d = (target - b)[m]
-    out = []
-    for _ in range(draws):
-        a_draw = Am + sdm * rng.standard_normal(Am.shape)
-        try:
-            out.append(centre[m] + np.linalg.solve(a_draw, d + chol @ rng.standard_normal(len(m))))
-        except np.linalg.LinAlgError:
-            continue
-    out = np.array(out)
-    lo, hi = np.percentile(out, [2.275, 97.725], axis=0)
-    half = np.maximum(hi - x[m], x[m] - lo)
-    ainv = np.linalg.inv(Am)
-    first = ainv @ cm @ ainv.T
-    sd1 = np.sqrt(np.maximum(np.diag(first), 1e-300))
-    scale = (half / 2.0) / sd1
-    return half, first * np.outer(scale, scale)
-
-
 def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print,
           run_seconds=None):
     """The joint fit: the plant document matched, per parameter an Estimate
@@ -442,13 +406,12 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print,
         log("  round %d (%d collections): %s" % (r, n, ", ".join(
             "%s %.4g" % (q.name, q.to_value(x[j])) for j, q in enumerate(params))))
         centre = x
-    # Uncertainty: one bag's scatter about the binding (cov), the binding's
-    # intercept's at the answer (b_var, in collections) and its slopes' own
-    # (their posterior), through its inverse.
+    # Uncertainty: one bag's scatter about the binding (cov) and the binding's
+    # own at the answer (b_var, in collections), through its inverse.
     estimates = {}
     if moving:
-        half, cov_x = propagate(A, sd_a, b, cov * (1.0 + b_var), target, design.centre, x,
-                                moving, np.random.default_rng(21))
+        Ainv = np.linalg.inv(A[np.ix_(moving, moving)])
+        cov_x = Ainv @ (cov[np.ix_(moving, moving)] * (1.0 + b_var)) @ Ainv.T
     for j, q in enumerate(params):
         lo_hi = (q.lo, q.hi)
         if j not in moving:
@@ -456,7 +419,7 @@ def match(base_doc, found, cells, simulator, rounds=2, candidates=8, log=print,
                                          "(slope %.2g +- %.2g over %d simulated collections)"
                                          % (q.statistic, A[j, j], sd_a[j, j], n))
             continue
-        se_space = half[moving.index(j)] / 2.0
+        se_space = math.sqrt(max(cov_x[moving.index(j), moving.index(j)], 0.0))
         value = q.to_value(x[j])
         low, high = q.to_value(x[j] - 2 * se_space), q.to_value(x[j] + 2 * se_space)
         se = (high - low) / 4.0
