@@ -168,3 +168,33 @@ def test_three_motors_need_the_stock_firmware(tmp_path):
         load_robot(write_robot(tmp_path, doc))
     doc["firmware"] = "stock"
     assert len(model_of(load_robot(write_robot(tmp_path, doc))).table()) == 64
+
+
+def test_the_assumptions_factors_act_on_their_own_terms():
+    # Each factor against the thesis table itself (the thesis placement, where
+    # every term is the table's): no pair term leaves the single-motor rows'
+    # sum; twice the spread doubles a single motor's extra variance; the turn
+    # per moment scales the moment's share of a single motor's turn only.
+    t = ThesisTable(base())
+    rest_mean, rest_var = t.rest()
+    nominal = PlacementModel(t, thesis(), thesis())
+    no_pairs = PlacementModel(t, thesis(), thesis(), {"pair_interaction": 0.0})
+    wide = PlacementModel(t, thesis(), thesis(), {"spread": 2.0})
+    for ul, ur in itertools.product(LEVELS, LEVELS):
+        mean, _ = no_pairs.step([ul, ur])
+        np.testing.assert_allclose(mean, t.mean[(ul, 0)] + t.mean[(0, ur)] - rest_mean,
+                                   atol=1e-12)
+        np.testing.assert_allclose(nominal.step([ul, ur])[0], t.mean[(ul, ur)], atol=1e-12)
+    for u in LEVELS[1:]:
+        _, std = wide.step([u, 0])
+        np.testing.assert_allclose(std ** 2, rest_var + 2 * np.maximum(t.var[(u, 0)] - rest_var, 0),
+                                   rtol=1e-9, atol=1e-15)
+    turn = PlacementModel(t, thesis(), thesis(), {"turn_per_moment": 1.5})
+    left = thesis()["motors"][0]
+    for u in LEVELS[1:]:
+        push = t.mean[(u, 0)] - rest_mean
+        moment = left["position"][0] * push[1] - left["position"][1] * push[0]
+        assert turn.step([u, 0])[0][2] - t.mean[(u, 0)][2] == pytest.approx(
+            0.5 * nominal.k * moment, abs=1e-12)
+    with pytest.raises(ValueError, match="unknown assumption grip"):
+        PlacementModel(t, thesis(), thesis(), {"grip": 1.0})

@@ -102,10 +102,26 @@ def cross(p, f):
     return p[0] * f[1] - p[1] * f[0]
 
 
-class PlacementModel:
-    """Steps of a robot from its motors' placement (module docstring)."""
+# The model's assumptions as factors on its terms (1: as the docstring says).
+# A design search (scripts/design_robot) scores a placement over plants drawn
+# with them in ranges, so it cannot exploit one guess.
+ASSUMPTIONS = ("turn_per_moment", "pair_interaction", "spread")
 
-    def __init__(self, thesis_table, thesis_robot, robot):
+
+class PlacementModel:
+    """Steps of a robot from its motors' placement (module docstring).
+    assumptions: factors on the model's terms, each 1 unless given:
+    turn_per_moment on k (how much a push's moment turns the body: 1, and the
+    thesis motors' torques are what k leaves of their rows), pair_interaction
+    on every pair's term in the mean (assumption 2), spread on every motor's
+    extra variance (assumption 3)."""
+
+    def __init__(self, thesis_table, thesis_robot, robot, assumptions=None):
+        unknown = sorted(set(assumptions or {}) - set(ASSUMPTIONS))
+        if unknown:
+            raise ValueError("unknown assumption %s (known: %s)" % (", ".join(unknown),
+                                                                  ", ".join(ASSUMPTIONS)))
+        self.assume = dict({a: 1.0 for a in ASSUMPTIONS}, **(assumptions or {}))
         self.t = thesis_table
         ref = {m["like"]: m for m in thesis_robot["motors"]}
         if set(ref) != {"left", "right"}:
@@ -139,18 +155,23 @@ class PlacementModel:
     def _single(self, m, u):
         """Motor m alone at level u: its step beyond the rest's, in the robot's frame."""
         step = turned(self.t.mean[alone(m["like"], u)] - self.t.rest()[0], self._axis_angle(m))
-        step[2] = self.k * cross(np.array(m["position"], float), step[:2]) + self.torque[u][m["like"]]
+        k = self.k * self.assume["turn_per_moment"]
+        step[2] = k * cross(np.array(m["position"], float), step[:2]) + self.torque[u][m["like"]]
         return step
 
     def _extra_var(self, like, u):
         """The thesis motor `like` alone at level u: its variance beyond the rest's, in its
         own frame (dx, dy along and across its push; dyaw)."""
+        return self.assume["spread"] * self._thesis_extra(like, u)
+
+    def _thesis_extra(self, like, u):
+        """The same, as the thesis table has it (no assumption's factor)."""
         return np.maximum(self.t.var[alone(like, u)] - self.t.rest()[1], 0.0)
 
     def _thesis_ratio(self, ul, ur):
         """Per axis, the thesis pair's extra variance at (left ul, right ur) over the sum of
         its motors' extras alone (1 where neither adds any)."""
-        singles = self._extra_var("left", ul) + self._extra_var("right", ur)
+        singles = self._thesis_extra("left", ul) + self._thesis_extra("right", ur)
         both = self.t.var[(ul, ur)] - self.t.rest()[1]
         return np.where(singles > 0, np.maximum(both, 0.0) / np.where(singles > 0, singles, 1.0),
                         1.0)
@@ -176,7 +197,7 @@ class PlacementModel:
             mean = self._interaction(ul, ur)
             base = np.array(r["position"], float) - np.array(l["position"], float)
         angle = math.atan2(base[1], base[0]) - math.atan2(self.baseline[1], self.baseline[0])
-        return turned(mean, angle)
+        return self.assume["pair_interaction"] * turned(mean, angle)
 
     def _variance(self, pwm):
         """The step's variance (module docstring, 3)."""
