@@ -51,6 +51,7 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
+  <exec_depend>python3-optuna</exec_depend>
   <exec_depend>python3-tk</exec_depend>
 
   <test_depend>rostest</test_depend>

@@ -1,0 +1,185 @@
+"""Which Prism bot to build: searches motor placements for a task file
+(config/design/*.yaml: the paths the robot must follow, the regime, the
+design space of 2 to 4 motors, their positions within the body's outline,
+spin axes and motor kinds, and the ranges of plant_from_placement's
+assumptions). Each proposed placement is scored by the controller it would
+really get (prismbot.design.score: the MDP on each predicted member's table,
+in the simulator, solves charged; the worst member's error, penalised below
+the task's speed). The optimiser is Optuna's TPE (Debian's python3-optuna):
+the space is conditional (a third motor's position exists only for three
+motors), mixed (counts and kinds with positions and angles), and each
+evaluation costs seconds, which TPE spends where good designs were; its study
+lives in an SQLite file, so a run that stops resumes where it was, and
+--budget bounds the minutes of each run. --sampler random draws the same
+space uniformly (the comparison the search must beat). Writes to --out: the
+study, a ranked table (ranked.md), and per best design its robot file,
+predicted plant and a drawing of the body with its motors and spin axes,
+and the Pareto plot over error, speed and tightest turn (pareto.png).
+Offline: no ROS master."""
+import argparse
+import math
+import os
+import shutil
+import sys
+import time
+
+import yaml
+
+from prismbot import built
+from prismbot.design.drawing import draw_robot, pareto_front, plot_pareto
+from prismbot.design.score import evaluate, predict, reference, robot_doc
+from prismbot.design.task import TaskError, axis_of, load_task
+
+
+def suggest(trial, design):
+    """A placement from the trial: motor count, then per motor position, axis, kind."""
+    lo, hi = design["motors"]
+    n = trial.suggest_int("motors", lo, hi)
+    motors = []
+    for i in range(n):
+        x = trial.suggest_float("x%d" % i, -design["half_length"], design["half_length"])
+        y = trial.suggest_float("y%d" % i, -design["half_width"], design["half_width"])
+        angle = trial.suggest_float("axis%d" % i, -math.pi, math.pi)
+        like = trial.suggest_categorical("like%d" % i, list(design["kinds"]))
+        motors.append({"position": [x, y], "axis": axis_of(angle), "like": like})
+    return motors
+
+
+def study_for(out, task, sampler, seed):
+    import optuna
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    samplers = {"tpe": lambda: optuna.samplers.TPESampler(seed=seed, multivariate=True,
+                                                          group=True, n_startup_trials=8),
+                "random": lambda: optuna.samplers.RandomSampler(seed=seed)}
+    storage = "sqlite:///" + os.path.abspath(os.path.join(out, "study.db"))
+    return optuna.create_study(study_name="%s-%s-%d" % (task["name"], sampler, seed),
+                               storage=storage, direction="minimize", load_if_exists=True,
+                               sampler=samplers[sampler]())
+
+
+def search(task, out, budget_min, sampler, seed, jobs, binary, trials=None, log=print):
+    """Runs the study for budget_min minutes (or `trials` trials); returns it."""
+    study = study_for(out, task, sampler, seed)
+    refs = reference()
+    started = time.time()
+
+    def objective(trial):
+        robot = robot_doc("design_%d" % trial.number, suggest(trial, task["design"]))
+        r = evaluate(robot, task, os.path.join(out, "trials", str(trial.number)), binary, jobs,
+                     refs)
+        trial.set_user_attr("robot", robot)
+        trial.set_user_attr("result", r)
+        return r["score"]
+
+    def progress(study, trial):
+        r = trial.user_attrs.get("result", {})
+        best = study.best_trial
+        log("design_robot: trial %d (%d motors): worst member %.2f mm, %.1f mm/s%s; best so far "
+            "trial %d, %.2f mm; %.1f of %s min" % (
+                trial.number, trial.params.get("motors", 0), 1e3 * r.get("worst_error_m", 0),
+                1e3 * r.get("speed_mps", 0), "" if r.get("completed") else " (laps not completed)",
+                best.number, 1e3 * best.value, (time.time() - started) / 60.0,
+                "%g" % budget_min if budget_min else "-"))
+
+    study.optimize(objective, n_trials=trials, timeout=60.0 * budget_min if budget_min else None,
+                   callbacks=[progress], catch=(RuntimeError, ValueError))
+    return study
+
+
+def ranked_rows(study, top):
+    done = [t for t in study.trials if t.value is not None and "result" in t.user_attrs]
+    return sorted(done, key=lambda t: t.value)[:top], done
+
+
+def fmt_turn(r):
+    return "/".join("%.0f" % (1e3 * v) if math.isfinite(v) else "-" for v in r["tightest_turn_m"])
+
+
+def row_text(label, r, paths):
+    per = r["per_member"][str(r["worst_member"])]
+    return "| %s | %.2f | %.2f | %.2f | %.1f | %s | %s | %s |" % (
+        label, 1e3 * r["worst_error_m"], 1e3 * r["mean_error_m"], 1e3 * r["nominal_error_m"],
+        1e3 * r["speed_mps"], fmt_turn(r), "yes" if r["completed"] else "**no**",
+        " | ".join("%.2f" % (1e3 * per[p["name"]]["rms_m"]) for p in paths))
+
+
+def write_outputs(study, task, out, top, references, binary, jobs, log=print):
+    best, done = ranked_rows(study, top)
+    paths = task["paths"]
+    head = ("| design | worst member (mm) | mean of members (mm) | nominal (mm) | speed (mm/s) | "
+            "tightest turn left/right (mm) | every lap | " +
+            " | ".join("worst member on %s (mm)" % p["name"] for p in paths) + " |")
+    lines = [head, "|" + "---|" * (7 + len(paths))]
+    base, thesis = reference()
+    # The study's best now (a resumed study's ranking replaces the last run's).
+    shutil.rmtree(os.path.join(out, "best"), ignore_errors=True)
+    for rank, t in enumerate(best, 1):
+        folder = os.path.join(out, "best", "%d_trial%d" % (rank, t.number))
+        os.makedirs(folder, exist_ok=True)
+        robot = t.user_attrs["robot"]
+        with open(os.path.join(folder, "robot.yaml"), "w") as f:
+            yaml.safe_dump(robot, f, sort_keys=False, default_flow_style=None)
+        doc, _ = predict(robot, None, base, thesis)
+        with open(os.path.join(folder, "plant.yaml"), "w") as f:
+            yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None, width=100)
+        r = t.user_attrs["result"]
+        draw_robot(robot, os.path.join(folder, "drawing.png"), task["design"],
+                   "rank %d (trial %d): worst member %.2f mm" % (rank, t.number,
+                                                                1e3 * r["worst_error_m"]))
+        lines.append(row_text("%d. trial %d (%d motors)" % (rank, t.number, len(robot["motors"])),
+                              r, paths))
+    for name, path in references:
+        with open(path) as f:
+            robot = yaml.safe_load(f)
+        r = evaluate(robot, task, os.path.join(out, "references", name), binary, jobs)
+        lines.append(row_text("%s (%d motors)" % (name, len(robot["motors"])), r, paths))
+        log("design_robot: reference %s: worst member %.2f mm" % (name, 1e3 * r["worst_error_m"]))
+    front = pareto_front([t.user_attrs["result"] for t in done])
+    plot_pareto([t.user_attrs["result"] for t in done], front, os.path.join(out, "pareto.png"),
+                task["name"])
+    text = ("Task %s: %d designs evaluated (%s); errors: RMS cross-track, each member's mean "
+            "over the paths, a lap not completed counted as %g mm; speed: the nominal member's "
+            "mean over the paths.\n\n" % (task["name"], len(done), study.study_name, 20)
+            + "\n".join(lines) + "\n")
+    with open(os.path.join(out, "ranked.md"), "w") as f:
+        f.write(text)
+    return text
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("task", help="the task file (config/design/*.yaml)")
+    p.add_argument("--out", default="output/design", help="folder for the study and results")
+    p.add_argument("--budget", type=float, default=20.0, help="minutes of this run [20]")
+    p.add_argument("--trials", type=int, help="stop after this many trials of this run instead")
+    p.add_argument("--sampler", choices=("tpe", "random"), default="tpe")
+    p.add_argument("--seed", type=int, default=1, help="the sampler's seed [1]")
+    p.add_argument("--jobs", type=int, default=2, help="evaluations at once [2]")
+    p.add_argument("--top", type=int, default=5, help="designs written out [5]")
+    p.add_argument("--reference", action="append", default=[], metavar="ROBOT_FILE",
+                   help="also score this robot file in the table (repeatable)")
+    p.add_argument("--eval", help="the prismbot_eval binary [the built one]")
+    a = p.parse_args(argv)
+    try:
+        task = load_task(a.task)
+    except TaskError as e:
+        sys.exit("design_robot: %s" % e)
+    if not (a.budget > 0 or a.trials):
+        p.error("--budget must be positive (or give --trials)")
+    for r in a.reference:
+        if not os.path.exists(r):
+            p.error("--reference: no such file %s" % r)
+    binary = a.eval or built.program("prismbot_eval", "design_robot")
+    os.makedirs(a.out, exist_ok=True)
+    def log(m):
+        print(m, file=sys.stderr, flush=True)
+    study = search(task, a.out, None if a.trials else a.budget, a.sampler, a.seed, a.jobs,
+                   binary, a.trials, log)
+    refs = [(os.path.splitext(os.path.basename(r))[0], r) for r in a.reference]
+    print(write_outputs(study, task, a.out, a.top, refs, binary, a.jobs, log))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
