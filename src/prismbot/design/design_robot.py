@@ -46,8 +46,12 @@ def suggest(trial, design):
 
 
 def study_for(out, task, sampler, seed):
+    import warnings
+
     import optuna
     optuna.logging.set_verbosity(optuna.logging.WARNING)
+    # TPE's multivariate and group options are marked experimental (Optuna 3.1).
+    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
     samplers = {"tpe": lambda: optuna.samplers.TPESampler(seed=seed, multivariate=True,
                                                           group=True, n_startup_trials=8),
                 "random": lambda: optuna.samplers.RandomSampler(seed=seed)}
