@@ -38,6 +38,7 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
       .option("--params", o.params_file)
       .option("--model", o.model_file)
       .option("--plant", o.plant_file)
+      .flag("--no-solve", [&] { o.solve = false; })
       .option("--path", o.path_file)
       .flag("--closed", [&] { o.path_closed = true; })
       .flag("--open", [&] { o.path_closed = false; })
@@ -126,6 +127,8 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
         "or --model FILE)");
   if (o.mocap_latency >= 0 && !o.family_file.empty())
     throw std::invalid_argument("--mocap-latency: not with --plant-family (its members draw it)");
+  if (!o.solve && !o.family_file.empty())
+    throw std::invalid_argument("--no-solve: not with --plant-family (its members are solved)");
   if (o.members > 0 && o.family_file.empty())
     throw std::invalid_argument("--members needs --plant-family FILE");
   if (!o.family_file.empty() && !o.disabled.empty())
@@ -155,7 +158,14 @@ EpisodeSpec makeSpec(const EvalOptions& o) {
   EpisodeSpec spec;
   // With a family, every member brings its own solved plant: solving the
   // plant file too would only cost start-up time (a solve is ~3 s).
-  if (o.family_file.empty()) spec.plant = sim::loadSolvedPlant(o.plant_file, o.disabled);
+  if (o.family_file.empty() && o.solve) {
+    spec.plant = sim::loadSolvedPlant(o.plant_file, o.disabled);
+  } else if (o.family_file.empty()) {
+    // The observation itself, with the noise's analytic correction (plant_config.h):
+    // no solve (seconds to minutes for three or four motors), a little less faithful.
+    spec.plant = sim::loadPlantConfig(o.plant_file);
+    for (const std::string& e : o.disabled) sim::disableEffect(spec.plant, e);
+  }
   spec.strategy.name = o.controller;
   control::loadStrategyParams(o.params_file, spec.strategy);
   if (!o.model_file.empty()) spec.strategy.mdp.model_file = o.model_file;

@@ -19,6 +19,8 @@ const char* const kUsage =
     "  --params FILE          strategy parameters (YAML)  [config/<controller>.yaml, or\n"
     "                         <controller>_step.yaml with a command period]\n"
     "  --plant FILE           simulated robot (YAML)                [config/plant_default.yaml]\n"
+    "  --no-solve             run the plant file unsolved (its observed table with the noise's\n"
+    "                         analytic correction; no solve: a design search's fast look)\n"
     "  --path FILE            path, CSV or YAML of x, y in metres   [figure-8]\n"
     "  --closed, --open       the path file is closed / open (a CSV: closed when it ends\n"
     "                         where it begins)\n"

@@ -99,6 +99,14 @@ TEST(EvalOptions, CountsAreWholeNumbersInRange) {
   EXPECT_EQ(o.first_seed, 101u);
 }
 
+TEST(EvalOptions, NoSolveRunsThePlantFileAsItIs) {
+  const prismbot::eval::EvalOptions o = parse({"--no-solve"});
+  EXPECT_FALSE(o.solve);
+  EXPECT_FALSE(prismbot::eval::makeSpec(o).plant.solve.solved);
+  EXPECT_NE(errorOf({"--no-solve", "--plant-family", "f.yaml"}).find("not with --plant-family"),
+            std::string::npos);
+}
+
 TEST(EvalOptions, TheEstimatorsOptionsNeedItAndItNeedsAModel) {
   EXPECT_EQ(errorOf({"--pose-source", "vicon"}),
             "--pose-source: 'vicon' is not mocap or estimator");

@@ -27,7 +27,7 @@ import yaml
 
 from prismbot import built
 from prismbot.design.drawing import draw_robot, pareto_front, plot_pareto
-from prismbot.design.score import evaluate, predict, reference, robot_doc
+from prismbot.design.score import PENALTY_M, evaluate, predict, reference, robot_doc
 from prismbot.design.task import TaskError, axis_of, load_task
 
 
@@ -70,7 +70,7 @@ def search(task, out, budget_min, sampler, seed, jobs, binary, trials=None, log=
     def objective(trial):
         robot = robot_doc("design_%d" % trial.number, suggest(trial, task["design"]))
         r = evaluate(robot, task, os.path.join(out, "trials", str(trial.number)), binary, jobs,
-                     refs)
+                     refs, solve=False)
         trial.set_user_attr("robot", robot)
         trial.set_user_attr("result", r)
         return r["score"]
@@ -99,25 +99,38 @@ def fmt_turn(r):
     return "/".join("%.0f" % (1e3 * v) if math.isfinite(v) else "-" for v in r["tightest_turn_m"])
 
 
-def row_text(label, r, paths):
+def row_text(label, r, paths, searched=None):
     per = r["per_member"][str(r["worst_member"])]
-    return "| %s | %.2f | %.2f | %.2f | %.1f | %s | %s | %s |" % (
-        label, 1e3 * r["worst_error_m"], 1e3 * r["mean_error_m"], 1e3 * r["nominal_error_m"],
+    return "| %s | %s | %.2f | %.2f | %.2f | %.1f | %s | %s | %s |" % (
+        label, "%.2f" % (1e3 * searched) if searched is not None else "-",
+        1e3 * r["worst_error_m"], 1e3 * r["mean_error_m"], 1e3 * r["nominal_error_m"],
         1e3 * r["speed_mps"], fmt_turn(r), "yes" if r["completed"] else "**no**",
         " | ".join("%.2f" % (1e3 * per[p["name"]]["rms_m"]) for p in paths))
 
 
 def write_outputs(study, task, out, top, references, binary, jobs, log=print):
+    """The search's best `top` designs confirmed on solved plants, ranked by
+    that, with their files; the references scored the same way; the Pareto
+    plot of every design (the search's figures); ranked.md."""
     best, done = ranked_rows(study, top)
     paths = task["paths"]
-    head = ("| design | worst member (mm) | mean of members (mm) | nominal (mm) | speed (mm/s) | "
-            "tightest turn left/right (mm) | every lap | " +
+    head = ("| design | search: worst member, unsolved (mm) | worst member (mm) | mean of members "
+            "(mm) | nominal (mm) | speed (mm/s) | tightest turn left/right (mm) | every lap | " +
             " | ".join("worst member on %s (mm)" % p["name"] for p in paths) + " |")
-    lines = [head, "|" + "---|" * (7 + len(paths))]
+    lines = [head, "|" + "---|" * (8 + len(paths))]
     base, thesis = reference()
+    confirmed = []
+    for t in best:
+        r = evaluate(t.user_attrs["robot"], task, os.path.join(out, "confirm", str(t.number)),
+                     binary, jobs, (base, thesis), solve=True)
+        log("design_robot: trial %d confirmed on solved plants: worst member %.2f mm (search "
+            "%.2f mm)" % (t.number, 1e3 * r["worst_error_m"],
+                         1e3 * t.user_attrs["result"]["worst_error_m"]))
+        confirmed.append((t, r))
+    confirmed.sort(key=lambda tr: tr[1]["score"])
     # The study's best now (a resumed study's ranking replaces the last run's).
     shutil.rmtree(os.path.join(out, "best"), ignore_errors=True)
-    for rank, t in enumerate(best, 1):
+    for rank, (t, r) in enumerate(confirmed, 1):
         folder = os.path.join(out, "best", "%d_trial%d" % (rank, t.number))
         os.makedirs(folder, exist_ok=True)
         robot = t.user_attrs["robot"]
@@ -126,24 +139,26 @@ def write_outputs(study, task, out, top, references, binary, jobs, log=print):
         doc, _ = predict(robot, None, base, thesis)
         with open(os.path.join(folder, "plant.yaml"), "w") as f:
             yaml.safe_dump(doc, f, sort_keys=False, default_flow_style=None, width=100)
-        r = t.user_attrs["result"]
         draw_robot(robot, os.path.join(folder, "drawing.png"), task["design"],
                    "rank %d (trial %d): worst member %.2f mm" % (rank, t.number,
                                                                 1e3 * r["worst_error_m"]))
         lines.append(row_text("%d. trial %d (%d motors)" % (rank, t.number, len(robot["motors"])),
-                              r, paths))
+                              r, paths, t.user_attrs["result"]["worst_error_m"]))
     for name, path in references:
         with open(path) as f:
             robot = yaml.safe_load(f)
-        r = evaluate(robot, task, os.path.join(out, "references", name), binary, jobs)
+        r = evaluate(robot, task, os.path.join(out, "references", name), binary, jobs,
+                     (base, thesis), solve=True)
         lines.append(row_text("%s (%d motors)" % (name, len(robot["motors"])), r, paths))
         log("design_robot: reference %s: worst member %.2f mm" % (name, 1e3 * r["worst_error_m"]))
     front = pareto_front([t.user_attrs["result"] for t in done])
     plot_pareto([t.user_attrs["result"] for t in done], front, os.path.join(out, "pareto.png"),
                 task["name"])
-    text = ("Task %s: %d designs evaluated (%s); errors: RMS cross-track, each member's mean "
-            "over the paths, a lap not completed counted as %g mm; speed: the nominal member's "
-            "mean over the paths.\n\n" % (task["name"], len(done), study.study_name, 20)
+    text = ("Task %s: %d designs evaluated (%s), searched on unsolved predicted plants, the best "
+            "%d confirmed on solved ones; errors: RMS cross-track, each member's mean over the "
+            "paths, a lap not completed counted as %g mm; speed: the nominal member's mean over "
+            "the paths.\n\n" % (task["name"], len(done), study.study_name, len(best),
+                                  1e3 * PENALTY_M)
             + "\n".join(lines) + "\n")
     with open(os.path.join(out, "ranked.md"), "w") as f:
         f.write(text)

@@ -102,10 +102,10 @@ def params_for(motors, regime):
     return share.config("mdp_step_any_robot.yaml" if motors == 2 else "mdp_step_many_motors.yaml")
 
 
-def eval_args(path, plant, model, params, task):
+def eval_args(path, plant, model, params, task, solve=True):
     args = ["--controller", "mdp", "--plant", plant, "--model", model, "--params", params,
             "--command-period", "%g" % task["regime"], "--start-facing", "travel",
-            "--seeds", str(task["seeds"]), "--json"]
+            "--seeds", str(task["seeds"]), "--json"] + ([] if solve else ["--no-solve"])
     if path["figure8"] is not None:
         args += ["--figure8-size", "%g" % path["figure8"][0], "%g" % path["figure8"][1]]
     else:
@@ -124,7 +124,7 @@ def run_eval(binary, args):
     return json.loads(r.stdout)["runs"][0], None
 
 
-def solve(solver, plant):
+def solve_plant(solver, plant):
     """None once the plant is solved (and cached), else (None, why)."""
     r = subprocess.run([solver, plant], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True)
@@ -133,8 +133,12 @@ def solve(solver, plant):
     return None, (r.stdout.strip().splitlines() or ["exit %d" % r.returncode])[-1]
 
 
-def evaluate(robot, task, folder, binary, jobs=2, refs=None):
-    """Every member on every path: the design's figures (SI units) and score."""
+def evaluate(robot, task, folder, binary, jobs=2, refs=None, solve=True):
+    """Every member on every path: the design's figures (SI units) and score.
+    solve False: each member runs unsolved (prismbot_eval --no-solve: its
+    predicted table with the noise's analytic correction), seconds instead of
+    a solve of up to minutes for three or four motors: the search's look,
+    confirmed on solved plants for the designs it ranks best."""
     base, thesis = refs or reference()
     os.makedirs(folder, exist_ok=True)
     runs = []
@@ -150,13 +154,14 @@ def evaluate(robot, task, folder, binary, jobs=2, refs=None):
         write_model(mfile, model_doc(model, base["table"]["dt"], robot["name"]))
         params = params_for(len(robot["motors"]), task["regime"])
         for path in task["paths"]:
-            runs.append((i, path["name"], eval_args(path, plant, mfile, params, task)))
+            runs.append((i, path["name"], eval_args(path, plant, mfile, params, task, solve)))
     # Each member's plant solved once (the solver's cache serves every path's
     # run after), the members at once; one the solver cannot make fails its runs.
     solver = os.path.join(os.path.dirname(binary), "prismbot_solve_plant")
     plants = sorted({r[2][r[2].index("--plant") + 1] for r in runs})
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        solved = dict(zip(plants, pool.map(lambda f: solve(solver, f), plants)))
+        solved = (dict(zip(plants, pool.map(lambda f: solve_plant(solver, f), plants))) if solve
+                  else dict.fromkeys(plants))
         done = list(pool.map(lambda r: solved[r[2][r[2].index("--plant") + 1]] or
                              run_eval(binary, r[2]), runs))
     per = {}
