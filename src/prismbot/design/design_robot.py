@@ -171,7 +171,9 @@ def main(argv=None):
     p.add_argument("task", help="the task file (config/design/*.yaml)")
     p.add_argument("--out", default="output/design", help="folder for the study and results")
     p.add_argument("--budget", type=float, default=20.0, help="minutes of this run [20]")
-    p.add_argument("--trials", type=int, help="stop after this many trials of this run instead")
+    p.add_argument("--trials", type=int,
+                   help="stop after this many trials of this run instead (0: none, the study's "
+                   "results written again, e.g. with --reference)")
     p.add_argument("--sampler", choices=("tpe", "random"), default="tpe")
     p.add_argument("--seed", type=int, default=1, help="the sampler's seed [1]")
     p.add_argument("--jobs", type=int, default=2, help="evaluations at once [2]")
@@ -184,8 +186,10 @@ def main(argv=None):
         task = load_task(a.task)
     except TaskError as e:
         sys.exit("design_robot: %s" % e)
-    if not (a.budget > 0 or a.trials):
+    if not (a.budget > 0 or a.trials is not None):
         p.error("--budget must be positive (or give --trials)")
+    if a.trials is not None and a.trials < 0:
+        p.error("--trials must be >= 0")
     for r in a.reference:
         if not os.path.exists(r):
             p.error("--reference: no such file %s" % r)
@@ -193,8 +197,13 @@ def main(argv=None):
     os.makedirs(a.out, exist_ok=True)
     def log(m):
         print(m, file=sys.stderr, flush=True)
-    study = search(task, a.out, None if a.trials else a.budget, a.sampler, a.seed, a.jobs,
-                   binary, a.trials, log)
+    if a.trials == 0:  # no new trials: the study's results written again
+        study = study_for(a.out, task, a.sampler, a.seed)
+        if not study.trials:
+            sys.exit("design_robot: --trials 0: no study in %s to write out" % a.out)
+    else:
+        study = search(task, a.out, None if a.trials else a.budget, a.sampler, a.seed, a.jobs,
+                       binary, a.trials, log)
     refs = [(os.path.splitext(os.path.basename(r))[0], r) for r in a.reference]
     print(write_outputs(study, task, a.out, a.top, refs, binary, a.jobs, log))
     return 0
