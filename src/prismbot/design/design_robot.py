@@ -101,6 +101,8 @@ def fmt_turn(r):
 
 def row_text(label, r, paths, searched=None):
     per = r["per_member"][str(r["worst_member"])]
+    if r.get("solver_notes"):
+        label += " (a member solved short of its criterion)"
     return "| %s | %s | %.2f | %.2f | %.2f | %.1f | %s | %s | %s |" % (
         label, "%.2f" % (1e3 * searched) if searched is not None else "-",
         1e3 * r["worst_error_m"], 1e3 * r["mean_error_m"], 1e3 * r["nominal_error_m"],

@@ -125,12 +125,15 @@ def run_eval(binary, args):
 
 
 def solve_plant(solver, plant):
-    """None once the plant is solved (and cached), else (None, why)."""
+    """Solves the plant into the solver's cache, so that every path's run
+    after finds it; None when it reproduces its table, else the solver's
+    last word (a plant solved short of its criterion still runs: what it
+    missed is noted in the design's result)."""
     r = subprocess.run([solver, plant], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True)
     if r.returncode == 0:
         return None
-    return None, (r.stdout.strip().splitlines() or ["exit %d" % r.returncode])[-1]
+    return (r.stdout.strip().splitlines() or ["exit %d" % r.returncode])[-1].strip()
 
 
 def evaluate(robot, task, folder, binary, jobs=2, refs=None, solve=True):
@@ -160,10 +163,9 @@ def evaluate(robot, task, folder, binary, jobs=2, refs=None, solve=True):
     solver = os.path.join(os.path.dirname(binary), "prismbot_solve_plant")
     plants = sorted({r[2][r[2].index("--plant") + 1] for r in runs})
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        solved = (dict(zip(plants, pool.map(lambda f: solve_plant(solver, f), plants))) if solve
-                  else dict.fromkeys(plants))
-        done = list(pool.map(lambda r: solved[r[2][r[2].index("--plant") + 1]] or
-                             run_eval(binary, r[2]), runs))
+        notes = ([n for n in pool.map(lambda f: solve_plant(solver, f), plants) if n]
+                 if solve else [])
+        done = list(pool.map(lambda r: run_eval(binary, r[2]), runs))
     per = {}
     failure = None
     for (i, name, _), (batch, why) in zip(runs, done):
@@ -191,4 +193,4 @@ def evaluate(robot, task, folder, binary, jobs=2, refs=None, solve=True):
             "slowest_speed_mps": slowest,
             "completed": all(p["completed"] == p["of"] for m in per.values() for p in m.values()),
             "tightest_turn_m": list(turns), "per_member": {str(k): v for k, v in per.items()},
-            "failed": failure}
+            "failed": failure, "solver_notes": notes}
