@@ -14,13 +14,13 @@ namespace eval {
 
 struct EvalOptions {
   std::string controller = "diff_drive";
-  std::string params_file;          // default: config/<controller>[_step].yaml of this package
-  std::string model_file;           // --model: the mdp strategy's learned model
-  std::string plant_file;           // default: config/plant_default.yaml
-  bool solve = true;                // --no-solve: run the plant file unsolved (a search's fast look)
-  std::string family_file;          // --plant-family: run on its members instead
-  int members = 0;                  // --members K (0: the family file's own count)
-  std::string path_file;            // empty: the figure-8
+  std::string params_file;  // default: config/<controller>[_step].yaml of this package
+  std::string model_file;   // --model: the mdp strategy's learned model
+  std::string plant_file;   // default: config/plant_default.yaml
+  bool solve = true;        // --no-solve: run the plant file unsolved (a search's fast look)
+  std::string family_file;  // --plant-family: run on its members instead
+  int members = 0;          // --members K (0: the family file's own count)
+  std::string path_file;    // empty: the figure-8
   std::optional<bool> path_closed;  // --closed / --open: decides over the file
   double figure8_a = 0.3, figure8_b = 0.3;
   int seeds = 10;
