@@ -22,6 +22,7 @@ design:
   half_length: 0.015    # m: the body's outline, x forward, about its centre
   half_width: 0.018     # m, y left
   kinds: [left, right]  # each motor is built like one of the thesis motors
+  min_spacing: 0.008    # m between motors' centres: a design with two nearer is not built (pruned)
 # plant_from_placement's assumptions, each a factor on its term (1: as its
 # docstring states): a design is scored on `members` predicted plants, the
 # nominal one and the rest drawn uniformly in these ranges with `seed`.

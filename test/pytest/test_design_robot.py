@@ -14,7 +14,7 @@ import yaml
 
 from prismbot.design.drawing import pareto_front
 from prismbot.design.score import members, robot_doc, tightest_turns, predict, reference
-from prismbot.design.task import TaskError, load_task
+from prismbot.design.task import TaskError, load_task, too_close
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TASK = os.path.join(REPO, "config", "design", "figure8_and_tight.yaml")
@@ -80,6 +80,16 @@ def test_every_design_is_scored_on_the_same_members_the_nominal_first():
             assert lo <= value <= hi
 
 
+def test_motors_nearer_than_the_spacing_are_found(tmp_path):
+    at = [{"position": p} for p in ([0.0, 0.0], [0.01, 0.0], [0.0, 0.0075])]
+    assert too_close(at, 0.008) == (0, 2)  # 7.5 mm apart
+    assert too_close(at, 0.007) is None
+    bad = shipped()
+    bad["design"]["min_spacing"] = -0.001
+    with pytest.raises(TaskError, match="design.min_spacing"):
+        load_task(write(tmp_path, bad))
+
+
 def test_firmware_and_outputs_follow_the_motor_count():
     two = robot_doc("d", [{"position": [0, 0.01], "axis": [0, 1], "like": "left"},
                           {"position": [0, -0.01], "axis": [0, -1], "like": "right"}])
@@ -110,6 +120,7 @@ def test_a_short_search_writes_its_outputs_and_resumes(tmp_path):
     doc = shipped()
     doc.update(seeds=1, paths=[{"name": "figure-8", "figure8": [0.3, 0.3]}])
     doc["design"]["motors"] = [2, 2]
+    doc["design"]["min_spacing"] = 0.0  # every trial scored: the count below is exact
     doc["assumptions"]["members"] = 1
     task, out = write(tmp_path, doc), str(tmp_path / "out")
     script = os.path.join(REPO, "scripts", "design_robot")

@@ -28,7 +28,7 @@ import yaml
 from prismbot import built
 from prismbot.design.drawing import draw_robot, pareto_front, plot_pareto
 from prismbot.design.score import PENALTY_M, evaluate, predict, reference, robot_doc
-from prismbot.design.task import TaskError, axis_of, load_task
+from prismbot.design.task import TaskError, axis_of, load_task, too_close
 
 
 def suggest(trial, design):
@@ -63,12 +63,18 @@ def study_for(out, task, sampler, seed):
 
 def search(task, out, budget_min, sampler, seed, jobs, binary, trials=None, log=print):
     """Runs the study for budget_min minutes (or `trials` trials); returns it."""
+    import optuna
     study = study_for(out, task, sampler, seed)
     refs = reference()
     started = time.time()
 
     def objective(trial):
-        robot = robot_doc("design_%d" % trial.number, suggest(trial, task["design"]))
+        motors = suggest(trial, task["design"])
+        close = too_close(motors, task["design"]["min_spacing"])
+        if close is not None:
+            # Not a robot one can build: pruned, not scored (TPE learns the region).
+            raise optuna.TrialPruned("motors %d and %d closer than min_spacing" % close)
+        robot = robot_doc("design_%d" % trial.number, motors)
         r = evaluate(robot, task, os.path.join(out, "trials", str(trial.number)), binary, jobs,
                      refs, solve=False)
         trial.set_user_attr("robot", robot)
@@ -76,7 +82,10 @@ def search(task, out, budget_min, sampler, seed, jobs, binary, trials=None, log=
         return r["score"]
 
     def progress(study, trial):
-        r = trial.user_attrs.get("result", {})
+        if "result" not in trial.user_attrs:
+            log("design_robot: trial %d pruned: motors closer than min_spacing" % trial.number)
+            return
+        r = trial.user_attrs["result"]
         best = study.best_trial
         log("design_robot: trial %d (%d motors): worst member %.2f mm, %.1f mm/s%s; best so far "
             "trial %d, %.2f mm; %.1f of %s min" % (

@@ -24,6 +24,7 @@ DESIGN_DEFAULTS = {
     "half_length": 0.015,   # m: the body's outline, a rectangle about its centre (x forward)
     "half_width": 0.018,    # m (y left)
     "kinds": ["left", "right"],  # the thesis motors a motor may be built like
+    "min_spacing": 0.008,   # m between two motors' centres (a 7 mm coin motor and a margin)
 }
 ASSUMPTION_DEFAULTS = {
     "members": 3,  # predicted plants per design: the nominal one and members - 1 drawn
@@ -104,6 +105,8 @@ def load_task(path):
     for key in ("half_length", "half_width"):
         if not (isinstance(d[key], (int, float)) and 0 < d[key] < 0.2):
             raise TaskError("%s: design.%s: must be in (0, 0.2) m" % (path, key))
+    if not (isinstance(d["min_spacing"], (int, float)) and 0 <= d["min_spacing"] < 0.1):
+        raise TaskError("%s: design.min_spacing: must be in [0, 0.1) m" % path)
     if not d["kinds"] or any(k not in ("left", "right") for k in d["kinds"]):
         raise TaskError("%s: design.kinds: left and/or right (the thesis motors)" % path)
     t["design"] = d
@@ -119,3 +122,13 @@ def load_task(path):
 def axis_of(angle):
     """A spin axis (unit vector in the body's plane) at `angle` rad from x."""
     return [round(math.cos(angle), 9), round(math.sin(angle), 9)]
+
+
+def too_close(motors, spacing):
+    """The first pair of motors (indices) nearer than `spacing` m, or None."""
+    for i in range(len(motors)):
+        for j in range(i + 1, len(motors)):
+            a, b = motors[i]["position"], motors[j]["position"]
+            if math.hypot(a[0] - b[0], a[1] - b[1]) < spacing:
+                return i, j
+    return None
