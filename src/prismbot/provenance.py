@@ -26,3 +26,12 @@ def commit():
                               universal_newlines=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
+
+
+def made_by(script, argv, started):
+    """A results page's first words: the command as run, the commit, the CPU
+    and its cores, the day it started (a datetime)."""
+    import sys
+    return "Made by `scripts/%s %s` at commit %s on %s (%d cores), %s" % (
+        script, " ".join(argv if argv is not None else sys.argv[1:]), commit(), cpu(),
+        os.cpu_count() or 0, started.strftime("%Y-%m-%d"))

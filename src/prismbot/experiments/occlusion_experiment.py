@@ -13,14 +13,11 @@ estimator, no occlusion."""
 import argparse
 import concurrent.futures
 import datetime
-import json
 import os
-import subprocess
-import sys
 
 from prismbot import built
 from prismbot import share
-from prismbot.provenance import commit, cpu
+from prismbot.provenance import made_by
 
 MODEL = os.path.join(share.config(), "models", "main_job_gaussian_table.yaml")
 CONTROLLERS = ["diff_drive", "mdp"]
@@ -134,20 +131,12 @@ def main(argv=None):
     regimes = [float(r) for r in a.regimes.split(",") if r]
     jobs = jobs_for(durations, regimes, a.seeds, not a.no_latency)
     os.makedirs(os.path.join(a.out, "json"), exist_ok=True)
-    env = dict(os.environ, PRISMBOT_EVAL_THREADS="1")  # the jobs share the cores instead
     started = datetime.datetime.now()
 
     def run(job):
         key, args = job
         file = os.path.join(a.out, "json", "_".join(str(k) for k in key) + ".json")
-        if not os.path.exists(file):  # a rerun resumes where the last one stopped
-            out = subprocess.run([binary] + args, check=True, stdout=subprocess.PIPE,
-                                 universal_newlines=True, env=env).stdout
-            with open(file + ".part", "w") as f:
-                f.write(out)
-            os.replace(file + ".part", file)
-        with open(file) as f:
-            return key, summary(json.load(f)["runs"][0])
+        return key, summary(built.cached_json(binary, args, file)["runs"][0])
 
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
@@ -156,13 +145,11 @@ def main(argv=None):
             print("occlusion_experiment: [%d/%d] %s: %d/%d laps, %d stops, %.2f mm"
                   % (i + 1, len(jobs), " ".join(str(k) for k in key), s["completed"], s["of"],
                      s["stops"], s["rms_mm"]), flush=True)
-    header = ("Made by `scripts/occlusion_experiment %s` at commit %s on %s (%d cores), %s, in "
-              "%.0f min. The figure-8, %d seeds a cell, the plant config/plant_default.yaml; RMS: "
-              "the true pose's cross-track at every exposure (occluded or not), mm; solves "
-              "charged (measured).\n\n" % (
-                  " ".join(argv if argv is not None else sys.argv[1:]), commit(), cpu(),
-                  os.cpu_count() or 0, started.strftime("%Y-%m-%d"),
-                  (datetime.datetime.now() - started).total_seconds() / 60, a.seeds))
+    header = made_by("occlusion_experiment", argv, started) + (
+        ", in %.0f min. The figure-8, %d seeds a cell, the plant config/plant_default.yaml; RMS: "
+        "the true pose's cross-track at every exposure (occluded or not), mm; solves "
+        "charged (measured).\n\n" % (
+            (datetime.datetime.now() - started).total_seconds() / 60, a.seeds))
     text = "## Occlusions\n\n" + occlusion_table(results, durations, regimes) + "\n"
     if not a.no_latency:
         text += ("\n## Latency compensation (every pose, motion capture %g ms late)\n\n"

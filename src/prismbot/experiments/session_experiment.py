@@ -11,14 +11,11 @@ of the calibrated baseline. The MDP runs its parameter files as shipped
 import argparse
 import concurrent.futures
 import datetime
-import json
 import os
-import subprocess
-import sys
 
 from prismbot import built
 from prismbot import share
-from prismbot.provenance import commit, cpu
+from prismbot.provenance import made_by
 
 CONFIG = share.config()
 PATHS = {
@@ -145,21 +142,13 @@ def main(argv=None):
                         seeds = a.seeds_pose if period == 0 else a.seeds_step
                         jobs.append(((family, path, period, calibrate), c, cell_args(
                             family, path, period, c, calibrate, a.members, seeds)))
-    env = dict(os.environ, PRISMBOT_EVAL_THREADS="1")  # the jobs share the cores instead
     started = datetime.datetime.now()
 
     def run(job):
         key, c, args = job
         name = "%s_%s_%s_%s_%s.json" % (key[0], key[1], key[2], "cal" if key[3] else "raw", c)
         file = os.path.join(a.out, "json", name)
-        if not os.path.exists(file):  # a rerun resumes where the last one stopped
-            out = subprocess.run([binary] + args, check=True, stdout=subprocess.PIPE,
-                                 stderr=subprocess.DEVNULL, universal_newlines=True, env=env).stdout
-            with open(file + ".part", "w") as f:
-                f.write(out)
-            os.replace(file + ".part", file)
-        with open(file) as f:
-            return key, c, summary(json.load(f)["runs"])
+        return key, c, summary(built.cached_json(binary, args, file, quiet=True)["runs"])
 
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
@@ -170,14 +159,12 @@ def main(argv=None):
                                  "calibrated" if key[3] else "raw", c, s[0]["rms_mm"],
                                  s[1]["rms_mm"], s[0]["speed_mm_s"]), flush=True)
     text = table(results, regimes)
-    header = ("Made by `scripts/session_experiment %s` at commit %s on %s (%d cores), %s, in %d "
-              "min. Errors: RMS cross-track, mm; each family's mean of members and its worst "
-              "member; %d members, %d seeds each in the step regime and %d at every pose; solves "
-              "charged (measured).\n\n" % (
-                  " ".join(argv if argv is not None else sys.argv[1:]), commit(), cpu(),
-                  os.cpu_count() or 0, started.strftime("%Y-%m-%d"),
-                  (datetime.datetime.now() - started).total_seconds() / 60, a.members,
-                  a.seeds_step, a.seeds_pose))
+    header = made_by("session_experiment", argv, started) + (
+        ", in %d min. Errors: RMS cross-track, mm; each family's mean of members and its worst "
+        "member; %d members, %d seeds each in the step regime and %d at every pose; solves "
+        "charged (measured).\n\n" % (
+            (datetime.datetime.now() - started).total_seconds() / 60, a.members,
+            a.seeds_step, a.seeds_pose))
     with open(os.path.join(a.out, "session_table.md"), "w") as f:
         f.write(header + text + "\n")
     print(header + text)
