@@ -209,6 +209,8 @@ EpisodeSpec makeSpec(const EvalOptions& o) {
   return spec;
 }
 
+bool reportsSenses(const EvalOptions& o) { return o.occlusion > 0 || o.pose_source != "mocap"; }
+
 std::vector<std::uint64_t> seedList(const EvalOptions& o) {
   std::vector<std::uint64_t> seeds;
   for (int i = 0; i < o.seeds; ++i) seeds.push_back(o.first_seed + static_cast<std::uint64_t>(i));

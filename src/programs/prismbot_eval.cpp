@@ -115,7 +115,7 @@ int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::Episod
             << (o.path_file.empty() ? "figure-8" : o.path_file) << ", command period "
             << o.command_period << " s\n";
   eval::printTableHeader(std::cout);
-  const bool senses = o.occlusion > 0 || o.pose_source != "mocap";
+  const bool senses = eval::reportsSenses(o);
   for (const eval::BatchSummary& b : all) {
     eval::printSummaryRow(std::cout, b);
     eval::printPlannerRow(std::cout, b);
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
               << " m), command period " << o.command_period << " s\n";
     eval::printTableHeader(std::cout);
     eval::printSeedRows(std::cout, batches.front());
-    const bool senses = o.occlusion > 0 || o.pose_source != "mocap";
+    const bool senses = eval::reportsSenses(o);
     for (const eval::BatchSummary& b : batches) {
       eval::printSummaryRow(std::cout, b);
       eval::printPlannerRow(std::cout, b);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "eval_spec.h"
 #include "prismbot/common/command_line.h"
 #include "prismbot/eval/batch.h"
 #include "prismbot/eval/eval_options.h"
@@ -18,13 +19,7 @@ using namespace prismbot;
 
 namespace {
 
-eval::EpisodeSpec spec() {
-  eval::EpisodeSpec s;
-  s.plant = sim::loadPlantConfig(std::string(PRISMBOT_CONFIG_DIR) + "/plant_default.yaml");
-  control::loadStrategyParams(std::string(PRISMBOT_CONFIG_DIR) + "/diff_drive.yaml", s.strategy);
-  s.laps = 0.3;
-  return s;
-}
+eval::EpisodeSpec spec() { return test::baselineSpec(0.3); }
 
 }  // namespace
 

@@ -8,21 +8,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "prismbot/eval/episode.h"
+#include "eval_spec.h"
 #include "prismbot/planner/motion_model.h"
-#include "prismbot/sim/plant_config.h"
 
 using namespace prismbot;
 
 namespace {
 
-eval::EpisodeSpec spec() {
-  eval::EpisodeSpec s;
-  s.plant = sim::loadPlantConfig(std::string(PRISMBOT_CONFIG_DIR) + "/plant_default.yaml");
-  control::loadStrategyParams(std::string(PRISMBOT_CONFIG_DIR) + "/diff_drive.yaml", s.strategy);
-  s.laps = 0.4;
-  return s;
-}
+eval::EpisodeSpec spec() { return test::baselineSpec(0.4); }
 
 eval::EstimatorUse estimator() {
   return eval::defaultEstimatorUse(planner::loadMotionModel(

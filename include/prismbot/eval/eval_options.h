@@ -55,6 +55,9 @@ EvalOptions parseEvalOptions(int argc, char** argv, const std::string& usage, bo
 
 control::Path loadPath(const EvalOptions& o);
 EpisodeSpec makeSpec(const EvalOptions& o);
+// Whether a run's report has the true pose's error, stops and occlusions
+// (printStopsRow): with occlusions or a pose source other than mocap.
+bool reportsSenses(const EvalOptions& o);
 std::vector<std::uint64_t> seedList(const EvalOptions& o);
 
 }  // namespace eval
