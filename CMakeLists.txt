@@ -252,7 +252,7 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Every script: a thin entry point to src/prismbot/<name>.py.
 catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
   scripts/evaluate_run scripts/fit_models scripts/fleet_check scripts/fleet_experiment scripts/fleet_launch scripts/fit_plant scripts/radio_failures scripts/slider_sim
-  scripts/mdp_floor scripts/session_experiment scripts/occlusion_experiment scripts/design_robot scripts/calibrate_body scripts/plot_session scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
+  scripts/mdp_floor scripts/session_experiment scripts/occlusion_experiment scripts/design_robot scripts/design_loop scripts/calibrate_body scripts/plot_session scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
   scripts/tracking_monitor scripts/trajectory_error scripts/tune_mdp scripts/validate_plant scripts/data_budget
   scripts/twin_recovery
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

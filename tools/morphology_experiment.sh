@@ -41,15 +41,10 @@ for robot in $robots; do
     *) plant=$repo/config/plant_${robot#prism_}.yaml ;;
   esac
   motors=$(python3 -c "import yaml,sys; t=yaml.safe_load(open(sys.argv[1]))['table']; print(t.get('motors', 2))" "$plant")
-  # Repeats per command so that the grid fits in 5 minutes: the thesis' 4
-  # levels, 16 x 20 and 64 x 6 steps of 0.5 s (plus returns from the edge).
-  # Four motors would get 256 x 2, too few for a table's spread: their grid
-  # leaves out 10000, the level at which Table 5.1's motors do not move the
-  # robot (its (0, 10000) and (10000, 10000) rows are the robot at rest), for
-  # 81 x 7. The network plans over its own grid (mdp_step_many_motors.yaml's
+  # The grid that fits in 5 minutes (prismbot.design.collection_plan says
+  # why). The network plans over its own grid (mdp_step_many_motors.yaml's
   # levels: [], the model file's pwm_levels).
-  levels=0,10000,20000,30000
-  case $motors in 2) repeats=20 ;; 3) repeats=6 ;; *) repeats=7 levels=0,20000,30000 ;; esac
+  read -r levels repeats < <(python3 -m prismbot.design.collection_plan "$motors")
   min=5
   mdp_step=$repo/config/mdp_step_any_robot.yaml
   [[ $motors -gt 2 ]] && mdp_step=$repo/config/mdp_step_many_motors.yaml

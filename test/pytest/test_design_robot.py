@@ -4,6 +4,7 @@ objective; every design is scored on the same members, the nominal one
 first; a two-motor design is a Prism-firmware robot on M4 and M1, more are
 stock on M1..Mn; and a short search writes its outputs and resumes its study."""
 import itertools
+import json
 import os
 import subprocess
 import sys
@@ -138,3 +139,54 @@ def test_a_short_search_writes_its_outputs_and_resumes(tmp_path):
         assert os.path.getsize(os.path.join(out, "best", best[0], f)) > 0
     robot = yaml.safe_load(open(os.path.join(out, "best", best[0], "robot.yaml")))
     assert robot["format"] == "prismbot-robot/1" and len(robot["motors"]) == 2
+
+
+def test_every_collection_plan_fits_five_minutes_with_a_spread_per_command():
+    from prismbot.design.collection_plan import plan
+    from prismbot.fitting.gaussian_fit import fit_gaussian_table
+    import inspect
+    min_samples = inspect.signature(fit_gaussian_table).parameters["min_samples"].default
+    for motors in (2, 3, 4):
+        levels, repeats = plan(motors)
+        commands = len(levels) ** motors
+        assert commands * repeats * 0.5 <= 300.0, motors  # the issue's 5 minutes of 0.5 s steps
+        assert repeats >= min_samples, motors  # else fit_models leaves the command out
+    assert plan(2) == ((0, 10000, 20000, 30000), 20)  # Table 5.1's grid and n
+    with pytest.raises(ValueError, match="2 to 4 motors"):
+        plan(5)
+
+
+def test_the_loop_on_the_thesis_placement_collects_fits_and_keeps_the_promise(tmp_path):
+    base, thesis = reference()
+    design = tmp_path / "design"
+    design.mkdir()
+    with open(str(design / "robot.yaml"), "w") as f:
+        yaml.safe_dump(thesis, f)
+    doc, _ = predict(thesis, None, base, thesis)
+    with open(str(design / "plant.yaml"), "w") as f:
+        yaml.safe_dump(doc, f)
+    task = shipped()
+    task.update(seeds=2, paths=[{"name": "figure-8", "figure8": [0.3, 0.3]}])
+    task_file = write(tmp_path, task)
+    out = str(tmp_path / "loop")
+    r = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "design_loop"),
+                        str(design), task_file, "--out", out], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, universal_newlines=True, timeout=1800)
+    assert r.returncode == 0, r.stderr[-3000:]
+    loop = json.load(open(os.path.join(out, "loop.json")))
+    # The thesis' own collection: 16 pairs of 20 steps (the step extractor may drop one
+    # or two a pair, its report names why), under 5 minutes of robot time.
+    model = yaml.safe_load(open(os.path.join(out, "models", "gaussian_table.yaml")))
+    assert len(model["cells"]) == 16 and min(c["n"] for c in model["cells"]) >= 18
+    assert loop["collection"]["minutes"] <= 5.0
+    # (Whether the fit reproduces its plant's table is the plant solver's test, test_recovery:
+    # one collection's 96 figures sit at the criterion's edge now and then.)
+    row = loop["paths"][0]
+    assert row["fitted"]["completed"] == row["promised"]["completed"] == 2
+    assert abs(row["fitted"]["rms_m"] / row["promised"]["rms_m"] - 1.0) <= 0.25
+    assert "Within 25 % of the promise" in r.stdout
+    # A folder that is not a design is named.
+    r = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "design_loop"),
+                        str(tmp_path), task_file], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, universal_newlines=True, timeout=60)
+    assert r.returncode != 0 and "has no robot.yaml" in r.stderr

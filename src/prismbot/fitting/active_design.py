@@ -19,7 +19,6 @@ automated here yet."""
 import argparse
 import itertools
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -28,6 +27,8 @@ import yaml
 
 from prismbot.bags.bag_steps import StepExtractor, read_bags
 from prismbot.fitting.gp_fit import GpSettings, fit_gp, rbf
+from prismbot.plant.sim_collect import collect as run_collection
+from prismbot.plant.sim_collect import options
 
 PRIMES = (2, 3, 5, 7)
 QUANTUM = 500  # PWM: commands are rounded to this
@@ -145,9 +146,8 @@ def collect(sim_collect, plant, commands, seed, folder, name):
     design = os.path.join(folder, name + ".txt")
     np.savetxt(design, commands, fmt="%d", header="a PWM per motor", delimiter=" ")
     bag = os.path.join(folder, name + ".bag")
-    subprocess.run([sim_collect, "--out", bag, "--plant", plant, "--commands", design,
-                    "--repeats", "1", "--return", "seen", "--seed", str(seed), "--quiet"],
-                   check=True, stdout=subprocess.DEVNULL)
+    run_collection(sim_collect, plant, bag, seed,
+                   options(repeats=1, commands=design, return_to="seen"))
     return StepExtractor(0.5).extract(read_bags([bag])), bag
 
 
@@ -245,7 +245,7 @@ def main(argv=None):
                                      settings)
                 line += ", random %s" % describe(rfit, truth, seed)
             print(line)
-    except (subprocess.CalledProcessError, ValueError, OSError) as e:
+    except (RuntimeError, ValueError, OSError) as e:
         sys.exit("active_design: %s" % e)
     return 0
 

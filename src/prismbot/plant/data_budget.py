@@ -9,7 +9,6 @@ a row. A lab reads off what to record for the precision it needs. Offline:
 no ROS master."""
 import argparse
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -17,6 +16,7 @@ import numpy as np
 import yaml
 
 from prismbot import built, share
+from prismbot.plant.sim_collect import collect, options
 from prismbot.plant.fit_plant import MOVING, identify, plant_document, speed_of
 
 # (estimate key, row label, unit, scale)
@@ -42,8 +42,7 @@ def joint_text(e, scale):
 
 def budget_column(plant, repeats, seed, folder, sim_collect, joint=False):
     bag = os.path.join(folder, "collect_%d.bag" % repeats)
-    subprocess.run([sim_collect, "--out", bag, "--plant", plant, "--repeats", str(repeats),
-                    "--seed", str(seed), "--quiet"], check=True, stdout=subprocess.DEVNULL)
+    collect(sim_collect, plant, bag, seed, options(repeats=repeats))
     cells, found, steps, run = identify([bag])
     minutes = run.command_seconds() / 60.0
     # The table: the median standard error of a moving pair's mean step (mm).

@@ -32,13 +32,13 @@ counted once."""
 import copy
 import math
 import os
-import subprocess
 import tempfile
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import yaml
 
+from prismbot.plant import sim_collect as sim_collect_run
 from prismbot.plant.fit_plant import (DRIFT_PER_DRAIN, Estimate, drain_limit, identify,
                                       set_battery, set_delays)
 
@@ -116,8 +116,7 @@ def collect_and_identify(job):
     """One simulated collection of a plant file, identified by fit_plant's
     estimators: (cells, estimates, robot seconds). The bag is removed."""
     sim_collect, design, dt, sharpness, lurch_periods, plant, seed, bag = job
-    subprocess.run([sim_collect, "--out", bag, "--plant", plant, "--seed", str(seed), "--quiet"] +
-                   design, check=True, stdout=subprocess.DEVNULL)
+    sim_collect_run.collect(sim_collect, plant, bag, seed, design)
     try:
         cells, found, _, run = identify([bag], dt, lurch_sharpness=sharpness,
                                         lurch_periods=lurch_periods)

@@ -25,7 +25,7 @@ import yaml
 from prismbot import built, share
 from prismbot.bags.bag_steps import StepExtractor, read_bags
 from prismbot.fitting.gaussian_fit import fit_gaussian_table
-from prismbot.plant import fit_plant
+from prismbot.plant import fit_plant, sim_collect
 
 PARAMETERS = ("noise_tau", "onset", "stop", "drain", "lurch_period", "lurch_depth",
               "jitter_position", "jitter_yaw")
@@ -132,9 +132,8 @@ def measured_table(hidden, folder, k, repeats):
     with open(plant, "w") as f:
         yaml.safe_dump(doc, f)
     bag = os.path.join(folder, "hidden_long_%d.bag" % k)
-    subprocess.run([built.program("prismbot_sim_collect", "twin_recovery"), "--out", bag,
-                    "--plant", plant, "--seed", str(100000 + k), "--repeats", str(repeats),
-                    "--quiet"], check=True, stdout=subprocess.DEVNULL)
+    sim_collect.collect(built.program("prismbot_sim_collect", "twin_recovery"), plant, bag,
+                        100000 + k, sim_collect.options(repeats=repeats))
     try:
         cells, _ = fit_gaussian_table(StepExtractor(0.5).extract(read_bags([bag])))
     finally:
@@ -201,7 +200,7 @@ def closed_loop(folder, hidden, twin, seeds, tune_seeds, attribute=False):
 
 def run_draw(k, base, ranges, folder, args, log):
     rng = np.random.default_rng(1000 + k)
-    sim_collect = built.program("prismbot_sim_collect", "twin_recovery")
+    program = built.program("prismbot_sim_collect", "twin_recovery")
     rejected = 0
     while True:
         hidden_doc = draw_plant(base, ranges, rng)
@@ -209,10 +208,8 @@ def run_draw(k, base, ranges, folder, args, log):
         with open(hidden, "w") as f:
             yaml.safe_dump(hidden_doc, f)
         bag = os.path.join(folder, "collect_%d.bag" % k)
-        r = subprocess.run([sim_collect, "--out", bag, "--plant", hidden, "--seed", str(k),
-                            "--repeats", str(args.repeats), "--quiet"],
-                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                           universal_newlines=True)
+        r = sim_collect.collect(program, hidden, bag, k, sim_collect.options(repeats=args.repeats),
+                                check=False)
         if r.returncode == 0:
             break
         rejected += 1  # the plant solver cannot make this robot give its table

@@ -1,0 +1,153 @@
+"""The loop a lab runs once a searched design is folded, rehearsed in
+simulation on the design's predicted plant: the design's collection plan
+(prismbot.design.collection_plan: at most about 5 minutes of robot time),
+collected (prismbot_sim_collect), fitted (scripts/fit_models: the Gaussian
+table a real collection would give), and the MDP on the fitted table driven
+on every task path, beside what the search promised: the MDP on the
+predicted table on the same plant (design_robot's nominal member, solved).
+On the folded robot the same plan goes through collect.launch and the
+fitted model replaces the prediction. Prints a markdown table and writes
+loop.json. Offline: no ROS master."""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+import yaml
+
+from prismbot import built
+from prismbot.bags.bag_steps import read_bags
+from prismbot.bags.model_file import write_model
+from prismbot.design.collection_plan import plan, sim_options
+from prismbot.design.score import (PENALTY_M, eval_args, model_doc, params_for, predict,
+                                   reference, run_eval, solve_plant)
+from prismbot.design.task import TaskError, load_task
+from prismbot.fitting.fit_models import fit_models
+from prismbot.plant.sim_collect import collect
+
+BAR = 0.25  # the fitted MDP's error within this fraction of the promised one (issue 38)
+
+
+def lap_figures(batch, seeds):
+    """(RMS cross-track m, a lap not completed counted as PENALTY_M; mean speed m/s; laps done)."""
+    if batch is None:
+        return PENALTY_M, 0.0, 0
+    per = batch["per_seed"]
+    rms = [s["rms_cross_track_m"] if s["completed"] else PENALTY_M for s in per]
+    return float(np.mean(rms)), batch["mean"]["mean_speed_mps"], sum(
+        1 for s in per if s["completed"])
+
+
+def run_loop(design, task, out, binary, sim_collect, seed=1, log=print):
+    """The loop on design (a folder design_robot wrote: robot.yaml, plant.yaml)
+    for the task; returns its figures (SI units)."""
+    with open(os.path.join(design, "robot.yaml")) as f:
+        robot = yaml.safe_load(f)
+    plant = os.path.join(design, "plant.yaml")
+    motors = len(robot["motors"])
+    os.makedirs(out, exist_ok=True)
+    base, thesis = reference()
+    # The promise: the nominal prediction's own table (what design_robot scored).
+    _, model = predict(robot, None, base, thesis)
+    promised_model = os.path.join(out, "predicted_table.yaml")
+    write_model(promised_model, model_doc(model, base["table"]["dt"], robot["name"]))
+    note = solve_plant(os.path.join(os.path.dirname(binary), "prismbot_solve_plant"), plant)
+    if note:
+        log("design_loop: the plant solver: %s" % note)
+    levels, repeats = plan(motors)
+    bag = os.path.join(out, "collect.bag")
+    log("design_loop: collecting %s: %d motors, levels %s, %d steps a command"
+        % (plant, motors, ",".join(str(v) for v in levels), repeats))
+    collect(sim_collect, plant, bag, seed, sim_options(motors))
+    report = []
+    fit_models([bag], os.path.join(out, "models"), plots=False, reference=plant,
+               log=report.append)
+    with open(os.path.join(out, "models", "fit_report.txt")) as f:
+        fit_text = f.read()
+    minutes = read_bags([bag]).command_seconds() / 60.0
+    fitted_model = os.path.join(out, "models", "gaussian_table.yaml")
+    params = params_for(motors, task["regime"])
+    rows = []
+    for path in task["paths"]:
+        row = {"path": path["name"]}
+        for key, m in (("promised", promised_model), ("fitted", fitted_model)):
+            batch, why = run_eval(binary, eval_args(path, plant, m, params, task))
+            rms, speed, done = lap_figures(batch, task["seeds"])
+            row[key] = {"rms_m": rms, "speed_mps": speed, "completed": done,
+                        "of": task["seeds"], "failed": why}
+        rows.append(row)
+        log("design_loop: %s: promised %.2f mm, fitted %.2f mm"
+            % (path["name"], 1e3 * row["promised"]["rms_m"], 1e3 * row["fitted"]["rms_m"]))
+    promised = float(np.mean([r["promised"]["rms_m"] for r in rows]))
+    fitted = float(np.mean([r["fitted"]["rms_m"] for r in rows]))
+    result = {"design": design, "robot": robot["name"], "motors": motors,
+              "collection": {"levels": list(levels), "repeats": repeats, "minutes": minutes,
+                             "seed": seed},
+              "fit_reproduces": any(line.startswith("REPRODUCES")
+                                    for line in fit_text.splitlines()), "paths": rows,
+              "promised_m": promised, "fitted_m": fitted, "ratio": fitted / promised - 1.0,
+              "within_bar": abs(fitted / promised - 1.0) <= BAR, "solver_note": note}
+    with open(os.path.join(out, "loop.json"), "w") as f:
+        json.dump(result, f, indent=1)
+    return result
+
+
+def render(r):
+    lines = ["Design %s (%d motors): collected %.1f min of robot time (levels %s, %d steps a "
+             "command), fitted: the table %s its plant's." % (
+                 r["robot"], r["motors"], r["collection"]["minutes"],
+                 ",".join(str(v) for v in r["collection"]["levels"]),
+                 r["collection"]["repeats"],
+                 "reproduces" if r["fit_reproduces"] else "does not reproduce"), "",
+             "| path | promised: MDP on the predicted table (mm) | fitted: MDP on the collected "
+             "table (mm) | fitted / promised - 1 | speed, promised / fitted (mm/s) | laps, "
+             "promised / fitted |", "|---|---|---|---|---|---|"]
+    for row in r["paths"]:
+        p, q = row["promised"], row["fitted"]
+        lines.append("| %s | %.2f | %.2f | %+.0f %% | %.1f / %.1f | %d / %d of %d |" % (
+            row["path"], 1e3 * p["rms_m"], 1e3 * q["rms_m"],
+            100 * (q["rms_m"] / p["rms_m"] - 1), 1e3 * p["speed_mps"], 1e3 * q["speed_mps"],
+            p["completed"], q["completed"], p["of"]))
+    lines.append("| mean over the paths | %.2f | %.2f | %+.0f %% | | |" % (
+        1e3 * r["promised_m"], 1e3 * r["fitted_m"], 100 * r["ratio"]))
+    lines += ["", "Within %d %% of the promise: %s." % (100 * BAR,
+                                                        "yes" if r["within_bar"] else "**no**")]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("design", help="a design's folder (design_robot's best/<rank>_trial<N>)")
+    p.add_argument("task", help="the task file the design was searched for")
+    p.add_argument("--out", help="folder for the collection, the models and loop.json "
+                   "[DESIGN/loop]")
+    p.add_argument("--seed", type=int, default=1, help="the collection's seed [1]")
+    p.add_argument("--eval", help="the prismbot_eval binary [the built one]")
+    p.add_argument("--sim-collect", help="the prismbot_sim_collect binary [the built one]")
+    a = p.parse_args(argv)
+    for name in ("robot.yaml", "plant.yaml"):
+        if not os.path.exists(os.path.join(a.design, name)):
+            p.error("%s has no %s: give a folder design_robot wrote (best/<rank>_trial<N>)"
+                    % (a.design, name))
+    try:
+        task = load_task(a.task)
+    except TaskError as e:
+        sys.exit("design_loop: %s" % e)
+    binary = a.eval or built.program("prismbot_eval", "design_loop")
+    sim = a.sim_collect or built.program("prismbot_sim_collect", "design_loop")
+
+    def log(m):
+        print(m, file=sys.stderr, flush=True)
+    try:
+        r = run_loop(a.design, task, a.out or os.path.join(a.design, "loop"), binary, sim,
+                     a.seed, log)
+    except (RuntimeError, ValueError) as e:
+        sys.exit("design_loop: %s" % e)
+    sys.stdout.write(render(r))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
