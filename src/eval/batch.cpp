@@ -61,6 +61,14 @@ BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
   work();
   for (std::thread& t : pool) t.join();
   s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  summariseRuns(s, spec.planner_time.describe());
+  return s;
+}
+
+void summariseRuns(BatchSummary& s, const std::string& time_charged) {
+  s.mean_rms_cross_track = s.mean_rms_heading = s.mean_speed = s.mean_laps = 0.0;
+  s.sim_time = s.mean_rms_true_cross_track = s.stopped_time = 0.0;
+  s.completed = s.stops = s.occlusions = 0;
   const double n = static_cast<double>(s.runs.size());
   for (const EpisodeResult& r : s.runs) {
     s.mean_rms_cross_track += r.rms_cross_track / n;
@@ -79,8 +87,7 @@ BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
     var += std::pow(r.rms_cross_track - s.mean_rms_cross_track, 2) / std::max(1.0, n - 1.0);
   }
   s.sd_rms_cross_track = std::sqrt(var);
-  summarisePlanner(s, spec.planner_time.describe());
-  return s;
+  summarisePlanner(s, time_charged);
 }
 
 void printTableHeader(std::ostream& out) {

@@ -80,26 +80,17 @@ int runFamily(const prismbot::eval::EvalOptions& o, const prismbot::eval::Episod
       std::cerr << "\n";
     }
   }
+  // The mean of members: every member's runs as one batch (each member has
+  // the same seeds, so its means are the members' means averaged; its spread
+  // is over every run of every member).
   eval::BatchSummary mean, worst = members.front();
   mean.label = o.controller + " mean of members";
   for (const eval::BatchSummary& b : members) {
-    const double w = 1.0 / members.size();
-    mean.mean_rms_cross_track += w * b.mean_rms_cross_track;
-    mean.sd_rms_cross_track += w * b.sd_rms_cross_track;
-    mean.mean_rms_heading += w * b.mean_rms_heading;
-    mean.mean_speed += w * b.mean_speed;
-    mean.mean_laps += w * b.mean_laps;
-    mean.sim_time += b.sim_time;
     mean.wall_time += b.wall_time;
-    mean.completed += b.completed;
-    mean.mean_rms_true_cross_track += w * b.mean_rms_true_cross_track;
-    mean.stops += b.stops;
-    mean.occlusions += b.occlusions;
-    mean.stopped_time += b.stopped_time;
     mean.runs.insert(mean.runs.end(), b.runs.begin(), b.runs.end());
     if (b.mean_rms_cross_track > worst.mean_rms_cross_track) worst = b;
   }
-  eval::summarisePlanner(mean, spec.planner_time.describe());
+  eval::summariseRuns(mean, spec.planner_time.describe());
   worst.label =
       o.controller + " worst member (" + worst.label.substr(worst.label.rfind(' ') + 1) + ")";
   std::vector<eval::BatchSummary> all = members;

@@ -41,7 +41,13 @@ struct BatchSummary {
 BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
                       const std::vector<std::uint64_t>& seeds, const std::string& label);
 
-// The planner's figures of s from its runs' solves (runBatch does this).
+// Every figure of s from its runs (runBatch does this; so does a plant
+// family's mean of members, from all its members' runs): the means over the
+// runs, the sums, the spread of the RMS cross-track and the planner's
+// figures. The wall time is left as it is.
+void summariseRuns(BatchSummary& s, const std::string& time_charged);
+
+// The planner's figures of s from its runs' solves (summariseRuns does this).
 void summarisePlanner(BatchSummary& s, const std::string& time_charged);
 
 void printTableHeader(std::ostream& out);
