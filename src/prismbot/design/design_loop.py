@@ -11,12 +11,13 @@ loop.json. Offline: no ROS master."""
 import argparse
 import json
 import os
+import subprocess
 import sys
 
 import numpy as np
 import yaml
 
-from prismbot import built
+from prismbot import built, share
 from prismbot.bags.bag_steps import read_bags
 from prismbot.bags.model_file import write_model
 from prismbot.design.collection_plan import plan, sim_options
@@ -39,9 +40,34 @@ def lap_figures(batch, seeds):
         1 for s in per if s["completed"])
 
 
-def run_loop(design, task, out, binary, sim_collect, seed=1, log=print):
+def baseline_args(path, task, gains):
+    """prismbot_eval's options for the tuned differential drive on a task path."""
+    args = ["--params", gains, "--command-period", "%g" % task["regime"], "--start-facing",
+            "travel", "--seeds", str(task["seeds"]), "--json"]
+    if path["figure8"] is not None:
+        return args + ["--figure8-size", "%g" % path["figure8"][0], "%g" % path["figure8"][1]]
+    return args + ["--path", path["path"]]
+
+
+def tune_baseline(binary, plant, task, out, tune_seeds):
+    """The differential drive tuned on the plant over every assignment of its
+    motors to the two sides (prismbot_tune_diff_drive --assignments, on the
+    figure-8), its gains file; None when no assignment completes."""
+    tune = os.path.join(os.path.dirname(binary), "prismbot_tune_diff_drive")
+    gains = os.path.join(out, "baseline_gains.yaml")
+    base = share.config("diff_drive_step.yaml" if task["regime"] > 0 else "diff_drive.yaml")
+    r = subprocess.run([tune, "--plant", plant, "--command-period", "%g" % task["regime"],
+                        "--assignments", "--start-facing", "travel", "--seeds", str(tune_seeds),
+                        "--params", base, "--write", gains], stdout=subprocess.DEVNULL,
+                       stderr=subprocess.DEVNULL)
+    return gains if r.returncode == 0 and os.path.exists(gains) else None
+
+
+def run_loop(design, task, out, binary, sim_collect, seed=1, log=print, baseline_seeds=0):
     """The loop on design (a folder design_robot wrote: robot.yaml, plant.yaml)
-    for the task; returns its figures (SI units)."""
+    for the task; returns its figures (SI units). baseline_seeds > 0: also
+    the differential drive tuned on the plant over every motor assignment
+    on that many tuning seeds (minutes for three or four motors)."""
     with open(os.path.join(design, "robot.yaml")) as f:
         robot = yaml.safe_load(f)
     plant = os.path.join(design, "plant.yaml")
@@ -68,11 +94,21 @@ def run_loop(design, task, out, binary, sim_collect, seed=1, log=print):
     minutes = read_bags([bag]).command_seconds() / 60.0
     fitted_model = os.path.join(out, "models", "gaussian_table.yaml")
     params = params_for(motors, task["regime"])
+    gains = None
+    if baseline_seeds > 0:
+        log("design_loop: tuning the differential drive on every motor assignment")
+        gains = tune_baseline(binary, plant, task, out, baseline_seeds)
+        if gains is None:
+            log("design_loop: no assignment of motors to sides completes the tuning path")
     rows = []
     for path in task["paths"]:
         row = {"path": path["name"]}
-        for key, m in (("promised", promised_model), ("fitted", fitted_model)):
-            batch, why = run_eval(binary, eval_args(path, plant, m, params, task))
+        runs = [("promised", eval_args(path, plant, promised_model, params, task)),
+                ("fitted", eval_args(path, plant, fitted_model, params, task))]
+        if gains is not None:
+            runs.append(("baseline", ["--plant", plant] + baseline_args(path, task, gains)))
+        for key, args in runs:
+            batch, why = run_eval(binary, args)
             rms, speed, done = lap_figures(batch, task["seeds"])
             row[key] = {"rms_m": rms, "speed_mps": speed, "completed": done,
                         "of": task["seeds"], "failed": why}
@@ -87,7 +123,10 @@ def run_loop(design, task, out, binary, sim_collect, seed=1, log=print):
               "fit_reproduces": any(line.startswith("REPRODUCES")
                                     for line in fit_text.splitlines()), "paths": rows,
               "promised_m": promised, "fitted_m": fitted, "ratio": fitted / promised - 1.0,
-              "within_bar": abs(fitted / promised - 1.0) <= BAR, "solver_note": note}
+              "within_bar": abs(fitted / promised - 1.0) <= BAR, "solver_note": note,
+              "baseline": None if gains is None else float(np.mean(
+                  [r["baseline"]["rms_m"] for r in rows])),
+              "baseline_tuned": baseline_seeds > 0}
     with open(os.path.join(out, "loop.json"), "w") as f:
         json.dump(result, f, indent=1)
     return result
@@ -113,6 +152,18 @@ def render(r):
         1e3 * r["promised_m"], 1e3 * r["fitted_m"], 100 * r["ratio"]))
     lines += ["", "Within %d %% of the promise: %s." % (100 * BAR,
                                                         "yes" if r["within_bar"] else "**no**")]
+    if r["baseline_tuned"]:
+        if r["baseline"] is None:
+            lines += ["", "The differential drive: no assignment of the motors to the two "
+                      "sides completes the tuning path."]
+        else:
+            lines += ["", "The differential drive tuned on the plant over every motor "
+                      "assignment: " + ", ".join(
+                          "%s %.2f mm at %.1f mm/s (%d of %d laps)" % (
+                              row["path"], 1e3 * row["baseline"]["rms_m"],
+                              1e3 * row["baseline"]["speed_mps"], row["baseline"]["completed"],
+                              row["baseline"]["of"]) for row in r["paths"])
+                      + "; mean %.2f mm." % (1e3 * r["baseline"])]
     return "\n".join(lines) + "\n"
 
 
@@ -124,6 +175,10 @@ def main(argv=None):
     p.add_argument("--out", help="folder for the collection, the models and loop.json "
                    "[DESIGN/loop]")
     p.add_argument("--seed", type=int, default=1, help="the collection's seed [1]")
+    p.add_argument("--baseline", type=int, default=0, metavar="TUNE_SEEDS",
+                   help="also tune the differential drive on the plant over every motor "
+                   "assignment on this many tuning seeds, and run it on every path (minutes "
+                   "for three or four motors) [0: not]")
     p.add_argument("--eval", help="the prismbot_eval binary [the built one]")
     p.add_argument("--sim-collect", help="the prismbot_sim_collect binary [the built one]")
     a = p.parse_args(argv)
@@ -142,7 +197,7 @@ def main(argv=None):
         print(m, file=sys.stderr, flush=True)
     try:
         r = run_loop(a.design, task, a.out or os.path.join(a.design, "loop"), binary, sim,
-                     a.seed, log)
+                     a.seed, log, a.baseline)
     except (RuntimeError, ValueError) as e:
         sys.exit("design_loop: %s" % e)
     sys.stdout.write(render(r))
