@@ -5,6 +5,7 @@ collection and a long one; and fit_plant recovers robots with every effect
 drawn at random (scripts/twin_recovery), closely enough that the baseline tuned
 on the twin does on the hidden robot what it did on the twin."""
 import csv
+import json
 import math
 import re
 import os
@@ -158,3 +159,35 @@ def test_validate_plant_reports_every_comparison_with_its_plots(tmp_path):
     rows = [l for l in out.splitlines() if l.startswith("| 1 |")]
     bags, plant = float(rows[0].split("|")[2]), float(rows[0].split("|")[3])
     assert abs(plant - bags) <= 0.25 * bags
+
+
+def test_the_report_of_saved_draws_counts_them_all(tmp_path):
+    # Two runs' --json files (a run stopped part way writes every finished
+    # draw): the report counts both, by hand here. Draw 1 covers everything
+    # and its closed loop is 5 % optimistic; draw 2 misses the correlation
+    # time, says the onset unknown, has no lurch, and is 20 % pessimistic at every
+    # pose, 5 % optimistic in steps.
+    params = ("noise_tau", "onset", "stop", "drain", "lurch_period", "lurch_depth",
+              "jitter_position", "jitter_yaw")
+    one = {p: "covered" for p in params}
+    two = dict(one, noise_tau="missed", onset="unknown", lurch_period="absent",
+               lurch_depth="absent")
+    rows = [{"draw": 1, "rejected": 0, "verdicts": one, "table": [40, 48],
+             "closed_loop": {"every pose": {"twin": 1.05, "hidden": 1.0},
+                             "0.5 s steps": {"twin": 2.0, "hidden": 2.0}}},
+            {"draw": 2, "rejected": 1, "verdicts": two, "table": [47, 48],
+             "closed_loop": {"every pose": {"twin": 0.8, "hidden": 1.0},
+                             "0.5 s steps": {"twin": 2.1, "hidden": 2.0}}}]
+    files = []
+    for i, r in enumerate(rows):
+        files.append(str(tmp_path / ("run%d.json" % i)))
+        with open(files[-1], "w") as f:
+            json.dump([r], f)
+    out = script("twin_recovery", "--report", *files)
+    assert "| noise_tau | 1 | 1 | 0 | 0 | - |" in out, out
+    assert "| onset | 1 | 0 | 1 | 0 | - |" in out, out
+    assert "| lurch_period | 1 | 0 | 0 | 1 | - |" in out, out
+    assert "| the table's means | 87 of 96 | 9 | 0 | 0 | - |" in out, out
+    assert "| every pose | -7.5 % | -20.0 % | 1 of 2 |" in out, out
+    assert "| 0.5 s steps | +2.5 % | +5.0 % | 2 of 2 |" in out, out
+    assert "2 draws; 1 robots the plant solver rejected" in out, out

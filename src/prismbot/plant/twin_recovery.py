@@ -314,7 +314,20 @@ def main(argv=None):
                    "by a collection of this many steps per pair; 0: its file's table [100]")
     p.add_argument("--json", help="write every draw's numbers here")
     p.add_argument("--folder", help="keep the plants here [a temporary folder]")
+    p.add_argument("--report", nargs="+", metavar="JSON",
+                   help="run nothing: the report of these --json files' draws (a run stopped "
+                   "part way writes every finished draw)")
     args = p.parse_args(argv)
+    if args.report:
+        rows = []
+        for name in args.report:
+            try:
+                with open(name) as f:
+                    rows += json.load(f)
+            except (OSError, ValueError) as e:
+                sys.exit("twin_recovery: --report %s: %s" % (name, e))
+        print(report(rows))
+        return 0
     try:
         base, ranges = load_ranges(args.ranges)
     except (OSError, ValueError, yaml.YAMLError) as e:
