@@ -131,6 +131,7 @@ def test_a_short_search_writes_its_outputs_and_resumes(tmp_path):
                            universal_newlines=True, timeout=1800)
         assert r.returncode == 0, r.stderr
     assert "3 designs evaluated" in r.stdout, r.stdout  # the second run added to the first's
+    assert "The search's best: trial" in r.stdout, r.stdout
     for name in ("study.db", "ranked.md", "pareto.png"):
         assert os.path.getsize(os.path.join(out, name)) > 0
     best = sorted(os.listdir(os.path.join(out, "best")))

@@ -119,6 +119,18 @@ def row_text(label, r, paths, searched=None):
         " | ".join("%.2f" % (1e3 * per[p["name"]]["rms_m"]) for p in paths))
 
 
+def search_best(done):
+    """The study's best trial as the search saw it (unsolved members), a line."""
+    if not done:
+        return ""
+    b = min(done, key=lambda t: t.value)
+    r = b.user_attrs["result"]
+    return ("The search's best: trial %d (%d motors), score %.2f mm, worst member %.2f mm, "
+            "speed %.1f mm/s nominal, %.1f slowest member.\n\n" % (
+                b.number, len(b.user_attrs["robot"]["motors"]), 1e3 * b.value,
+                1e3 * r["worst_error_m"], 1e3 * r["speed_mps"], 1e3 * r["slowest_speed_mps"]))
+
+
 def write_outputs(study, task, out, top, references, binary, jobs, log=print):
     """The search's best `top` designs confirmed on solved plants, ranked by
     that, with their files; the references scored the same way; the Pareto
@@ -165,12 +177,13 @@ def write_outputs(study, task, out, top, references, binary, jobs, log=print):
     front = pareto_front([t.user_attrs["result"] for t in done])
     plot_pareto([t.user_attrs["result"] for t in done], front, os.path.join(out, "pareto.png"),
                 task["name"])
-    text = ("Task %s: %d designs evaluated (%s), searched on unsolved predicted plants, the best "
-            "%d confirmed on solved ones; errors: RMS cross-track, each member's mean over the "
-            "paths, a lap not completed counted as %g mm; speed: the nominal member's mean over "
-            "the paths.\n\n" % (task["name"], len(done), study.study_name, len(best),
-                                  1e3 * PENALTY_M)
-            + "\n".join(lines) + "\n")
+    pruned = sum(1 for t in study.trials if t.state.name == "PRUNED")
+    text = ("Task %s: %d designs evaluated and %d pruned (%s), searched on unsolved predicted "
+            "plants, the best %d confirmed on solved ones; errors: RMS cross-track, each "
+            "member's mean over the paths, a lap not completed counted as %g mm; speed: the "
+            "nominal member's mean over the paths.\n\n" % (
+                task["name"], len(done), pruned, study.study_name, len(best), 1e3 * PENALTY_M)
+            + search_best(done) + "\n".join(lines) + "\n")
     with open(os.path.join(out, "ranked.md"), "w") as f:
         f.write(text)
     return text
