@@ -37,9 +37,12 @@ Stream = collections.namedtuple("Stream", "t values")
 class RecordedRun:
     """The streams of one or more bags, as arrays."""
 
-    def __init__(self, commands, poses, excitation, sources, battery=None):
+    def __init__(self, commands, poses, excitation, sources, battery=None, pose_lag=None):
         self.commands = commands      # t, PWM per motor
         self.poses = poses            # t, (x, y, yaw)
+        # s per pose: when the bag received it less when it was exposed (its
+        # stamp): what a controller waits for it; NaN where the stamp is unset.
+        self.pose_lag = pose_lag
         self.excitation = excitation  # t, (PWM per motor..., duration, usable, probe) or None
         self.sources = sources        # dicts: bag, topics, time_shift_s, command_span_s
         self.battery = battery        # t, (voltage V,) from sensor_msgs/BatteryState, or None
@@ -87,7 +90,7 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
     import rosbag
 
     cmd_t, cmd_v, pose_t, pose_v, ex_t, ex_v, sources = [], [], [], [], [], [], []
-    bat_t, bat_v = [], []
+    bat_t, bat_v, pose_lag = [], [], []
     spans = []  # (first, last) stamp of each bag read so far, as placed
     for path in paths:
         first = (len(cmd_t), len(pose_t), len(ex_t), len(bat_t))
@@ -115,6 +118,8 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
                     elif topic == pose:
                         q = msg.pose.orientation
                         pose_t.append(stamp)
+                        exposed = msg.header.stamp.to_sec()
+                        pose_lag.append(t.to_sec() - exposed if exposed else float("nan"))
                         pose_v.append((msg.pose.position.x, msg.pose.position.y,
                                        float(quaternion_to_yaw(q.x, q.y, q.z, q.w))))
                     elif topic == bat:
@@ -148,7 +153,7 @@ def read_bags(paths, command_topic="cmd", pose_topic="pose", excitation_topic="e
     battery = Stream(np.array(bat_t), np.array(bat_v, dtype=float)) if bat_t else None
     return RecordedRun(Stream(np.array(cmd_t), np.array(cmd_v, dtype=float)),
                        Stream(np.array(pose_t), np.array(pose_v, dtype=float)), excitation, sources,
-                       battery)
+                       battery, np.array(pose_lag, dtype=float))
 
 
 BAG_GAP = 10.0  # s between a bag moved in time and the bags before it: no step spans it

@@ -426,11 +426,18 @@ def battery_voltage(run, steps, cells, dt):
     return fall, per_volt
 
 
+def default_physics_dt():
+    """s: the simulator's integration step (config/plant_default.yaml's)."""
+    with open(share.config("plant_default.yaml")) as f:
+        return float(yaml.safe_load(f)["physics_dt"])
+
+
 def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpness=4.0,
-             lurch_periods=LURCH_PERIODS):
+             lurch_periods=LURCH_PERIODS, physics_dt=None):
     """Everything fit_plant finds in the bags: a dict of Estimates plus the table
     cells. lurch_sharpness: the pulse's shape, which the bags do not tell (the
-    base plant's); lurch_periods: the search's range (s), None for no search."""
+    base plant's); lurch_periods: the search's range (s), None for no search;
+    physics_dt: the twin's integration step (s) [the default plant's]."""
     run = read_bags(bags, command_topic, pose_topic)
     extractor = StepExtractor(dt)
     steps = extractor.extract(run)
@@ -457,9 +464,35 @@ def identify(bags, dt=0.5, command_topic="cmd", pose_topic="pose", lurch_sharpne
     tau = velocity_correlation_time(run, seq, cells, dt, rate, lurch_ratio)
     found = {"rate": rate, "onset": onset, "stop": stop, "jitter_position": jit_pos,
              "jitter_yaw": jit_yaw, "noise_tau": tau, "lurch_period": period,
-             "lurch_depth": depth, "drift": drift(steps, cells, dt)}
+             "lurch_depth": depth, "drift": drift(steps, cells, dt),
+             "mocap_latency": mocap_latency(run, physics_dt if physics_dt is not None
+                                            else default_physics_dt())}
     found["voltage_fall"], found["step_per_volt"] = battery_voltage(run, steps, cells, dt)
     return cells, found, steps, run
+
+
+def mocap_latency(run, physics_dt):
+    """s: the motion capture's latency as a twin should have it: each pose's
+    arrival in the bag less its exposure stamp (what a controller waits for
+    it), averaged, less half the twin's physics step (a simulated pose
+    arrives on the first step after its latency: half a step later on
+    average). The standard error adds that rounding's own spread
+    (physics_dt / sqrt 12) to the mean's. Unknown when the bag's times are
+    its stamps (a bag written with the stamps as its times says nothing)."""
+    lag = run.pose_lag[np.isfinite(run.pose_lag)] if run.pose_lag is not None else np.array([])
+    if len(lag) < 2 or float(np.max(np.abs(lag))) < 1e-6:
+        return Estimate(None, None, "the bag's poses were written at their own stamps: no "
+                        "arrival time to read a latency from")
+    # A pose held up (a stalled recorder, a ROS hiccup) is not the latency: the median's
+    # neighbourhood, within 4 of the spread's robust scale of it.
+    med = float(np.median(lag))
+    scale = max(1.4826 * float(np.median(np.abs(lag - med))), physics_dt)
+    usual = lag[np.abs(lag - med) <= 4 * scale]
+    value = max(float(np.mean(usual)) - 0.5 * physics_dt, 0.0)
+    se = float(np.hypot(np.std(usual) / np.sqrt(len(usual)), physics_dt / np.sqrt(12.0)))
+    return Estimate(value, se, "pose arrival less exposure, mean of %d less half the %.3g ms "
+                    "physics step (%d held-up poses left out)"
+                    % (len(usual), 1e3 * physics_dt, len(lag) - len(usual)), len(usual))
 
 
 def plant_document(cells, found, base, name, dt, sources):
@@ -477,6 +510,8 @@ def plant_document(cells, found, base, name, dt, sources):
         doc["mocap"]["yaw_noise"] = float(found["jitter_yaw"].value)
     onset, stop = found["onset"], found["stop"]
     doc["latency"] = dict(base.get("latency", {}))
+    if found.get("mocap_latency") is not None and found["mocap_latency"].known():
+        doc["latency"].update(enabled=True, mocap=float(found["mocap_latency"].value))
     doc["spin_up"] = dict(base.get("spin_up", {}))
     if onset.known() and stop.known():
         set_delays(doc, onset.value, stop.value)
@@ -587,6 +622,7 @@ def summary(found):
             f["rate"], f["jitter_position"].text("mm", 1e3), f["jitter_yaw"].text("mrad", 1e3)),
         "command to motion (latency + spin-up): %s" % f["onset"].text("ms", 1e3),
         "stop command to still (latency + spin-down): %s" % f["stop"].text("ms", 1e3),
+        "motion capture's latency (exposure to the bag): %s" % f["mocap_latency"].text("ms", 1e3),
         "disturbance correlation time: %s" % f["noise_tau"].text("s"),
         "lurch period: %s; depth %s" % (f["lurch_period"].text("s"),
                                          f["lurch_depth"].text("")),
@@ -605,8 +641,6 @@ def joint_document(doc, estimates, table_se, simulations, posterior=None):
     est = dict(closed)
     for name, e in estimates.items():
         est[name] = estimate_entry(e)
-    est["mocap_latency"] = {"value": None, "why": "poses are stamped at exposure: a latency "
-                            "shifts both ends of every step alike and cancels"}
     est["latency_split"] = {"value": None, "why": "the frames give latency + spin-up and "
                             "latency + spin-down only; the latency is taken as half the shorter"}
     out["identified"] = {"from": doc["identified"]["from"], "method": "joint",
@@ -652,7 +686,8 @@ def main(argv=None):
             base = yaml.safe_load(f)
         sharpness = float((base.get("lurch") or {}).get("sharpness", 4.0))
         cells, found, steps, run = identify(args.bags, args.dt, args.command_topic,
-                                            args.pose_topic, sharpness)
+                                            args.pose_topic, sharpness,
+                                            physics_dt=float(base.get("physics_dt", 0.001)))
     except (BagError, ValueError, OSError, yaml.YAMLError) as e:
         sys.exit("fit_plant: %s" % e)
     name = args.name or os.path.splitext(os.path.basename(args.out))[0]

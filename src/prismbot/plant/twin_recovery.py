@@ -28,7 +28,7 @@ from prismbot.fitting.gaussian_fit import fit_gaussian_table
 from prismbot.plant import fit_plant, sim_collect
 
 PARAMETERS = ("noise_tau", "onset", "stop", "drain", "lurch_period", "lurch_depth",
-              "jitter_position", "jitter_yaw")
+              "jitter_position", "jitter_yaw", "mocap_latency")
 REGIMES = (("every pose", 0.0), ("0.5 s steps", 0.5))
 
 
@@ -90,7 +90,8 @@ def truth_of(doc):
             "lurch_period": lurch["period"] if lurch["enabled"] else None,
             "lurch_depth": lurch["depth"] if lurch["enabled"] else None,
             "jitter_position": doc["mocap"]["position_noise"],
-            "jitter_yaw": doc["mocap"]["yaw_noise"]}
+            "jitter_yaw": doc["mocap"]["yaw_noise"],
+            "mocap_latency": doc["latency"]["mocap"] if doc["latency"]["enabled"] else 0.0}
 
 
 def verdict(estimate, truth):
@@ -251,7 +252,9 @@ def report(rows):
     lines = ["| parameter | covered | missed | unknown (file says so) | absent (none, none said) "
              "| unknown with a range: it holds the truth |", "|---|---|---|---|---|---|"]
     for p in PARAMETERS:
-        v = [r["verdicts"][p] for r in rows]
+        if not any(p in r["verdicts"] for r in rows):
+            continue  # draws from before the parameter was identified
+        v = [r["verdicts"].get(p) for r in rows]
         held = [r.get("ranges_hold", {}).get(p) for r in rows]
         held = [h for h in held if h is not None]
         lines.append("| %s | %d | %d | %d | %d | %s |" % (
