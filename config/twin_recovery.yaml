@@ -23,7 +23,8 @@ ranges:
   latency.command: [0.0, 0.004]
   spin_up.tau: [0.001, 0.004]
   spin_up.tau_down: [0.001, 0.004]
-  # s: Motive's solve and a ROS hop; cancels in every statistic (stamped at exposure).
+  # s: Motive's solve and a ROS hop; cancels in every statistic (stamped at
+  # exposure), but fit_plant reads it from each pose's arrival.
   latency.mocap: [0.0, 0.016]
   # Battery: draining in half the draws, from any starting charge; capacity in
   # s of running at full duty (a full charge in 10 to 40 min).
