@@ -23,6 +23,7 @@ design:
   half_width: 0.018     # m, y left
   kinds: [left, right]  # each motor is built like one of the thesis motors
   min_spacing: 0.008    # m between motors' centres: a design with two nearer is not built (pruned)
+  motor_radius: 0.0035  # m: a 7 mm coin motor's disc stays inside the outline (its centre this far in)
 # plant_from_placement's assumptions, each a factor on its term (1: as its
 # docstring states): a design is scored on `members` predicted plants, the
 # nominal one and the rest drawn uniformly in these ranges with `seed`.

@@ -191,3 +191,21 @@ def test_the_loop_on_the_thesis_placement_collects_fits_and_keeps_the_promise(tm
                         str(tmp_path), task_file], stdout=subprocess.PIPE,
                        stderr=subprocess.PIPE, universal_newlines=True, timeout=60)
     assert r.returncode != 0 and "has no robot.yaml" in r.stderr
+
+
+def test_every_motor_disc_the_search_proposes_lies_inside_the_outline(tmp_path):
+    import optuna
+    from prismbot.design.design_robot import suggest
+    t = load_task(TASK)
+    d = t["design"]
+    assert d["motor_radius"] == 0.0035  # the shipped task's 7 mm coin motors
+    study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=4))
+    for _ in range(200):
+        for m in suggest(study.ask(), d):
+            x, y = m["position"]
+            assert abs(x) + d["motor_radius"] <= d["half_length"] + 1e-12, m
+            assert abs(y) + d["motor_radius"] <= d["half_width"] + 1e-12, m
+    bad = shipped()
+    bad["design"]["motor_radius"] = 0.02  # wider than the body's half-length
+    with pytest.raises(TaskError, match="design.motor_radius"):
+        load_task(write(tmp_path, bad))

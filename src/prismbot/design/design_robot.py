@@ -36,9 +36,12 @@ def suggest(trial, design):
     lo, hi = design["motors"]
     n = trial.suggest_int("motors", lo, hi)
     motors = []
+    # Each motor's disc inside the outline: its centre motor_radius in from the edge.
+    hx = design["half_length"] - design["motor_radius"]
+    hy = design["half_width"] - design["motor_radius"]
     for i in range(n):
-        x = trial.suggest_float("x%d" % i, -design["half_length"], design["half_length"])
-        y = trial.suggest_float("y%d" % i, -design["half_width"], design["half_width"])
+        x = trial.suggest_float("x%d" % i, -hx, hx)
+        y = trial.suggest_float("y%d" % i, -hy, hy)
         angle = trial.suggest_float("axis%d" % i, -math.pi, math.pi)
         like = trial.suggest_categorical("like%d" % i, list(design["kinds"]))
         motors.append({"position": [x, y], "axis": axis_of(angle), "like": like})

@@ -25,6 +25,7 @@ DESIGN_DEFAULTS = {
     "half_width": 0.018,    # m (y left)
     "kinds": ["left", "right"],  # the thesis motors a motor may be built like
     "min_spacing": 0.008,   # m between two motors' centres (a 7 mm coin motor and a margin)
+    "motor_radius": 0.0,    # m: each motor's disc kept inside the outline by this (0: its centre)
 }
 ASSUMPTION_DEFAULTS = {
     "members": 3,  # predicted plants per design: the nominal one and members - 1 drawn
@@ -107,6 +108,10 @@ def load_task(path):
             raise TaskError("%s: design.%s: must be in (0, 0.2) m" % (path, key))
     if not (isinstance(d["min_spacing"], (int, float)) and 0 <= d["min_spacing"] < 0.1):
         raise TaskError("%s: design.min_spacing: must be in [0, 0.1) m" % path)
+    if not (isinstance(d["motor_radius"], (int, float)) and
+            0 <= d["motor_radius"] < min(d["half_length"], d["half_width"])):
+        raise TaskError("%s: design.motor_radius: must be in [0, the smaller half-size) m"
+                        % path)
     if not d["kinds"] or any(k not in ("left", "right") for k in d["kinds"]):
         raise TaskError("%s: design.kinds: left and/or right (the thesis motors)" % path)
     t["design"] = d
