@@ -17,36 +17,17 @@ import sys
 import numpy as np
 import yaml
 
-from prismbot import built, share
+from prismbot import built
 from prismbot.bags.bag_steps import read_bags
 from prismbot.bags.model_file import write_model
 from prismbot.design.collection_plan import plan, sim_options
-from prismbot.design.score import (PENALTY_M, eval_args, model_doc, params_for, predict,
-                                   reference, run_eval, solve_plant)
+from prismbot.design.score import (eval_args, model_doc, params_for, path_args, path_figures,
+                                   predict, reference, run_eval, solve_plant)
 from prismbot.design.task import TaskError, load_task
 from prismbot.fitting.fit_models import fit_models
 from prismbot.plant.sim_collect import collect
 
 BAR = 0.25  # the fitted MDP's error within this fraction of the promised one (issue 38)
-
-
-def lap_figures(batch, seeds):
-    """(RMS cross-track m, a lap not completed counted as PENALTY_M; mean speed m/s; laps done)."""
-    if batch is None:
-        return PENALTY_M, 0.0, 0
-    per = batch["per_seed"]
-    rms = [s["rms_cross_track_m"] if s["completed"] else PENALTY_M for s in per]
-    return float(np.mean(rms)), batch["mean"]["mean_speed_mps"], sum(
-        1 for s in per if s["completed"])
-
-
-def baseline_args(path, task, gains):
-    """prismbot_eval's options for the tuned differential drive on a task path."""
-    args = ["--params", gains, "--command-period", "%g" % task["regime"], "--start-facing",
-            "travel", "--seeds", str(task["seeds"]), "--json"]
-    if path["figure8"] is not None:
-        return args + ["--figure8-size", "%g" % path["figure8"][0], "%g" % path["figure8"][1]]
-    return args + ["--path", path["path"]]
 
 
 def tune_baseline(binary, plant, task, out, tune_seeds):
@@ -55,10 +36,10 @@ def tune_baseline(binary, plant, task, out, tune_seeds):
     figure-8), its gains file; None when no assignment completes."""
     tune = os.path.join(os.path.dirname(binary), "prismbot_tune_diff_drive")
     gains = os.path.join(out, "baseline_gains.yaml")
-    base = share.config("diff_drive_step.yaml" if task["regime"] > 0 else "diff_drive.yaml")
+    # From the shipped gains of the regime (the tool's default --params).
     r = subprocess.run([tune, "--plant", plant, "--command-period", "%g" % task["regime"],
                         "--assignments", "--start-facing", "travel", "--seeds", str(tune_seeds),
-                        "--params", base, "--write", gains], stdout=subprocess.DEVNULL,
+                        "--write", gains], stdout=subprocess.DEVNULL,
                        stderr=subprocess.DEVNULL)
     return gains if r.returncode == 0 and os.path.exists(gains) else None
 
@@ -86,11 +67,10 @@ def run_loop(design, task, out, binary, sim_collect, seed=1, log=print, baseline
     log("design_loop: collecting %s: %d motors, levels %s, %d steps a command"
         % (plant, motors, ",".join(str(v) for v in levels), repeats))
     collect(sim_collect, plant, bag, seed, sim_options(motors))
-    report = []
+    report = []  # fit_models logs its report (models/fit_report.txt) whole
     fit_models([bag], os.path.join(out, "models"), plots=False, reference=plant,
                log=report.append)
-    with open(os.path.join(out, "models", "fit_report.txt")) as f:
-        fit_text = f.read()
+    fit_text = "\n".join(report)
     minutes = read_bags([bag]).command_seconds() / 60.0
     fitted_model = os.path.join(out, "models", "gaussian_table.yaml")
     params = params_for(motors, task["regime"])
@@ -106,12 +86,10 @@ def run_loop(design, task, out, binary, sim_collect, seed=1, log=print, baseline
         runs = [("promised", eval_args(path, plant, promised_model, params, task)),
                 ("fitted", eval_args(path, plant, fitted_model, params, task))]
         if gains is not None:
-            runs.append(("baseline", ["--plant", plant] + baseline_args(path, task, gains)))
+            runs.append(("baseline", ["--plant", plant, "--params", gains] +
+                         path_args(path, task)))
         for key, args in runs:
-            batch, why = run_eval(binary, args)
-            rms, speed, done = lap_figures(batch, task["seeds"])
-            row[key] = {"rms_m": rms, "speed_mps": speed, "completed": done,
-                        "of": task["seeds"], "failed": why}
+            row[key] = path_figures(*run_eval(binary, args), task["seeds"])
         rows.append(row)
         log("design_loop: %s: promised %.2f mm, fitted %.2f mm"
             % (path["name"], 1e3 * row["promised"]["rms_m"], 1e3 * row["fitted"]["rms_m"]))

@@ -102,15 +102,31 @@ def params_for(motors, regime):
     return share.config("mdp_step_any_robot.yaml" if motors == 2 else "mdp_step_many_motors.yaml")
 
 
-def eval_args(path, plant, model, params, task, solve=True):
-    args = ["--controller", "mdp", "--plant", plant, "--model", model, "--params", params,
-            "--command-period", "%g" % task["regime"], "--start-facing", "travel",
-            "--seeds", str(task["seeds"]), "--json"] + ([] if solve else ["--no-solve"])
+def path_args(path, task):
+    """prismbot_eval's options for a task path in the task's regime and seeds."""
+    args = ["--command-period", "%g" % task["regime"], "--start-facing", "travel",
+            "--seeds", str(task["seeds"]), "--json"]
     if path["figure8"] is not None:
-        args += ["--figure8-size", "%g" % path["figure8"][0], "%g" % path["figure8"][1]]
-    else:
-        args += ["--path", path["path"]]
-    return args
+        return args + ["--figure8-size", "%g" % path["figure8"][0], "%g" % path["figure8"][1]]
+    return args + ["--path", path["path"]]
+
+
+def eval_args(path, plant, model, params, task, solve=True):
+    return (["--controller", "mdp", "--plant", plant, "--model", model, "--params", params] +
+            path_args(path, task) + ([] if solve else ["--no-solve"]))
+
+
+def path_figures(batch, why, seeds):
+    """One path's figures from prismbot_eval's batch (None: it could not run,
+    `why`): the RMS cross-track over the seeds, a lap not completed counted as
+    PENALTY_M; the mean speed; the laps completed of `seeds`."""
+    if batch is None:
+        return {"rms_m": PENALTY_M, "speed_mps": 0.0, "completed": 0, "of": seeds,
+                "failed": why}
+    per = batch["per_seed"]
+    rms = [s["rms_cross_track_m"] if s["completed"] else PENALTY_M for s in per]
+    return {"rms_m": float(np.mean(rms)), "speed_mps": batch["mean"]["mean_speed_mps"],
+            "completed": sum(1 for s in per if s["completed"]), "of": len(per)}
 
 
 def run_eval(binary, args):
@@ -171,14 +187,7 @@ def evaluate(robot, task, folder, binary, jobs=2, refs=None, solve=True):
     for (i, name, _), (batch, why) in zip(runs, done):
         if batch is None:
             failure = failure or why
-            per.setdefault(i, {})[name] = {"rms_m": PENALTY_M, "speed_mps": 0.0,
-                                           "completed": 0, "of": task["seeds"], "failed": why}
-            continue
-        seeds = batch["per_seed"]
-        rms = [s["rms_cross_track_m"] if s["completed"] else PENALTY_M for s in seeds]
-        per.setdefault(i, {})[name] = {
-            "rms_m": float(np.mean(rms)), "speed_mps": batch["mean"]["mean_speed_mps"],
-            "completed": sum(1 for s in seeds if s["completed"]), "of": len(seeds)}
+        per.setdefault(i, {})[name] = path_figures(batch, why, task["seeds"])
     member_error = {i: float(np.mean([p["rms_m"] for p in paths.values()]))
                     for i, paths in per.items()}
     member_speed = {i: float(np.mean([p["speed_mps"] for p in paths.values()]))

@@ -7,6 +7,7 @@ lurch, and the drift over the run, each with its standard error. What the data
 cannot tell is taken from a base plant file and said so. Reads bags offline:
 no ROS master."""
 import argparse
+import functools
 import math
 import os
 import sys
@@ -426,6 +427,7 @@ def battery_voltage(run, steps, cells, dt):
     return fall, per_volt
 
 
+@functools.lru_cache(maxsize=1)
 def default_physics_dt():
     """s: the simulator's integration step (config/plant_default.yaml's)."""
     with open(share.config("plant_default.yaml")) as f:
@@ -687,7 +689,7 @@ def main(argv=None):
         sharpness = float((base.get("lurch") or {}).get("sharpness", 4.0))
         cells, found, steps, run = identify(args.bags, args.dt, args.command_topic,
                                             args.pose_topic, sharpness,
-                                            physics_dt=float(base.get("physics_dt", 0.001)))
+                                            physics_dt=base.get("physics_dt"))
     except (BagError, ValueError, OSError, yaml.YAMLError) as e:
         sys.exit("fit_plant: %s" % e)
     name = args.name or os.path.splitext(os.path.basename(args.out))[0]

@@ -4,7 +4,7 @@ options are spelled in one place."""
 import subprocess
 
 
-def options(repeats=None, levels=None, commands=None, return_to=None, extra=()):
+def options(repeats=None, levels=None, commands=None, return_to=None):
     """prismbot_sim_collect's design options: steps per pair, the PWM levels
     (a list of numbers), a commands file (one PWM per motor a line) and how
     the robot is brought back from the edge ("seen": by the steps seen)."""
@@ -17,7 +17,7 @@ def options(repeats=None, levels=None, commands=None, return_to=None, extra=()):
         out += ["--commands", commands]
     if return_to is not None:
         out += ["--return", return_to]
-    return out + list(extra)
+    return out
 
 
 def collect(program, plant, bag, seed, design=(), check=True):
