@@ -255,6 +255,7 @@ catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scr
   scripts/mdp_floor scripts/session_experiment scripts/occlusion_experiment scripts/design_robot scripts/design_loop scripts/calibrate_body scripts/plot_session scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
   scripts/tracking_monitor scripts/trajectory_error scripts/tune_mdp scripts/validate_plant scripts/data_budget
   scripts/twin_recovery
+  scripts/twin_interval
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests -------------------------------------------------------------------

@@ -25,7 +25,7 @@ import yaml
 from prismbot import built, share
 from prismbot.bags.bag_steps import StepExtractor, read_bags
 from prismbot.fitting.gaussian_fit import fit_gaussian_table
-from prismbot.plant import fit_plant, sim_collect
+from prismbot.plant import fit_plant, sim_collect, twin_interval
 
 PARAMETERS = ("noise_tau", "onset", "stop", "drain", "lurch_period", "lurch_depth",
               "jitter_position", "jitter_yaw", "mocap_latency")
@@ -169,12 +169,13 @@ def rms_cross_track(evaluate, plant, params, period, seeds):
                              )["mean"]["rms_cross_track_m"]
 
 
-def closed_loop(folder, hidden, twin, seeds, tune_seeds, attribute=False):
+def closed_loop(folder, hidden, twin, seeds, tune_seeds, attribute=False, members=0):
     """Per regime: the baseline tuned on the twin, its RMS cross-track on the
     twin and on the hidden robot (m). attribute: also on the hidden robot
     with the twin's table (all of the hidden robot's effects, the table the
     collection measured), which splits the gap into the table's sampling
-    error and the effects'."""
+    error and the effects'. members: also the twin's closed-loop interval
+    over that many member twins (twin_interval), the robot inside or not."""
     tune = built.program("prismbot_tune_diff_drive", "twin_recovery")
     evaluate = built.program("prismbot_eval", "twin_recovery")
     out = {}
@@ -196,6 +197,11 @@ def closed_loop(folder, hidden, twin, seeds, tune_seeds, attribute=False):
                      "hidden": rms_cross_track(evaluate, hidden, gains, period, seeds)}
         if mixed:
             out[name]["hidden_twin_table"] = rms_cross_track(evaluate, mixed, gains, period, seeds)
+        if members:
+            r = twin_interval.interval(twin, ["--params", gains, "--seeds", str(seeds),
+                                              "--command-period", "%g" % period],
+                                       members, folder=folder)
+            out[name]["interval"] = [r["low"], r["high"]]
     return out
 
 
@@ -238,7 +244,7 @@ def run_draw(k, base, ranges, folder, args, log):
     row["table_misses"] = misses
     if args.seeds > 0:
         row["closed_loop"] = closed_loop(folder, hidden, twin, args.seeds, args.tune_seeds,
-                                         args.attribute)
+                                         args.attribute, args.members)
     log("draw %d: %s; table %d/%d%s" % (
         k, ", ".join("%s %s" % (p, v) for p, v in row["verdicts"].items()), row["table"][0],
         row["table"][1], "".join("; %s twin %.2f / robot %.2f mm" % (
@@ -276,6 +282,19 @@ def report(rows):
             lines.append("| %s | %+.1f %% | %+.1f %% | %d of %d |" % (
                 name, 100 * float(np.mean(gaps)), 100 * worst,
                 sum(abs(g) <= 0.10 for g in gaps), len(gaps)))
+        with_interval = [r for r in rows if "closed_loop" in r
+                         and all("interval" in r["closed_loop"][n] for n, _ in REGIMES)]
+        if with_interval:
+            lines += ["", "The twin's closed-loop interval (member twins drawn within the "
+                      "fit's uncertainty, their mean +- 2 sd): does the robot lie inside?", "",
+                      "| regime | robot inside | interval's half-width over the twin, mean "
+                      "(widest) |", "|---|---|---|"]
+            for name, _ in REGIMES:
+                c = [r["closed_loop"][name] for r in with_interval]
+                inside = sum(x["interval"][0] <= x["hidden"] <= x["interval"][1] for x in c)
+                half = [(x["interval"][1] - x["interval"][0]) / 2 / x["twin"] for x in c]
+                lines.append("| %s | %d of %d | %.1f %% (%.1f %%) |" % (
+                    name, inside, len(c), 100 * float(np.mean(half)), 100 * max(half)))
         if attributed:
             lines += ["", "The gap split: the hidden robot with the twin's table (every effect "
                       "the robot's, the table the collection measured) against the twin "
@@ -312,6 +331,10 @@ def main(argv=None):
     p.add_argument("--attribute", action="store_true",
                    help="also run the gains on the hidden robot with the twin's table: how much "
                    "of the closed-loop gap is the table's sampling error")
+    p.add_argument("--members", type=int, default=0,
+                   help="also the twin's closed-loop interval over this many member twins "
+                   "drawn within the fit's uncertainty (scripts/twin_interval), and whether "
+                   "the robot lies inside; 0: none [0]")
     p.add_argument("--truth-repeats", type=int, default=100,
                    help="the table's truth: the hidden robot at its starting charge measured "
                    "by a collection of this many steps per pair; 0: its file's table [100]")
