@@ -185,11 +185,13 @@ def closed_loop(folder, hidden, twin, seeds, tune_seeds, attribute=False, member
             doc = yaml.safe_load(f)
         with open(twin) as f:
             doc["table"] = yaml.safe_load(f)["table"]
-        mixed = os.path.join(folder, os.path.basename(hidden).replace("hidden", "hidden_twin_table"))
+        mixed = os.path.join(folder,
+                             os.path.basename(hidden).replace("hidden", "hidden_twin_table"))
         with open(mixed, "w") as f:
             yaml.safe_dump(doc, f)
     for name, period in REGIMES:
-        gains = os.path.join(folder, "gains_%g.yaml" % period)
+        gains = os.path.join(folder, "gains_%s_%g.yaml" % (
+            os.path.splitext(os.path.basename(twin))[0], period))
         subprocess.run([tune, "--plant", twin, "--command-period", "%g" % period, "--seeds",
                         str(tune_seeds), "--write", gains], check=True,
                        stdout=subprocess.DEVNULL)
@@ -255,6 +257,19 @@ def run_draw(k, base, ranges, folder, args, log):
 
 
 def report(rows):
+    lines = []
+    fitted = [r for r in rows if "verdicts" in r]
+    if fitted:
+        lines += parameter_report(fitted)
+    if any("closed_loop" in r for r in rows):
+        lines += closed_loop_report(rows)
+    rejected = sum(r.get("rejected", 0) for r in rows)
+    lines += ["", "%d draws; %d robots the plant solver rejected were drawn again."
+              % (len(rows), rejected)]
+    return "\n".join(lines)
+
+
+def parameter_report(rows):
     lines = ["| parameter | covered | missed | unknown (file says so) | absent (none, none said) "
              "| unknown with a range: it holds the truth |", "|---|---|---|---|---|---|"]
     for p in PARAMETERS:
@@ -270,48 +285,73 @@ def report(rows):
     total = sum(r["table"][1] for r in rows)
     lines.append("| the table's means | %d of %d | %d | 0 | 0 | - |" % (covered, total,
                                                                         total - covered))
-    if any("closed_loop" in r for r in rows):
-        lines += ["", "| regime | twin / robot - 1, mean | worst draw | draws within 10 % |",
-                  "|---|---|---|---|"]
-        attributed = all("hidden_twin_table" in r["closed_loop"][n] for r in rows
-                         if "closed_loop" in r for n, _ in REGIMES)
+    return lines
+
+
+def closed_loop_report(rows):
+    lines = ["", "| regime | twin / robot - 1, mean | worst draw | draws within 10 % |",
+             "|---|---|---|---|"]
+    attributed = all("hidden_twin_table" in r["closed_loop"][n] for r in rows
+                     if "closed_loop" in r for n, _ in REGIMES)
+    for name, _ in REGIMES:
+        gaps = [r["closed_loop"][name]["twin"] / r["closed_loop"][name]["hidden"] - 1
+                for r in rows if "closed_loop" in r]
+        worst = max(gaps, key=abs)
+        lines.append("| %s | %+.1f %% | %+.1f %% | %d of %d |" % (
+            name, 100 * float(np.mean(gaps)), 100 * worst,
+            sum(abs(g) <= 0.10 for g in gaps), len(gaps)))
+    with_interval = [r for r in rows if "closed_loop" in r
+                     and all("interval" in r["closed_loop"][n] for n, _ in REGIMES)]
+    if with_interval:
+        lines += ["", "The twin's closed-loop interval (member twins drawn within the "
+                  "fit's uncertainty, their mean +- 2 sd): does the robot lie inside?", "",
+                  "| regime | robot inside | interval's half-width over the twin, mean "
+                  "(widest) |", "|---|---|---|"]
         for name, _ in REGIMES:
-            gaps = [r["closed_loop"][name]["twin"] / r["closed_loop"][name]["hidden"] - 1
-                    for r in rows if "closed_loop" in r]
-            worst = max(gaps, key=abs)
-            lines.append("| %s | %+.1f %% | %+.1f %% | %d of %d |" % (
-                name, 100 * float(np.mean(gaps)), 100 * worst,
-                sum(abs(g) <= 0.10 for g in gaps), len(gaps)))
-        with_interval = [r for r in rows if "closed_loop" in r
-                         and all("interval" in r["closed_loop"][n] for n, _ in REGIMES)]
-        if with_interval:
-            lines += ["", "The twin's closed-loop interval (member twins drawn within the "
-                      "fit's uncertainty, their mean +- 2 sd): does the robot lie inside?", "",
-                      "| regime | robot inside | interval's half-width over the twin, mean "
-                      "(widest) |", "|---|---|---|"]
-            for name, _ in REGIMES:
-                c = [r["closed_loop"][name] for r in with_interval]
-                inside = sum(x["interval"][0] <= x["hidden"] <= x["interval"][1] for x in c)
-                half = [(x["interval"][1] - x["interval"][0]) / 2 / x["twin"] for x in c]
-                lines.append("| %s | %d of %d | %.1f %% (%.1f %%) |" % (
-                    name, inside, len(c), 100 * float(np.mean(half)), 100 * max(half)))
-        if attributed:
-            lines += ["", "The gap split: the hidden robot with the twin's table (every effect "
-                      "the robot's, the table the collection measured) against the twin "
-                      "(the effects' share) and against the robot (the table's share).", "",
-                      "| regime | effects' share, mean (worst) | table's share, mean (worst) |",
-                      "|---|---|---|"]
-            for name, _ in REGIMES:
-                c = [r["closed_loop"][name] for r in rows if "closed_loop" in r]
-                eff = [x["twin"] / x["hidden_twin_table"] - 1 for x in c]
-                tab = [x["hidden_twin_table"] / x["hidden"] - 1 for x in c]
-                lines.append("| %s | %+.1f %% (%+.1f %%) | %+.1f %% (%+.1f %%) |" % (
-                    name, 100 * float(np.mean(eff)), 100 * max(eff, key=abs),
-                    100 * float(np.mean(tab)), 100 * max(tab, key=abs)))
-    rejected = sum(r["rejected"] for r in rows)
-    lines += ["", "%d draws; %d robots the plant solver rejected were drawn again."
-              % (len(rows), rejected)]
-    return "\n".join(lines)
+            c = [r["closed_loop"][name] for r in with_interval]
+            inside = sum(x["interval"][0] <= x["hidden"] <= x["interval"][1] for x in c)
+            half = [(x["interval"][1] - x["interval"][0]) / 2 / x["twin"] for x in c]
+            lines.append("| %s | %d of %d | %.1f %% (%.1f %%) |" % (
+                name, inside, len(c), 100 * float(np.mean(half)), 100 * max(half)))
+    if attributed:
+        lines += ["", "The gap split: the hidden robot with the twin's table (every effect "
+                  "the robot's, the table the collection measured) against the twin "
+                  "(the effects' share) and against the robot (the table's share).", "",
+                  "| regime | effects' share, mean (worst) | table's share, mean (worst) |",
+                  "|---|---|---|"]
+        for name, _ in REGIMES:
+            c = [r["closed_loop"][name] for r in rows if "closed_loop" in r]
+            eff = [x["twin"] / x["hidden_twin_table"] - 1 for x in c]
+            tab = [x["hidden_twin_table"] / x["hidden"] - 1 for x in c]
+            lines.append("| %s | %+.1f %% (%+.1f %%) | %+.1f %% (%+.1f %%) |" % (
+                name, 100 * float(np.mean(eff)), 100 * max(eff, key=abs),
+                100 * float(np.mean(tab)), 100 * max(tab, key=abs)))
+    return lines
+
+
+def again(args):
+    """--again: the closed loop on a kept run's draws."""
+    rows = []
+    for k in range(args.first_draw, args.first_draw + args.draws):
+        twin, hidden = (os.path.join(args.again, "%s_%d.yaml" % (n, k)) for n in ("twin", "hidden"))
+        if not (os.path.exists(twin) and os.path.exists(hidden)):
+            if rows:
+                break  # the run kept fewer draws
+            sys.exit("twin_recovery: --again %s: no twin_%d.yaml and hidden_%d.yaml"
+                     % (args.again, k, k))
+        rows.append({"draw": k, "closed_loop": closed_loop(
+            args.again, hidden, twin, args.seeds, args.tune_seeds, args.attribute,
+            args.members)})
+        print("draw %d: %s" % (k, "; ".join(
+            "%s twin %.2f / robot %.2f mm%s" % (n, c["twin"] * 1e3, c["hidden"] * 1e3, (
+                " (interval %.2f-%.2f)" % (c["interval"][0] * 1e3, c["interval"][1] * 1e3)
+                if "interval" in c else "")) for n, c in rows[-1]["closed_loop"].items())),
+            file=sys.stderr, flush=True)
+        if args.json:
+            with open(args.json, "w") as f:
+                json.dump(rows, f, indent=1)
+    print(report(rows))
+    return 0
 
 
 def main(argv=None):
@@ -340,6 +380,10 @@ def main(argv=None):
                    "by a collection of this many steps per pair; 0: its file's table [100]")
     p.add_argument("--json", help="write every draw's numbers here")
     p.add_argument("--folder", help="keep the plants here [a temporary folder]")
+    p.add_argument("--again", metavar="FOLDER",
+                   help="collect and fit nothing: the closed loop again (the tuning, both "
+                   "plants, the interval with --members) on the twins and hidden robots a "
+                   "run kept in FOLDER (--folder), draws --first-draw on")
     p.add_argument("--report", nargs="+", metavar="JSON",
                    help="run nothing: the report of these --json files' draws (a run stopped "
                    "part way writes every finished draw)")
@@ -354,6 +398,8 @@ def main(argv=None):
                 sys.exit("twin_recovery: --report %s: %s" % (name, e))
         print(report(rows))
         return 0
+    if args.again:
+        return again(args)
     try:
         base, ranges = load_ranges(args.ranges)
     except (OSError, ValueError, yaml.YAMLError) as e:
