@@ -40,6 +40,9 @@ mdp:
   coarse_from: 3  # steps; in [0, horizon - 1]
   coarse_cell_factor: 2  # in [1, 8]
   coarse_heading_factor: 2  # divides nh
+  replan_period: 0.2  # s: a decision this soon after the last solve, the robot within replan_cells of where it placed it, takes the instant action from that solve's values at the robot's pose instead of solving again (0: a solve at every decision); docs/controller.md, Reusing a solve
+  replan_cells: 2  # cells (and heading bins) the robot may move from the last solve's placement before a solve; in [0.1, 8]
+  replan_ahead: 0.75  # between decisions, the next solve is made at the last pose once the values are this fraction of either limit old or far; in (0, 1]
   lookahead: 0.5  # centre the grid this fraction of half the horizon's travel ahead of the robot
   heading_from: body  # the heading error from the body x axis (the thesis), or travel: from where the model says the robot goes when it goes straight, its longest step that turns less than 0.15 rad (common/travel_direction.h; motors pushing off the body axis)
   levels: [0, 10000, 20000, 30000]  # PWM levels whose pairs a network plans over ([]: the levels its file says it was fitted on, pwm_levels; a table: its measured pairs)

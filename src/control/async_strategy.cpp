@@ -22,7 +22,11 @@ MotorPwm AsyncStrategy::decide(double t, const Pose2D& pose, const TrackingError
                                const Path& path) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++stats_.requests;
-  if (busy_ || waiting_) ++stats_.overruns;
+  if ((busy_ && !preparing_) || waiting_) {
+    ++stats_.overruns;  // a solve for a decision still runs, or a pose already waits
+  } else if (preparing_) {
+    ++stats_.waits;  // answered when the solve ahead ends
+  }
   waiting_ = Request{t, pose, error, &path};
   wake_.notify_one();
   return held_;
@@ -64,6 +68,22 @@ void AsyncStrategy::work() {
       lock.unlock();  // the callback may take the caller's locks
       on_result_(action, plan, seconds, r.t);
       lock.lock();
+    }
+    // No pose waiting: the strategy's work for the next decisions (a pose
+    // that comes meanwhile waits for it, as for a solve).
+    while (!quit_ && !waiting_) {
+      busy_ = preparing_ = true;
+      lock.unlock();
+      const auto p0 = std::chrono::steady_clock::now();
+      const bool did = inner_->prepareNext();
+      const double prepare_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+      lock.lock();
+      busy_ = preparing_ = false;
+      if (!did) break;
+      ++stats_.prepares;
+      stats_.total_prepare_s += prepare_s;
+      stats_.max_prepare_s = std::max(stats_.max_prepare_s, prepare_s);
     }
   }
 }

@@ -43,6 +43,13 @@ void validate(const MdpParams& p) {
         "must be body or travel");
   check(p.step > 0 && p.step <= 10, "step", "must be in (0, 10] s");
   check(p.lookahead >= 0 && p.lookahead <= 1, "lookahead", "must be in [0, 1]");
+  check(p.replan_period >= 0 && p.replan_period <= 10, "replan_period", "must be in [0, 10] s");
+  check(p.replan_cells >= 0.1 && p.replan_cells <= 8, "replan_cells", "must be in [0.1, 8]");
+  check(p.replan_ahead > 0 && p.replan_ahead <= 1, "replan_ahead", "must be in (0, 1]");
+  check(p.replan_period == 0 || (p.decision == "instant" && p.solver == "backward_induction"),
+        "replan_period",
+        "reuses a solve for decision instant with backward_induction only (0 "
+        "for the others)");
   for (double l : p.levels) check(l >= 0 && l <= 65535, "levels", "each must be in [0, 65535]");
   if (p.learn.enabled) validate(p.learn);
   if (p.session.enabled) {
@@ -156,6 +163,12 @@ MdpStrategy::MdpStrategy(const MdpParams& params, std::shared_ptr<const planner:
   problem_.discount = params_.discount;
   problem_.horizon = params_.horizon;
   solver_ = std::make_unique<planner::TwoScaleSolver>(problem_, steps_, params_.coarse);
+  if (params_.replan_period > 0) {
+    // One solve now, on no costs, so that the first decision's does not also
+    // fault in the solver's memory (some 1 ms more on this machine): a robot's
+    // first pose is answered as fast as any.
+    solver_->solveFrom(problem_.grid.index(problem_.grid.nx / 2, problem_.grid.ny / 2, 0), 1);
+  }
   if (params_.learn.enabled)
     online_ = std::make_unique<planner::OnlineSteps>(nominal_steps_, params_.learn);
 }
@@ -237,9 +250,50 @@ void MdpStrategy::rebuildSteps(bool learnt) {
   steps_ = std::move(steps);
   problem_.stencils = buildSeparableStencils(problem_.grid, steps_);
   solver_ = std::make_unique<planner::TwoScaleSolver>(problem_, steps_, params_.coarse);
+  frame_.valid = false;  // a new solver holds no values yet
 }
 
 int MdpStrategy::instantAction(int x, int y, int h) const {
+  // The robot at a cell centre with its heading a bin's centre.
+  scoresAt(slopeAt(x, y, h), problem_.grid.headingOf(h), scores_);
+  return static_cast<int>(std::min_element(scores_.begin(), scores_.end()) - scores_.begin());
+}
+
+int MdpStrategy::reusedAction(const Pose2D& pose) const {
+  const planner::GridSpec& g = problem_.grid;
+  // The pose in the solve's frame: cells, and heading bins (bin ih's centre at ih).
+  const double dx = pose.x - frame_.ox, dy = pose.y - frame_.oy;
+  const double fx = (frame_.c * dx + frame_.s * dy) / g.cell;
+  const double fy = (-frame_.s * dx + frame_.c * dy) / g.cell;
+  const double heading = wrapAngle(pose.yaw - frame_.rot);  // rad, in the solve's frame
+  double dh = (heading + M_PI) / g.headingBin() - 0.5 - frame_.h;
+  dh -= g.nh * std::round(dh / g.nh);
+  if (frameDistance(pose) > params_.replan_cells) return -1;
+  const double fh = frame_.h + dh;
+  const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
+  const int h0 = static_cast<int>(std::floor(fh));
+  if (x0 < 0 || x0 + 1 >= g.nx || y0 < 0 || y0 + 1 >= g.ny) return -1;  // the window's edge
+  const double tx = fx - x0, ty = fy - y0, th = fh - h0;
+  // The value's slope at the pose: the slopes at the eight cells around it,
+  // blended trilinearly (the solve's values hold there: solveFrom's
+  // margin); each action's step turned by the robot's own heading.
+  ValueSlope d;
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      for (int k = 0; k < 2; ++k) {
+        const double w = (i ? tx : 1 - tx) * (j ? ty : 1 - ty) * (k ? th : 1 - th);
+        if (w <= 0) continue;
+        const ValueSlope c = slopeAt(x0 + i, y0 + j, ((h0 + k) % g.nh + g.nh) % g.nh);
+        d.gx += w * c.gx, d.gy += w * c.gy, d.gh += w * c.gh;
+        d.hxx += w * c.hxx, d.hyy += w * c.hyy, d.hhh += w * c.hhh, d.hxy += w * c.hxy;
+      }
+    }
+  }
+  scoresAt(d, heading, scores_);
+  return static_cast<int>(std::min_element(scores_.begin(), scores_.end()) - scores_.begin());
+}
+
+MdpStrategy::ValueSlope MdpStrategy::slopeAt(int x, int y, int h) const {
   const planner::GridSpec& g = problem_.grid;
   const std::vector<float>& v = solver_->value();
   // Offsets to the neighbours on each axis: one each side, or only the one
@@ -250,20 +304,23 @@ int MdpStrategy::instantAction(int x, int y, int h) const {
     const int ih = ((h + dh) % g.nh + g.nh) % g.nh;
     return static_cast<double>(v[static_cast<std::size_t>(g.index(x + dx, y + dy, ih))]);
   };
-  // Gradient and curvature in cells and heading bins.
   const double c = at(0, 0, 0);
-  const double gx = (at(x1, 0, 0) - at(x0, 0, 0)) / std::max(1, x1 - x0);
-  const double gy = (at(0, y1, 0) - at(0, y0, 0)) / std::max(1, y1 - y0);
-  const double gh = 0.5 * (at(0, 0, 1) - at(0, 0, -1));
-  const double hxx = x1 - x0 == 2 ? at(1, 0, 0) - 2 * c + at(-1, 0, 0) : 0.0;
-  const double hyy = y1 - y0 == 2 ? at(0, 1, 0) - 2 * c + at(0, -1, 0) : 0.0;
-  const double hhh = at(0, 0, 1) - 2 * c + at(0, 0, -1);
-  const double hxy = (at(x1, y1, 0) - at(x1, y0, 0) - at(x0, y1, 0) + at(x0, y0, 0)) /
-                     (std::max(1, x1 - x0) * std::max(1, y1 - y0));
-  // The robot's heading in the planning frame: its bin's centre.
-  const double hc = std::cos(g.headingOf(h)), hs = std::sin(g.headingOf(h));
-  int best = 0;
-  double best_score = INFINITY;
+  ValueSlope d;
+  d.gx = (at(x1, 0, 0) - at(x0, 0, 0)) / std::max(1, x1 - x0);
+  d.gy = (at(0, y1, 0) - at(0, y0, 0)) / std::max(1, y1 - y0);
+  d.gh = 0.5 * (at(0, 0, 1) - at(0, 0, -1));
+  d.hxx = x1 - x0 == 2 ? at(1, 0, 0) - 2 * c + at(-1, 0, 0) : 0.0;
+  d.hyy = y1 - y0 == 2 ? at(0, 1, 0) - 2 * c + at(0, -1, 0) : 0.0;
+  d.hhh = at(0, 0, 1) - 2 * c + at(0, 0, -1);
+  d.hxy = (at(x1, y1, 0) - at(x1, y0, 0) - at(x0, y1, 0) + at(x0, y0, 0)) /
+          (std::max(1, x1 - x0) * std::max(1, y1 - y0));
+  return d;
+}
+
+void MdpStrategy::scoresAt(const ValueSlope& d, double heading, std::vector<double>& scores) const {
+  const planner::GridSpec& g = problem_.grid;
+  const double hc = std::cos(heading), hs = std::sin(heading);
+  scores.resize(steps_.size());
   for (std::size_t a = 0; a < steps_.size(); ++a) {
     const Eigen::Vector3d& m = steps_[a].mean;
     const Eigen::Vector3d& sd = steps_[a].stddev;
@@ -275,11 +332,9 @@ int MdpStrategy::instantAction(int x, int y, int h) const {
     const double suu = hc * hc * sx2 + hs * hs * sy2, sww = hs * hs * sx2 + hc * hc * sy2;
     const double suw = hc * hs * (sx2 - sy2);
     const double sh2 = sd.z() * sd.z() / (g.headingBin() * g.headingBin());
-    const double score = problem_.action_cost[a] + gx * u + gy * w + gh * turn +
-                         0.5 * (hxx * suu + 2 * hxy * suw + hyy * sww + hhh * sh2);
-    if (score < best_score) best_score = score, best = static_cast<int>(a);
+    scores[a] = problem_.action_cost[a] + d.gx * u + d.gy * w + d.gh * turn +
+                0.5 * (d.hxx * suu + 2 * d.hxy * suw + d.hyy * sww + d.hhh * sh2);
   }
-  return best;
 }
 
 MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
@@ -291,6 +346,7 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
       params_.w_heading = new_weights_->w_heading;
       if (params_.w2 != new_weights_->w2) params_.w2 = new_weights_->w2, setActionCosts();
       new_weights_.reset();
+      frame_.valid = false;  // the values are the old costs
     }
   }
   bool rebuild = false, learnt = false;
@@ -318,14 +374,64 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
     }
   }
   if (online_ && learnFrom(t, pose)) rebuild = learnt = true;
-  if (rebuild) rebuildSteps(learnt);
-  const planner::GridSpec& g = problem_.grid;
+  const bool reusing = params_.replan_period > 0;
+  if (rebuild && reusing && frame_.valid) {
+    // Rebuilt and solved ahead, between decisions (prepareNext); until then
+    // the last solve's values stand (a step moved by a tenth of a cell).
+    pending_rebuild_ = true, pending_learnt_ = pending_learnt_ || learnt;
+  } else if (rebuild) {
+    rebuildSteps(learnt || pending_learnt_);
+    pending_rebuild_ = pending_learnt_ = false;
+  }
   if (params_.bias_tau > 0) {
     const double dt = std::isfinite(last_t_) ? std::clamp(t - last_t_, 0.0, params_.bias_tau) : 0.0;
     bias_ += error.cross_track * dt / params_.bias_tau;  // integral: settles at a zero mean
     bias_ = std::clamp(bias_, -params_.bias_limit, params_.bias_limit);
     last_t_ = t;
   }
+  last_request_ = Request{t, pose, error, &path};
+  if (reusing && frame_.valid && t - frame_.t < params_.replan_period) {
+    const int action = reusedAction(pose);
+    if (action >= 0) {
+      ++reuses_;
+      return finishDecision(t, pose, action);
+    }
+  }
+  return finishDecision(t, pose, solveAt(t, pose, error, path));
+}
+
+bool MdpStrategy::prepareNext() {
+  if (params_.replan_period <= 0 || !last_request_) return false;
+  if (pending_rebuild_) {
+    rebuildSteps(pending_learnt_);  // invalidates the frame if the steps moved
+    pending_rebuild_ = pending_learnt_ = false;
+  }
+  const Request& r = *last_request_;
+  // Solved again once the values are replan_ahead as old, or the robot that
+  // far from where they placed it, of what a decision may use.
+  if (frame_.valid && r.t - frame_.t < params_.replan_ahead * params_.replan_period &&
+      frameDistance(r.pose) < params_.replan_ahead * params_.replan_cells)
+    return false;
+  solveAt(r.t, r.pose, r.error, *r.path);
+  ++ahead_;
+  return true;
+}
+
+double MdpStrategy::frameDistance(const Pose2D& pose) const {
+  const planner::GridSpec& g = problem_.grid;
+  const double dx = pose.x - frame_.ox, dy = pose.y - frame_.oy;
+  const double fx = (frame_.c * dx + frame_.s * dy) / g.cell;
+  const double fy = (-frame_.s * dx + frame_.c * dy) / g.cell;
+  double dh = (wrapAngle(pose.yaw - frame_.rot) + M_PI) / g.headingBin() - 0.5 - frame_.h;
+  dh -= g.nh * std::round(dh / g.nh);
+  return std::max({std::abs(fx - frame_.x), std::abs(fy - frame_.y), std::abs(dh)});
+}
+
+int MdpStrategy::solveAt(double t, const Pose2D& pose, const TrackingError& error,
+                         const Path& path) {
+  const planner::GridSpec& g = problem_.grid;
+  const bool stationary = params_.solver == "policy_iteration";
+  const bool instant = params_.decision == "instant";
   // The planning frame: rotated and shifted so that the robot sits exactly on
   // a cell centre with its heading exactly a bin centre (the stencils are the
   // same in any such frame), so the decision sees the robot's pose without
@@ -381,24 +487,35 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
   }
   const int start = g.index(robot_x, robot_y, robot_h);
   solver_->costsChanged();
-  const bool stationary = params_.solver == "policy_iteration";
-  const bool instant = params_.decision == "instant";
   if (stationary) {
     solver_->solvePolicyIteration();
   } else {
-    solver_->solveFrom(start, instant ? 1 : 0);
+    // The margin around the robot whose stage-0 values the instant decision
+    // reads: its neighbours, and with reuse every cell the robot may reach
+    // before the next solve and theirs.
+    const int margin = !instant ? 0
+                       : params_.replan_period > 0
+                           ? static_cast<int>(std::ceil(params_.replan_cells)) + 2
+                           : 1;
+    solver_->solveFrom(start, margin);
   }
-  const int action =
-      instant ? instantAction(robot_x, robot_y, robot_h) : solver_->firstAction(start);
+  ++solves_;
+  frame_ = Frame{true, t, ox, oy, rot, c, s, robot_x, robot_y, robot_h};
+  return instant ? instantAction(robot_x, robot_y, robot_h) : solver_->firstAction(start);
+}
 
-  // The predicted mean path, for rviz: the stage policies along the mean steps.
+MotorPwm MdpStrategy::finishDecision(double t, const Pose2D& pose, int action) {
+  const bool stationary = params_.solver == "policy_iteration";
+  // The predicted mean path, for rviz: the stage policies along the mean
+  // steps, read in the last solve's frame.
+  const planner::GridSpec& g = problem_.grid;
   auto stateOf = [&](const Pose2D& q) {
-    const double dx = q.x - ox, dy = q.y - oy;
-    const int ix =
-        std::clamp(static_cast<int>(std::lround((c * dx + s * dy) / g.cell)), 0, g.nx - 1);
-    const int iy =
-        std::clamp(static_cast<int>(std::lround((-s * dx + c * dy) / g.cell)), 0, g.ny - 1);
-    return g.index(ix, iy, g.binOf(q.yaw - rot));
+    const double dx = q.x - frame_.ox, dy = q.y - frame_.oy;
+    const int ix = std::clamp(
+        static_cast<int>(std::lround((frame_.c * dx + frame_.s * dy) / g.cell)), 0, g.nx - 1);
+    const int iy = std::clamp(
+        static_cast<int>(std::lround((-frame_.s * dx + frame_.c * dy) / g.cell)), 0, g.ny - 1);
+    return g.index(ix, iy, g.binOf(q.yaw - frame_.rot));
   };
   plan_.assign(1, pose);
   for (int k = 0; k < params_.horizon; ++k) {

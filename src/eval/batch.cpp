@@ -24,17 +24,20 @@ Percentiles percentiles(std::vector<double> v) {
 }
 
 void summarisePlanner(BatchSummary& s, const std::string& time_charged) {
-  s.solves = s.overruns = s.dropped = 0;
-  std::vector<double> solves;
+  s.solves = s.overruns = s.dropped = s.prepares = 0;
+  std::vector<double> solves, prepares;
   for (const EpisodeResult& r : s.runs) {
     s.solves += r.planner.solves;
     s.overruns += r.planner.overruns;
     s.dropped += r.planner.dropped;
+    s.prepares += r.planner.prepares;
     solves.insert(solves.end(), r.planner.solve_s.begin(), r.planner.solve_s.end());
+    prepares.insert(prepares.end(), r.planner.prepare_s.begin(), r.planner.prepare_s.end());
   }
   if (solves.empty()) return;
   s.planner_time = time_charged;
   s.solve_time = percentiles(std::move(solves));
+  if (!prepares.empty()) s.prepare_time = percentiles(std::move(prepares));
 }
 
 BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,
@@ -123,6 +126,11 @@ void printPlannerRow(std::ostream& out, const BatchSummary& s) {
       << s.solve_time.median * 1e3 << " ms, p95 " << s.solve_time.p95 * 1e3 << " ms, max "
       << s.solve_time.max * 1e3 << " ms; " << s.overruns << " overruns (" << s.dropped
       << " poses never solved); time charged: " << s.planner_time << "\n";
+  if (s.prepares == 0) return;
+  out << std::left << std::setw(28) << ""
+      << "  between decisions: " << s.prepares << " solves ahead, median " << std::fixed
+      << std::setprecision(3) << s.prepare_time.median * 1e3 << " ms, p95 "
+      << s.prepare_time.p95 * 1e3 << " ms, max " << s.prepare_time.max * 1e3 << " ms\n";
 }
 
 void printStopsRow(std::ostream& out, const BatchSummary& s) {
@@ -187,7 +195,10 @@ void printJson(std::ostream& out, const std::vector<BatchSummary>& batches) {
                         {"dropped", s.dropped},
                         {"solve_median_s", s.solve_time.median},
                         {"solve_p95_s", s.solve_time.p95},
-                        {"solve_max_s", s.solve_time.max}};
+                        {"solve_max_s", s.solve_time.max},
+                        {"prepares", s.prepares},
+                        {"prepare_median_s", s.prepare_time.median},
+                        {"prepare_max_s", s.prepare_time.max}};
     }
     runs.push_back(std::move(run));
   }

@@ -1,5 +1,6 @@
 #include "prismbot/eval/charged_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -53,17 +54,45 @@ MotorPwm ChargedPlanner::solve(const Request& r, double start) {
                             ? wall
                             : (time_.mode == PlannerTime::Mode::kBudget ? time_.budget : 0.0);
   timing_.charged_s += charge;
-  if (time_.mode != PlannerTime::Mode::kInstant) running_ = std::make_pair(start + charge, action);
+  // The worker's work for the next decisions, right after (AsyncStrategy
+  // does it when no pose waits): charged as the worker's busy time, not to
+  // this action.
+  const auto p0 = std::chrono::steady_clock::now();
+  double prepare = 0.0;
+  if (inner_->prepareNext()) {
+    prepare = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+    ++timing_.prepares;
+    timing_.prepare_s.push_back(prepare);
+  }
+  // When the action is sent, and when the worker is free. A budget is the
+  // time from the asking to the action (the fleet's deadline): a pose that
+  // waited for a solve ahead has it from its asking (or from when its own
+  // decision ends, if later), and the worker is free when its measured work
+  // ends, as on the live worker.
+  double at = start + charge;
+  free_at_ = start + std::max(charge, wall + prepare);
+  if (time_.mode == PlannerTime::Mode::kBudget && r.behind_ahead) {
+    at = std::max(r.asked + charge, start + wall);
+    free_at_ = start + wall + prepare;
+  }
+  if (time_.mode == PlannerTime::Mode::kInstant) free_at_ = start;
+  if (time_.mode != PlannerTime::Mode::kInstant) running_ = std::make_pair(at, action);
   return action;
 }
 
 MotorPwm ChargedPlanner::decide(double t, const Pose2D& pose, const control::TrackingError& error,
                                 const control::Path& path) {
-  const Request r{t, pose, error, &path};
+  Request r{t, pose, error, &path, now_};
   if (time_.mode == PlannerTime::Mode::kInstant) return held_ = solve(r, now_);
   if (running_ || waiting_) {
     ++timing_.overruns;
     if (waiting_) ++timing_.dropped;
+    waiting_ = r;
+    return held_;
+  }
+  if (now_ < free_at_) {  // the worker's solve ahead: this pose waits for it
+    ++timing_.waits;
+    r.behind_ahead = true;
     waiting_ = r;
     return held_;
   }
@@ -73,18 +102,19 @@ MotorPwm ChargedPlanner::decide(double t, const Pose2D& pose, const control::Tra
 
 std::vector<std::pair<double, MotorPwm>> ChargedPlanner::due(double now) {
   std::vector<std::pair<double, MotorPwm>> out;
-  while (running_ && running_->first <= now) {
-    out.push_back(*running_);
-    held_ = running_->second;
-    const double end = running_->first;
-    running_.reset();
-    if (waiting_) {
+  for (;;) {
+    if (running_ && running_->first <= now) {
+      out.push_back(*running_);
+      held_ = running_->second;
+      running_.reset();
+    } else if (!running_ && waiting_ && free_at_ <= now) {
       const Request r = *waiting_;
       waiting_.reset();
-      solve(r, end);  // the worker takes the newest waiting pose as soon as it is free
+      solve(r, free_at_);  // the worker takes the newest waiting pose as soon as it is free
+    } else {
+      return out;
     }
   }
-  return out;
 }
 
 void ChargedPlanner::reset() {

@@ -202,11 +202,13 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
       const control::PlannerStats s = r.async->stats();
       o.solves = s.solves;
       o.overruns = s.overruns;
+      o.waits = s.waits;
     }
     if (r.charged) {
       const PlannerTiming& t = r.charged->timing();
       o.solves = t.solves;
       o.overruns = t.overruns;
+      o.waits = t.waits;
       o.solve_s = t.solve_s;
     }
     outcome.members.push_back(o);

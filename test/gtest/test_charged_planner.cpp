@@ -105,3 +105,46 @@ TEST(ChargedPlanner, ABadTimeIsRefusedByName) {
     }
   }
 }
+
+namespace {
+
+// Echo that also has work between decisions (the MDP's solve ahead), which takes no time.
+class EchoAhead : public Echo {
+ public:
+  using Echo::Echo;
+  bool prepareNext() override { return ++prepares % 2 == 1; }  // work after every other call
+  int prepares = 0;
+};
+
+}  // namespace
+
+// The work between decisions is done right after each solve, as the live
+// worker does when no pose waits, and counted when there was some; when it
+// takes no time the schedule is the one without it (the 25 ms budget's above).
+TEST(ChargedPlanner, WorkBetweenDecisionsFollowsEachSolve) {
+  std::vector<double> solved;
+  auto inner = std::make_unique<EchoAhead>(&solved);
+  EchoAhead* ahead = inner.get();
+  eval::ChargedPlanner planner(std::move(inner), eval::parsePlannerTime("0.025"));
+  const control::Path path = control::Path::figureEight(0.3, 0.3);
+  std::vector<std::pair<double, MotorPwm>> sent;
+  for (int k = 1; k <= 5; ++k) {
+    const double now = 0.010 * k;
+    for (const auto& s : planner.due(now)) sent.push_back(s);
+    planner.setNow(now);
+    Pose2D p;
+    p.x = k * 1e-3;
+    planner.decide(now - 0.001, p, control::TrackingError{}, path);
+  }
+  for (const auto& s : planner.due(1.0)) sent.push_back(s);
+  ASSERT_EQ(sent.size(), 3u);
+  EXPECT_NEAR(sent[0].first, 0.035, 1e-9);
+  EXPECT_EQ(sent[0].second, (MotorPwm{1, 1}));
+  EXPECT_NEAR(sent[1].first, 0.060, 1e-9);
+  EXPECT_EQ(sent[1].second, (MotorPwm{3, 1}));
+  EXPECT_NEAR(sent[2].first, 0.085, 1e-9);
+  EXPECT_EQ(sent[2].second, (MotorPwm{5, 1}));
+  EXPECT_EQ(ahead->prepares, 3);  // once after each of the three solves
+  EXPECT_EQ(planner.timing().prepares, 2u);
+  EXPECT_EQ(planner.timing().waits, 0u);
+}

@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <iostream>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -170,4 +174,76 @@ TEST(MdpStrategy, ChangedCostWeightsChangeTheNextDecision) {
     }
     EXPECT_EQ(mdp.costWeights().w1, p.w1);
   }
+}
+
+// Reusing a solve (replan_period) decides as a fresh solve would. A robot
+// drives the figure-8 on the model's mean steps, a pose every 1/120 s with
+// the table's spread as its disturbance, steered by a strategy that reuses
+// its solves and solves ahead between poses (prepareNext, as the planner's
+// worker calls it); at every pose a strategy that solves at every decision is
+// asked too. The expectation is that fresh solve: how much the reused action
+// gives up in its scores (the score of the action sent against the best,
+// over the spread of every action's), against what a solve at every pose
+// itself gives up by sending its action one pose late (the fresh action of
+// the pose before, scored at this one), as the live planner's worker does
+// while it solves. Neither strategy has a session model or integral action,
+// the state that would let the two drift apart.
+TEST(MdpStrategy, AReusedSolveDecidesAsAFreshOneWould) {
+  const auto model = thesisTable();
+  MdpParams full = params("instant");
+  full.w1_squared = 1e5, full.coarse.from = 3, full.min_travel = 0.004;
+  MdpParams reused = full;
+  reused.replan_period = 0.2, reused.replan_cells = 2;  // config/mdp.yaml's
+  MdpStrategy fresh(full, model), b(reused, model);
+  ASSERT_EQ(fresh.actions(), b.actions());
+  const Path path = Path::figureEight(0.3, 0.3);
+  PathTracker tracker(path);
+  Pose2D pose{0.3, 0.0, M_PI / 2};  // the right lobe's tip, heading +y
+  std::mt19937 rng(7);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double dt = 1.0 / 120, share = dt / full.step;  // a pose's share of a step
+  const int poses = 30 * 120;
+  int same = 0, late_same = 0;
+  double lost = 0, late_lost = 0, progress = 0;
+  MotorPwm before;
+  for (int k = 0; k < poses; ++k) {
+    const double t = k * dt;
+    const TrackingError e = tracker.update(pose);
+    progress = e.progress;
+    const MotorPwm sent = b.decide(t, pose, e, path);
+    b.prepareNext();
+    const MotorPwm best = fresh.decide(t, pose, e, path);
+    const std::vector<double>& s = fresh.instantScores();
+    const double lo = *std::min_element(s.begin(), s.end());
+    const double spread = *std::max_element(s.begin(), s.end()) - lo;
+    auto given_up = [&](const MotorPwm& c) {
+      const auto i = std::find(fresh.actions().begin(), fresh.actions().end(), c);
+      return (s[static_cast<std::size_t>(i - fresh.actions().begin())] - lo) / spread;
+    };
+    same += sent == best, lost += given_up(sent);
+    if (k > 0) late_same += before == best, late_lost += given_up(before);
+    before = best;
+    const planner::StepGaussian step = model->predict(sent);
+    pose = afterStep(pose, share * step.mean.x() + std::sqrt(share) * step.stddev.x() * unit(rng),
+                     share * step.mean.y() + std::sqrt(share) * step.stddev.y() * unit(rng),
+                     share * step.mean.z() + std::sqrt(share) * step.stddev.z() * unit(rng));
+  }
+  std::cout << "reused: the fresh action in " << same << " of " << poses << " poses, "
+            << 100 * lost / poses
+            << " % of the scores' spread given up; one pose late: " << late_same << ", "
+            << 100 * late_lost / (poses - 1) << " %; solves " << b.solves() << " ("
+            << b.solvesAhead() << " ahead)\n";
+  EXPECT_GT(progress, 0.6) << "m along the path in 30 s: it follows it";
+  EXPECT_EQ(b.reuses() + (b.solves() - b.solvesAhead()), static_cast<unsigned long>(poses));
+  // Two cells at some 25 mm/s take 0.2 s, and a solve ahead comes at half
+  // of either: some 10 a second, against 120 at every pose.
+  EXPECT_LT(b.solves(), static_cast<unsigned long>(poses / 8)) << b.solves();
+  EXPECT_LT(b.solves() - b.solvesAhead(), static_cast<unsigned long>(poses / 50))
+      << "decisions that waited for a solve";
+  // The tolerance stated in docs/controller.md (Reusing a solve): the fresh
+  // action in at least 40 % of the poses, and no more than 12 % of the
+  // scores' spread given up on average (a fresh action one pose late: 1.6 %;
+  // the lap's error is what decides, measured there: no worse).
+  EXPECT_GE(same, 0.4 * poses);
+  EXPECT_LE(lost, 0.12 * poses);
 }

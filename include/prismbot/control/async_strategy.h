@@ -5,7 +5,10 @@
 // result callback gets its action and plan, on the worker thread, so the
 // caller can send it without waiting for the next pose. A request that arrives
 // while a solve is still running is an overrun: it replaces any request still
-// waiting (only the newest pose is worth solving) and is counted.
+// waiting (only the newest pose is worth solving) and is counted. When no pose
+// waits, the worker does the strategy's work for the next decisions
+// (Strategy::prepareNext, the MDP's solve ahead); a pose that comes meanwhile
+// waits for it and is counted apart (waits).
 #pragma once
 
 #include <condition_variable>
@@ -25,6 +28,12 @@ namespace control {
 struct PlannerStats {
   unsigned long requests = 0, solves = 0, overruns = 0;
   double last_solve_s = 0.0, max_solve_s = 0.0, total_solve_s = 0.0;
+  // Work between decisions (Strategy::prepareNext): the times it did some, s spent.
+  unsigned long prepares = 0;
+  // Poses that came while it did (each answered when it ends; not overruns:
+  // none is replaced unless another comes meanwhile).
+  unsigned long waits = 0;
+  double total_prepare_s = 0.0, max_prepare_s = 0.0;
 };
 
 class AsyncStrategy : public Strategy {
@@ -57,6 +66,7 @@ class AsyncStrategy : public Strategy {
   std::condition_variable wake_;
   std::optional<Request> waiting_;
   bool busy_ = false, quit_ = false;
+  bool preparing_ = false;  // busy with the strategy's work between decisions
   MotorPwm held_ = MotorPwm::zeros(inner_->motors());  // stopped until the first solve
   PlannerStats stats_;
   std::thread worker_;  // last: starts after everything it uses

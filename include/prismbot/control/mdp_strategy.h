@@ -62,6 +62,19 @@ struct MdpParams {
   // same backup, taken from the grid by differences).
   std::string decision = "held";
   planner::GridSpec grid;  // nx, ny, nh, cell; placed at each solve
+  // Reusing a solve (decision instant only): a decision within replan_period
+  // (s) of the last solve, the robot within replan_cells cells (and heading
+  // bins) of where that solve placed it, takes the instant action from that
+  // solve's values at the robot's pose in its frame (interpolated between
+  // the cells around it) instead of solving again. The values are the same
+  // problem's: the path and the model do not move, only the robot does (a
+  // third of a millimetre a pose). 0: a solve at every decision.
+  double replan_period = 0.0;
+  double replan_cells = 1.0;
+  // Between decisions (prepareNext) the next solve is made ahead of need, at
+  // the last decision's pose, once the values in hand are this fraction of
+  // either limit old or far.
+  double replan_ahead = 0.75;
   // The steps from coarse.from on solved on a coarser grid (see
   // two_scale_solver.h); from 0: the exact solve of the whole horizon.
   planner::CoarseStages coarse;
@@ -129,11 +142,17 @@ class MdpStrategy : public Strategy {
   const planner::GridProblem& problem() const { return problem_; }
   MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                   const Path& path) override;
+  // With replan_period: the solve for the next decisions, at the last
+  // decision's pose, once the values in hand are replan_ahead of the way to
+  // either limit; and the stencils' rebuild a decision put off. Between decisions (the planner's
+  // worker when it has no pose waiting), so a decision seldom waits for a solve.
+  bool prepareNext() override;
   std::string name() const override { return "mdp"; }
   int motors() const override { return model_->robot().motors; }
   // The session model is kept: it describes the robot, not the run.
   void reset() override {
     bias_ = 0.0, last_t_ = NAN, last_decision_t_ = NAN;
+    frame_.valid = false, last_request_.reset();
     session_window_.restart();
   }
   // The planner's thread only; sessionSnapshot() from any thread.
@@ -148,6 +167,15 @@ class MdpStrategy : public Strategy {
   MdpCostWeights costWeights() const;
   // The planner's steps now (the session model's and learning's applied), in action order.
   const std::vector<planner::StepGaussian>& steps() const { return steps_; }
+  // The commands planned over, in action order (the scores' order).
+  const std::vector<MotorPwm>& actions() const { return params_.actions; }
+  // decision instant: every action's score at the robot in the last decision
+  // (the instantaneous rate of cost-to-go; the action sent is the lowest).
+  const std::vector<double>& instantScores() const { return scores_; }
+  // Decisions that solved, and that reused the last solve (replan_period).
+  unsigned long solves() const { return solves_; }  // every solve, ahead or in a decision
+  unsigned long solvesAhead() const { return ahead_; }
+  unsigned long reuses() const { return reuses_; }
   // The mean path predicted under the policy from the last decision (world frame).
   std::vector<Pose2D> plan() const override { return plan_; }
 
@@ -182,8 +210,44 @@ class MdpStrategy : public Strategy {
   planner::SessionWindow session_window_;
   mutable std::mutex snapshot_mutex_;
   SessionSnapshot snapshot_;
-  // decision instant: the action at grid cell (x, y) and heading bin h.
+  // decision instant: the action at grid cell (x, y) and heading bin h, and
+  // every action's score there (into scores_).
   int instantAction(int x, int y, int h) const;
+  // The stage-0 value's gradient and curvature at a state (cells, heading bins).
+  struct ValueSlope {
+    double gx = 0, gy = 0, gh = 0, hxx = 0, hyy = 0, hhh = 0, hxy = 0;
+  };
+  ValueSlope slopeAt(int x, int y, int h) const;
+  // Every action's score from a slope, the robot at `heading` (rad, planning frame).
+  void scoresAt(const ValueSlope& d, double heading, std::vector<double>& scores) const;
+  // The last solve's planning frame: world position of cell (ix, iy) is
+  // (ox, oy) + R(rot) (ix, iy) cell; the robot was placed at (x, y, h).
+  struct Frame {
+    bool valid = false;
+    double t = 0, ox = 0, oy = 0, rot = 0, c = 1, s = 0;
+    int x = 0, y = 0, h = 0;
+  } frame_;
+  // The instant action at `pose` from the last solve's values, or -1 when
+  // the pose is too far from where that solve placed the robot.
+  int reusedAction(const Pose2D& pose) const;
+  // The rest of a decision: the predicted plan, the last decision's record, the command.
+  MotorPwm finishDecision(double t, const Pose2D& pose, int action);
+  // A solve with the robot at `pose` (a new frame); returns the action there.
+  int solveAt(double t, const Pose2D& pose, const TrackingError& error, const Path& path);
+  // How far `pose` lies from where the last solve placed the robot: the
+  // largest of its offsets in cells and heading bins.
+  double frameDistance(const Pose2D& pose) const;
+  struct Request {
+    double t;
+    Pose2D pose;
+    TrackingError error;
+    const Path* path;
+  };
+  std::optional<Request> last_request_;                    // the last decision's
+  bool pending_rebuild_ = false, pending_learnt_ = false;  // for prepareNext()
+  unsigned long ahead_ = 0;
+  mutable std::vector<double> scores_;  // per action: the last decision's scores
+  unsigned long solves_ = 0, reuses_ = 0;
   std::unique_ptr<planner::OnlineSteps> online_;
   double last_decision_t_ = NAN;
   Pose2D last_pose_;

@@ -21,6 +21,10 @@ class Strategy {
   virtual MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                           const Path& path) = 0;
   virtual void reset() {}
+  // Work for the next decisions done between them (the MDP's solve ahead of
+  // need); the planner's worker calls it when no pose waits. Returns whether
+  // it did any.
+  virtual bool prepareNext() { return false; }
   // The path the strategy predicts from its last decision (world frame); empty if none.
   virtual std::vector<Pose2D> plan() const { return {}; }
   virtual std::string name() const = 0;

@@ -45,6 +45,9 @@ void readMdpParams(const Source& s, MdpParams& p) {
   p.grid.nh = s.getInt("nh", p.grid.nh, 4, 720);
   p.grid.cell = s.getDouble("cell", p.grid.cell, 1e-4, 1.0);
   p.lookahead = s.getDouble("lookahead", p.lookahead, 0, 1);
+  p.replan_period = s.getDouble("replan_period", p.replan_period, 0, 10);
+  p.replan_cells = s.getDouble("replan_cells", p.replan_cells, 0.1, 8);
+  p.replan_ahead = s.getDouble("replan_ahead", p.replan_ahead, 1e-3, 1);
   p.heading_from = s.getString("heading_from", p.heading_from);
   p.levels = s.getDoubles("levels", p.levels, 0, 65535);
   p.between_levels = s.getDoubles("between_levels", p.between_levels, 0, 65535);

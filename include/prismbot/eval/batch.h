@@ -36,6 +36,9 @@ struct BatchSummary {
   std::string planner_time;  // how its time was charged
   unsigned long solves = 0, overruns = 0, dropped = 0;
   Percentiles solve_time;  // s, measured wall time
+  // The planner's work between decisions (the MDP's solves ahead, replan_period).
+  unsigned long prepares = 0;
+  Percentiles prepare_time;  // s, measured wall time
 };
 
 BatchSummary runBatch(const EpisodeSpec& spec, const control::Path& path,

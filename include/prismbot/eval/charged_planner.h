@@ -6,7 +6,9 @@
 // one (dropped). ChargedPlanner does the same on the evaluator's clock: a
 // solve started at host time `now` sends its action at now + its charge (the
 // solve's measured wall time on this machine, or a stated budget), and the
-// newest waiting pose is solved from then on.
+// newest waiting pose is solved from then on. The work a strategy does
+// between decisions (Strategy::prepareNext, the MDP's solve ahead) keeps the
+// worker busy for its measured time after each solve, as on the worker.
 #pragma once
 
 #include <memory>
@@ -37,6 +39,11 @@ struct PlannerTiming {
   unsigned long dropped = 0;    // waiting poses replaced by a newer one, never solved
   std::vector<double> solve_s;  // measured wall time of each solve, s
   double charged_s = 0.0;       // simulated time charged, summed
+  // Work between decisions (Strategy::prepareNext): the times it did some,
+  // and each one's measured wall time, s (the worker busy, no action sent).
+  unsigned long prepares = 0;
+  std::vector<double> prepare_s;
+  unsigned long waits = 0;  // poses that came while it ran (solved when it ends)
 };
 
 class ChargedPlanner : public control::Strategy {
@@ -62,6 +69,8 @@ class ChargedPlanner : public control::Strategy {
     Pose2D pose;
     control::TrackingError error;
     const control::Path* path;
+    double asked = 0.0;         // host time of the decide() that made it
+    bool behind_ahead = false;  // it waited for a solve ahead, not for a solve of its own
   };
   // Solves r, starting at host time `start`; returns its action.
   MotorPwm solve(const Request& r, double start);
@@ -72,6 +81,7 @@ class ChargedPlanner : public control::Strategy {
   MotorPwm held_;                                       // stopped until the first solve
   std::optional<std::pair<double, MotorPwm>> running_;  // ends at, action
   std::optional<Request> waiting_;
+  double free_at_ = 0.0;  // host time the worker is free (its work for the next decisions done)
   PlannerTiming timing_;
 };
 

@@ -7,9 +7,13 @@ commands per second, contacts and closest approach, and the CPU used, for
 each N asked (default 1, 5, 10, 20, 50).
 
 Real time holds when the simulated clock never falls behind the wall clock by
-more than --max-lag and no planner overruns its step. The fleet's robots
-start their command grids staggered over one command period, as a fleet's
-controllers would, so that their solves do not all fall on one instant.
+more than --max-lag, no planner overruns its step and no action is late. A
+pose that comes while a planner solves ahead (the MDP reusing its solves,
+mdp/replan_period) waits for that solve and is then answered: it is counted
+apart, and is late only if the wait makes it miss its deadline. The fleet's robots
+start their command grids staggered over one command period (at every pose,
+over one 0.5 s planning step), as a fleet's controllers would, so that their
+solves do not all fall on one instant.
 
 Every action reaches its robot a fixed deadline after its solve was asked
 for (--deadline: 25 ms with one command per step, where a command is held
@@ -32,6 +36,15 @@ from prismbot import built
 from prismbot.fleet import fleet_file
 
 
+# s: the start stagger at every pose. Robots started within one frame of each
+# other plan in lockstep: each re-solves after the same time or the same
+# travel since its start (mdp/replan_period, replan_cells) and closes its
+# session model's window at the same instant, so every solve of the fleet
+# falls on one moment. A lab's robots are not started within 8 ms of each
+# other; a spread over one planning step (0.5 s) is what they would have.
+STAGGER_EVERY_POSE = 0.5
+
+
 def tool(name):
     """A built program of this package."""
     return built.program(name, "fleet_experiment")
@@ -50,10 +63,12 @@ def run_file(robots, duration, command_period=None, deadline=1 / 120.0):
                                   else "mdp_any_robot.yaml")
         elif command_period == 0 and os.path.basename(params) == "diff_drive_step.yaml":
             params = os.path.join(fleet_file.CONFIG, "diff_drive.yaml")
-        # Staggered over one command period (or one 120 Hz frame at every pose) by
-        # the golden-ratio sequence: well spread for any N, and the same delay
-        # for robot k at every N, so its run alone is its run in every fleet.
-        stagger = (period if period > 0 else 1 / 120.0) * ((k * 0.6180339887498949) % 1.0)
+        # Staggered over one command period (at every pose: over one planning
+        # step, STAGGER_EVERY_POSE) by the golden-ratio sequence: well spread
+        # for any N, and the same delay for robot k at every N, so its run alone
+        # is its run in every fleet.
+        stagger = (period if period > 0 else STAGGER_EVERY_POSE) * (
+            (k * 0.6180339887498949) % 1.0)
         out["robots"].append({
             "name": r["name"], "plant_file": r["plant_file"], "controller": r["controller"],
             "params_file": params, "model_file": r["model_file"], "path": r["path"],
@@ -79,6 +94,7 @@ def summarise(n, together, alone, max_lag, tolerance):
     members = together["members"]
     solo = {m["name"]: m for m in alone["alone"]}
     overruns = sum(m["overruns"] for m in members)
+    waits = sum(m.get("waits", 0) for m in members)
     late = sum(m["late_actions"] for m in members)
 
     def ratio(m, key):  # together over alone (0 when alone it was exact)
@@ -106,11 +122,13 @@ def summarise(n, together, alone, max_lag, tolerance):
     closest = together.get("closest")
     overall = (
         "N=%d: wall %.1f s for %.1f s simulated, CPU %.1f s (%.2f of %d cores), sim clock at "
-        "most %.1f ms behind, %d overruns, %d late actions, %d contacts%s; worst RMS heading "
+        "most %.1f ms behind, %d overruns, %d late actions (%d poses waited for a solve "
+        "ahead), %d contacts%s; worst RMS heading "
         "ratio together/alone %.3f, worst RMS cross-track ratio "
         "%.3f (%s): real time %s, errors %s" % (
             n, together["wall_time"], together["sim_time"], together["cpu_time"], cpu_share,
-            cores, 1e3 * together["max_lag_s"], overruns, late, len(together["contacts"]),
+            cores, 1e3 * together["max_lag_s"], overruns, late, waits,
+            len(together["contacts"]),
             (", closest pair %s-%s %.3f m (clearance %.3f m)" % (
                 closest["a"], closest["b"], closest["distance"], closest["clearance"])
              if closest else ""), worst_heading,
