@@ -203,6 +203,7 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
       o.solves = s.solves;
       o.overruns = s.overruns;
       o.waits = s.waits;
+      o.planner_s = s.total_solve_s + s.total_prepare_s;
     }
     if (r.charged) {
       const PlannerTiming& t = r.charged->timing();
@@ -210,6 +211,8 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
       o.overruns = t.overruns;
       o.waits = t.waits;
       o.solve_s = t.solve_s;
+      for (double x : t.solve_s) o.planner_s += x;
+      for (double x : t.prepare_s) o.planner_s += x;
     }
     outcome.members.push_back(o);
   }

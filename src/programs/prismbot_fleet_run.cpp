@@ -71,10 +71,10 @@ void printMember(const eval::MemberOutcome& m) {
       "{\"name\": \"%s\", \"rms_cross_track\": %.6g, \"rms_heading\": %.6g, \"progress\": %.6g, "
       "\"mean_speed\": %.6g, \"commands\": %lu, \"command_rate\": %.6g, \"solves\": %lu, "
       "\"overruns\": %lu, \"waits\": %lu, \"median_solve_s\": %.6g, \"max_solve_s\": %.6g, "
-      "\"late_actions\": %lu, \"max_late_s\": %.6g}",
+      "\"late_actions\": %lu, \"max_late_s\": %.6g, \"planner_s\": %.6g}",
       m.name.c_str(), m.rms_cross_track, m.rms_heading, m.progress, m.mean_speed, m.commands,
       m.command_rate, m.solves, m.overruns, m.waits, median, worst, m.late_actions,
-      m.max_action_delay);
+      m.max_action_delay, m.planner_s);
 }
 
 void printOutcome(const std::vector<eval::FleetMember>& members, const eval::FleetOutcome& o) {

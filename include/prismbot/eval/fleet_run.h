@@ -55,8 +55,11 @@ struct MemberOutcome {
   unsigned long commands = 0;    // commands sent to the robot
   double command_rate = 0.0;     // Hz: commands / duration
   unsigned long solves = 0, overruns = 0;
-  unsigned long waits = 0;         // poses that waited for a solve ahead (not overruns)
-  std::vector<double> solve_s;     // wall time of each solve, s
+  unsigned long waits = 0;      // poses that waited for a solve ahead (not overruns)
+  std::vector<double> solve_s;  // wall time of each solve, s
+  // s of planner work, summed: every decision's solve and every solve ahead
+  // (so over the poses, the planner's cost per pose, amortised).
+  double planner_s = 0.0;
   unsigned long late_actions = 0;  // real time: solves that missed their deadline
   double max_action_delay = 0.0;   // s the latest of them came after its deadline
 };

@@ -89,6 +89,33 @@ def run(doc, alone, workdir):
     return json.loads(p.stdout)
 
 
+def planner_per_pose(doc, alone, work):
+    """Where the first robot's planner reuses its solves (mdp/replan_period):
+    its planner time per pose alone, amortised over every decision and solve
+    ahead, against the same robot alone with a full solve at every decision
+    (replan_period 0), in this run; None otherwise."""
+    first = doc["robots"][0]
+    with open(first["params_file"]) as f:
+        params = yaml.safe_load(f)
+    if first["controller"] != "mdp" or not params.get("mdp", {}).get("replan_period", 0):
+        return None
+    params["mdp"]["replan_period"] = 0
+    full_params = os.path.join(work, "full_solve.yaml")
+    with open(full_params, "w") as f:
+        yaml.safe_dump(params, f)
+    full = run(dict(doc, robots=[dict(first, params_file=full_params)]), True, work)["alone"][0]
+    reused = alone["alone"][0]
+
+    def per_pose(m):
+        return m["planner_s"] / max(m["solves"], 1)
+
+    return ("planner per pose (%s alone): %.3f ms reusing its solves, %.3f ms with a full solve "
+            "at every pose: %.1f x less (RMS cross-track %.2f against %.2f mm)" % (
+                first["name"], 1e3 * per_pose(reused), 1e3 * per_pose(full),
+                per_pose(full) / max(per_pose(reused), 1e-12), 1e3 * reused["rms_cross_track"],
+                1e3 * full["rms_cross_track"]))
+
+
 def summarise(n, together, alone, max_lag, tolerance):
     """The verdict of one N: rows per robot and the overall line."""
     members = together["members"]
@@ -182,6 +209,9 @@ def main(argv=None):
         print("alone: %d robots, %.0f s each, solves charged ..." % (max(sizes), args.duration),
               flush=True)
         alone = run(biggest, True, work)
+        amortised = planner_per_pose(biggest, alone, work)
+        if amortised:
+            print(amortised, flush=True)
         for n in sizes:
             print("together: N=%d in real time (%.0f s) ..." % (n, args.duration + 1), flush=True)
             # The first n robots of the same run file: robot k's start delay
@@ -197,6 +227,8 @@ def main(argv=None):
     print("\nsummary (%s, %.0f s per robot, deadline %.1f ms, command period %s):" % (
         os.path.basename(args.fleet), args.duration, 1e3 * args.deadline,
         "the fleet file's" if args.command_period is None else "%g s" % args.command_period))
+    if amortised:
+        print("  " + amortised)
     for n, ok, overall in verdicts:
         print("  " + overall)
     if args.json:
