@@ -3,6 +3,7 @@ uncertainty and nothing else. Expectations: the standard errors and the
 posterior covariance written in the file (the members' spread must be
 them), and determinism (a twin known exactly has an interval of one point,
 its own error)."""
+import json
 import math
 import os
 
@@ -87,3 +88,29 @@ def test_a_twin_known_exactly_has_its_own_error_as_its_interval(tmp_path):
     assert r["sd"] == 0.0 and r["low"] == r["high"] == r["twin"] == r["robot"]
     assert r["inside"]
     assert 0 < r["twin"] < 0.02  # a lap's RMS error: millimetres
+
+
+def test_again_reruns_the_closed_loop_of_a_kept_run(tmp_path, capsys):
+    """twin_recovery --again on a kept folder whose hidden robot is its twin:
+    the gap is none, and the robot lies inside the interval (a member is the
+    twin itself within its standard errors)."""
+    from prismbot.plant import twin_recovery
+    doc = twin_doc(se_scale=0.5, posterior=False)
+    yaml.safe_dump(doc, open(str(tmp_path / "twin_1.yaml"), "w"))
+    yaml.safe_dump(doc, open(str(tmp_path / "hidden_1.yaml"), "w"))
+    out = tmp_path / "again.json"
+    assert twin_recovery.main(["--again", str(tmp_path), "--draws", "1", "--seeds", "2",
+                               "--tune-seeds", "1", "--members", "3", "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    row = json.load(open(str(out)))[0]
+    for name in ("every pose", "0.5 s steps"):
+        c = row["closed_loop"][name]
+        assert c["twin"] == c["hidden"]
+        assert c["interval"][0] <= c["hidden"] <= c["interval"][1]
+    assert "| every pose | 1 of 1 |" in text
+
+
+def test_again_on_a_folder_without_draws_says_so(tmp_path):
+    from prismbot.plant import twin_recovery
+    with pytest.raises(SystemExit, match="no twin_1.yaml"):
+        twin_recovery.main(["--again", str(tmp_path), "--draws", "1"])
