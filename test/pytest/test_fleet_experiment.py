@@ -13,7 +13,12 @@ from prismbot.fleet import fleet_experiment
 
 def test_two_robots_in_real_time_are_each_robot_alone(tmp_path, capsys):
     out = tmp_path / "fleet.json"
-    status = fleet_experiment.main(["--sizes", "1,2", "--duration", "6", "--json", str(out)])
+    # A deadline of a fifth of the 0.5 s step, not the experiment's 25 ms: on a
+    # machine whose cores other work takes, a 1 ms solve can take 25 ms, and
+    # the test is of the engine (together is alone when nothing is late), not
+    # of this machine's spare time.
+    status = fleet_experiment.main(["--sizes", "1,2", "--duration", "6", "--deadline", "0.1",
+                                    "--json", str(out)])
     text = capsys.readouterr().out
     assert status == 0, text
     doc = json.loads(out.read_text())
