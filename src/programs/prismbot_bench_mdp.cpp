@@ -184,7 +184,11 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     for (const char* file : {"mdp.yaml", "mdp_step.yaml"}) {
       for (const auto& [kind, model] : {std::pair{"table", table}, std::pair{"network", network}}) {
-        const eval::EpisodeSpec spec = eval::controllerSpec(config + "/" + file, model, plant);
+        eval::EpisodeSpec spec = eval::controllerSpec(config + "/" + file, model, plant);
+        // The solve itself, at every decision: mdp.yaml reuses a solve between
+        // poses (replan_period), and its amortised cost per pose is
+        // scripts/fleet_experiment's (docs/results/2026-12-24-every-pose-fleet.md).
+        spec.strategy.mdp.replan_period = 0;
         const control::MdpParams& m = spec.strategy.mdp;
         const bool every_pose = spec.follower.command_period == 0;
         const double run_s = every_pose ? every_pose_seconds : step_seconds;
