@@ -34,22 +34,24 @@ def twin_doc(se_scale=1.0, posterior=True):
 
 
 def test_the_members_tables_spread_as_the_standard_errors_say():
+    # The standard errors are a tenth of the spreads: no drawn spread nears zero.
     doc = twin_doc(posterior=False)
     rng = np.random.default_rng(3)
     n = 400
-    z = []
+    z, zs = [], []
     for _ in range(n):
         m = twin_interval.draw_member(doc, rng)
         for c, c0, se in zip(m["table"]["cells"], doc["table"]["cells"],
                              doc["identified"]["table_standard_error"]):
             assert (c["left"], c["right"]) == (c0["left"], c0["right"])
-            assert c["std"] == c0["std"]  # the spreads stay
             z.append((np.asarray(c["mean"]) - c0["mean"]) / np.asarray(se["mean"]))
-    z = np.asarray(z)
-    # 400 draws x 16 cells per axis: the standardised error's mean 0 and sd 1
+            # A Gaussian spread's standard error: the mean's over sqrt(2).
+            zs.append((np.asarray(c["std"]) - c0["std"]) / (np.asarray(se["mean"]) / math.sqrt(2)))
+    # 400 draws x 16 cells per axis: the standardised errors' mean 0 and sd 1
     # to within a few of their own sampling errors.
-    assert np.all(np.abs(z.mean(axis=0)) < 4 / math.sqrt(len(z)))
-    assert np.all(np.abs(z.std(axis=0) - 1) < 4 / math.sqrt(2 * len(z)))
+    for x in (np.asarray(z), np.asarray(zs)):
+        assert np.all(np.abs(x.mean(axis=0)) < 4 / math.sqrt(len(x)))
+        assert np.all(np.abs(x.std(axis=0) - 1) < 4 / math.sqrt(2 * len(x)))
 
 
 def test_the_members_posterior_is_the_files():

@@ -26,9 +26,10 @@ SEEDS = 50  # evaluation seeds, the same on every plant
 
 
 def draw_member(doc, rng):
-    """One member twin: the twin's document with its table means and its
-    posterior's parameters drawn within their uncertainty. The table's
-    spreads stay (their error moves a mean's error far less). A file
+    """One member twin: the twin's document with its table's means and
+    spreads and its posterior's parameters drawn within their uncertainty. A
+    mean's standard error is std / sqrt(n); a Gaussian spread's is std /
+    sqrt(2 n), so the mean's over sqrt(2), read from the same file. A file
     without the fit's uncertainty is refused by name."""
     ident = doc.get("identified") or {}
     if "table_standard_error" not in ident:
@@ -41,8 +42,10 @@ def draw_member(doc, rng):
     cells = []
     for c in doc["table"]["cells"]:
         c = dict(c)
-        c["mean"] = [float(v) for v in np.asarray(c["mean"], float)
-                     + rng.normal(0.0, se[(c["left"], c["right"])])]
+        e = se[(c["left"], c["right"])]
+        c["mean"] = [float(v) for v in np.asarray(c["mean"], float) + rng.normal(0.0, e)]
+        c["std"] = [float(v) for v in np.maximum(
+            np.asarray(c["std"], float) + rng.normal(0.0, e / math.sqrt(2.0)), 0.0)]
         cells.append(c)
     member["table"]["cells"] = cells
     post = ident.get("posterior")
