@@ -71,7 +71,7 @@ void AsyncStrategy::work() {
     }
     // No pose waiting: the strategy's work for the next decisions (a pose
     // that comes meanwhile waits for it, as for a solve).
-    while (!quit_ && !waiting_) {
+    if (!quit_ && !waiting_) {
       busy_ = preparing_ = true;
       lock.unlock();
       const auto p0 = std::chrono::steady_clock::now();
@@ -80,10 +80,11 @@ void AsyncStrategy::work() {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
       lock.lock();
       busy_ = preparing_ = false;
-      if (!did) break;
-      ++stats_.prepares;
-      stats_.total_prepare_s += prepare_s;
-      stats_.max_prepare_s = std::max(stats_.max_prepare_s, prepare_s);
+      if (did) {
+        ++stats_.prepares;
+        stats_.total_prepare_s += prepare_s;
+        stats_.max_prepare_s = std::max(stats_.max_prepare_s, prepare_s);
+      }
     }
   }
 }

@@ -255,25 +255,35 @@ void MdpStrategy::rebuildSteps(bool learnt) {
 
 int MdpStrategy::instantAction(int x, int y, int h) const {
   // The robot at a cell centre with its heading a bin's centre.
-  scoresAt(slopeAt(x, y, h), problem_.grid.headingOf(h), scores_);
-  return static_cast<int>(std::min_element(scores_.begin(), scores_.end()) - scores_.begin());
+  return bestAction(slopeAt(x, y, h), problem_.grid.headingOf(h));
+}
+
+MdpStrategy::FramePose MdpStrategy::inFrame(const Pose2D& pose) const {
+  const planner::GridSpec& g = problem_.grid;
+  const double dx = pose.x - frame_.ox, dy = pose.y - frame_.oy;
+  FramePose f;
+  f.x = (frame_.c * dx + frame_.s * dy) / g.cell;
+  f.y = (-frame_.s * dx + frame_.c * dy) / g.cell;
+  f.heading = wrapAngle(pose.yaw - frame_.rot);
+  // Bin ih's centre at ih, unwrapped to lie within half a turn of the solve's bin.
+  double dh = (f.heading + M_PI) / g.headingBin() - 0.5 - frame_.h;
+  dh -= g.nh * std::round(dh / g.nh);
+  f.h = frame_.h + dh;
+  return f;
+}
+
+double MdpStrategy::frameDistance(const FramePose& f) const {
+  return std::max({std::abs(f.x - frame_.x), std::abs(f.y - frame_.y), std::abs(f.h - frame_.h)});
 }
 
 int MdpStrategy::reusedAction(const Pose2D& pose) const {
   const planner::GridSpec& g = problem_.grid;
-  // The pose in the solve's frame: cells, and heading bins (bin ih's centre at ih).
-  const double dx = pose.x - frame_.ox, dy = pose.y - frame_.oy;
-  const double fx = (frame_.c * dx + frame_.s * dy) / g.cell;
-  const double fy = (-frame_.s * dx + frame_.c * dy) / g.cell;
-  const double heading = wrapAngle(pose.yaw - frame_.rot);  // rad, in the solve's frame
-  double dh = (heading + M_PI) / g.headingBin() - 0.5 - frame_.h;
-  dh -= g.nh * std::round(dh / g.nh);
-  if (frameDistance(pose) > params_.replan_cells) return -1;
-  const double fh = frame_.h + dh;
-  const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
-  const int h0 = static_cast<int>(std::floor(fh));
+  const FramePose f = inFrame(pose);
+  if (frameDistance(f) > params_.replan_cells) return -1;
+  const int x0 = static_cast<int>(std::floor(f.x)), y0 = static_cast<int>(std::floor(f.y));
+  const int h0 = static_cast<int>(std::floor(f.h));
   if (x0 < 0 || x0 + 1 >= g.nx || y0 < 0 || y0 + 1 >= g.ny) return -1;  // the window's edge
-  const double tx = fx - x0, ty = fy - y0, th = fh - h0;
+  const double tx = f.x - x0, ty = f.y - y0, th = f.h - h0;
   // The value's slope at the pose: the slopes at the eight cells around it,
   // blended trilinearly (the solve's values hold there: solveFrom's
   // margin); each action's step turned by the robot's own heading.
@@ -289,8 +299,7 @@ int MdpStrategy::reusedAction(const Pose2D& pose) const {
       }
     }
   }
-  scoresAt(d, heading, scores_);
-  return static_cast<int>(std::min_element(scores_.begin(), scores_.end()) - scores_.begin());
+  return bestAction(d, f.heading);
 }
 
 MdpStrategy::ValueSlope MdpStrategy::slopeAt(int x, int y, int h) const {
@@ -317,9 +326,10 @@ MdpStrategy::ValueSlope MdpStrategy::slopeAt(int x, int y, int h) const {
   return d;
 }
 
-void MdpStrategy::scoresAt(const ValueSlope& d, double heading, std::vector<double>& scores) const {
+int MdpStrategy::bestAction(const ValueSlope& d, double heading) const {
   const planner::GridSpec& g = problem_.grid;
   const double hc = std::cos(heading), hs = std::sin(heading);
+  std::vector<double>& scores = scores_;
   scores.resize(steps_.size());
   for (std::size_t a = 0; a < steps_.size(); ++a) {
     const Eigen::Vector3d& m = steps_[a].mean;
@@ -335,6 +345,7 @@ void MdpStrategy::scoresAt(const ValueSlope& d, double heading, std::vector<doub
     scores[a] = problem_.action_cost[a] + d.gx * u + d.gy * w + d.gh * turn +
                 0.5 * (d.hxx * suu + 2 * d.hxy * suw + d.hyy * sww + d.hhh * sh2);
   }
+  return static_cast<int>(std::min_element(scores.begin(), scores.end()) - scores.begin());
 }
 
 MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
@@ -410,21 +421,11 @@ bool MdpStrategy::prepareNext() {
   // Solved again once the values are replan_ahead as old, or the robot that
   // far from where they placed it, of what a decision may use.
   if (frame_.valid && r.t - frame_.t < params_.replan_ahead * params_.replan_period &&
-      frameDistance(r.pose) < params_.replan_ahead * params_.replan_cells)
+      frameDistance(inFrame(r.pose)) < params_.replan_ahead * params_.replan_cells)
     return false;
   solveAt(r.t, r.pose, r.error, *r.path);
   ++ahead_;
   return true;
-}
-
-double MdpStrategy::frameDistance(const Pose2D& pose) const {
-  const planner::GridSpec& g = problem_.grid;
-  const double dx = pose.x - frame_.ox, dy = pose.y - frame_.oy;
-  const double fx = (frame_.c * dx + frame_.s * dy) / g.cell;
-  const double fy = (-frame_.s * dx + frame_.c * dy) / g.cell;
-  double dh = (wrapAngle(pose.yaw - frame_.rot) + M_PI) / g.headingBin() - 0.5 - frame_.h;
-  dh -= g.nh * std::round(dh / g.nh);
-  return std::max({std::abs(fx - frame_.x), std::abs(fy - frame_.y), std::abs(dh)});
 }
 
 int MdpStrategy::solveAt(double t, const Pose2D& pose, const TrackingError& error,
@@ -510,12 +511,10 @@ MotorPwm MdpStrategy::finishDecision(double t, const Pose2D& pose, int action) {
   // steps, read in the last solve's frame.
   const planner::GridSpec& g = problem_.grid;
   auto stateOf = [&](const Pose2D& q) {
-    const double dx = q.x - frame_.ox, dy = q.y - frame_.oy;
-    const int ix = std::clamp(
-        static_cast<int>(std::lround((frame_.c * dx + frame_.s * dy) / g.cell)), 0, g.nx - 1);
-    const int iy = std::clamp(
-        static_cast<int>(std::lround((-frame_.s * dx + frame_.c * dy) / g.cell)), 0, g.ny - 1);
-    return g.index(ix, iy, g.binOf(q.yaw - frame_.rot));
+    const FramePose f = inFrame(q);
+    const int ix = std::clamp(static_cast<int>(std::lround(f.x)), 0, g.nx - 1);
+    const int iy = std::clamp(static_cast<int>(std::lround(f.y)), 0, g.ny - 1);
+    return g.index(ix, iy, g.binOf(f.heading));
   };
   plan_.assign(1, pose);
   for (int k = 0; k < params_.horizon; ++k) {

@@ -210,16 +210,17 @@ class MdpStrategy : public Strategy {
   planner::SessionWindow session_window_;
   mutable std::mutex snapshot_mutex_;
   SessionSnapshot snapshot_;
-  // decision instant: the action at grid cell (x, y) and heading bin h, and
-  // every action's score there (into scores_).
+  // decision instant: the action at grid cell (x, y) and heading bin h (every
+  // action's score there into scores_).
   int instantAction(int x, int y, int h) const;
   // The stage-0 value's gradient and curvature at a state (cells, heading bins).
   struct ValueSlope {
     double gx = 0, gy = 0, gh = 0, hxx = 0, hyy = 0, hhh = 0, hxy = 0;
   };
   ValueSlope slopeAt(int x, int y, int h) const;
-  // Every action's score from a slope, the robot at `heading` (rad, planning frame).
-  void scoresAt(const ValueSlope& d, double heading, std::vector<double>& scores) const;
+  // Every action's score from a slope, the robot at `heading` (rad, planning
+  // frame), into scores_; returns the lowest's action.
+  int bestAction(const ValueSlope& d, double heading) const;
   // The last solve's planning frame: world position of cell (ix, iy) is
   // (ox, oy) + R(rot) (ix, iy) cell; the robot was placed at (x, y, h).
   struct Frame {
@@ -234,9 +235,16 @@ class MdpStrategy : public Strategy {
   MotorPwm finishDecision(double t, const Pose2D& pose, int action);
   // A solve with the robot at `pose` (a new frame); returns the action there.
   int solveAt(double t, const Pose2D& pose, const TrackingError& error, const Path& path);
-  // How far `pose` lies from where the last solve placed the robot: the
-  // largest of its offsets in cells and heading bins.
-  double frameDistance(const Pose2D& pose) const;
+  // A pose in the last solve's frame: cells, the heading bin (continuous,
+  // bin ih's centre at ih, within half a turn of the solve's), and the
+  // heading (rad).
+  struct FramePose {
+    double x = 0, y = 0, h = 0, heading = 0;
+  };
+  FramePose inFrame(const Pose2D& pose) const;
+  // How far it lies from where the last solve placed the robot: the largest
+  // of its offsets in cells and heading bins.
+  double frameDistance(const FramePose& f) const;
   struct Request {
     double t;
     Pose2D pose;
