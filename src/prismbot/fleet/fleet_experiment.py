@@ -121,7 +121,7 @@ def summarise(n, together, alone, max_lag, tolerance):
     members = together["members"]
     solo = {m["name"]: m for m in alone["alone"]}
     overruns = sum(m["overruns"] for m in members)
-    waits = sum(m.get("waits", 0) for m in members)
+    waits = sum(m["waits"] for m in members)
     late = sum(m["late_actions"] for m in members)
 
     def ratio(m, key):  # together over alone (0 when alone it was exact)

@@ -1,7 +1,7 @@
 """A twin's closed-loop interval: how far a controller's error on the robot
 may lie from its error on the twin, given what the collection left
 uncertain. Draws member twins within the fit's own uncertainty (each table
-mean moved by a draw of its standard error, the joint fit's posterior over
+mean and spread moved by a draw of its standard error, the joint fit's posterior over
 the correlation time, delays, drain and lurch drawn as the file gives it),
 runs the controller on the twin and on every member (prismbot_eval, the same
 seeds), and writes the interval: the members' mean +- 2 sd. With --robot (a

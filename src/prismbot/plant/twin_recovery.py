@@ -163,12 +163,6 @@ def table_coverage(truth, twin):
     return covered, total, misses
 
 
-def rms_cross_track(evaluate, plant, params, period, seeds):
-    return built.first_batch(evaluate, ["--plant", plant, "--params", params, "--seeds",
-                                        str(seeds), "--command-period", "%g" % period]
-                             )["mean"]["rms_cross_track_m"]
-
-
 def closed_loop(folder, hidden, twin, seeds, tune_seeds, attribute=False, members=0):
     """Per regime: the baseline tuned on the twin, its RMS cross-track on the
     twin and on the hidden robot (m). attribute: also on the hidden robot
@@ -195,16 +189,25 @@ def closed_loop(folder, hidden, twin, seeds, tune_seeds, attribute=False, member
         subprocess.run([tune, "--plant", twin, "--command-period", "%g" % period, "--seeds",
                         str(tune_seeds), "--write", gains], check=True,
                        stdout=subprocess.DEVNULL)
-        out[name] = {"twin": rms_cross_track(evaluate, twin, gains, period, seeds),
-                     "hidden": rms_cross_track(evaluate, hidden, gains, period, seeds)}
+        options = ["--params", gains, "--seeds", str(seeds), "--command-period", "%g" % period]
+        if members:  # the interval runs the twin and the robot too
+            r = twin_interval.interval(twin, options, members, folder=folder, robot=hidden)
+            out[name] = {"twin": r["twin"], "hidden": r["robot"],
+                         "interval": [r["low"], r["high"]]}
+        else:
+            out[name] = {"twin": twin_interval.rms(evaluate, twin, options),
+                         "hidden": twin_interval.rms(evaluate, hidden, options)}
         if mixed:
-            out[name]["hidden_twin_table"] = rms_cross_track(evaluate, mixed, gains, period, seeds)
-        if members:
-            r = twin_interval.interval(twin, ["--params", gains, "--seeds", str(seeds),
-                                              "--command-period", "%g" % period],
-                                       members, folder=folder)
-            out[name]["interval"] = [r["low"], r["high"]]
+            out[name]["hidden_twin_table"] = twin_interval.rms(evaluate, mixed, options)
     return out
+
+
+def describe_closed_loop(closed):
+    """A draw's closed loop in a progress line, one part per regime (mm)."""
+    return ["%s twin %.2f / robot %.2f mm%s" % (
+        n, c["twin"] * 1e3, c["hidden"] * 1e3,
+        " (interval %.2f-%.2f)" % (c["interval"][0] * 1e3, c["interval"][1] * 1e3)
+        if "interval" in c else "") for n, c in closed.items()]
 
 
 def run_draw(k, base, ranges, folder, args, log):
@@ -249,9 +252,8 @@ def run_draw(k, base, ranges, folder, args, log):
                                          args.attribute, args.members)
     log("draw %d: %s; table %d/%d%s" % (
         k, ", ".join("%s %s" % (p, v) for p, v in row["verdicts"].items()), row["table"][0],
-        row["table"][1], "".join("; %s twin %.2f / robot %.2f mm" % (
-            n, c["twin"] * 1e3, c["hidden"] * 1e3)
-            for n, c in row.get("closed_loop", {}).items())))
+        row["table"][1], "".join("; " + part
+                                 for part in describe_closed_loop(row.get("closed_loop", {})))))
     os.remove(bag)
     return row
 
@@ -342,11 +344,8 @@ def again(args):
         rows.append({"draw": k, "closed_loop": closed_loop(
             args.again, hidden, twin, args.seeds, args.tune_seeds, args.attribute,
             args.members)})
-        print("draw %d: %s" % (k, "; ".join(
-            "%s twin %.2f / robot %.2f mm%s" % (n, c["twin"] * 1e3, c["hidden"] * 1e3, (
-                " (interval %.2f-%.2f)" % (c["interval"][0] * 1e3, c["interval"][1] * 1e3)
-                if "interval" in c else "")) for n, c in rows[-1]["closed_loop"].items())),
-            file=sys.stderr, flush=True)
+        print("draw %d: %s" % (k, "; ".join(describe_closed_loop(rows[-1]["closed_loop"]))),
+              file=sys.stderr, flush=True)
         if args.json:
             with open(args.json, "w") as f:
                 json.dump(rows, f, indent=1)
