@@ -181,7 +181,12 @@ prismbot_nodelet(prismbot_fleet_sim_nodelet src/sim/fleet_sim_nodelet.cpp prismb
 prismbot_nodelet(prismbot_controller_nodelet src/control/controller_nodelet.cpp prismbot_control_core)
 target_sources(prismbot_controller_nodelet PRIVATE src/control/ros_live_tuning.cpp)
 prismbot_nodelet(prismbot_collector_nodelet src/collect/collector_nodelet.cpp prismbot_collect_core)
-prismbot_nodelet(prismbot_radio_nodelet src/radio/radio_nodelet.cpp prismbot_radio_usb prismbot_radio_core)
+# The radio's parameters from rosparam, and a manager's zeros first (fleet_manager).
+add_library(prismbot_radio_ros src/radio/ros_radio_params.cpp src/radio/zeros_first.cpp)
+target_link_libraries(prismbot_radio_ros prismbot_radio_usb prismbot_radio_core prismbot_ros_util
+  ${catkin_LIBRARIES})
+prismbot_nodelet(prismbot_radio_nodelet src/radio/radio_nodelet.cpp prismbot_radio_ros
+  prismbot_radio_usb prismbot_radio_core)
 prismbot_nodelet(prismbot_mocap_nodelet src/mocap/mocap_nodelet.cpp prismbot_mocap_core)
 prismbot_nodelet(prismbot_estimator_nodelet src/estimation/estimator_nodelet.cpp
   prismbot_estimation_core prismbot_planner_core)
@@ -210,9 +215,10 @@ prismbot_node(controller_node controller prismbot/Controller)
 prismbot_node(radio_node radio prismbot/Radio)
 prismbot_node(mocap_node mocap prismbot/Mocap)
 prismbot_node(estimator_node estimator prismbot/Estimator)
-# The fleet's manager: loads the nodelets its private `nodelets` list names.
+# The fleet's manager: zeros first to its radios' robots, then loads the nodelets its
+# private `nodelets` list names.
 add_executable(fleet_manager src/programs/fleet_manager.cpp)
-target_link_libraries(fleet_manager ${catkin_LIBRARIES})
+target_link_libraries(fleet_manager prismbot_radio_ros ${catkin_LIBRARIES})
 target_include_directories(fleet_manager SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 set(PRISMBOT_PROGRAMS ${PRISMBOT_PROGRAMS} fleet_manager)
 prismbot_program(prismbot_eval prismbot_eval_core)
@@ -233,14 +239,14 @@ target_compile_definitions(bench_mocap PRIVATE PRISMBOT_TESTDATA_DIR="${PRISMBOT
 set(PRISMBOT_CORES prismbot_common prismbot_sim_core prismbot_planner_core prismbot_collect_core
   prismbot_control_core prismbot_radio_core prismbot_radio_usb prismbot_mocap_core prismbot_eval_core
   prismbot_estimation_core)
-foreach(target prismbot_ros_util ${PRISMBOT_NODELETS})
+foreach(target prismbot_ros_util prismbot_radio_ros ${PRISMBOT_NODELETS})
   target_include_directories(${target} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 endforeach()
-foreach(target ${PRISMBOT_CORES} prismbot_ros_util ${PRISMBOT_NODELETS} ${PRISMBOT_PROGRAMS})
+foreach(target ${PRISMBOT_CORES} prismbot_ros_util prismbot_radio_ros ${PRISMBOT_NODELETS} ${PRISMBOT_PROGRAMS})
   target_compile_options(${target} PRIVATE ${PRISMBOT_WARNINGS})
 endforeach()
 
-install(TARGETS ${PRISMBOT_CORES} prismbot_ros_util ${PRISMBOT_NODELETS}
+install(TARGETS ${PRISMBOT_CORES} prismbot_ros_util prismbot_radio_ros ${PRISMBOT_NODELETS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -338,6 +344,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/lockstep.test)
   add_rostest(test/rostest/radio_emulated.test)
   add_rostest(test/rostest/radio_fleet.test)
+  add_rostest(test/rostest/zeros_first.test)
   add_rostest(test/rostest/fleet_sim.test)
   add_rostest(test/rostest/mocap_loopback.test)
   add_rostest(test/rostest/hardware_launch.test)

@@ -58,6 +58,9 @@
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>umockdev</test_depend>
+  <!-- prismbot.rig: a Crazyradio answered live through umockdev's ioctl handler -->
+  <test_depend>gir1.2-umockdev-1.0</test_depend>
+  <test_depend>python3-gi</test_depend>
   <test_depend>iproute2</test_depend>
   <!-- tools/test_install.sh: that the install opens no file of the source tree -->
   <test_depend>strace</test_depend>

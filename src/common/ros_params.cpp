@@ -3,24 +3,70 @@
 #include <ros/console.h>
 #include <ros/param.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace prismbot {
 namespace ros_util {
 
+namespace {
+
+using XmlRpc::XmlRpcValue;
+
+// Every leaf below `v` as its name relative to the namespace ("a/b").
+void leafNames(const XmlRpcValue& v, const std::string& prefix, std::vector<std::string>& out) {
+  if (v.getType() != XmlRpcValue::TypeStruct) {
+    out.push_back(prefix);
+    return;
+  }
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    leafNames(it->second, prefix.empty() ? it->first : prefix + "/" + it->first, out);
+  }
+}
+
+}  // namespace
+
+ParamReader::ParamReader(const ros::NodeHandle& private_nh) : nh_(private_nh) {
+  if (!nh_.getParam(nh_.getNamespace(), snapshot_)) snapshot_ = XmlRpcValue();
+}
+
+ParamReader::ParamReader(const ros::NodeHandle& private_nh, const ParamTable& table)
+    : ParamReader(private_nh) {
+  table_ = &table;
+}
+
+const XmlRpcValue* ParamReader::find(const std::string& name) const {
+  const XmlRpcValue* v = &snapshot_;
+  std::size_t start = 0;
+  while (start <= name.size()) {
+    const std::size_t slash = std::min(name.find('/', start), name.size());
+    const std::string key = name.substr(start, slash - start);
+    if (v->getType() != XmlRpcValue::TypeStruct || !v->hasMember(key)) return nullptr;
+    v = &(*const_cast<XmlRpcValue*>(v))[key];  // XmlRpcValue has no const operator[]
+    start = slash + 1;
+  }
+  return v;
+}
+
 void ParamReader::fail(const std::string& name, const std::string& why) const {
   throw ParameterError("parameter " + nh_.resolveName(name) + ": " + why);
 }
 
+// The conversions are roscpp's getParam's: an int for a double, a double
+// rounded for an int, nothing else.
 double ParamReader::getDouble(const std::string& name, double fallback, double min,
                               double max) const {
-  if (!nh_.hasParam(name)) return fallback;
+  const XmlRpcValue* p = find(name);
+  if (p == nullptr) return fallback;
+  XmlRpcValue x = *p;
   double v = 0.0;
-  if (!nh_.getParam(name, v)) {
-    int i = 0;
-    if (!nh_.getParam(name, i)) fail(name, "expected a number");
-    v = i;
+  if (x.getType() == XmlRpcValue::TypeDouble) {
+    v = static_cast<double>(x);
+  } else if (x.getType() == XmlRpcValue::TypeInt) {
+    v = static_cast<int>(x);
+  } else {
+    fail(name, "expected a number");
   }
   if (!std::isfinite(v) || v < min || v > max) {
     std::ostringstream s;
@@ -31,9 +77,18 @@ double ParamReader::getDouble(const std::string& name, double fallback, double m
 }
 
 int ParamReader::getInt(const std::string& name, int fallback, int min, int max) const {
-  if (!nh_.hasParam(name)) return fallback;
+  const XmlRpcValue* p = find(name);
+  if (p == nullptr) return fallback;
+  XmlRpcValue x = *p;
   int v = 0;
-  if (!nh_.getParam(name, v)) fail(name, "expected a whole number");
+  if (x.getType() == XmlRpcValue::TypeInt) {
+    v = static_cast<int>(x);
+  } else if (x.getType() == XmlRpcValue::TypeDouble && std::isfinite(static_cast<double>(x)) &&
+             std::abs(static_cast<double>(x)) < 2e9) {
+    v = static_cast<int>(std::lround(static_cast<double>(x)));
+  } else {
+    fail(name, "expected a whole number");
+  }
   if (v < min || v > max) {
     fail(name, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
                    std::to_string(v));
@@ -42,25 +97,26 @@ int ParamReader::getInt(const std::string& name, int fallback, int min, int max)
 }
 
 bool ParamReader::getBool(const std::string& name, bool fallback) const {
-  if (!nh_.hasParam(name)) return fallback;
-  bool v = false;
-  if (!nh_.getParam(name, v)) fail(name, "expected true or false");
-  return v;
+  const XmlRpcValue* p = find(name);
+  if (p == nullptr) return fallback;
+  XmlRpcValue x = *p;
+  if (x.getType() != XmlRpcValue::TypeBoolean) fail(name, "expected true or false");
+  return static_cast<bool>(x);
 }
 
 std::vector<double> ParamReader::getDoubles(const std::string& name,
                                             const std::vector<double>& fallback, double min,
                                             double max) const {
-  if (!nh_.hasParam(name)) return fallback;
-  XmlRpc::XmlRpcValue v;
-  nh_.getParam(name, v);
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) fail(name, "expected a list of numbers");
+  const XmlRpcValue* p = find(name);
+  if (p == nullptr) return fallback;
+  XmlRpcValue v = *p;
+  if (v.getType() != XmlRpcValue::TypeArray) fail(name, "expected a list of numbers");
   std::vector<double> out;
   for (int i = 0; i < v.size(); ++i) {
     double x = 0.0;
-    if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+    if (v[i].getType() == XmlRpcValue::TypeDouble) {
       x = static_cast<double>(v[i]);
-    } else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt) {
+    } else if (v[i].getType() == XmlRpcValue::TypeInt) {
       x = static_cast<int>(v[i]);
     } else {
       fail(name, "element " + std::to_string(i) + " is not a number");
@@ -76,10 +132,11 @@ std::vector<double> ParamReader::getDoubles(const std::string& name,
 }
 
 std::string ParamReader::getString(const std::string& name, const std::string& fallback) const {
-  if (!nh_.hasParam(name)) return fallback;
-  std::string v;
-  if (!nh_.getParam(name, v)) fail(name, "expected a string");
-  return v;
+  const XmlRpcValue* p = find(name);
+  if (p == nullptr) return fallback;
+  XmlRpcValue x = *p;
+  if (x.getType() != XmlRpcValue::TypeString) fail(name, "expected a string");
+  return static_cast<std::string>(x);
 }
 
 const ParamTable& ParamReader::table() const {
@@ -111,12 +168,9 @@ std::vector<double> ParamReader::numbers(const std::string& name) const {
 }
 
 std::vector<std::string> ParamReader::unknown() const {
-  std::vector<std::string> all, out;
-  if (!ros::param::getParamNames(all)) return out;
-  const std::string prefix = nh_.getNamespace() + "/";
-  for (const std::string& full : all) {
-    if (full.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string name = full.substr(prefix.size());
+  std::vector<std::string> names, out;
+  if (snapshot_.getType() == XmlRpcValue::TypeStruct) leafNames(snapshot_, "", names);
+  for (const std::string& name : names) {
     if (!table().known(name)) out.push_back(table().unknownMessage(name));
   }
   return out;

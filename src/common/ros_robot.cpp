@@ -11,7 +11,9 @@ namespace ros_util {
 RobotDescription loadRobot(const std::string& param_name, const std::string& robot) {
   std::string file = robot;
   if (file.empty()) {
-    const std::string package = ros::package::getPath("prismbot");
+    // Once a process: getPath runs rospack (tens of ms on a loaded machine,
+    // paid by every robot a manager loads before its zeros reach the next).
+    static const std::string package = ros::package::getPath("prismbot");
     if (package.empty()) {
       throw ParameterError("parameter " + param_name +
                            " is empty (the thesis robot) but the prismbot package is not on "

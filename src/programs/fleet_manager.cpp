@@ -7,12 +7,17 @@
 // not load (a bad parameter) stops it with the nodelet's name, and with it the
 // launch (required). On SIGINT or SIGTERM it unloads every nodelet while ROS
 // is still up, so their last words (zero motor commands) reach the wire.
+// Zeros first: before it loads anything, it sends every robot of its radio
+// nodelets one zero packet (radio/zeros_first.h), so a respawned manager
+// reaches its last robot as soon as its first.
 #include <nodelet/loader.h>
 #include <ros/ros.h>
 
 #include <string>
 #include <vector>
 
+#include "prismbot/common/ros_params.h"
+#include "prismbot/radio/zeros_first.h"
 #include "stop_signals.h"
 
 namespace {
@@ -55,6 +60,17 @@ int main(int argc, char** argv) {
     ROS_FATAL("fleet_manager: %s", e.what());
     return 1;
   }
+  std::vector<std::string> radios;
+  for (const Entry& n : nodelets) {
+    if (n.type == "prismbot/Radio") radios.push_back(n.name);
+  }
+  const std::string me = ros::this_node::getName();
+  const prismbot::radio::ZerosSent zeros =
+      prismbot::radio::sendZerosFirst(radios, prismbot::ros_util::rosLogger(me));
+  if (zeros.robots > 0) {
+    ROS_INFO("fleet_manager %s: zeros first to %d robots (%d acknowledged)", me.c_str(),
+             zeros.robots, zeros.acked);
+  }
   nodelet::Loader loader(true);  // also a manager others can load into
   ros::AsyncSpinner spinner(1);
   spinner.start();
@@ -64,15 +80,14 @@ int main(int argc, char** argv) {
   for (const Entry& n : nodelets) {
     if (stopRequested()) break;
     if (!loader.load(n.name, n.type, no_remappings, no_args)) {
-      ROS_FATAL("fleet_manager %s: could not load %s (%s); see its error above",
-                ros::this_node::getName().c_str(), n.name.c_str(), n.type.c_str());
+      ROS_FATAL("fleet_manager %s: could not load %s (%s); see its error above", me.c_str(),
+                n.name.c_str(), n.type.c_str());
       unloadAndShutdown(loader, loaded);
       return 1;
     }
     loaded.push_back(n.name);
   }
-  ROS_INFO("fleet_manager %s: %zu nodelets loaded", ros::this_node::getName().c_str(),
-           loaded.size());
+  ROS_INFO("fleet_manager %s: %zu nodelets loaded", me.c_str(), loaded.size());
   waitForStop();
   unloadAndShutdown(loader, loaded);
   return 0;

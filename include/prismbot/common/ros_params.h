@@ -21,10 +21,12 @@ class ParameterError : public std::invalid_argument {
 
 class ParamReader {
  public:
-  explicit ParamReader(const ros::NodeHandle& private_nh) : nh_(private_nh) {}
+  // The whole namespace is read from the master at once, here: a nodelet's
+  // thirty parameters cost one round trip, not two each (30 ms a robot on a
+  // loaded machine, which a respawned radio manager's last robot waited for).
+  explicit ParamReader(const ros::NodeHandle& private_nh);
   // Defaults and ranges from the nodelet's table (common/param_table.h).
-  ParamReader(const ros::NodeHandle& private_nh, const ParamTable& table)
-      : nh_(private_nh), table_(&table) {}
+  ParamReader(const ros::NodeHandle& private_nh, const ParamTable& table);
 
   // The table's parameter: its default when unset, its range checked.
   double number(const std::string& name) const;
@@ -48,9 +50,12 @@ class ParamReader {
 
  private:
   const ParamTable& table() const;
+  // The value of `name` (a relative name, "a/b" for nested) in the snapshot.
+  const XmlRpc::XmlRpcValue* find(const std::string& name) const;
 
   ros::NodeHandle nh_;
   const ParamTable* table_ = nullptr;
+  XmlRpc::XmlRpcValue snapshot_;  // the namespace as one struct (invalid when empty)
 };
 
 // The namespace's last component ("/lab/prismbot" -> "prismbot"), for frame names.
