@@ -26,6 +26,7 @@ defaults:
 radio:
   dongle_capacity: 500       # exchanges/s one Crazyradio PA carries (docs/fleet.md: Radio capacity)
   command_timeout: 0.2       # s: the radio's deadman (config/radio.yaml)
+  machine: local             # the machine with the dongles: runs the radios and motion capture
 
 # Two paths must stay this far apart beyond both footprints (m).
 clearance: 0.02

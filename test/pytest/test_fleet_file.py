@@ -123,3 +123,8 @@ def test_the_sim_start_is_on_the_path_facing_along_it(tmp_path):
 def test_fleet_check_says_the_error_and_fails(tmp_path, capsys):
     assert fleet_check.main([write(tmp_path, [robot(1), robot(2, name="r1")])]) == 1
     assert "robots r1 and r1" in capsys.readouterr().err
+
+
+def test_the_radio_machine_must_be_a_machine(tmp_path):
+    assert "radio: machine: 'lab9' is not in machines: (local)" in error(
+        tmp_path, [robot(1)], radio={"machine": "lab9"})

@@ -90,3 +90,25 @@ def test_a_robot_on_another_machine_runs_there(tmp_path):
     assert config.machines["lab2"].address == "10.0.0.2"
     assert config.machines["lab2"].env_loader == "/opt/prismbot/env.sh"
     assert config.machines["lab2"].user == "robot"
+
+
+def test_the_radios_and_motion_capture_run_on_the_radio_machine(tmp_path):
+    # radio: machine: names the machine the dongles are plugged into: its
+    # radio managers and the motion capture (the mocap include's nodes too)
+    # run there, and nothing of sim:=false is left on "local", so each machine
+    # can run the one launch with `roslaunch --local` (test_three_hosts.py).
+    doc = {"format": "prismbot-fleet/1",
+           "radio": {"machine": "radios"},
+           "machines": {"radios": {"address": "10.0.0.1"}, "ctl": {"address": "10.0.0.2"}},
+           "robots": [{"name": "a", "uri": "radio://0/80/2M/E7E7E7E701", "machine": "ctl"}]}
+    (tmp_path / "f.yaml").write_text(yaml.safe_dump(doc))
+    assert fleet_launch.main([str(tmp_path / "f.yaml"), "--out", str(tmp_path / "out"),
+                              "--write-only"]) == 0
+    nodes, params, config = graph(str(tmp_path / "out" / "fleet.launch"), "sim:=false",
+                                  "rviz:=false")
+    assert nodes["/radio_dongle0"].machine_name == "radios"
+    assert nodes["/mocap_manager"].machine_name == "radios"
+    assert nodes["/mocap"].machine_name == "radios"
+    assert nodes["/fleet/ctl_manager"].machine_name == "ctl"
+    assert {n.machine_name for n in nodes.values()} == {"radios", "ctl"}
+    assert config.machines["radios"].address == "10.0.0.1"

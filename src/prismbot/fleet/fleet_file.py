@@ -46,6 +46,9 @@ RADIO_DEFAULTS = {
     # OUT and IN at full speed (1 ms frames). See docs/fleet.md, "Radio capacity".
     "dongle_capacity": 500.0,
     "command_timeout": 0.2,  # s: the radio's deadman; a robot needs two sends within it
+    # Which entry of machines: the dongles are plugged into; it runs the radio
+    # managers and the motion capture (sim:=false).
+    "machine": "local",
 }
 MACHINE_KEYS = {"address", "user", "env_loader", "ssh_port", "timeout"}
 CONTROLLERS = ("diff_drive", "mdp")
@@ -330,10 +333,16 @@ def _load(doc, base):
     for key, value in (doc.get("radio") or {}).items():
         if key not in RADIO_DEFAULTS:
             raise FleetError("radio: unknown field '%s'%s" % (key, _nearest(key, RADIO_DEFAULTS)))
+        if key == "machine":
+            radio[key] = value
+            continue
         if isinstance(value, bool) or not isinstance(value, (int, float)) or value <= 0:
             raise FleetError("radio: %s: must be a positive number" % key)
         radio[key] = float(value)
     machines = doc.get("machines") or {"local": {"address": "localhost"}}
+    if radio["machine"] != "local" and radio["machine"] not in machines:
+        raise FleetError("radio: machine: '%s' is not in machines: (%s)"
+                         % (radio["machine"], ", ".join(sorted(machines))))
     for m, spec in machines.items():
         if not isinstance(spec, dict) or "address" not in spec:
             raise FleetError("machines: %s: must say its address" % m)

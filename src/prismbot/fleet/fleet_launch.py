@@ -75,9 +75,11 @@ def launch_text(fleet, fleet_path, out_dir):
          'mocap alone, commanded by hand)"/>',
          '  <arg name="mocap" default="true" doc="sim:=false: false leaves motion capture out"/>',
          '  <param name="/use_sim_time" value="false"/>']
-    for m in used:
-        L.append("  " + _machine_tag(m, machines[m], "false"))
-    if "local" not in used:
+    hardware = fleet["radio"]["machine"]
+    for m in sorted(set(used) | {hardware}):
+        if m in machines:
+            L.append("  " + _machine_tag(m, machines[m], "false"))
+    if "local" not in machines:
         L.append('  <machine name="local" address="localhost" default="false"/>')
     inc = "$(find prismbot)/launch/include/"
     cfg = "$(find prismbot)/config/"
@@ -136,10 +138,14 @@ def launch_text(fleet, fleet_path, out_dir):
                 L.append('  <group %s="$(arg sim)"><group %s="$(arg controllers)">' % (sim, ctl))
                 L += manager("%s_manager" % m, "/fleet", m, entries, ' required="true"')
                 L.append('  </group></group>')
-    # The real robots' ends, on the launching machine ("local", declared
-    # above): one radio manager per dongle (respawned at once: a fresh
-    # driver's first packets are zeros), one mocap nodelet.
+    # The real robots' ends, on the machine with the dongles (radio: machine:,
+    # the launching one by default): one radio manager per dongle (respawned
+    # at once: a fresh driver's first packets are zeros), one mocap nodelet.
+    # That machine is the group's default, so the mocap include's nodes run
+    # there too.
     L.append('  <group unless="$(arg sim)">')
+    if hardware != "local":
+        L.append("    " + _machine_tag(hardware, machines[hardware], "true"))
     for dongle, rs in sorted(fleet["dongles"].items()):
         for r in rs:
             L.append('    <group ns="%s/radio">' % r["name"])
@@ -149,7 +155,7 @@ def launch_text(fleet, fleet_path, out_dir):
                          ("command_timeout", fleet["radio"]["command_timeout"])):
                 L.append('      <param %s/>' % _attrs(name=k, value=v))
             L.append('    </group>')
-        L += manager("radio_dongle%d" % dongle, "/", "local",
+        L += manager("radio_dongle%d" % dongle, "/", hardware,
                      [("/%s/radio" % r["name"], "prismbot/Radio") for r in rs],
                      ' respawn="true" respawn_delay="0"')
     L.append('    <group if="$(arg mocap)">')
