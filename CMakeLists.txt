@@ -107,6 +107,7 @@ add_library(prismbot_control_core
   src/control/strategy_factory.cpp
   src/control/mdp_strategy.cpp
   src/control/async_strategy.cpp
+  src/control/yielding.cpp
   src/control/controller_params.cpp)
 target_link_libraries(prismbot_control_core prismbot_planner_core prismbot_common Threads::Threads)
 
@@ -257,7 +258,7 @@ install(FILES LICENSE DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Every script: a thin entry point to src/prismbot/<name>.py.
 catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
-  scripts/evaluate_run scripts/fit_models scripts/fleet_check scripts/fleet_experiment scripts/fleet_launch scripts/fit_plant scripts/radio_failures scripts/slider_sim
+  scripts/crossing_experiment scripts/evaluate_run scripts/fit_models scripts/fleet_check scripts/fleet_experiment scripts/fleet_launch scripts/fit_plant scripts/radio_failures scripts/slider_sim
   scripts/mdp_floor scripts/session_experiment scripts/occlusion_experiment scripts/design_robot scripts/design_loop scripts/calibrate_body scripts/plot_session scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
   scripts/tracking_monitor scripts/trajectory_error scripts/tune_mdp scripts/validate_plant scripts/data_budget
   scripts/twin_recovery
@@ -302,7 +303,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_async_strategy.cpp
     test/gtest/test_robot_description.cpp
     test/gtest/test_travel_direction.cpp
-    test/gtest/test_between_levels.cpp)
+    test/gtest/test_between_levels.cpp
+    test/gtest/test_yielding.cpp)
   target_link_libraries(test_control_core prismbot_control_core)
   # Each nodelet's parameter table against its documented yaml in config/.
   catkin_add_gtest(test_param_defaults test/gtest/gtest_main.cpp test/gtest/test_param_defaults.cpp)

@@ -47,8 +47,9 @@ struct Runner {
   std::unique_ptr<Mailbox> mailbox = std::make_unique<Mailbox>();
   std::size_t index = 0;  // in the FleetSim
   std::unique_ptr<control::PathFollower> follower;
-  control::AsyncStrategy* async = nullptr;  // owned by the follower (real time)
-  ChargedPlanner* charged = nullptr;        // owned by the follower (charged)
+  control::AsyncStrategy* async = nullptr;        // owned by the follower (real time)
+  ChargedPlanner* charged = nullptr;              // owned by the follower (charged)
+  control::YieldingStrategy* yielding = nullptr;  // shared floor: owned by the follower
   control::Rms cte, heading;
   MemberOutcome out;
   // Real time: the host time of each solve request not yet answered (by the
@@ -71,6 +72,17 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
   for (const FleetMember& m : members) robots.push_back(m.robot);
   sim::FleetSim fleet(robots, options.contact_period);  // throws for none, or mixed steps
   const double dt = fleet.physicsDt();
+  std::shared_ptr<control::Floor> floor;
+  if (options.shared_floor) {
+    std::vector<control::Floor::Robot> on_floor;
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      // Each robot's path shared, as the fleet file gives every robot's.
+      on_floor.push_back({members[i].robot.name, members[i].robot.footprint_radius,
+                          static_cast<int>(i), members[i].path});
+    }
+    floor = std::make_shared<control::Floor>(on_floor, options.yield.velocity_window,
+                                             options.yield.stale_after);
+  }
   std::vector<Runner> runners(members.size());
   for (std::size_t i = 0; i < members.size(); ++i) {
     const FleetMember& m = members[i];
@@ -79,6 +91,13 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
     r.index = i;
     r.out.name = m.robot.name;
     std::unique_ptr<control::Strategy> strategy = control::makeStrategy(m.strategy);
+    if (floor) {
+      // Inside the planner's worker or charge: giving way is a decision like any other.
+      auto y =
+          std::make_unique<control::YieldingStrategy>(std::move(strategy), floor, i, options.yield);
+      r.yielding = y.get();
+      strategy = std::move(y);
+    }
     if (control::plansAsynchronously(m.strategy.name)) {
       if (options.real_time) {
         Mailbox* box = r.mailbox.get();
@@ -113,6 +132,13 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
   while (now < end) {
     fleet.step();
     now = fleet.time();
+    if (floor) {
+      // One motion capture for the whole floor: every robot's poses, as its host hears them.
+      for (const Runner& r : runners) {
+        for (const sim::MocapSample& f : fleet.frames(r.index))
+          floor->observe(r.index, f.stamp, Eigen::Vector2d(f.pose.x, f.pose.y));
+      }
+    }
     for (Runner& r : runners) {
       const std::vector<sim::MocapSample>& frames = fleet.frames(r.index);
       const FleetMember& m = *r.member;
@@ -198,6 +224,7 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
     o.rms_heading = r.heading.value();
     o.mean_speed = o.progress / options.duration;
     o.command_rate = static_cast<double>(o.commands) / options.duration;
+    if (r.yielding) o.yields = r.yielding->yields();
     if (r.async) {
       const control::PlannerStats s = r.async->stats();
       o.solves = s.solves;

@@ -16,10 +16,11 @@
 namespace {
 
 const char* const kUsage =
-    "usage: prismbot_fleet_run RUN_FILE [--alone]\n"
+    "usage: prismbot_fleet_run RUN_FILE [--alone | --charged]\n"
     "Runs the robots of RUN_FILE (prismbot-fleet-run/1) together in real time on this\n"
     "machine and prints JSON. --alone: each robot by itself instead, as fast as possible,\n"
-    "its planner's measured solve times charged on the simulated clock (the evaluator's).\n";
+    "its planner's measured solve times charged on the simulated clock (the evaluator's).\n"
+    "--charged: together on one clock, as fast as possible, each solve charged so.\n";
 
 using namespace prismbot;
 
@@ -29,6 +30,23 @@ std::vector<eval::FleetMember> readRun(const std::string& file, eval::FleetRunOp
     root["format"].fail("must be prismbot-fleet-run/1");
   options.duration = root["duration"].asDouble(1, 1e5);
   if (root.has("deadline")) options.deadline = root["deadline"].asDouble(1e-4, 1);
+  if (root.has("shared_floor")) {
+    // The robots give way to each other (control/yielding.h), by their order here.
+    const YamlField y = root["shared_floor"];
+    control::YieldParams& p = options.yield;
+    p.horizon = y.getDouble("horizon", p.horizon, 0.1, 30);
+    p.step = y.getDouble("step", p.step, 0.01, 5);
+    p.margin = y.getDouble("margin", p.margin, 0, 1);
+    p.cruise_speed = y.getDouble("cruise_speed", p.cruise_speed, 1e-4, 1);
+    p.standing_speed = y.getDouble("standing_speed", p.standing_speed, 0, 1);
+    p.velocity_window = y.getDouble("velocity_window", p.velocity_window, 0.01, 10);
+    p.stale_after = y.getDouble("stale_after", p.stale_after, 0.01, 60);
+    p.imminent = y.getDouble("imminent", p.imminent, 0.01, 10);
+    p.stand_horizon = y.getDouble("stand_horizon", p.stand_horizon, 0.1, 60);
+    options.shared_floor = y.getBool("give_way", true);
+    y.rejectUnknownKeys();
+    control::validate(p);
+  }
   sim::SolvedPlants plants;
   std::vector<eval::FleetMember> members;
   const YamlField robots = root["robots"];
@@ -71,10 +89,10 @@ void printMember(const eval::MemberOutcome& m) {
       "{\"name\": \"%s\", \"rms_cross_track\": %.6g, \"rms_heading\": %.6g, \"progress\": %.6g, "
       "\"mean_speed\": %.6g, \"commands\": %lu, \"command_rate\": %.6g, \"solves\": %lu, "
       "\"overruns\": %lu, \"waits\": %lu, \"median_solve_s\": %.6g, \"max_solve_s\": %.6g, "
-      "\"late_actions\": %lu, \"max_late_s\": %.6g, \"planner_s\": %.6g}",
+      "\"late_actions\": %lu, \"max_late_s\": %.6g, \"planner_s\": %.6g, \"yields\": %lu}",
       m.name.c_str(), m.rms_cross_track, m.rms_heading, m.progress, m.mean_speed, m.commands,
       m.command_rate, m.solves, m.overruns, m.waits, median, worst, m.late_actions,
-      m.max_action_delay, m.planner_s);
+      m.max_action_delay, m.planner_s, m.yields);
 }
 
 void printOutcome(const std::vector<eval::FleetMember>& members, const eval::FleetOutcome& o) {
@@ -108,13 +126,15 @@ void printOutcome(const std::vector<eval::FleetMember>& members, const eval::Fle
 
 int main(int argc, char** argv) {
   std::string file;
-  bool alone = false;
+  bool alone = false, charged = false;
   try {
     prismbot::CommandLine cl(kUsage);
-    cl.flag("--alone", [&] { alone = true; }).positional([&](const std::string& v) {
-      if (!file.empty()) throw std::invalid_argument("one run file, not '" + v + "' too");
-      file = v;
-    });
+    cl.flag("--alone", [&] { alone = true; })
+        .flag("--charged", [&] { charged = true; })
+        .positional([&](const std::string& v) {
+          if (!file.empty()) throw std::invalid_argument("one run file, not '" + v + "' too");
+          file = v;
+        });
     if (!cl.parse(argc, argv)) return 0;
   } catch (const std::invalid_argument& e) {
     std::cerr << "prismbot_fleet_run: " << e.what() << "\n";
@@ -127,7 +147,9 @@ int main(int argc, char** argv) {
   try {
     eval::FleetRunOptions options;
     const std::vector<eval::FleetMember> members = readRun(file, options);
+    if (alone && charged) throw std::invalid_argument("--alone or --charged, not both");
     if (!alone) {
+      options.real_time = !charged;
       printOutcome(members, eval::runFleet(members, options));
       return 0;
     }

@@ -7,6 +7,29 @@
 namespace prismbot {
 namespace sim {
 
+std::vector<Eigen::Vector2d> pushApart(const std::vector<Eigen::Vector2d>& positions,
+                                       const std::vector<double>& radii) {
+  if (positions.size() != radii.size()) {
+    throw std::invalid_argument("contacts: " + std::to_string(positions.size()) +
+                                " positions for " + std::to_string(radii.size()) + " robots");
+  }
+  std::vector<Eigen::Vector2d> moved(positions.size(), Eigen::Vector2d::Zero());
+  for (std::size_t a = 0; a < positions.size(); ++a) {
+    for (std::size_t b = a + 1; b < positions.size(); ++b) {
+      const Eigen::Vector2d d = positions[b] - positions[a];
+      const double reach = radii[a] + radii[b];
+      const double dist = d.norm();
+      if (dist >= reach) continue;
+      // Centres on top of each other: apart along x (any line would do).
+      const Eigen::Vector2d u = dist > 1e-12 ? Eigen::Vector2d(d / dist) : Eigen::Vector2d(1, 0);
+      const double half = 0.5 * (reach - dist);
+      moved[a] -= half * u;
+      moved[b] += half * u;
+    }
+  }
+  return moved;
+}
+
 ContactMonitor::ContactMonitor(std::vector<double> radii) : radii_(std::move(radii)) {
   const std::size_t n = radii_.size();
   for (std::size_t a = 0; a < n; ++a) {

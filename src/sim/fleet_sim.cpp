@@ -45,7 +45,7 @@ std::vector<FleetRobot> loadFleetRobots(const std::string& file) {
 }
 
 FleetSim::FleetSim(const std::vector<FleetRobot>& robots, double contact_period)
-    : contacts_(radiiOf(robots)), contact_period_(contact_period) {
+    : radii_(radiiOf(robots)), contacts_(radii_), contact_period_(contact_period) {
   if (robots.empty()) throw std::invalid_argument("fleet sim: no robots");
   for (const FleetRobot& r : robots) {
     if (std::abs(r.plant.physics_dt - robots.front().plant.physics_dt) > 1e-12) {
@@ -71,6 +71,10 @@ void FleetSim::step() {
       positions_[i] = Eigen::Vector2d(p.x, p.y);
     }
     new_contacts_ = contacts_.update(now, positions_);
+    const std::vector<Eigen::Vector2d> pushed = pushApart(positions_, radii_);
+    for (std::size_t i = 0; i < rigs_.size(); ++i) {
+      if (!pushed[i].isZero()) rigs_[i]->displace(pushed[i].x(), pushed[i].y());
+    }
     next_contact_ += contact_period_;
   }
 }

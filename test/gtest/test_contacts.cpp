@@ -44,6 +44,29 @@ TEST(ContactMonitor, RefusesBadInput) {
   EXPECT_THROW(m.update(0, {Eigen::Vector2d(0, 0)}), std::invalid_argument);
 }
 
+// Two discs of 0.03 m at 0.05 m apart along a 3-4-5 line overlap by 0.01 m:
+// each goes 0.005 m back along that line; a third far away does not move.
+TEST(PushApart, OverlappingDiscsPartByHalfTheOverlapEachAlongTheirLine) {
+  const std::vector<Eigen::Vector2d> p = {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.03, 0.04),
+                                          Eigen::Vector2d(1, 1)};
+  const std::vector<Eigen::Vector2d> d = pushApart(p, {0.03, 0.03, 0.03});
+  EXPECT_NEAR(d[0].x(), -0.005 * 0.6, 1e-12);
+  EXPECT_NEAR(d[0].y(), -0.005 * 0.8, 1e-12);
+  EXPECT_NEAR(d[1].x(), 0.005 * 0.6, 1e-12);
+  EXPECT_NEAR(d[1].y(), 0.005 * 0.8, 1e-12);
+  EXPECT_TRUE(d[2].isZero());
+  // Moved, they just touch.
+  EXPECT_NEAR(((p[1] + d[1]) - (p[0] + d[0])).norm(), 0.06, 1e-12);
+}
+
+TEST(PushApart, DiscsThatDoNotOverlapStay) {
+  const std::vector<Eigen::Vector2d> d =
+      pushApart({Eigen::Vector2d(0, 0), Eigen::Vector2d(0.0601, 0)}, {0.03, 0.03});
+  EXPECT_TRUE(d[0].isZero());
+  EXPECT_TRUE(d[1].isZero());
+  EXPECT_THROW(pushApart({Eigen::Vector2d(0, 0)}, {0.03, 0.03}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sim
 }  // namespace prismbot

@@ -20,6 +20,7 @@
 #include "prismbot/control/path.h"
 #include "prismbot/control/path_follower.h"
 #include "prismbot/control/strategy_factory.h"
+#include "prismbot/control/yielding.h"
 #include "prismbot/sim/fleet_sim.h"
 
 namespace prismbot {
@@ -44,6 +45,11 @@ struct FleetRunOptions {
   // so that the same robot sees the same commands alone and in a fleet as long
   // as every solve is ready in time. One 120 Hz frame: the planner's bar.
   double deadline = 1.0 / 120.0;
+  // A shared floor (control/yielding.h): every robot gives way by the
+  // members' order (the first has priority over all), from every robot's
+  // motion-capture poses. false: each robot drives as if alone.
+  bool shared_floor = false;
+  control::YieldParams yield;
 };
 
 struct MemberOutcome {
@@ -60,6 +66,7 @@ struct MemberOutcome {
   // s of planner work, summed: every decision's solve and every solve ahead
   // (so over the poses, the planner's cost per pose, amortised).
   double planner_s = 0.0;
+  unsigned long yields = 0;        // shared floor: decisions that gave way
   unsigned long late_actions = 0;  // real time: solves that missed their deadline
   double max_action_delay = 0.0;   // s the latest of them came after its deadline
 };

@@ -1,9 +1,12 @@
 // Contacts between simulated robots: each robot is a disc of its footprint
 // radius. The monitor is told every robot's position at a time and reports
 // each contact as it begins (two discs that overlap and did not before), the
-// closest approach of every pair, and how long pairs spent in contact. It only
-// reports: the plants do not push each other (a contact is a failure of the
-// fleet's paths or tracking, not a regime the learned models were fitted in).
+// closest approach of every pair, and how long pairs spent in contact.
+// pushApart is the contact itself: discs that overlap are pushed apart, each
+// by half the overlap along the line between their centres. A vibrating robot
+// has next to no momentum and its feet grip the floor (the thesis' robot
+// stops within a step when its motors do), so a push moves the pushed robot
+// just out of the way and no further: a position correction, not an impulse.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,6 +28,12 @@ struct PairApproach {
   double t = 0.0;          // s, when
   double clearance = 0.0;  // m, distance minus both radii (negative: in contact)
 };
+
+// The displacement (m, world) of each disc that takes every overlapping pair
+// apart (one pass over the pairs; a pair pushed by a third is taken apart at
+// the next call).
+std::vector<Eigen::Vector2d> pushApart(const std::vector<Eigen::Vector2d>& positions,
+                                       const std::vector<double>& radii);
 
 class ContactMonitor {
  public:

@@ -1,6 +1,7 @@
 // Many simulated Prism bots on one clock: each its own plant (and so its own
 // motors), seed and start, all stepped together by one physics step, and the
-// contacts between their footprint discs (sim/contacts.h) checked as they go.
+// contacts between their footprint discs (sim/contacts.h) checked as they go:
+// discs that overlap push each other apart (every contact_period).
 // The fleet's sim nodelet and the fleet experiment (eval/fleet_run) both
 // drive it.
 #pragma once
@@ -62,6 +63,7 @@ class FleetSim {
   std::vector<std::string> names_;
   std::vector<std::unique_ptr<SimRig>> rigs_;
   std::vector<std::vector<MocapSample>> frames_;
+  std::vector<double> radii_;  // m, the footprints
   ContactMonitor contacts_;
   std::vector<Contact> new_contacts_;
   std::vector<Eigen::Vector2d> positions_;

@@ -26,6 +26,8 @@ class PrismPlant {
   void setMotors(const MotorPwm& pwm);
   // Advances the body by one physics step.
   void step();
+  // Moves the body by (dx, dy) m in the world: another robot pushed it.
+  void displace(double dx, double dy) { pose_.x += dx, pose_.y += dy; }
 
   double time() const { return time_; }
   const Pose2D& pose() const { return pose_; }

@@ -32,6 +32,8 @@ class SimRig {
   // Advances one physics step; returns the mocap frames that arrive at the host
   // during it, oldest first.
   std::vector<MocapSample> step();
+  // Another robot pushed this one by (dx, dy) m (sim/contacts.h, pushApart).
+  void displace(double dx, double dy) { plant_.displace(dx, dy); }
   // Stops or resumes the mocap stream (the robot keeps moving), e.g. an occlusion.
   void setTracking(bool tracked) { tracked_ = tracked; }
 

@@ -39,7 +39,7 @@ ROBOT_DEFAULTS = {
     "controller_params": {},     # the controller nodelet's own (config/controller.yaml) to set
 }
 ROBOT_OWN = {"name", "uri", "rigid_body", "path_offset", "seed", "start"}
-TOP = {"format", "defaults", "radio", "clearance", "machines", "robots"}
+TOP = {"format", "defaults", "radio", "clearance", "shared_floor", "machines", "robots"}
 RADIO_DEFAULTS = {
     # Exchanges per second one Crazyradio PA carries for robots on different
     # addresses: each one is a USB control transfer (the address) plus a bulk
@@ -363,10 +363,15 @@ def _load(doc, base):
         robots, lambda r: (r["channel"], r["datarate"], r["address"]),
         lambda v: "both listen on channel %d at %s, address %s: each would take the other's "
                   "commands (on any dongle)" % v)
-    _check_paths(robots, float(clearance))
+    shared = doc.get("shared_floor", False)
+    if not isinstance(shared, bool):
+        raise FleetError("shared_floor: must be true or false")
+    if not shared:
+        # Each robot its own floor: paths that come close are a mistake.
+        _check_paths(robots, float(clearance))
     dongles = _share_dongles(robots, radio)
     return {"robots": robots, "machines": machines, "radio": radio,
-            "clearance": float(clearance), "dongles": dongles}
+            "clearance": float(clearance), "shared_floor": shared, "dongles": dongles}
 
 
 def describe(fleet):
