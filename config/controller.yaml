@@ -50,3 +50,19 @@ trail_decimation: 6
 diagnostics_period: 1.0
 # s: a held command is sent again this often (the radio zeros a command older than its timeout).
 command_keepalive: 0.05
+# A shared floor (docs/fleet.md, A shared floor): the fleet's robots, their
+# namespaces space-separated in priority order (this one among them; the first
+# gives way to nobody), each one's pose and reference_path heard; "": this
+# robot drives as if alone. scripts/fleet_launch writes it for a fleet file
+# with shared_floor: true.
+floor_robots: ""
+# m, each one's footprint in that order ([]: footprint_radius for every one).
+floor_radii: []
+footprint_radius: 0.03
+# Giving way (control/yielding.h): s of the others' way predicted, m kept
+# beyond both footprints, m/s robots are predicted at along their paths, and
+# s within which even a robot without priority is not run into.
+give_way_horizon: 3.0
+give_way_margin: 0.015
+give_way_cruise_speed: 0.03
+give_way_imminent: 1.5

@@ -3,6 +3,7 @@
 #include <visualization_msgs/Marker.h>
 
 #include <pluginlib/class_list_macros.hpp>
+#include <sstream>
 
 #include "prismbot/MotorCommand.h"
 #include "prismbot/PlannerAnswer.h"
@@ -79,6 +80,13 @@ ControllerParams readParams(const ros::NodeHandle& nh, const ros::NodeHandle& pn
   c.trail_length = p.whole("trail_length");
   c.trail_decimation = p.whole("trail_decimation");
   c.diagnostics_period = p.number("diagnostics_period");
+  c.floor_robots = p.text("floor_robots");
+  c.floor_radii = p.numbers("floor_radii");
+  c.footprint_radius = p.number("footprint_radius");
+  c.give_way.horizon = p.number("give_way_horizon");
+  c.give_way.margin = p.number("give_way_margin");
+  c.give_way.cruise_speed = p.number("give_way_cruise_speed");
+  c.give_way.imminent = p.number("give_way_imminent");
   c.command_keepalive = p.number("command_keepalive");
   if (c.strategy.name == "mdp" && c.follower.command_period > 0 &&
       std::abs(c.follower.command_period - m.step) > 1e-9) {
@@ -150,6 +158,7 @@ void ControllerNodelet::onInit() {
       if (!mismatch.empty()) NODELET_WARN_STREAM("controller: " << mismatch);
       mdp_ = mdp;
     }
+    strategy = shareTheFloor(std::move(strategy), nh, pnh);
     if (plansAsynchronously(params_.strategy.name)) {
       auto async = std::make_unique<AsyncStrategy>(
           std::move(strategy),
@@ -195,6 +204,69 @@ void ControllerNodelet::onInit() {
                       << (params_.path_file.empty() ? "figure-8" : params_.path_file)
                       << "), command period " << params_.follower.command_period
                       << " s, stale after " << params_.follower.stale_timeout << " s");
+}
+
+std::unique_ptr<Strategy> ControllerNodelet::shareTheFloor(std::unique_ptr<Strategy> strategy,
+                                                           ros::NodeHandle& nh,
+                                                           const ros::NodeHandle& pnh) {
+  std::istringstream words(params_.floor_robots);
+  std::vector<std::string> names;
+  for (std::string w; words >> w;) names.push_back(w);
+  if (names.empty()) return strategy;
+  const std::string me = nh.getNamespace();
+  std::vector<Floor::Robot> robots;
+  std::size_t self = names.size();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string ns = names[i].front() == '/' ? names[i] : "/" + names[i];
+    if (ns == me) self = i;
+    const double r = params_.floor_radii.empty()      ? params_.footprint_radius
+                     : i < params_.floor_radii.size() ? params_.floor_radii[i]
+                                                      : -1;
+    if (r < 0) {
+      throw ros_util::ParameterError("parameter " + pnh.resolveName("floor_radii") + ": " +
+                                     std::to_string(params_.floor_radii.size()) + " radii for " +
+                                     std::to_string(names.size()) + " robots");
+    }
+    robots.push_back(Floor::Robot{ns, r, static_cast<int>(i), nullptr});
+  }
+  if (self == names.size()) {
+    throw ros_util::ParameterError("parameter " + pnh.resolveName("floor_robots") +
+                                   ": does not name this robot (" + me + ")");
+  }
+  floor_ = std::make_shared<Floor>(robots, params_.give_way.velocity_window,
+                                   params_.give_way.stale_after);
+  // Its own path is known; the others' come as they publish them (latched).
+  floor_->sharePath(self, std::make_shared<const Path>(*path_));
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    floor_subs_.push_back(nh.subscribe<geometry_msgs::PoseStamped>(
+        robots[i].name + "/pose", 10,
+        [this, i](const geometry_msgs::PoseStamped::ConstPtr& m) {
+          floor_->observe(i, m->header.stamp.toSec(),
+                          Eigen::Vector2d(m->pose.position.x, m->pose.position.y));
+        },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+    if (i == self) continue;
+    floor_subs_.push_back(nh.subscribe<nav_msgs::Path>(
+        robots[i].name + "/reference_path", 1, [this, i](const nav_msgs::Path::ConstPtr& m) {
+          std::vector<Eigen::Vector2d> pts;
+          for (const auto& p : m->poses) pts.emplace_back(p.pose.position.x, p.pose.position.y);
+          // A closed path is published with its first point again at the end.
+          const bool closed = pts.size() > 2 && (pts.front() - pts.back()).norm() < 1e-9;
+          if (closed) pts.pop_back();
+          if (pts.size() < 2) return;
+          try {
+            floor_->sharePath(i, std::make_shared<const Path>(pts, closed, params_.path_spacing));
+          } catch (const std::exception& e) {
+            NODELET_WARN_STREAM_THROTTLE(
+                10, "shared floor: " << floor_->robot(i).name << "'s path not taken: " << e.what());
+          }
+        }));
+  }
+  auto y = std::make_unique<YieldingStrategy>(std::move(strategy), floor_, self, params_.give_way);
+  yielding_ = y.get();
+  NODELET_INFO_STREAM("shared floor: " << names.size() << " robots, this one " << self + 1
+                                       << " in priority");
+  return y;
 }
 
 void ControllerNodelet::sendCommand(const MotorPwm& pwm, const ros::Time& stamp) {
@@ -344,6 +416,8 @@ void ControllerNodelet::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrap
     add("stopped", follower_->stopped() ? "true" : "false");
     add("rejected poses", std::to_string(follower_->rejectedPoses()));
     add("pose source", params_.pose_source);
+    if (yielding_)
+      add("decisions that gave way (shared floor)", std::to_string(yielding_->yields()));
     if (params_.pose_source == "estimator") {
       add("estimate position sd mm",
           last_estimate_sd_ < 0 ? "none" : number(1e3 * last_estimate_sd_, "%.3f"));

@@ -27,6 +27,13 @@ const ParamTable& controllerParamTable() {
                                     {"trail_decimation", d.trail_decimation, 1, 1000},
                                     {"diagnostics_period", d.diagnostics_period, 0.1, 60},
                                     {"command_keepalive", d.command_keepalive, 0.005, 0.1},
+                                    {"floor_robots", d.floor_robots},
+                                    {"floor_radii", d.floor_radii, 1e-3, 1.0},
+                                    {"footprint_radius", d.footprint_radius, 1e-3, 1.0},
+                                    {"give_way_horizon", d.give_way.horizon, 0.1, 30},
+                                    {"give_way_margin", d.give_way.margin, 0, 1},
+                                    {"give_way_cruise_speed", d.give_way.cruise_speed, 1e-4, 1},
+                                    {"give_way_imminent", d.give_way.imminent, 0.01, 10},
                                 },
                                 {"diff_drive", "mdp"});
   return table;

@@ -31,6 +31,11 @@ Floor::Floor(std::vector<Robot> robots, double velocity_window, double stale_aft
       history_(robots_.size()),
       giving_way_to_(robots_.size(), -1) {}
 
+void Floor::sharePath(std::size_t i, std::shared_ptr<const Path> path) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  robots_.at(i).path = std::move(path);
+}
+
 void Floor::declare(std::size_t i, int giving_way_to) {
   std::lock_guard<std::mutex> lock(mutex_);
   giving_way_to_.at(i) = giving_way_to;
@@ -57,7 +62,7 @@ std::vector<Floor::Seen> Floor::seen(double now) const {
     s.known = true;
     s.position = h.back().second;
     if (robots_[i].path) {
-      s.path = robots_[i].path.get();
+      s.path = robots_[i].path;
       s.path_position = s.path->nearest(s.position).s;
     }
     const double span = h.back().first - h.front().first;

@@ -112,3 +112,17 @@ def test_the_radios_and_motion_capture_run_on_the_radio_machine(tmp_path):
     assert nodes["/fleet/ctl_manager"].machine_name == "ctl"
     assert {n.machine_name for n in nodes.values()} == {"radios", "ctl"}
     assert config.machines["radios"].address == "10.0.0.1"
+
+
+def test_a_shared_floor_gives_every_controller_the_fleet_in_order(tmp_path):
+    crossing = os.path.join(REPO, "config", "fleet_crossing.yaml")
+    assert fleet_launch.main([crossing, "--out", str(tmp_path), "--write-only"]) == 0
+    _, params, _ = graph(str(tmp_path / "fleet.launch"))
+    names = [r["name"] for r in fleet_file.load_fleet(crossing)["robots"]]
+    for n in names:
+        assert params["/%s/controller/floor_robots" % n] == " ".join(names)
+        assert params["/%s/controller/floor_radii" % n] == [0.03] * len(names)
+    # Without the flag, config/controller.yaml's default: nobody (each alone).
+    assert fleet_launch.main([FLEET, "--out", str(tmp_path / "plain"), "--write-only"]) == 0
+    _, plain, _ = graph(str(tmp_path / "plain" / "fleet.launch"))
+    assert {v for k, v in plain.items() if k.endswith("/floor_robots")} == {""}

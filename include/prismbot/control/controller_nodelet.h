@@ -50,6 +50,10 @@ class ControllerNodelet : public nodelet::Nodelet {
   void sendCommand(const MotorPwm& pwm, const ros::Time& stamp);
   void publishReferencePath();
   void publishRobotMarker();
+  // floor_robots set: the strategy wrapped to give way, the others' poses and
+  // paths subscribed; else the strategy as it is.
+  std::unique_ptr<Strategy> shareTheFloor(std::unique_ptr<Strategy> strategy, ros::NodeHandle& nh,
+                                          const ros::NodeHandle& pnh);
 
   ControllerParams params_;
   std::unique_ptr<Path> path_;
@@ -59,6 +63,9 @@ class ControllerNodelet : public nodelet::Nodelet {
   MdpStrategy* mdp_ = nullptr;        // owned by follower_ (inside planner_): its session estimate
   DiffDriveStrategy* diff_drive_ = nullptr;  // owned by follower_, for the diff drive
   std::unique_ptr<LiveTuning> tuning_;       // dynamic_reconfigure of the strategy's gains
+  std::shared_ptr<Floor> floor_;             // a shared floor: every robot's poses and paths
+  YieldingStrategy* yielding_ = nullptr;     // owned by follower_, on a shared floor
+  std::vector<ros::Subscriber> floor_subs_;
   ros::Publisher cmd_pub_, tracking_pub_, path_pub_, trail_pub_, marker_pub_, plan_pub_,
       answer_pub_;
   ros::Subscriber pose_sub_;

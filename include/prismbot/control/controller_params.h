@@ -11,6 +11,7 @@
 #include "prismbot/common/param_table.h"
 #include "prismbot/control/path_follower.h"
 #include "prismbot/control/strategy_factory.h"
+#include "prismbot/control/yielding.h"
 
 namespace prismbot {
 namespace control {
@@ -38,6 +39,13 @@ struct ControllerParams {
   // estimate is not taken, so the stale rule stops the motors).
   std::string pose_source = "mocap";
   double max_position_sd = 0.003;  // m
+  // A shared floor (control/yielding.h): the fleet's robots (namespaces,
+  // space-separated, this one among them) in priority order, the first
+  // giving way to nobody; "": this robot drives as if alone.
+  std::string floor_robots;
+  std::vector<double> floor_radii;  // m, each one's footprint ([]: footprint_radius for all)
+  double footprint_radius = 0.03;   // m
+  YieldParams give_way;
 };
 
 const ParamTable& controllerParamTable();

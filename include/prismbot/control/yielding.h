@@ -64,10 +64,10 @@ class Floor {
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s (zero: standing or stale)
     double radius = 0.0;
     int priority = 0;
-    bool known = false;          // any pose yet
-    int giving_way_to = -1;      // the robot it said it waits for (its published plan), or -1
-    const Path* path = nullptr;  // shared: its path
-    double path_position = 0.0;  // m along it, nearest its position
+    bool known = false;                // any pose yet
+    int giving_way_to = -1;            // the robot it said it waits for (its published plan), or -1
+    std::shared_ptr<const Path> path;  // shared: its path
+    double path_position = 0.0;        // m along it, nearest its position
   };
 
   Floor(std::vector<Robot> robots, double velocity_window, double stale_after);
@@ -76,6 +76,8 @@ class Floor {
   // Robot i says whom it gives way to (-1: nobody): what it publishes with its
   // plan, so that the robot it waits for does not wait for it in turn.
   void declare(std::size_t i, int giving_way_to);
+  // Robot i shares its path (it published it): it is predicted along it.
+  void sharePath(std::size_t i, std::shared_ptr<const Path> path);
   // Every robot as seen at `now` (s).
   std::vector<Seen> seen(double now) const;
   std::size_t size() const { return robots_.size(); }

@@ -20,6 +20,8 @@ per machine or dongle, not by a `nodelet load` process each):
               (rviz:=false to leave it out); rosbag of every robot's topics
               and /diagnostics with record:=true (bag:=FILE).
 A robot whose machine is not local runs there through roslaunch's <machine>.
+With shared_floor: true every controller hears every robot's pose and path
+and gives way by the file's order (control/yielding.h).
 """
 import argparse
 import colorsys
@@ -99,10 +101,16 @@ def launch_text(fleet, fleet_path, out_dir):
         if r["path"] != "figure8":
             params.append(("path_file", r["path"]))
         params += sorted(r["controller_params"].items())
+        if fleet["shared_floor"]:
+            # Every robot of the file, in its order (the priorities), heard by each.
+            params.append(("floor_robots", " ".join(x["name"] for x in robots)))
         for k, v in params:
             L.append('      <param %s/>' % _attrs(name=k, value=v))
         L.append('      <rosparam param="path_offset">[%.6f, %.6f]</rosparam>'
                  % tuple(r["path_offset"]))
+        if fleet["shared_floor"]:
+            L.append('      <rosparam param="floor_radii">[%s]</rosparam>'
+                     % ", ".join("%.4f" % x["footprint_radius"] for x in robots))
         L.append('    </group>')
         L.append('  </group>')
 
