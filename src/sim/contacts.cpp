@@ -64,7 +64,10 @@ std::vector<Contact> ContactMonitor::update(double t,
       p.t = t;
       p.clearance = d - reach;
     }
-    const bool touching = d < reach;
+    // A contact begins when the discs overlap and lasts until they part by
+    // more than kParted: pushed apart (pushApart) to exactly touching, a pair
+    // at rest is one contact, not one a check.
+    const bool touching = d < reach || (touching_[k] && d < reach + kParted);
     if (touching && touching_[k]) contact_seconds_ += dt;
     if (touching && !touching_[k]) began.push_back(Contact{p.a, p.b, t, d});
     touching_[k] = touching;

@@ -26,7 +26,9 @@ TEST(ContactMonitor, PassingDiscsTouchOnceAndComeClosestAbeam) {
   EXPECT_EQ(m.contacts()[0].b, 1u);
   EXPECT_NEAR(m.contacts()[0].t, 1.71, 1e-9);  // the first sample with |x| < 0.03
   EXPECT_LT(m.contacts()[0].distance, 0.05);
-  EXPECT_NEAR(m.contactSeconds(), 0.58, 1e-6);  // 1.71 .. 2.29, sampled every 0.01 s
+  // 1.71 .. 2.31, sampled every 0.01 s: the contact lasts until the discs part
+  // by kParted (1 mm), at sqrt(0.051^2 - 0.04^2) = 0.0316 m, t = 2.316 s.
+  EXPECT_NEAR(m.contactSeconds(), 0.60, 1e-6);
   const PairApproach c = m.closest();
   EXPECT_EQ(c.a, 0u);
   EXPECT_EQ(c.b, 1u);

@@ -16,6 +16,9 @@
 namespace prismbot {
 namespace sim {
 
+// m two discs in contact must part by before their contact ends.
+constexpr double kParted = 1e-3;
+
 struct Contact {
   std::size_t a = 0, b = 0;  // robot indices, a < b
   double t = 0.0;            // s, when the discs first overlapped
