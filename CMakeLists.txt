@@ -229,6 +229,7 @@ prismbot_program(prismbot_bench_mdp prismbot_eval_core)
 prismbot_program(prismbot_fleet_run prismbot_eval_core)
 prismbot_program(prismbot_model_predict prismbot_planner_core)
 prismbot_program(prismbot_solve_plant prismbot_sim_core)
+prismbot_program(prismbot_rig_plant prismbot_sim_core prismbot_mocap_core)
 prismbot_program(prismbot_sim_collect prismbot_eval_core prismbot_collect_core ${catkin_LIBRARIES})
 target_include_directories(prismbot_sim_collect SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(prismbot_sim_collect ${PROJECT_NAME}_generate_messages_cpp)
@@ -258,7 +259,7 @@ install(FILES LICENSE DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Every script: a thin entry point to src/prismbot/<name>.py.
 catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
-  scripts/crossing_experiment scripts/evaluate_run scripts/fit_models scripts/fleet_check scripts/fleet_experiment scripts/fleet_launch scripts/fit_plant scripts/radio_failures scripts/slider_sim
+  scripts/crossing_experiment scripts/rig scripts/evaluate_run scripts/fit_models scripts/fleet_check scripts/fleet_experiment scripts/fleet_launch scripts/fit_plant scripts/radio_failures scripts/slider_sim
   scripts/mdp_floor scripts/session_experiment scripts/occlusion_experiment scripts/design_robot scripts/design_loop scripts/calibrate_body scripts/plot_session scripts/morphology_report scripts/plant_from_placement scripts/plot_trajectories scripts/thesis_table
   scripts/tracking_monitor scripts/trajectory_error scripts/tune_mdp scripts/validate_plant scripts/data_budget
   scripts/twin_recovery
@@ -347,6 +348,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/radio_emulated.test)
   add_rostest(test/rostest/radio_fleet.test)
   add_rostest(test/rostest/zeros_first.test)
+  add_rostest(test/rostest/rig_lap.test)
   add_rostest(test/rostest/fleet_sim.test)
   add_rostest(test/rostest/mocap_loopback.test)
   add_rostest(test/rostest/hardware_launch.test)

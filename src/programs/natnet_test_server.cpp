@@ -46,6 +46,8 @@ struct Options {
   double exposure_to_transmit_ms = 4.0;
   bool occlude_last = false;
   double radius = 0.5;
+  int poses_port = 0;     // the first body's pose from UDP datagrams "x y yaw" (the rig)
+  std::string up = "y";   // Motive's streaming up axis: y (its default) or z
 };
 
 const char* const kUsage =
@@ -66,7 +68,10 @@ const char* const kUsage =
     "  --garbage              first send a truncated, an oversized-count and a random datagram\n"
     "  --latency-ms X         synthesised mid-exposure to transmit time (4)\n"
     "  --occlude-last         the last synthesised body is never tracked\n"
-    "  --radius M             radius of the synthesised bodies' circles (0.5)\n";
+    "  --radius M             radius of the synthesised bodies' circles (0.5)\n"
+    "  --poses-port N         the first body's pose from UDP datagrams \"x y yaw\" on\n"
+    "                         127.0.0.1:N (m, m, rad, Z-up world; the simulated rig)\n"
+    "  --up y|z               the streaming up axis of synthesised frames (y)\n";
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -115,11 +120,17 @@ int main(int argc, char** argv) {
       .flag("--garbage", on(o.garbage))
       .option("--latency-ms", number(o.exposure_to_transmit_ms, "--latency-ms", 0, 1e4))
       .flag("--occlude-last", on(o.occlude_last))
-      .option("--radius", number(o.radius, "--radius", 0, 1e3));
+      .option("--radius", number(o.radius, "--radius", 0, 1e3))
+      .option("--poses-port", port(o.poses_port, "--poses-port"))
+      .option("--up", o.up);
   try {
     if (!cl.parse(argc, argv)) return 0;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "natnet_test_server: %s\n", e.what());
+    return 2;
+  }
+  if (o.up != "y" && o.up != "z") {
+    std::fprintf(stderr, "natnet_test_server: --up: 'y' or 'z', not '%s'\n", o.up.c_str());
     return 2;
   }
   std::signal(SIGINT, onSignal);
@@ -177,8 +188,10 @@ int main(int argc, char** argv) {
     models = encodeModelDefinitions(d, v);
   }
 
-  net::Socket command, data;
+  net::Socket command, data, poses;
   try {
+    if (o.poses_port > 0)
+      poses = net::udpSocket("127.0.0.1", static_cast<std::uint16_t>(o.poses_port), false);
     command = net::udpSocket(o.bind, static_cast<std::uint16_t>(o.command_port), true);
     data = net::udpSocket(o.bind, 0, false);
     if (!o.unicast) net::setMulticastInterface(data, o.bind);
@@ -218,7 +231,15 @@ int main(int argc, char** argv) {
   bool garbage_sent = !o.garbage;
   double replay_origin = replay.empty() ? 0 : replay.front().first;
   auto replay_start = t0;
+  double rig_x = 0, rig_y = 0, rig_yaw = 0;  // the rig's body, world Z-up
   while (!g_stop) {
+    if (o.poses_port > 0) {
+      net::Datagram p;
+      while (net::receive({&poses}, 0, p) == 0) {
+        std::sscanf(std::string(p.data.begin(), p.data.end()).c_str(), "%lf %lf %lf", &rig_x,
+                    &rig_y, &rig_yaw);
+      }
+    }
     const bool streaming = (!o.wait_for_models || models_asked) && (!o.unicast || !clients.empty());
     const int wait_ms = streaming ? static_cast<int>(std::max<long>(
                                         0, std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -286,11 +307,21 @@ int main(int argc, char** argv) {
         RigidBody b;
         b.id = static_cast<int>(k + 1);
         const double a = 0.5 * t + 2.0 * M_PI * k / o.bodies.size();
-        b.position = {{static_cast<float>(o.radius * std::cos(a)), 0.02f,
-                       static_cast<float>(-o.radius * std::sin(a))}};  // Y-up: the floor is x-z
-        const double heading = a + M_PI / 2;                           // about +y (Y-up)
-        b.orientation = {{0.f, static_cast<float>(std::sin(heading / 2)), 0.f,
-                          static_cast<float>(std::cos(heading / 2))}};
+        // World (Z-up) x, y and heading: the rig's body, or a circle.
+        const bool rig = o.poses_port > 0 && k == 0;
+        const double x = rig ? rig_x : o.radius * std::cos(a);
+        const double y = rig ? rig_y : o.radius * std::sin(a);
+        const double heading = rig ? rig_yaw : a + M_PI / 2;
+        if (o.up == "y") {
+          // Motive's Y-up: the floor is x-z with z = -y, a heading about +y.
+          b.position = {{static_cast<float>(x), 0.02f, static_cast<float>(-y)}};
+          b.orientation = {{0.f, static_cast<float>(std::sin(heading / 2)), 0.f,
+                            static_cast<float>(std::cos(heading / 2))}};
+        } else {
+          b.position = {{static_cast<float>(x), static_cast<float>(y), 0.02f}};
+          b.orientation = {{0.f, 0.f, static_cast<float>(std::sin(heading / 2)),
+                            static_cast<float>(std::cos(heading / 2))}};
+        }
         b.mean_error = 0.0003f;
         b.tracking_valid = !(o.occlude_last && k + 1 == o.bodies.size());
         f.rigid_bodies.push_back(b);
