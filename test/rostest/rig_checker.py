@@ -34,30 +34,48 @@ ROBOT = "rig1"
 LAP = 1.829  # m, the figure-8 (a = b = 0.3 m)
 
 
+def off_path(poses):
+    """Each true position's distance (m) from the figure-8, the lemniscate of
+    Gerono x = 0.3 cos t, y = 0.3 sin t cos t, sampled every 0.5 mm."""
+    import numpy as np
+    t = np.linspace(0, 2 * np.pi, 4000)
+    path = np.c_[0.3 * np.cos(t), 0.3 * np.sin(t) * np.cos(t)]
+    xy = np.array([[p[1], p[2]] for p in poses])
+    return np.sqrt(((xy[:, None, :] - path[None, ::1, :]) ** 2).sum(-1)).min(axis=1)
+
+
+def stop(launch):
+    if launch.poll() is None:
+        launch.send_signal(2)
+        try:
+            launch.wait(60)
+        except subprocess.TimeoutExpired:
+            launch.kill()
+
+
 class RigLap(unittest.TestCase):
-    def test_the_hardware_launch_drives_the_rig_round_the_figure8(self):
-        port = test_port(80)
+    def start(self, robot, port, wiring=None, up="y", launch_args=()):
+        """The rig and experiment.launch sim:=false under it; (rig, tracking, launch, log)."""
         # The figure-8 starts at its right lobe's tip heading +y.
-        rig = Rig(share.config("plant_default.yaml"), body=ROBOT, start=(0.3, 0.0, math.pi / 2),
-                  command_port=port, data_port=port + 10)
-        tracking = TopicLog("/%s/tracking" % ROBOT, Tracking)
+        rig = Rig(share.config("plant_default.yaml"), body=robot, start=(0.3, 0.0, math.pi / 2),
+                  wiring=wiring, up=up, command_port=port, data_port=port + 10)
+        tracking = TopicLog("/%s/tracking" % robot, Tracking)
         log = tempfile.NamedTemporaryFile(prefix="rig_lap_", suffix=".log", delete=False).name
         launch = subprocess.Popen(
-            ["roslaunch", "prismbot", "experiment.launch", "sim:=false", "robot:=" + ROBOT,
+            ["roslaunch", "prismbot", "experiment.launch", "sim:=false", "robot:=" + robot,
              "mocap_server:=127.0.0.1", "local_address:=127.0.0.1", "command_port:=%d" % port,
-             "data_port:=%d" % (port + 10), "record:=false", "rviz:=false"],
+             "data_port:=%d" % (port + 10), "record:=false", "rviz:=false"] + list(launch_args),
             stdout=open(log, "w"), stderr=subprocess.STDOUT, env=rig.env(),
             start_new_session=True)
+        return rig, tracking, launch, log
+
+    def test_the_hardware_launch_drives_the_rig_round_the_figure8(self):
+        rig, tracking, launch, log = self.start(ROBOT, test_port(80))
         try:
             tracking.wait(lambda: bool(tracking.msgs) and tracking.msgs[-1].progress >= LAP, 150,
                           "the lap's end", log)
         finally:
-            if launch.poll() is None:
-                launch.send_signal(2)
-                try:
-                    launch.wait(60)
-                except subprocess.TimeoutExpired:
-                    launch.kill()
+            stop(launch)
             rig.stop()  # the body's log is whole once its plant has stopped
             tracking.sub.unregister()
         cte = [m.cross_track_error for m in tracking.msgs]
@@ -68,7 +86,60 @@ class RigLap(unittest.TestCase):
               "%d packets" % (tracking.msgs[-1].progress, travelled, 1e3 * rms, rig.robot.packets))
         self.assertGreater(travelled, 0.95 * LAP)
         self.assertLess(rms, 0.005)
+        off = off_path(poses[::12])
+        print("rig lap: the body %.2f mm RMS off the path (its true poses)"
+              % (1e3 * float((off ** 2).mean() ** 0.5)))
+        self.assertLess(float((off ** 2).mean() ** 0.5), 0.005)
         self.assertEqual(rig.bed.handler.errors, [])
+
+    def test_motors_wired_the_other_way_round_show_on_the_floor(self):
+        # The robot built with its motors swapped (plant motor 0 on M1, not
+        # M4) while the robot file says the thesis robot's wiring: every turn
+        # the controller asks for goes the other way. 40 s of driving leave
+        # the body far off the path, where the right wiring keeps it within
+        # a few mm (the lap above).
+        rig, tracking, launch, log = self.start("rig2", test_port(84), wiring=(1, 4))
+        try:
+            tracking.wait(lambda: bool(tracking.msgs) and
+                          tracking.msgs[-1].header.stamp.to_sec() -
+                          tracking.msgs[0].header.stamp.to_sec() > 40, 120, "40 s of tracking",
+                          log)
+        finally:
+            stop(launch)
+            rig.stop()
+            tracking.sub.unregister()
+        worst = off_path(rig.poses()[::12]).max()
+        print("rig, motors swapped: the body up to %.1f mm off the path in 40 s, %.3f m of "
+              "progress" % (1e3 * worst, tracking.msgs[-1].progress))
+        self.assertGreater(worst, 0.03)
+
+
+    def drive(self, robot, port, seconds, **kw):
+        """seconds of tracking under start(...): the body's true distances off the path."""
+        rig, tracking, launch, log = self.start(robot, port, **kw)
+        try:
+            tracking.wait(lambda: bool(tracking.msgs) and
+                          tracking.msgs[-1].header.stamp.to_sec() -
+                          tracking.msgs[0].header.stamp.to_sec() > seconds, 120 + seconds,
+                          "%g s of tracking" % seconds, log)
+        finally:
+            stop(launch)
+            rig.stop()
+            tracking.sub.unregister()
+        return off_path(rig.poses()[::12]), log  # 10 Hz of the body's poses
+
+    def test_the_listener_must_be_told_motives_up_axis(self):
+        # Motive streaming Z-up: the listener left at its Y-up default reads
+        # the height for the floor's y, and the body (its true poses) leaves
+        # the path within 40 s; told (up_axis:=z), it stays within a few mm.
+        wrong, log = self.drive("rig3", test_port(88), 40, up="z")
+        print("rig, Z-up read as Y-up: the body up to %.1f mm off the path in 40 s"
+              % (1e3 * wrong.max()))
+        self.assertGreater(wrong.max(), 0.03, open(log).read()[-2000:])
+        right, log = self.drive("rig4", test_port(92), 40, up="z", launch_args=["up_axis:=z"])
+        rms = float((right ** 2).mean() ** 0.5)
+        print("rig, Z-up read as Z-up: the body %.2f mm RMS off the path in 40 s" % (1e3 * rms))
+        self.assertLess(rms, 0.005, open(log).read()[-2000:])
 
 
 if __name__ == "__main__":
