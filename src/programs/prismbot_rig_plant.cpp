@@ -8,11 +8,13 @@
 // With --watchdog S the motors stop S s after the last of either (the Prism
 // firmware's rule; 0: none, the stock firmware). At --rate Hz it sends the
 // true pose "x y yaw" (m, m, rad, world Z-up) to the rig's Motive
-// (natnet_test_server --poses-port) and appends "t x y yaw pwm..." to --log.
+// (natnet_test_server --poses-port) and appends "t x y yaw pwm..." to --log,
+// t the wall clock's (s since the epoch, as a test's time.time()).
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -37,7 +39,8 @@ const char* const kUsage =
     "  --poses-port N       UDP port on 127.0.0.1 the poses go to (required)\n"
     "  --rate HZ            poses per second (120)\n"
     "  --watchdog S         motors off S s after the last packet (2; 0: none)\n"
-    "  --log FILE           the true pose and the motors at every pose sent\n";
+    "  --log FILE           the true pose and the motors at every pose sent, each\n"
+    "                       line stamped with the wall clock\n";
 
 std::vector<double> numbers(const std::string& v, const char* what) {
   std::vector<double> out;
@@ -127,9 +130,13 @@ int main(int argc, char** argv) {
         const int n = std::snprintf(b, sizeof b, "%.6f %.6f %.6f", p.x, p.y, p.yaw);
         mocap::net::sendTo(out, std::vector<std::uint8_t>(b, b + n), motive);
         if (log) {
-          log << plant.time() << ' ' << p.x << ' ' << p.y << ' ' << p.yaw;
+          const double wall =
+              std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+                  .count();
+          log << std::fixed << std::setprecision(4) << wall << std::setprecision(6) << ' ' << p.x
+              << ' ' << p.y << ' ' << p.yaw;
           for (int i = 0; i < motors; ++i) log << ' ' << pwm[i];
-          log << '\n';
+          log << std::endl;  // whole lines for a reader while it runs
         }
         next_pose += 1.0 / rate;
       }

@@ -74,8 +74,12 @@ class Rig:
     def env(self, base=None):
         return self.bed.env(os.environ if base is None else base)
 
+    def unplug(self):
+        """The dongle pulled out: every USB call of the driver fails from now on."""
+        self.bed.handler.gone = True
+
     def poses(self):
-        """The body's true poses so far: [(t, x, y, yaw, pwm...)]."""
+        """The body's true poses so far: [(wall time s, x, y, yaw, pwm...)]."""
         with open(self.log) as f:
             return [tuple(float(v) for v in line.split()) for line in f if line.strip()]
 

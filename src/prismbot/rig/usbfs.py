@@ -62,6 +62,7 @@ class UsbfsHandler(UMockdev.IoctlBase):
         self.done = {}  # client -> URBs completed, not yet reaped: [(urb, buffer)]
         self.errors = []  # what the handler could not answer, for the owner to report
         self.vanished = 0  # ioctls whose client died before they were answered
+        self.gone = False  # unplugged: every ioctl fails as on a device removed from the bus
         self.connect("handle-ioctl", self._on_ioctl)
         self.connect("client-vanished", self._on_vanished)
 
@@ -72,7 +73,9 @@ class UsbfsHandler(UMockdev.IoctlBase):
     def _on_ioctl(self, _handler, client):
         request = client.get_request()
         try:
-            if request == SUBMITURB:
+            if self.gone:
+                client.complete(-1, errno.ENODEV)  # libusb: LIBUSB_ERROR_NO_DEVICE
+            elif request == SUBMITURB:
                 self._submit(client)
             elif request in (REAPURBNDELAY, REAPURB):
                 self._reap(client)
