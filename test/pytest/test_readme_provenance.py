@@ -13,7 +13,8 @@ import pytest
 REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 README = os.path.join(REPO, "README.md")
 PAGES = [README] + sorted(glob.glob(os.path.join(REPO, "docs", "**", "*.md"), recursive=True))
-COMMAND = re.compile(r"(bash tools/[\w.]+|scripts/\w+|\.ws/devel/lib/prismbot/\w+|prismbot_\w+)")
+COMMAND = re.compile(r"(bash tools/[\w.]+|scripts/\w+|\.ws/devel/lib/prismbot/\w+|prismbot_\w+|"
+                     r"rostest prismbot [\w]+\.test)")
 COMMAND_LINE = re.compile(r"^(\$ |\.ws/|scripts/|bash |roslaunch |rosrun |sudo |source |#)")
 
 
@@ -36,6 +37,8 @@ def exists(command):
         return os.path.exists(os.path.join(REPO, "tools", name))
     if command.startswith("scripts/"):
         return os.path.exists(os.path.join(REPO, "scripts", name))
+    if command.startswith("rostest "):
+        return os.path.exists(os.path.join(REPO, "test", "rostest", name))
     return os.path.exists(os.path.join(REPO, "src", "programs", name + ".cpp"))
 
 
