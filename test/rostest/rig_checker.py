@@ -54,11 +54,11 @@ def stop(launch):
 
 
 class RigLap(unittest.TestCase):
-    def start(self, robot, port, wiring=None, up="y", launch_args=()):
+    def start(self, robot, port, wiring=None, up="y", launch_args=(), version="3.0"):
         """The rig and experiment.launch sim:=false under it; (rig, tracking, launch, log)."""
         # The figure-8 starts at its right lobe's tip heading +y.
         rig = Rig(share.config("plant_default.yaml"), body=robot, start=(0.3, 0.0, math.pi / 2),
-                  wiring=wiring, up=up, command_port=port, data_port=port + 10)
+                  wiring=wiring, up=up, version=version, command_port=port, data_port=port + 10)
         tracking = TopicLog("/%s/tracking" % robot, Tracking)
         log = tempfile.NamedTemporaryFile(prefix="rig_lap_", suffix=".log", delete=False).name
         launch = subprocess.Popen(
@@ -131,14 +131,17 @@ class RigLap(unittest.TestCase):
     def test_the_listener_must_be_told_motives_up_axis(self):
         # Motive streaming Z-up: the listener left at its Y-up default reads
         # the height for the floor's y, and the body (its true poses) leaves
-        # the path within 40 s; told (up_axis:=z), it stays within a few mm.
+        # the path within 40 s; told (up_axis:=z), it stays within a few mm,
+        # streamed as NatNet 4.1 (Motive 3) there, where the lap is 3.0.
         wrong, log = self.drive("rig3", test_port(88), 40, up="z")
         print("rig, Z-up read as Y-up: the body up to %.1f mm off the path in 40 s"
               % (1e3 * wrong.max()))
         self.assertGreater(wrong.max(), 0.03, open(log).read()[-2000:])
-        right, log = self.drive("rig4", test_port(92), 40, up="z", launch_args=["up_axis:=z"])
+        right, log = self.drive("rig4", test_port(92), 40, up="z", launch_args=["up_axis:=z"],
+                                version="4.1")
         rms = float((right ** 2).mean() ** 0.5)
-        print("rig, Z-up read as Z-up: the body %.2f mm RMS off the path in 40 s" % (1e3 * rms))
+        print("rig, Z-up read as Z-up (NatNet 4.1): the body %.2f mm RMS off the path in 40 s"
+              % (1e3 * rms))
         self.assertLess(rms, 0.005, open(log).read()[-2000:])
 
 
