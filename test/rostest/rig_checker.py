@@ -10,9 +10,11 @@ robot file's wiring.
 Expectations: the figure-8 lap (its length, 1.829 m, from the controller's
 own tracking) completes within 150 s; the body itself, by its true poses
 (the rig's log, not anything the driver or controller says), drives at
-least the lap's length; its RMS cross-track is that of a working
-diff-drive lap (under 5 mm: sim.launch's laps on this plant are 1-2 mm).
+least the lap's length; its RMS cross-track lies within the spread of the
+same controller's laps on the same plant in simulation (prismbot_eval, 10
+seeds: from the least less one sd to the most plus one sd).
 """
+import json
 import math
 import os
 import subprocess
@@ -23,7 +25,7 @@ import unittest
 
 import rospy
 import rostest
-from prismbot_test_tools import TopicLog
+from prismbot_test_tools import TopicLog, built_tool
 from prismbot_test_tools import port as test_port
 
 from prismbot.msg import Tracking
@@ -85,7 +87,17 @@ class RigLap(unittest.TestCase):
         print("rig lap: %.3f m tracked, the body drove %.3f m, RMS cross-track %.2f mm, "
               "%d packets" % (tracking.msgs[-1].progress, travelled, 1e3 * rms, rig.robot.packets))
         self.assertGreater(travelled, 0.95 * LAP)
-        self.assertLess(rms, 0.005)
+        sim = json.loads(subprocess.run(
+            [built_tool("prismbot_eval"), "--controller", "diff_drive", "--seeds", "10",
+             "--plant", share.config("plant_default.yaml"), "--json"], check=True,
+            capture_output=True, text=True).stdout)["runs"][0]["per_seed"]
+        laps = [r["rms_cross_track_m"] for r in sim]
+        mean = sum(laps) / len(laps)
+        sd = math.sqrt(sum((x - mean) ** 2 for x in laps) / (len(laps) - 1))
+        print("rig lap: %.2f mm; simulated laps %.2f-%.2f mm (mean %.2f, sd %.2f)"
+              % (1e3 * rms, 1e3 * min(laps), 1e3 * max(laps), 1e3 * mean, 1e3 * sd))
+        self.assertGreater(rms, min(laps) - sd)
+        self.assertLess(rms, max(laps) + sd)
         off = off_path(poses[::12])
         print("rig lap: the body %.2f mm RMS off the path (its true poses)"
               % (1e3 * float((off ** 2).mean() ** 0.5)))
