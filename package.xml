@@ -53,14 +53,14 @@
   <exec_depend>python3-sklearn</exec_depend>
   <exec_depend>python3-optuna</exec_depend>
   <exec_depend>python3-tk</exec_depend>
+  <!-- scripts/rig (prismbot.rig): a Crazyradio answered live through umockdev's ioctl handler -->
+  <exec_depend>umockdev</exec_depend>
+  <exec_depend>gir1.2-umockdev-1.0</exec_depend>
+  <exec_depend>python3-gi</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>umockdev</test_depend>
-  <!-- prismbot.rig: a Crazyradio answered live through umockdev's ioctl handler -->
-  <test_depend>gir1.2-umockdev-1.0</test_depend>
-  <test_depend>python3-gi</test_depend>
   <test_depend>iproute2</test_depend>
   <!-- tools/test_install.sh: that the install opens no file of the source tree -->
   <test_depend>strace</test_depend>
