@@ -257,6 +257,9 @@ install(DIRECTORY include/prismbot/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINA
 install(DIRECTORY config launch udev data cfg DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES LICENSE DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The emulated Crazyradio's sysfs description, for scripts/rig.
+install(FILES test/umockdev/crazyradio.umockdev
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/umockdev)
 # Every script: a thin entry point to src/prismbot/<name>.py.
 catkin_install_python(PROGRAMS scripts/active_design scripts/bench_mdp_numpy scripts/bench_radio scripts/damage_report
   scripts/crossing_experiment scripts/rig scripts/evaluate_run scripts/fit_models scripts/fleet_check scripts/fleet_experiment scripts/fleet_launch scripts/fit_plant scripts/radio_failures scripts/slider_sim

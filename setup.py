@@ -4,5 +4,5 @@ from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
     packages=["prismbot", "prismbot.bags", "prismbot.fitting", "prismbot.plant", "prismbot.fleet",
-              "prismbot.experiments", "prismbot.bench", "prismbot.design"],
+              "prismbot.experiments", "prismbot.bench", "prismbot.design", "prismbot.rig"],
     package_dir={"": "src"}))

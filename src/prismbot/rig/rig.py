@@ -25,9 +25,13 @@ from prismbot.rig import robot as firmware
 from prismbot.rig.crazyradio import Crazyradio
 from prismbot.rig.usbfs import Testbed
 
-REPO = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 DEVICE = "/dev/bus/usb/001/002"
-DESCRIPTION = os.path.join(REPO, "test", "umockdev", "crazyradio.umockdev")
+
+
+def description():
+    """The Crazyradio's sysfs description (test/umockdev/README.md), in the
+    source tree or the install's share."""
+    return os.path.join(share.share_dir(), "test", "umockdev", "crazyradio.umockdev")
 
 
 def free_port():
@@ -66,7 +70,7 @@ class Rig:
             else:
                 raise ValueError("firmware: prism or stock, not %r" % kind)
             self.radio = Crazyradio({address.upper(): self.robot}, everyone=False)
-            self.bed = Testbed(DESCRIPTION, DEVICE, self.radio)
+            self.bed = Testbed(description(), DEVICE, self.radio)
         except Exception:
             self.stop()
             raise
