@@ -46,8 +46,8 @@ struct Options {
   double exposure_to_transmit_ms = 4.0;
   bool occlude_last = false;
   double radius = 0.5;
-  int poses_port = 0;     // the first body's pose from UDP datagrams "x y yaw" (the rig)
-  std::string up = "y";   // Motive's streaming up axis: y (its default) or z
+  int poses_port = 0;    // the first body's pose from UDP datagrams "x y yaw" (the rig)
+  std::string up = "y";  // Motive's streaming up axis: y (its default) or z
 };
 
 const char* const kUsage =

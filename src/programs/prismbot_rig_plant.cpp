@@ -85,9 +85,11 @@ int main(int argc, char** argv) {
     const int motors = plant.motors();
     MotorPwm pwm = MotorPwm::zeros(motors);
     plant.setMotors(pwm);
-    mocap::net::Socket in = mocap::net::udpSocket("127.0.0.1", static_cast<std::uint16_t>(motors_port), false);
+    mocap::net::Socket in =
+        mocap::net::udpSocket("127.0.0.1", static_cast<std::uint16_t>(motors_port), false);
     mocap::net::Socket out = mocap::net::udpSocket("127.0.0.1", 0, false);
-    const sockaddr_in motive = mocap::net::address("127.0.0.1", static_cast<std::uint16_t>(poses_port));
+    const sockaddr_in motive =
+        mocap::net::address("127.0.0.1", static_cast<std::uint16_t>(poses_port));
     std::ofstream log;
     if (!log_file.empty()) log.open(log_file);
     using Clock = std::chrono::steady_clock;
@@ -110,12 +112,13 @@ int main(int argc, char** argv) {
           std::vector<unsigned> p;
           for (unsigned x; m >> x;) p.push_back(x);
           if (static_cast<int>(p.size()) != motors) {
-            std::fprintf(stderr, "prismbot_rig_plant: %zu PWMs for %d motors, dropped\n",
-                         p.size(), motors);
+            std::fprintf(stderr, "prismbot_rig_plant: %zu PWMs for %d motors, dropped\n", p.size(),
+                         motors);
             continue;
           }
           last_packet = plant.time();
-          for (int i = 0; i < motors; ++i) pwm[i] = static_cast<std::uint16_t>(std::min(p[i], 65535u));
+          for (int i = 0; i < motors; ++i)
+            pwm[i] = static_cast<std::uint16_t>(std::min(p[i], 65535u));
           plant.setMotors(pwm);
         }
       }
