@@ -1,10 +1,41 @@
 #include "prismbot/control/async_strategy.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <thread>
 
 namespace prismbot {
 namespace control {
+namespace {
+
+// The solves ahead of every planner in this process, at most one per core at
+// a time. A planner's worker that finds every core's turn taken skips its
+// solve ahead until after its next decision (its values last replan_period,
+// and it asks at 3/4 of that: frames to spare). Without it, sixteen robots'
+// solves ahead ran together on two cores, each took eight times its 1.3 ms,
+// and a robot's next pose came while its own still ran (an overrun).
+class AheadGate {
+ public:
+  AheadGate() : free_(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {}
+  bool tryEnter() {
+    int f = free_.load();
+    while (f > 0)
+      if (free_.compare_exchange_weak(f, f - 1)) return true;
+    return false;
+  }
+  void leave() { ++free_; }
+
+ private:
+  std::atomic<int> free_;
+};
+
+AheadGate& aheadGate() {
+  static AheadGate gate;
+  return gate;
+}
+
+}  // namespace
 
 AsyncStrategy::AsyncStrategy(std::unique_ptr<Strategy> inner, ResultCallback on_result)
     : inner_(std::move(inner)), on_result_(std::move(on_result)), worker_([this] { work(); }) {}
@@ -71,13 +102,14 @@ void AsyncStrategy::work() {
     }
     // No pose waiting: the strategy's work for the next decisions (a pose
     // that comes meanwhile waits for it, as for a solve).
-    if (!quit_ && !waiting_) {
+    if (!quit_ && !waiting_ && aheadGate().tryEnter()) {
       busy_ = preparing_ = true;
       lock.unlock();
       const auto p0 = std::chrono::steady_clock::now();
       const bool did = inner_->prepareNext();
       const double prepare_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+      aheadGate().leave();
       lock.lock();
       busy_ = preparing_ = false;
       if (did) {

@@ -8,7 +8,9 @@
 // waiting (only the newest pose is worth solving) and is counted. When no pose
 // waits, the worker does the strategy's work for the next decisions
 // (Strategy::prepareNext, the MDP's solve ahead); a pose that comes meanwhile
-// waits for it and is counted apart (waits).
+// waits for it and is counted apart (waits). The solves ahead of all the
+// planners of a process run at most one per core at a time: one whose turn
+// is taken waits for its next decision.
 #pragma once
 
 #include <condition_variable>
