@@ -6,10 +6,13 @@
 //   "motors P1 P2 ..."  the PWM of each plant motor (the robot's own wiring applied)
 //   "alive"             a packet arrived (any packet: the Prism watchdog's feed)
 // With --watchdog S the motors stop S s after the last of either (the Prism
-// firmware's rule; 0: none, the stock firmware). At --rate Hz it sends the
-// true pose "x y yaw" (m, m, rad, world Z-up) to the rig's Motive
-// (natnet_test_server --poses-port) and appends "t x y yaw pwm..." to --log,
-// t the wall clock's (s since the epoch, as a test's time.time()).
+// firmware's rule; 0: none, the stock firmware). The body is the simulator's
+// bench (sim/sim_rig.h) without its command latency (the rig's radio path is
+// real): the plant, and a motion capture with Motive's noise, latency and
+// dropped frames; each pose it delivers goes to the rig's Motive
+// (natnet_test_server --poses-port) as "x y yaw" (m, m, rad, world Z-up).
+// At --rate Hz the true pose is appended to --log as "t x y yaw pwm...", t
+// the wall clock's (s since the epoch, as a test's time.time()).
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -23,7 +26,7 @@
 #include "prismbot/common/command_line.h"
 #include "prismbot/mocap/net.h"
 #include "prismbot/sim/plant_solver.h"
-#include "prismbot/sim/prism_plant.h"
+#include "prismbot/sim/sim_rig.h"
 
 namespace {
 
@@ -37,7 +40,7 @@ const char* const kUsage =
     "  --start X,Y,YAW      m, m, rad (0,0,0)\n"
     "  --motors-port N      UDP port on 127.0.0.1 for the firmware's messages (required)\n"
     "  --poses-port N       UDP port on 127.0.0.1 the poses go to (required)\n"
-    "  --rate HZ            poses per second (120)\n"
+    "  --rate HZ            true poses per second in --log (120)\n"
     "  --watchdog S         motors off S s after the last packet (2; 0: none)\n"
     "  --log FILE           the true pose and the motors at every pose sent, each\n"
     "                       line stamped with the wall clock\n";
@@ -80,11 +83,15 @@ int main(int argc, char** argv) {
   try {
     const std::vector<double> s = numbers(start, "--start");
     if (s.size() != 3) throw std::invalid_argument("--start: must be X,Y,YAW");
-    const sim::PlantConfig config = sim::loadSolvedPlant(plant_file);
-    sim::PrismPlant plant(config, static_cast<std::uint64_t>(seed), Pose2D{s[0], s[1], s[2]});
+    sim::PlantConfig config = sim::loadSolvedPlant(plant_file);
+    // The command's way to the motors is real here (the driver, the dongle,
+    // the firmware's decoding): the model's own latency would count it twice.
+    config.latency.command = 0.0;
+    sim::SimRig rig(config, static_cast<std::uint64_t>(seed), Pose2D{s[0], s[1], s[2]});
+    const sim::PrismPlant& plant = rig.plant();
     const int motors = plant.motors();
     MotorPwm pwm = MotorPwm::zeros(motors);
-    plant.setMotors(pwm);
+    rig.sendCommand(0.0, pwm);
     mocap::net::Socket in =
         mocap::net::udpSocket("127.0.0.1", static_cast<std::uint16_t>(motors_port), false);
     mocap::net::Socket out = mocap::net::udpSocket("127.0.0.1", 0, false);
@@ -119,19 +126,20 @@ int main(int argc, char** argv) {
           last_packet = plant.time();
           for (int i = 0; i < motors; ++i)
             pwm[i] = static_cast<std::uint16_t>(std::min(p[i], 65535u));
-          plant.setMotors(pwm);
+          rig.sendCommand(plant.time(), pwm);
         }
       }
       if (watchdog > 0 && plant.time() - last_packet > watchdog && pwm != MotorPwm::zeros(motors)) {
         pwm = MotorPwm::zeros(motors);
-        plant.setMotors(pwm);
+        rig.sendCommand(plant.time(), pwm);
       }
-      plant.step();
+      for (const sim::MocapSample& f : rig.step()) {
+        char b[96];
+        const int n = std::snprintf(b, sizeof b, "%.6f %.6f %.6f", f.pose.x, f.pose.y, f.pose.yaw);
+        mocap::net::sendTo(out, std::vector<std::uint8_t>(b, b + n), motive);
+      }
       if (plant.time() >= next_pose) {
         const Pose2D& p = plant.pose();
-        char b[96];
-        const int n = std::snprintf(b, sizeof b, "%.6f %.6f %.6f", p.x, p.y, p.yaw);
-        mocap::net::sendTo(out, std::vector<std::uint8_t>(b, b + n), motive);
         if (log) {
           const double wall =
               std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
