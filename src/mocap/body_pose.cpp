@@ -11,6 +11,10 @@ bool plausible(const BodyPose& p) {
   for (double x : p.position) {
     if (!std::isfinite(x)) return false;
   }
+  // A stamp ROS time can hold (seconds in 32 bits): a frame whose exposure
+  // field wrapped (put before the stream's clock began) is dropped, not
+  // thrown on by the nodelet.
+  if (!(p.stamp_s >= 0 && p.stamp_s < 4294967295.0)) return false;
   const auto& q = p.orientation;
   return isOrientation(q[0], q[1], q[2], q[3]);
 }

@@ -69,8 +69,9 @@ const char* const kUsage =
     "  --latency-ms X         synthesised mid-exposure to transmit time (4)\n"
     "  --occlude-last         the last synthesised body is never tracked\n"
     "  --radius M             radius of the synthesised bodies' circles (0.5)\n"
-    "  --poses-port N         the first body's pose from UDP datagrams \"x y yaw\" on\n"
-    "                         127.0.0.1:N (m, m, rad, Z-up world; the simulated rig)\n"
+    "  --poses-port N         the first body's pose from UDP datagrams \"x y yaw [age]\"\n"
+    "                         on 127.0.0.1:N (m, m, rad, Z-up world; age: s since its\n"
+    "                         exposure, which its frames' stamps then say; the rig)\n"
     "  --up y|z               the streaming up axis of synthesised frames (y)\n";
 
 std::vector<std::string> split(const std::string& s) {
@@ -232,12 +233,17 @@ int main(int argc, char** argv) {
   double replay_origin = replay.empty() ? 0 : replay.front().first;
   auto replay_start = t0;
   double rig_x = 0, rig_y = 0, rig_yaw = 0;  // the rig's body, world Z-up
+  auto rig_exposed = Clock::now();           // when its pose was exposed
   while (!g_stop) {
     if (o.poses_port > 0) {
       net::Datagram p;
       while (net::receive({&poses}, 0, p) == 0) {
-        std::sscanf(std::string(p.data.begin(), p.data.end()).c_str(), "%lf %lf %lf", &rig_x,
-                    &rig_y, &rig_yaw);
+        double age = 0;  // s from its exposure to its datagram
+        if (std::sscanf(std::string(p.data.begin(), p.data.end()).c_str(), "%lf %lf %lf %lf",
+                        &rig_x, &rig_y, &rig_yaw, &age) >= 3) {
+          rig_exposed = Clock::now() - std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(age));
+        }
       }
     }
     const bool streaming = (!o.wait_for_models || models_asked) && (!o.unicast || !clients.empty());
@@ -328,8 +334,13 @@ int main(int argc, char** argv) {
       }
       f.timestamp = t;
       f.transmit = static_cast<std::uint64_t>(t * clock_hz);
-      f.mid_exposure =
-          f.transmit - static_cast<std::uint64_t>(o.exposure_to_transmit_ms * 1e-3 * clock_hz);
+      // The rig's pose was exposed when its motion capture says; a
+      // synthesised one, --latency-ms before it is sent.
+      // Never before the stream began (a pose not yet come is as old as it).
+      const double exposed_ago = std::min(
+          t, o.poses_port > 0 ? std::chrono::duration<double>(Clock::now() - rig_exposed).count()
+                              : o.exposure_to_transmit_ms * 1e-3);
+      f.mid_exposure = f.transmit - static_cast<std::uint64_t>(exposed_ago * clock_hz);
       f.data_received = f.transmit - static_cast<std::uint64_t>(0.001 * clock_hz);
       sendFrame(encodeFrame(f, v));
       next_frame +=

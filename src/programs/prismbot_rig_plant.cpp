@@ -10,9 +10,11 @@
 // bench (sim/sim_rig.h) without its command latency (the rig's radio path is
 // real): the plant, and a motion capture with Motive's noise, latency and
 // dropped frames; each pose it delivers goes to the rig's Motive
-// (natnet_test_server --poses-port) as "x y yaw" (m, m, rad, world Z-up).
+// (natnet_test_server --poses-port) as "x y yaw age" (m, m, rad, world
+// Z-up; age: s since its exposure).
 // At --rate Hz the true pose is appended to --log as "t x y yaw pwm...", t
 // the wall clock's (s since the epoch, as a test's time.time()).
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -134,8 +136,10 @@ int main(int argc, char** argv) {
         rig.sendCommand(plant.time(), pwm);
       }
       for (const sim::MocapSample& f : rig.step()) {
-        char b[96];
-        const int n = std::snprintf(b, sizeof b, "%.6f %.6f %.6f", f.pose.x, f.pose.y, f.pose.yaw);
+        // With the time since its exposure, so that Motive stamps it right.
+        char b[128];
+        const int n = std::snprintf(b, sizeof b, "%.6f %.6f %.6f %.6f", f.pose.x, f.pose.y,
+                                    f.pose.yaw, std::max(0.0, rig.time() - f.stamp));
         mocap::net::sendTo(out, std::vector<std::uint8_t>(b, b + n), motive);
       }
       if (plant.time() >= next_pose) {

@@ -28,9 +28,10 @@ struct StreamCounters {
       not_ready{0}, reconnects{0}, degenerate{0}, foreign{0};
 };
 
-// Finite position and a quaternion of norm near 1: a pose that may be
-// published. A NaN or a zeroed quaternion (a tracker's fault) is counted
-// instead (StreamCounters::degenerate) and never published.
+// Finite position, a quaternion of norm near 1 and a stamp ROS time can hold:
+// a pose that may be published. A NaN, a zeroed quaternion (a tracker's
+// fault) or a wrapped exposure time is counted instead
+// (StreamCounters::degenerate) and never published.
 bool plausible(const BodyPose& p);
 
 // Maps a server clock onto the local one. The offset is the smallest
