@@ -234,6 +234,7 @@ int main(int argc, char** argv) {
   auto replay_start = t0;
   double rig_x = 0, rig_y = 0, rig_yaw = 0;  // the rig's body, world Z-up
   auto rig_exposed = Clock::now();           // when its pose was exposed
+  bool rig_fresh = false;                    // a pose came that no frame has carried
   while (!g_stop) {
     if (o.poses_port > 0) {
       net::Datagram p;
@@ -243,15 +244,18 @@ int main(int argc, char** argv) {
                         &rig_x, &rig_y, &rig_yaw, &age) >= 3) {
           rig_exposed = Clock::now() - std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(age));
+          rig_fresh = true;
         }
       }
     }
     const bool streaming = (!o.wait_for_models || models_asked) && (!o.unicast || !clients.empty());
-    const int wait_ms = streaming ? static_cast<int>(std::max<long>(
-                                        0, std::chrono::duration_cast<std::chrono::milliseconds>(
-                                               next_frame - Clock::now())
-                                               .count()))
-                                  : 20;
+    // The rig's poses are polled every millisecond (each is sent as it comes).
+    const int wait_ms = o.poses_port > 0 ? 1
+                        : streaming      ? static_cast<int>(std::max<long>(
+                                          0, std::chrono::duration_cast<std::chrono::milliseconds>(
+                                                 next_frame - Clock::now())
+                                                 .count()))
+                                         : 20;
     net::Datagram d;
     if (net::receive({&command}, wait_ms, d) == 0 && d.data.size() >= 4) {
       const std::uint16_t id = d.data[0] | (d.data[1] << 8);
@@ -275,6 +279,13 @@ int main(int argc, char** argv) {
         net::sendTo(command, echo, d.from);
       }
       continue;
+    }
+    // The rig's frames are its motion capture's: one per pose it delivers,
+    // sent as it comes (Motive sends a frame once).
+    if (o.poses_port > 0 && replay.empty()) {
+      if (!rig_fresh) continue;
+      next_frame = Clock::now();
+      rig_fresh = false;
     }
     if (!streaming || Clock::now() < next_frame) continue;
     if (!garbage_sent) {
