@@ -60,13 +60,13 @@ class RigLap(unittest.TestCase):
         """The rig and experiment.launch sim:=false under it; (rig, tracking, launch, log)."""
         # The figure-8 starts at its right lobe's tip heading +y.
         rig = Rig(share.config("plant_default.yaml"), body=robot, start=(0.3, 0.0, math.pi / 2),
-                  wiring=wiring, up=up, version=version, command_port=port, data_port=port + 10)
+                  wiring=wiring, up=up, version=version, command_port=port, data_port=port + 1)
         tracking = TopicLog("/%s/tracking" % robot, Tracking)
         log = tempfile.NamedTemporaryFile(prefix="rig_lap_", suffix=".log", delete=False).name
         launch = subprocess.Popen(
             ["roslaunch", "prismbot", "experiment.launch", "sim:=false", "robot:=" + robot,
              "mocap_server:=127.0.0.1", "local_address:=127.0.0.1", "command_port:=%d" % port,
-             "data_port:=%d" % (port + 10), "record:=false", "rviz:=false"] + list(launch_args),
+             "data_port:=%d" % (port + 1), "record:=false", "rviz:=false"] + list(launch_args),
             stdout=open(log, "w"), stderr=subprocess.STDOUT, env=rig.env(),
             start_new_session=True)
         return rig, tracking, launch, log
@@ -110,7 +110,7 @@ class RigLap(unittest.TestCase):
         # the controller asks for goes the other way. 40 s of driving leave
         # the body far off the path, where the right wiring keeps it within
         # a few mm (the lap above).
-        rig, tracking, launch, log = self.start("rig2", test_port(84), wiring=(1, 4))
+        rig, tracking, launch, log = self.start("rig2", test_port(82), wiring=(1, 4))
         try:
             tracking.wait(lambda: bool(tracking.msgs) and
                           tracking.msgs[-1].header.stamp.to_sec() -
@@ -145,11 +145,11 @@ class RigLap(unittest.TestCase):
         # the height for the floor's y, and the body (its true poses) leaves
         # the path within 40 s; told (up_axis:=z), it stays within a few mm,
         # streamed as NatNet 4.1 (Motive 3) there, where the lap is 3.0.
-        wrong, log = self.drive("rig3", test_port(88), 40, up="z")
+        wrong, log = self.drive("rig3", test_port(84), 40, up="z")
         print("rig, Z-up read as Y-up: the body up to %.1f mm off the path in 40 s"
               % (1e3 * wrong.max()))
         self.assertGreater(wrong.max(), 0.03, open(log).read()[-2000:])
-        right, log = self.drive("rig4", test_port(92), 40, up="z", launch_args=["up_axis:=z"],
+        right, log = self.drive("rig4", test_port(86), 40, up="z", launch_args=["up_axis:=z"],
                                 version="4.1")
         rms = float((right ** 2).mean() ** 0.5)
         print("rig, Z-up read as Z-up (NatNet 4.1): the body %.2f mm RMS off the path in 40 s"

@@ -70,14 +70,14 @@ class RigFaults(unittest.TestCase):
     def run_fault(self, fault, offset):
         port = test_port(offset)
         rig = Rig(share.config("plant_default.yaml"), body="faults", start=(0.3, 0.0, math.pi / 2),
-                  command_port=port, data_port=port + 10)
+                  command_port=port, data_port=port + 1)
         env = dict(rig.env(), ROS_MASTER_URI="http://127.0.0.1:%d" % free_port())
         log = tempfile.NamedTemporaryFile(prefix="rig_%s_" % fault, suffix=".log",
                                           delete=False).name
         launch = subprocess.Popen(
             ["roslaunch", "prismbot", "experiment.launch", "sim:=false", "robot:=faults",
              "mocap_server:=127.0.0.1", "local_address:=127.0.0.1", "command_port:=%d" % port,
-             "data_port:=%d" % (port + 10), "record:=false", "rviz:=false"],
+             "data_port:=%d" % (port + 1), "record:=false", "rviz:=false"],
             stdout=open(log, "w"), stderr=subprocess.STDOUT, env=env, start_new_session=True)
         try:
             def driven_for(seconds):
