@@ -28,17 +28,11 @@ Floor::Floor(std::vector<Robot> robots, double velocity_window, double stale_aft
     : robots_(std::move(robots)),
       window_(velocity_window),
       stale_after_(stale_after),
-      history_(robots_.size()),
-      giving_way_to_(robots_.size(), -1) {}
+      history_(robots_.size()) {}
 
 void Floor::sharePath(std::size_t i, std::shared_ptr<const Path> path) {
   std::lock_guard<std::mutex> lock(mutex_);
   robots_.at(i).path = std::move(path);
-}
-
-void Floor::declare(std::size_t i, int giving_way_to) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  giving_way_to_.at(i) = giving_way_to;
 }
 
 void Floor::observe(std::size_t i, double t, const Eigen::Vector2d& position) {
@@ -56,7 +50,6 @@ std::vector<Floor::Seen> Floor::seen(double now) const {
     Seen& s = out[i];
     s.radius = robots_[i].radius;
     s.priority = robots_[i].priority;
-    s.giving_way_to = giving_way_to_[i];
     const auto& h = history_[i];
     if (h.empty()) continue;
     s.known = true;
@@ -159,7 +152,6 @@ MotorPwm YieldingStrategy::decide(double t, const Pose2D& pose, const TrackingEr
                                   const Path& path) {
   const GiveWay g = giveWay(self_, Eigen::Vector2d(pose.x, pose.y), error.path_position, path,
                             floor_->seen(t), params_);
-  floor_->declare(self_, g.yielded ? static_cast<int>(g.to) : -1);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     yielding_ = g.yielded;

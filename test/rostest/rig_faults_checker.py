@@ -23,7 +23,6 @@ down and the body to settle.
 import math
 import os
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -34,18 +33,13 @@ import rospy
 import rostest
 
 from prismbot import processes, share
+from prismbot.bench.bench_radio import free_port
 from prismbot.rig.rig import Rig
 from prismbot_test_tools import port as test_port
 
 SETTLE = 0.3  # s for the motors to spin down and the body to stop
 BOUND = {"controller": 0.4 + SETTLE, "driver": 0.4 + SETTLE, "motive": 0.4 + SETTLE,
          "master": 0.4 + SETTLE, "dongle": 2.0 + 0.2 + SETTLE}
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def standing_still_from(poses, since, still=0.0005):

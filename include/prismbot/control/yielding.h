@@ -12,8 +12,7 @@
 // unless standing where it is meets a conflict sooner (it would stand in
 // the way: it goes on to clear it). Robots without priority count only
 // within `imminent` s, at their own velocity: they give way, but one that
-// cannot is not run into. Each robot publishes whom it gives way to
-// (Floor::declare).
+// cannot is not run into.
 // Stopping, not swerving: a Prism bot's footprint (6 cm) is the size of its
 // planner's whole window, so a swerve that clears another robot is tens of
 // times the cross-track error the controller is judged by; a robot that
@@ -65,7 +64,6 @@ class Floor {
     double radius = 0.0;
     int priority = 0;
     bool known = false;                // any pose yet
-    int giving_way_to = -1;            // the robot it said it waits for (its published plan), or -1
     std::shared_ptr<const Path> path;  // shared: its path
     double path_position = 0.0;        // m along it, nearest its position
   };
@@ -73,9 +71,6 @@ class Floor {
   Floor(std::vector<Robot> robots, double velocity_window, double stale_after);
   // Robot i's pose at time t (s): its position.
   void observe(std::size_t i, double t, const Eigen::Vector2d& position);
-  // Robot i says whom it gives way to (-1: nobody): what it publishes with its
-  // plan, so that the robot it waits for does not wait for it in turn.
-  void declare(std::size_t i, int giving_way_to);
   // Robot i shares its path (it published it): it is predicted along it.
   void sharePath(std::size_t i, std::shared_ptr<const Path> path);
   // Every robot as seen at `now` (s).
@@ -88,7 +83,6 @@ class Floor {
   double window_, stale_after_;
   mutable std::mutex mutex_;
   std::vector<std::deque<std::pair<double, Eigen::Vector2d>>> history_;
-  std::vector<int> giving_way_to_;
 };
 
 // Why a decision gave way, for the host's counters and logs.

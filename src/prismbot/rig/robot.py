@@ -20,7 +20,8 @@ Every packet is acknowledged with an empty payload (the ack's own bytes are
 the dongle's: crazyradio.py).
 """
 import socket
-import struct
+
+from prismbot.rig.crazyradio import setpoint
 
 
 class PlantLink:
@@ -44,10 +45,10 @@ class PrismFirmware:
 
     def receive(self, _time_s, data):
         self.packets += 1
-        if len(data) == 15 and data[0] == 0x3C:
-            _roll, _pitch, yaw, thrust = struct.unpack("<fffH", data[1:])
-            self.outputs[4] = thrust
-            self.outputs[1] = max(0, min(65535, int(round(yaw))))
+        pwm = setpoint(data)  # (M4, M1): thrust and yaw
+        if pwm is not None:
+            self.outputs[4] = pwm[0]
+            self.outputs[1] = max(0, min(65535, pwm[1]))
             self.plant.send("motors " + " ".join(str(self.outputs[o]) for o in self.wiring))
         else:
             self.plant.send("alive")
