@@ -127,7 +127,8 @@ add_library(prismbot_radio_core
   src/radio/shared_dongle.cpp
   src/radio/robot_link.cpp
   src/radio/usb_transport.cpp
-  src/radio/radio_params.cpp)
+  src/radio/radio_params.cpp
+  src/radio/send_pacer.cpp)
 target_link_libraries(prismbot_radio_core prismbot_common Threads::Threads)
 add_library(prismbot_radio_usb src/radio/libusb_transport.cpp)
 target_include_directories(prismbot_radio_usb SYSTEM PRIVATE ${LIBUSB_INCLUDE_DIRS})

@@ -22,6 +22,11 @@ robot_file: ""
 firmware: ""
 # Packets per second to the robot; the latest command is repeated (Hz, 10..1000).
 send_rate: 100.0
+# true: a command unlike the last goes out at once, and the sends' grid restarts
+# from it; false: it waits for the grid's next send, up to 1/send_rate (0-10 ms
+# at 100 Hz), and a collection's steps then carry that much of the command
+# before them (docs/rig.md).
+send_on_change: true
 # Zeros replace a command older than this (s, at most 1; at least 2 sends per timeout).
 command_timeout: 0.2
 # Commands above this are clamped (and counted); the firmware's own cap is 60000.

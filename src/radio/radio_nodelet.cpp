@@ -9,6 +9,7 @@
 #include "prismbot/common/ros_motor_command.h"
 #include "prismbot/common/ros_params.h"
 #include "prismbot/radio/ros_radio_params.h"
+#include "prismbot/radio/send_pacer.h"
 
 namespace prismbot {
 namespace radio {
@@ -30,8 +31,12 @@ std::uint8_t diagnosticLevel(LinkLevel l) {
 
 RadioNodelet::~RadioNodelet() {
   diagnostics_.reset();  // no report of a half-destroyed nodelet
-  running_ = false;
-  if (sender_.joinable()) sender_.join();  // within one send period
+  {
+    std::lock_guard<std::mutex> lock(wake_mutex_);
+    running_ = false;
+  }
+  wake_.notify_all();
+  if (sender_.joinable()) sender_.join();  // within one send
   // The way out (unload, SIGINT and SIGTERM through the node shim): zeros
   // until the robot acknowledges them, before waiting for the master watch
   // (asleep for up to master_check_period, or in a slow master call): the
@@ -107,7 +112,15 @@ void RadioNodelet::onCommand(const MotorCommand::ConstPtr& msg) {
   // Without a master the command is not taken: it goes stale, and zeros go out.
   if (!master_ok_) return;
   try {
-    link_->setCommand(ros_util::fromPwmField(msg->pwm, link_->motors()), SteadyClock::now());
+    const bool changed =
+        link_->setCommand(ros_util::fromPwmField(msg->pwm, link_->motors()), SteadyClock::now());
+    if (changed && params_.send_on_change) {
+      {
+        std::lock_guard<std::mutex> lock(wake_mutex_);
+        changed_ = true;
+      }
+      wake_.notify_one();
+    }
   } catch (const std::invalid_argument& e) {
     // Not this robot's command: dropped and counted; the last good one ages out.
     const unsigned long n = ++bad_commands_;
@@ -132,12 +145,11 @@ void RadioNodelet::watchMaster() {
 }
 
 void RadioNodelet::sendLoop() {
-  const auto period = std::chrono::duration_cast<SteadyClock::duration>(
-      std::chrono::duration<double>(1.0 / params_.send_rate));
-  auto next = SteadyClock::now();
+  SendPacer pacer(params_.send_rate, SteadyClock::now());
   while (running_) {
     const auto now = SteadyClock::now();
     const LinkTick t = link_->tick(now);
+    pacer.sent(now);
     ++ticks_;
     if (senses_ && !t.samples.empty()) {
       // The samples' stamps are on the steady clock: onto ROS time through now.
@@ -161,13 +173,14 @@ void RadioNodelet::sendLoop() {
     }
     // A steady grid: a late tick is counted and the grid restarts from now
     // rather than bursting to catch up.
-    next += period;
-    const auto after = SteadyClock::now();
-    if (after > next) {
-      ++late_ticks_;
-      next = after;
+    if (pacer.late(SteadyClock::now())) ++late_ticks_;
+    // Until the grid's next send, or sooner for a changed command.
+    std::unique_lock<std::mutex> lock(wake_mutex_);
+    for (auto due = pacer.due(changed_); running_ && SteadyClock::now() < due;
+         due = pacer.due(changed_)) {
+      wake_.wait_until(lock, due);
     }
-    std::this_thread::sleep_until(next);
+    changed_ = false;
   }
 }
 

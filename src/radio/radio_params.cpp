@@ -14,6 +14,7 @@ const ParamTable& radioParamTable() {
           {"robot_file", d.robot},
           {"firmware", d.firmware},
           {"send_rate", d.send_rate, 10, 1000},
+          {"send_on_change", d.send_on_change},
           {"command_timeout", l.command_timeout_s, 0.01, 1.0},
           {"max_pwm", int{l.max_pwm}, 1000, 60000},
           {"power_dbm", l.radio.power * 6 - 18, -18, 0},  // power index 0..3 = -18..0 dBm

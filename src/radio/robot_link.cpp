@@ -83,22 +83,25 @@ RobotLink::~RobotLink() {
   if (dongle_) dongle_->detach();
 }
 
-void RobotLink::setCommand(const MotorPwm& pwm, SteadyClock::time_point now) {
+bool RobotLink::setCommand(const MotorPwm& pwm, SteadyClock::time_point now) {
   if (pwm.motors() != motors()) {
     throw std::invalid_argument("a command of " + std::to_string(pwm.motors()) +
                                 " PWM values for a robot of " + std::to_string(motors()) +
                                 " motors");
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  bool clamped = false;
+  bool clamped = false, changed = !have_command_;
   for (int i = 0; i < motors(); ++i) {
     clamped = clamped || pwm[i] > config_.max_pwm;
-    command_[i] = std::min<unsigned>(pwm[i], config_.max_pwm);
+    const unsigned v = std::min<unsigned>(pwm[i], config_.max_pwm);
+    changed = changed || command_[i] != v;
+    command_[i] = v;
   }
   if (clamped) ++totals_.clamped_commands;
   command_time_ = now;
   command_generation_ = dongle_->generation();
   have_command_ = true;
+  return changed;
 }
 
 ExchangeResult RobotLink::exchange(const SharedDongle::PacketMaker& make,

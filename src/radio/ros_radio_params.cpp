@@ -54,6 +54,7 @@ RadioNodeletParams readRadioParams(const ros::NodeHandle& pnh, bool warn_unknown
   l.error_ack_ratio = p.number("error_ack_ratio");
   l.no_ack_error_s = p.number("no_ack_error");
   c.send_rate = p.number("send_rate");
+  c.send_on_change = p.flag("send_on_change");
   c.stop_tries = p.whole("stop_tries");
   c.wait_for_dongle = p.flag("wait_for_dongle");
   c.publish_link = p.flag("publish_link");

@@ -2,9 +2,14 @@
 // scripted fake dongle (the emulated USB path is tested by the rostests).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "prismbot/radio/crazyradio.h"
 #include "prismbot/radio/crtp.h"
 #include "prismbot/radio/robot_link.h"
+#include "prismbot/radio/send_pacer.h"
 #include "prismbot/radio/shared_dongle.h"
 
 namespace prismbot {
@@ -618,6 +623,90 @@ TEST(StockFirmware, AFirmwareThatRefusesTheMotorParameterIsAnError) {
   EXPECT_NE(s.message.find("motorPowerSet.m4"), std::string::npos) << s.message;
   ASSERT_EQ(errors.size(), 1u) << "said once, not at every packet";
   EXPECT_NE(errors[0].find("without motorPowerSet"), std::string::npos) << errors[0];
+}
+
+// The send thread's schedule, driven by hand: it sends whenever due() has come.
+struct PacedSends {
+  SteadyClock::time_point t0 = SteadyClock::time_point{} + std::chrono::hours(1);
+  SendPacer pacer{100.0, t0};  // a 10 ms grid
+  std::vector<double> at;      // ms after t0 of each send
+  SteadyClock::time_point ms(double v) const {
+    return t0 + std::chrono::duration_cast<SteadyClock::duration>(
+                    std::chrono::duration<double, std::milli>(v));
+  }
+  // Runs to `until` ms with changes at `changes` ms (sorted), as the loop does.
+  void run(double until, std::vector<double> changes) {
+    double now = at.empty() ? 0 : at.back();
+    std::size_t c = 0;
+    bool changed = false;
+    if (at.empty()) {
+      pacer.sent(ms(0));
+      at.push_back(0);
+    }
+    while (true) {
+      const double due = std::chrono::duration<double, std::milli>(pacer.due(changed) - t0).count();
+      const double next_change = c < changes.size() ? changes[c] : 1e18;
+      if (next_change < std::max(due, now)) {  // a command came while waiting
+        now = next_change;
+        changed = true;
+        ++c;
+        continue;
+      }
+      now = std::max(due, now);
+      if (now > until) return;
+      pacer.sent(ms(now));
+      at.push_back(now);
+      changed = false;
+    }
+  }
+};
+
+TEST(SendPacer, WithoutChangesSendsOnTheGrid) {
+  PacedSends s;
+  s.run(100.5, {});
+  ASSERT_EQ(s.at.size(), 11u);
+  for (std::size_t k = 0; k < s.at.size(); ++k) EXPECT_NEAR(s.at[k], 10.0 * k, 1e-6);
+}
+
+TEST(SendPacer, AChangeBetweenSendsGoesAtOnceAndTheGridRestartsFromIt) {
+  PacedSends s;
+  s.run(43.5, {33.0});  // grid 0..30, the change at 33
+  ASSERT_GE(s.at.size(), 6u);
+  EXPECT_NEAR(s.at[3], 30.0, 1e-6);
+  EXPECT_NEAR(s.at[4], 33.0, 1e-6);  // not at 40
+  EXPECT_NEAR(s.at[5], 43.0, 1e-6);  // the grid from the change
+}
+
+TEST(SendPacer, AStreamOfChangesSendsNoMoreThanTheRateOnAverage) {
+  PacedSends s;
+  std::vector<double> changes;  // a controller at 240 Hz, every command new
+  for (double t = 1.0; t < 10000.0; t += 1000.0 / 240.0) changes.push_back(t);
+  s.run(10000.0, changes);
+  // 10 s at 100 Hz: the grid's 1000, and at most the changes' credit
+  // (2, and a quarter of the rate: 250) more.
+  EXPECT_LE(s.at.size(), 1u + 1000u + 250u + 2u);
+  EXPECT_GE(s.at.size(), 1000u);
+  for (std::size_t k = 1; k < s.at.size(); ++k) EXPECT_LE(s.at[k] - s.at[k - 1], 10.0 + 1e-6);
+}
+
+TEST(SendPacer, SparseChangesWaitForNothing) {
+  PacedSends s;
+  std::vector<double> changes;  // a collector's steps every 500 ms, at odd phases
+  for (int k = 0; k < 20; ++k) changes.push_back(7.3 + 500.0 * k + 0.37 * k);
+  s.run(10000.0, changes);
+  for (double c : changes) {
+    const bool sent_at_once =
+        std::any_of(s.at.begin(), s.at.end(), [&](double t) { return std::abs(t - c) < 1e-6; });
+    EXPECT_TRUE(sent_at_once) << "the change at " << c << " ms";
+  }
+}
+
+TEST(SendPacer, ASendThatOverrunsTheGridIsLateAndTheGridRestarts) {
+  PacedSends s;
+  s.pacer.sent(s.ms(0));
+  EXPECT_FALSE(s.pacer.late(s.ms(4)));
+  EXPECT_TRUE(s.pacer.late(s.ms(25)));  // the send took 25 ms of a 10 ms grid
+  EXPECT_EQ(s.pacer.due(false), s.ms(25));
 }
 
 }  // namespace

@@ -59,6 +59,8 @@ def test_the_example_fleet_makes_its_graph(tmp_path):
     # robot (four packets a send) on its dongle, 500/13 Hz.
     rates = sorted(round(params["/%s/radio/send_rate" % n], 3) for n in names)
     assert rates == [38.462] * 20 + [50.0] * 30
+    # Sharing a dongle, a change waits for the robot's share of it.
+    assert {params["/%s/radio/send_on_change" % n] for n in names} == {False}
     assert params["/prism07/radio/uri"] == "radio://0/80/2M/E7E7E7E707"
     assert "/mocap" in nodes and "/recorder" in nodes
     assert not [k for k in params if k.startswith("/fleet/sim/")]
@@ -112,6 +114,7 @@ def test_the_radios_and_motion_capture_run_on_the_radio_machine(tmp_path):
     assert nodes["/fleet/ctl_manager"].machine_name == "ctl"
     assert {n.machine_name for n in nodes.values()} == {"radios", "ctl"}
     assert config.machines["radios"].address == "10.0.0.1"
+    assert params["/a/radio/send_on_change"] is True  # alone on its dongle
 
 
 def test_a_shared_floor_gives_every_controller_the_fleet_in_order(tmp_path):

@@ -8,7 +8,9 @@
 #include <ros/ros.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include "prismbot/MotorCommand.h"
@@ -40,6 +42,9 @@ class RadioNodelet : public nodelet::Nodelet {
   std::thread sender_, master_watch_;
   std::atomic<bool> master_ok_{true};
   std::atomic<bool> running_{false};
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;  // the send thread: a changed command, or the way out
+  bool changed_ = false;          // under wake_mutex_: a command unlike the last came
   std::atomic<unsigned long> ticks_{0}, late_ticks_{0};
   std::atomic<unsigned long> bad_commands_{0};  // cmd messages not of this robot's motor count
   unsigned long last_ticks_ = 0;

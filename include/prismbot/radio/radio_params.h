@@ -19,7 +19,10 @@ struct RadioNodeletParams {
   std::string robot;       // the robot file ("": the thesis robot, config/robots/prism_thesis.yaml)
   std::string firmware;    // "": the robot file's; prism or stock: that firmware, whatever it says
   double send_rate = 100;  // Hz
-  int stop_tries = 5;      // zero packets on the way out until one is acked
+  // A changed command goes out at once, the send grid restarting from it;
+  // false: at the next send of the grid (up to 1/send_rate later).
+  bool send_on_change = true;
+  int stop_tries = 5;  // zero packets on the way out until one is acked
   bool wait_for_dongle = true;
   bool publish_link = true;
   double diagnostics_period = 1.0;   // s

@@ -100,7 +100,9 @@ class RobotLink {
   RobotLink& operator=(const RobotLink&) = delete;
 
   // Throws std::invalid_argument for a command of another motor count (nothing changes).
-  void setCommand(const MotorPwm& pwm, SteadyClock::time_point now);
+  // True when the PWMs (after clamping) differ from the last command's, or
+  // there was none: a command the robot has not been sent yet.
+  bool setCommand(const MotorPwm& pwm, SteadyClock::time_point now);
   int motors() const { return static_cast<int>(config_.outputs.size()); }
   LinkTick tick(SteadyClock::time_point now);
   // The way out: zeros (and, on stock firmware, the motors disabled), sent up

@@ -160,6 +160,10 @@ def launch_text(fleet, fleet_path, out_dir):
             L.append('      <rosparam command="load" file="%sradio.yaml"/>' % cfg)
             for k, v in (("uri", r["uri"]), ("robot_file", r["robot_file"]),
                          ("send_rate", "%.3f" % r["granted_rate"]),
+                         # A robot alone on its dongle sends a change at once;
+                         # on a shared one the grid is its share, which the
+                         # changes' extra sends would overrun (docs/fleet.md).
+                         ("send_on_change", "true" if len(rs) == 1 else "false"),
                          ("command_timeout", fleet["radio"]["command_timeout"])):
                 L.append('      <param %s/>' % _attrs(name=k, value=v))
             L.append('    </group>')
