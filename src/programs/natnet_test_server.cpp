@@ -71,7 +71,9 @@ const char* const kUsage =
     "  --radius M             radius of the synthesised bodies' circles (0.5)\n"
     "  --poses-port N         the first body's pose from UDP datagrams \"x y yaw [age]\"\n"
     "                         on 127.0.0.1:N (m, m, rad, Z-up world; age: s since its\n"
-    "                         exposure, which its frames' stamps then say; the rig)\n"
+    "                         exposure, which its frames' stamps then say; the rig);\n"
+    "                         \"occlude 1\" (0) there: the body untracked in the frames\n"
+    "                         from then on (tracked again)\n"
     "  --up y|z               the streaming up axis of synthesised frames (y)\n";
 
 std::vector<std::string> split(const std::string& s) {
@@ -235,13 +237,18 @@ int main(int argc, char** argv) {
   double rig_x = 0, rig_y = 0, rig_yaw = 0;  // the rig's body, world Z-up
   auto rig_exposed = Clock::now();           // when its pose was exposed
   bool rig_fresh = false;                    // a pose came that no frame has carried
+  bool rig_occluded = false;                 // Motive sees none of its markers
   while (!g_stop) {
     if (o.poses_port > 0) {
       net::Datagram p;
       while (net::receive({&poses}, 0, p) == 0) {
         double age = 0;  // s from its exposure to its datagram
-        if (std::sscanf(std::string(p.data.begin(), p.data.end()).c_str(), "%lf %lf %lf %lf",
-                        &rig_x, &rig_y, &rig_yaw, &age) >= 3) {
+        const std::string text(p.data.begin(), p.data.end());
+        int occlude = 0;
+        if (std::sscanf(text.c_str(), "occlude %d", &occlude) == 1) {
+          rig_occluded = occlude != 0;
+        } else if (std::sscanf(text.c_str(), "%lf %lf %lf %lf", &rig_x, &rig_y, &rig_yaw, &age) >=
+                   3) {
           rig_exposed = Clock::now() - std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(age));
           rig_fresh = true;
@@ -340,7 +347,7 @@ int main(int argc, char** argv) {
                             static_cast<float>(std::cos(heading / 2))}};
         }
         b.mean_error = 0.0003f;
-        b.tracking_valid = !(o.occlude_last && k + 1 == o.bodies.size());
+        b.tracking_valid = !(o.occlude_last && k + 1 == o.bodies.size()) && !(rig && rig_occluded);
         f.rigid_bodies.push_back(b);
       }
       f.timestamp = t;

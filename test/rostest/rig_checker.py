@@ -12,7 +12,9 @@ own tracking) completes within 150 s; the body itself, by its true poses
 (the rig's log, not anything the driver or controller says), drives at
 least the lap's length; its RMS cross-track lies within the spread of the
 same controller's laps on the same plant in simulation (prismbot_eval, 10
-seeds: from the least less one sd to the most plus one sd).
+seeds: from the least less one sd to the most plus one sd). Both
+controllers: the diff drive over NatNet 3.0 Y-up, the MDP (on the main job's
+learned table) over NatNet 4.1 Z-up.
 """
 import json
 import math
@@ -71,8 +73,12 @@ class RigLap(unittest.TestCase):
             start_new_session=True)
         return rig, tracking, launch, log
 
-    def test_the_hardware_launch_drives_the_rig_round_the_figure8(self):
-        rig, tracking, launch, log = self.start(ROBOT, test_port(80))
+    def lap(self, robot, port, controller, model=None, **kw):
+        """One figure-8 lap of experiment.launch sim:=false on the rig, checked
+        against the same controller's simulated laps on the same plant."""
+        extra = ["controller:=" + controller] + (["model_file:=" + model] if model else [])
+        rig, tracking, launch, log = self.start(robot, port, launch_args=extra + kw.pop("args", []),
+                                                **kw)
         try:
             tracking.wait(lambda: bool(tracking.msgs) and tracking.msgs[-1].progress >= LAP, 150,
                           "the lap's end", log)
@@ -84,25 +90,37 @@ class RigLap(unittest.TestCase):
         rms = math.sqrt(sum(c * c for c in cte) / len(cte))
         poses = rig.poses()
         travelled = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(poses, poses[1:]))
-        print("rig lap: %.3f m tracked, the body drove %.3f m, RMS cross-track %.2f mm, "
-              "%d packets" % (tracking.msgs[-1].progress, travelled, 1e3 * rms, rig.robot.packets))
+        print("rig lap (%s): %.3f m tracked, the body drove %.3f m, RMS cross-track %.2f mm, "
+              "%d packets" % (controller, tracking.msgs[-1].progress, travelled, 1e3 * rms,
+                              rig.robot.packets))
         self.assertGreater(travelled, 0.95 * LAP)
         sim = json.loads(subprocess.run(
-            [built_tool("prismbot_eval"), "--controller", "diff_drive", "--seeds", "10",
-             "--plant", share.config("plant_default.yaml"), "--json"], check=True,
+            [built_tool("prismbot_eval"), "--controller", controller, "--seeds", "10",
+             "--plant", share.config("plant_default.yaml"), "--json"] +
+            (["--model", model] if model else []), check=True,
             capture_output=True, text=True).stdout)["runs"][0]["per_seed"]
         laps = [r["rms_cross_track_m"] for r in sim]
         mean = sum(laps) / len(laps)
         sd = math.sqrt(sum((x - mean) ** 2 for x in laps) / (len(laps) - 1))
-        print("rig lap: %.2f mm; simulated laps %.2f-%.2f mm (mean %.2f, sd %.2f)"
-              % (1e3 * rms, 1e3 * min(laps), 1e3 * max(laps), 1e3 * mean, 1e3 * sd))
+        print("rig lap (%s): %.2f mm; simulated laps %.2f-%.2f mm (mean %.2f, sd %.2f)"
+              % (controller, 1e3 * rms, 1e3 * min(laps), 1e3 * max(laps), 1e3 * mean, 1e3 * sd))
         self.assertGreater(rms, min(laps) - sd)
         self.assertLess(rms, max(laps) + sd)
         off = off_path(poses[::12])
-        print("rig lap: the body %.2f mm RMS off the path (its true poses)"
-              % (1e3 * float((off ** 2).mean() ** 0.5)))
+        print("rig lap (%s): the body %.2f mm RMS off the path (its true poses)"
+              % (controller, 1e3 * float((off ** 2).mean() ** 0.5)))
         self.assertLess(float((off ** 2).mean() ** 0.5), 0.005)
         self.assertEqual(rig.bed.handler.errors, [])
+
+    def test_the_hardware_launch_drives_the_rig_round_the_figure8(self):
+        # The diff drive, Motive's defaults: NatNet 3.0, Y-up.
+        self.lap(ROBOT, test_port(80), "diff_drive")
+
+    def test_the_mdp_drives_the_rig_round_the_figure8(self):
+        # The MDP on the main job's learned table, Motive 3's NatNet 4.1
+        # streaming Z-up, the listener told so.
+        self.lap("rig5", test_port(88), "mdp", share.config("models/main_job_gaussian_table.yaml"),
+                 up="z", version="4.1", args=["up_axis:=z"])
 
     def test_motors_wired_the_other_way_round_show_on_the_floor(self):
         # The robot built with its motors swapped (plant motor 0 on M1, not

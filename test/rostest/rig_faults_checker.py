@@ -11,6 +11,8 @@ too can be killed, after 8 s of driving:
   motive      the rig's Motive killed: no more poses
   master      the ROS master killed while everything else runs
   dongle      the Crazyradio pulled out: every USB call fails
+  occluded    Motive loses the body's markers: its frames go on, the body
+              in them untracked
 Standing still: from then on the body stays within 0.5 mm of where it was
 for the rest of the 5 s watched. The driver is the exception: its respawned
 successor sends zeros first, then takes the controller's commands again, so
@@ -39,7 +41,7 @@ from prismbot_test_tools import port as test_port
 
 SETTLE = 0.3  # s for the motors to spin down and the body to stop
 BOUND = {"controller": 0.4 + SETTLE, "driver": 0.4 + SETTLE, "motive": 0.4 + SETTLE,
-         "master": 0.4 + SETTLE, "dongle": 2.0 + 0.2 + SETTLE}
+         "master": 0.4 + SETTLE, "dongle": 2.0 + 0.2 + SETTLE, "occluded": 0.4 + SETTLE}
 
 
 def standing_still_from(poses, since, still=0.0005):
@@ -93,6 +95,8 @@ class RigFaults(unittest.TestCase):
                 rig.procs[0].kill()
             elif fault == "dongle":
                 rig.unplug()
+            elif fault == "occluded":
+                rig.occlude()
             t_fault = time.time()
             poll(lambda: rig.poses()[-1][0] > t_fault + 5.0, 30, "5 s watched after the fault")
         finally:
@@ -133,6 +137,9 @@ class RigFaults(unittest.TestCase):
 
     def test_dongle_pulled(self):
         self.run_fault("dongle", 68)
+
+    def test_body_occluded(self):
+        self.run_fault("occluded", 70)
 
 
 if __name__ == "__main__":

@@ -49,6 +49,7 @@ class Rig:
         self.log = log or tempfile.NamedTemporaryFile(prefix="rig_", suffix=".txt",
                                                       delete=False).name
         motors_port, poses_port = free_port(), free_port()
+        self.poses_port = poses_port
         out = subprocess.DEVNULL if quiet else None
         self.procs = []
         try:
@@ -81,6 +82,12 @@ class Rig:
     def unplug(self):
         """The dongle pulled out: every USB call of the driver fails from now on."""
         self.bed.handler.gone = True
+
+    def occlude(self, occluded=True):
+        """Motive loses (or finds again) the body's markers: its frames go on,
+        with the body untracked."""
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+            s.sendto(b"occlude %d" % int(bool(occluded)), ("127.0.0.1", self.poses_port))
 
     def poses(self):
         """The body's true poses so far: [(wall time s, x, y, yaw, pwm...)]."""
