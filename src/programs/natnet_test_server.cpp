@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -69,11 +70,13 @@ const char* const kUsage =
     "  --latency-ms X         synthesised mid-exposure to transmit time (4)\n"
     "  --occlude-last         the last synthesised body is never tracked\n"
     "  --radius M             radius of the synthesised bodies' circles (0.5)\n"
-    "  --poses-port N         the first body's pose from UDP datagrams \"x y yaw [age]\"\n"
-    "                         on 127.0.0.1:N (m, m, rad, Z-up world; age: s since its\n"
-    "                         exposure, which its frames' stamps then say; the rig);\n"
-    "                         \"occlude 1\" (0) there: the body untracked in the frames\n"
-    "                         from then on (tracked again)\n"
+    "  --poses-port N         the bodies' poses, one frame each, from UDP datagrams on\n"
+    "                         127.0.0.1:N (the rig, prismbot_rig_plant): \"frame AGE K X Y\n"
+    "                         YAW [K X Y YAW ...]\": AGE s since its exposure, which the\n"
+    "                         frame's stamps say; body K of --bodies at X, Y, YAW (m, m,\n"
+    "                         rad, Z-up world); a body not listed is untracked in it.\n"
+    "                         \"occlude K 1\" (0): body K untracked from then on (tracked\n"
+    "                         again)\n"
     "  --up y|z               the streaming up axis of synthesised frames (y)\n";
 
 std::vector<std::string> split(const std::string& s) {
@@ -234,21 +237,36 @@ int main(int argc, char** argv) {
   bool garbage_sent = !o.garbage;
   double replay_origin = replay.empty() ? 0 : replay.front().first;
   auto replay_start = t0;
-  double rig_x = 0, rig_y = 0, rig_yaw = 0;  // the rig's body, world Z-up
-  auto rig_exposed = Clock::now();           // when its pose was exposed
-  bool rig_fresh = false;                    // a pose came that no frame has carried
-  bool rig_occluded = false;                 // Motive sees none of its markers
+  // The rig's bodies (--poses-port), in --bodies' order: world Z-up.
+  struct RigBody {
+    double x = 0, y = 0, yaw = 0;
+    bool in_frame = false;  // in the last frame the rig sent
+    bool occluded = false;  // Motive sees none of its markers
+  };
+  std::vector<RigBody> rig_bodies(o.bodies.size());
+  auto rig_exposed = Clock::now();  // when the rig's last frame was exposed
+  bool rig_fresh = false;           // a frame came that none sent has carried
   while (!g_stop) {
     if (o.poses_port > 0) {
       net::Datagram p;
       while (net::receive({&poses}, 0, p) == 0) {
-        double age = 0;  // s from its exposure to its datagram
-        const std::string text(p.data.begin(), p.data.end());
-        int occlude = 0;
-        if (std::sscanf(text.c_str(), "occlude %d", &occlude) == 1) {
-          rig_occluded = occlude != 0;
-        } else if (std::sscanf(text.c_str(), "%lf %lf %lf %lf", &rig_x, &rig_y, &rig_yaw, &age) >=
-                   3) {
+        std::istringstream m(std::string(p.data.begin(), p.data.end()));
+        std::string kind;
+        m >> kind;
+        if (kind == "occlude") {
+          std::size_t k = 0;
+          int on = 0;
+          if (m >> k >> on && k < rig_bodies.size()) rig_bodies[k].occluded = on != 0;
+        } else if (kind == "frame") {
+          double age = 0;  // s from its exposure to its datagram
+          if (!(m >> age)) continue;
+          for (RigBody& r : rig_bodies) r.in_frame = false;
+          std::size_t k = 0;
+          double x = 0, y = 0, yaw = 0;
+          while (m >> k >> x >> y >> yaw) {
+            if (k >= rig_bodies.size()) continue;
+            rig_bodies[k] = {x, y, yaw, true, rig_bodies[k].occluded};
+          }
           rig_exposed = Clock::now() - std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(age));
           rig_fresh = true;
@@ -332,10 +350,10 @@ int main(int argc, char** argv) {
         b.id = static_cast<int>(k + 1);
         const double a = 0.5 * t + 2.0 * M_PI * k / o.bodies.size();
         // World (Z-up) x, y and heading: the rig's body, or a circle.
-        const bool rig = o.poses_port > 0 && k == 0;
-        const double x = rig ? rig_x : o.radius * std::cos(a);
-        const double y = rig ? rig_y : o.radius * std::sin(a);
-        const double heading = rig ? rig_yaw : a + M_PI / 2;
+        const bool rig = o.poses_port > 0;
+        const double x = rig ? rig_bodies[k].x : o.radius * std::cos(a);
+        const double y = rig ? rig_bodies[k].y : o.radius * std::sin(a);
+        const double heading = rig ? rig_bodies[k].yaw : a + M_PI / 2;
         if (o.up == "y") {
           // Motive's Y-up: the floor is x-z with z = -y, a heading about +y.
           b.position = {{static_cast<float>(x), 0.02f, static_cast<float>(-y)}};
@@ -347,7 +365,8 @@ int main(int argc, char** argv) {
                             static_cast<float>(std::cos(heading / 2))}};
         }
         b.mean_error = 0.0003f;
-        b.tracking_valid = !(o.occlude_last && k + 1 == o.bodies.size()) && !(rig && rig_occluded);
+        b.tracking_valid = !(o.occlude_last && k + 1 == o.bodies.size()) &&
+                           !(rig && (rig_bodies[k].occluded || !rig_bodies[k].in_frame));
         f.rigid_bodies.push_back(b);
       }
       f.timestamp = t;
