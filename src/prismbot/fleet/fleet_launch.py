@@ -73,6 +73,9 @@ def launch_text(fleet, fleet_path, out_dir):
          '  <arg name="mocap_stream" default="" doc="natnet or vrpn"/>',
          '  <arg name="mocap_server" default="" doc="Motive\'s PC"/>',
          '  <arg name="local_address" default="" doc="this PC\'s IP on the mocap network"/>',
+         '  <arg name="command_port" default="" doc="NatNet command port"/>',
+         '  <arg name="data_port" default="" doc="NatNet data port"/>',
+         '  <arg name="up_axis" default="" doc="Motive\'s streaming up axis: y or z"/>',
          '  <arg name="controllers" default="true" doc="false: no controllers (radios and '
          'mocap alone, commanded by hand)"/>',
          '  <arg name="mocap" default="true" doc="sim:=false: false leaves motion capture out"/>',
@@ -177,7 +180,9 @@ def launch_text(fleet, fleet_path, out_dir):
     for k, v in (("manager", "/mocap_manager"),
                  ("bodies_file", os.path.join(out_dir, "mocap_bodies.yaml")),
                  ("stream", "$(arg mocap_stream)"), ("server", "$(arg mocap_server)"),
-                 ("local_address", "$(arg local_address)")):
+                 ("local_address", "$(arg local_address)"),
+                 ("command_port", "$(arg command_port)"), ("data_port", "$(arg data_port)"),
+                 ("up_axis", "$(arg up_axis)")):
         L.append('      <arg %s/>' % _attrs(name=k, value=v))
     L.append('    </include>')
     L.append('    </group>')
