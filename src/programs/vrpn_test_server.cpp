@@ -2,11 +2,16 @@
 // on the port (and UDP "lob" call-back requests there), sends the cookie and
 // the sender and type descriptions, then vrpn_Tracker Pos_Quat messages for
 // each tracker (rigid bodies driving in circles, Y-up), stamped with this
-// server's clock plus --clock-offset. See --help.
+// server's clock plus --clock-offset. With --poses-port the trackers are the
+// simulated rig's bodies (prismbot.rig): each frame prismbot_rig_plant sends
+// there ("frame AGE K X Y YAW ...", Z-up world, AGE s since its exposure)
+// goes out as one Pos_Quat message per body it holds, Y-up as Motive
+// streams, stamped at its exposure. See --help.
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -36,11 +41,16 @@ int main(int argc, char** argv) {
   int port = 3883;
   std::vector<std::string> trackers{"prismbot"};
   double rate = 120, offset = 0, duration = 0;
+  int poses_port = 0;
   const char* const usage =
       "usage: vrpn_test_server [--bind IP] [--port 3883] [--trackers a,b] [--rate 120]\n"
-      "                        [--clock-offset S] [--duration S]\n"
+      "                        [--clock-offset S] [--duration S] [--poses-port N]\n"
       "  --clock-offset S   stamps are this server's wall clock plus S seconds\n"
-      "  --duration S       exit after S seconds (0: run until SIGINT)\n";
+      "  --duration S       exit after S seconds (0: run until SIGINT)\n"
+      "  --poses-port N     the trackers' poses, one message each a frame, from the rig's\n"
+      "                     datagrams on 127.0.0.1:N (\"frame AGE K X Y YAW ...\": tracker K\n"
+      "                     at X, Y, YAW, m, m, rad, Z-up, exposed AGE s before);\n"
+      "                     \"occlude K 1\" (0): nothing of tracker K sent (sent again)\n";
   prismbot::CommandLine cl(usage);
   cl.option("--bind", bind)
       .option("--port",
@@ -66,8 +76,11 @@ int main(int argc, char** argv) {
               [&](const std::string& v) {
                 offset = prismbot::realNumber("--clock-offset", v, -1e9, 1e9);
               })
-      .option("--duration", [&](const std::string& v) {
-        duration = prismbot::realNumber("--duration", v, 0, 1e9);
+      .option(
+          "--duration",
+          [&](const std::string& v) { duration = prismbot::realNumber("--duration", v, 0, 1e9); })
+      .option("--poses-port", [&](const std::string& v) {
+        poses_port = static_cast<int>(prismbot::wholeNumber("--poses-port", v, 1, 65535));
       });
   try {
     if (!cl.parse(argc, argv)) return 0;
@@ -78,10 +91,12 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   std::signal(SIGPIPE, SIG_IGN);
-  net::Socket listener, lobs;
+  net::Socket listener, lobs, poses;
   try {
     listener = net::tcpListen(bind, static_cast<std::uint16_t>(port));
     lobs = net::udpSocket(bind, static_cast<std::uint16_t>(port), true);
+    if (poses_port > 0)
+      poses = net::udpSocket("127.0.0.1", static_cast<std::uint16_t>(poses_port), false);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vrpn_test_server: %s\n", e.what());
     return 1;
@@ -89,9 +104,12 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "vrpn_test_server: %zu tracker(s) on %s:%d, clock offset %.3f s\n",
                trackers.size(), bind.c_str(), port, offset);
   const double start = net::wallNow();
+  std::vector<bool> occluded(trackers.size(), false);  // the rig's bodies Motive cannot see
   while (!g_stop && (duration <= 0 || net::wallNow() - start < duration)) {
     net::Socket client = net::tcpAccept(listener, 50);
-    net::Datagram lob;
+    net::Datagram lob, frame;
+    while (poses.valid() && net::receive({&poses}, 0, frame) == 0) {
+    }  // no client yet: the rig's frames go nowhere
     if (!client.valid() && net::receive({&lobs}, 0, lob) == 0) {
       // "<ip> <port>\0": connect back to the client.
       const std::string text(lob.data.begin(), lob.data.end());
@@ -128,6 +146,37 @@ int main(int argc, char** argv) {
       while (!g_stop && (duration <= 0 || net::wallNow() - start < duration)) {
         if (!net::receiveSome(client, incoming, 0)) break;  // the client left
         incoming.clear();
+        if (poses.valid()) {
+          // The rig's next frame, as it comes: a message for each body in it.
+          if (net::receive({&poses}, 1, frame) != 0) continue;
+          std::istringstream in(std::string(frame.data.begin(), frame.data.end()));
+          std::string kind;
+          if (!(in >> kind)) continue;
+          if (kind == "occlude") {  // "occlude K 1": Motive sends nothing of body K
+            std::size_t k = 0;
+            int on = 0;
+            if (in >> k >> on && k < occluded.size()) occluded[k] = on != 0;
+            continue;
+          }
+          double age = 0;
+          if (kind != "frame" || !(in >> age)) continue;
+          const double exposed = net::wallNow() - age + offset;
+          std::size_t k = 0;
+          double x = 0, y = 0, yaw = 0;
+          while (in >> k >> x >> y >> yaw) {
+            if (k >= trackers.size() || occluded[k]) continue;
+            vrpn::TrackerPose p;
+            p.position = {{x, 0.02, -y}};  // Z-up world to Motive's Y-up
+            p.orientation = {{0, std::sin(yaw / 2), 0, std::cos(yaw / 2)}};
+            vrpn::Message m = at(exposed);
+            m.sender = static_cast<std::int32_t>(k);
+            m.type = 3;
+            m.sequence = sequence++;
+            m.payload = vrpn::encodePosQuat(p);
+            net::sendAll(client, vrpn::encodeMessage(m));
+          }
+          continue;
+        }
         const double t = net::wallNow() + offset;
         for (std::size_t k = 0; k < trackers.size(); ++k) {
           vrpn::TrackerPose p;

@@ -58,11 +58,15 @@ def stop(launch):
 
 
 class RigLap(unittest.TestCase):
-    def start(self, robot, port, wiring=None, up="y", launch_args=(), version="3.0"):
+    def start(self, robot, port, wiring=None, up="y", launch_args=(), version="3.0",
+              stream="natnet"):
         """The rig and experiment.launch sim:=false under it; (rig, tracking, launch, log)."""
         # The figure-8 starts at its right lobe's tip heading +y.
         rig = Rig(share.config("plant_default.yaml"), body=robot, start=(0.3, 0.0, math.pi / 2),
-                  wiring=wiring, up=up, version=version, command_port=port, data_port=port + 1)
+                  wiring=wiring, up=up, version=version, command_port=port, data_port=port + 1,
+                  stream=stream, vrpn_port=port)
+        if stream == "vrpn":
+            launch_args = ["mocap_stream:=vrpn", "vrpn_port:=%d" % port] + list(launch_args)
         tracking = TopicLog("/%s/tracking" % robot, Tracking)
         log = tempfile.NamedTemporaryFile(prefix="rig_lap_", suffix=".log", delete=False).name
         launch = subprocess.Popen(
@@ -172,6 +176,14 @@ class RigLap(unittest.TestCase):
         rms = float((right ** 2).mean() ** 0.5)
         print("rig, Z-up read as Z-up (NatNet 4.1): the body %.2f mm RMS off the path in 40 s"
               % (1e3 * rms))
+        self.assertLess(rms, 0.005, open(log).read()[-2000:])
+
+
+    def test_motive_over_vrpn_drives_the_rig(self):
+        # Motive's VRPN server in place of NatNet (Y-up, stamps on its clock).
+        off, log = self.drive("rig6", test_port(94), 40, stream="vrpn")
+        rms = float((off ** 2).mean() ** 0.5)
+        print("rig, Motive over VRPN: the body %.2f mm RMS off the path in 40 s" % (1e3 * rms))
         self.assertLess(rms, 0.005, open(log).read()[-2000:])
 
 

@@ -82,7 +82,8 @@ class Rig:
 
     def __init__(self, plant, body="prismbot", address="E7E7E7E7E7", kind="prism",
                  wiring=None, start=(0.0, 0.0, 0.0), seed=1, version="3.0", up="y",
-                 command_port=1510, data_port=1511, log=None, quiet=True, robots=None):
+                 command_port=1510, data_port=1511, log=None, quiet=True, robots=None,
+                 stream="natnet", vrpn_port=3883):
         robots = robots or [RigRobot(body, address, kind, wiring, start)]
         kinds = {r.kind for r in robots}
         if len(kinds) > 1:
@@ -96,11 +97,19 @@ class Rig:
         out = subprocess.DEVNULL if quiet else None
         self.procs = []
         try:
-            self.procs.append(subprocess.Popen(
-                [built.program("natnet_test_server", "rig"), "--bodies",
-                 ",".join(r.body for r in robots), "--poses-port", str(poses_port), "--up", up,
-                 "--version", version, "--bind", "127.0.0.1", "--command-port",
-                 str(command_port), "--data-port", str(data_port)], stdout=out, stderr=out))
+            bodies = ",".join(r.body for r in robots)
+            if stream == "natnet":
+                motive = [built.program("natnet_test_server", "rig"), "--bodies", bodies,
+                          "--poses-port", str(poses_port), "--up", up, "--version", version,
+                          "--bind", "127.0.0.1", "--command-port", str(command_port),
+                          "--data-port", str(data_port)]
+            elif stream == "vrpn":  # Motive's VRPN streams Y-up
+                motive = [built.program("vrpn_test_server", "rig"), "--trackers", bodies,
+                          "--poses-port", str(poses_port), "--bind", "127.0.0.1", "--port",
+                          str(vrpn_port)]
+            else:
+                raise ValueError("stream: natnet or vrpn, not %r" % (stream,))
+            self.procs.append(subprocess.Popen(motive, stdout=out, stderr=out))
             self.procs.append(subprocess.Popen(
                 [built.program("prismbot_rig_plant", "rig"), "--plant",
                  ",".join(r.plant or plant for r in robots), "--seed", str(seed), "--start",
@@ -165,6 +174,9 @@ def main(argv=None):
     ap.add_argument("--wiring", help="the output (1-4) of each plant motor, e.g. 4,1 [prism: "
                                      "4,1; stock: 1,2,3,4]")
     ap.add_argument("--start", default="0,0,0", help="x,y,yaw of the body (m, m, rad) [0,0,0]")
+    ap.add_argument("--stream", default="natnet", choices=("natnet", "vrpn"),
+                    help="what Motive streams [natnet]; VRPN is Y-up")
+    ap.add_argument("--vrpn-port", type=int, default=3883)
     ap.add_argument("--version", default="3.0", help="NatNet version streamed [3.0]")
     ap.add_argument("--up", default="y", choices=("y", "z"), help="Motive's up axis [y]")
     ap.add_argument("--command-port", type=int, default=1510)
@@ -186,12 +198,15 @@ def main(argv=None):
     rig = Rig(args.plant, args.body, args.address, args.firmware, wiring,
               tuple(float(v) for v in args.start.split(",")), version=args.version, up=args.up,
               command_port=args.command_port, data_port=args.data_port, log=args.log,
-              quiet=False, robots=robots)
+              quiet=False, robots=robots, stream=args.stream, vrpn_port=args.vrpn_port)
     for r, log in zip(robots or [RigRobot(args.body, args.address, args.firmware)], rig.logs):
         print("rig: %s %s at %s on the emulated Crazyradio; its body's poses in %s"
               % (r.body, r.kind, r.address, log), flush=True)
-    print("rig: Motive NatNet %s %s-up on 127.0.0.1:%d" % (args.version, args.up,
-                                                           args.command_port), flush=True)
+    if args.stream == "vrpn":
+        print("rig: Motive VRPN on 127.0.0.1:%d" % args.vrpn_port, flush=True)
+    else:
+        print("rig: Motive NatNet %s %s-up on 127.0.0.1:%d" % (args.version, args.up,
+                                                               args.command_port), flush=True)
     proc = subprocess.Popen(command, env=rig.env())
     try:
         return proc.wait()
