@@ -21,6 +21,7 @@
 // time.time()).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -52,7 +53,10 @@ const char* const kUsage =
     "  --rate HZ            true poses per second in --log (120)\n"
     "  --watchdog S         motors off S s after the last packet (2; 0: none)\n"
     "  --log FILE[,FILE...] each robot's true pose and motors, each line stamped with\n"
-    "                       the wall clock\n";
+    "                       the wall clock\n"
+    "  --body-offset DX,DY,DYAW  Motive's rigid body against the robot: its pivot at DX,\n"
+    "                       DY (m, the robot's frame) and its x axis DYAW (rad) left of\n"
+    "                       the robot's forward (0,0,0)\n";
 
 std::vector<std::string> items(const std::string& v, char sep) {
   std::vector<std::string> out;
@@ -84,7 +88,7 @@ std::vector<double> numbers(const std::string& v, const char* what) {
 
 int main(int argc, char** argv) {
   using namespace prismbot;
-  std::string plant_files, log_files, starts = "0,0,0", motors_ports;
+  std::string plant_files, log_files, starts = "0,0,0", motors_ports, body_offset = "0,0,0";
   int seed = 1, poses_port = 0;
   double rate = 120, watchdog = 2.0;
   try {
@@ -96,7 +100,8 @@ int main(int argc, char** argv) {
         .option("--poses-port", [&](const std::string& v) { poses_port = std::stoi(v); })
         .option("--rate", [&](const std::string& v) { rate = std::stod(v); })
         .option("--watchdog", [&](const std::string& v) { watchdog = std::stod(v); })
-        .option("--log", [&](const std::string& v) { log_files = v; });
+        .option("--log", [&](const std::string& v) { log_files = v; })
+        .option("--body-offset", [&](const std::string& v) { body_offset = v; });
     if (!cl.parse(argc, argv)) return 0;
     if (plant_files.empty() || motors_ports.empty() || poses_port <= 0)
       throw std::invalid_argument("--plant, --motors-port and --poses-port are required");
@@ -120,6 +125,8 @@ int main(int argc, char** argv) {
     if (!logs.empty() && logs.size() != n)
       throw std::invalid_argument("--log: one file for each of the " + std::to_string(n) +
                                   " robots of --start");
+    const std::vector<double> offset = numbers(body_offset, "--body-offset");
+    if (offset.size() != 3) throw std::invalid_argument("--body-offset: must be DX,DY,DYAW");
     std::vector<std::unique_ptr<Body>> bodies;
     for (std::size_t k = 0; k < n; ++k) {
       const std::vector<double> s = numbers(start[k], "--start");
@@ -189,8 +196,12 @@ int main(int argc, char** argv) {
           // With the time since its exposure, so that Motive stamps it right;
           // the bodies' frames are exposed together, so they arrive together.
           frame_age = std::max(0.0, b.rig.time() - f.stamp);
+          // What Motive reports: the rigid body's pivot and axes.
+          const double c = std::cos(f.pose.yaw), sn = std::sin(f.pose.yaw);
           char t[96];
-          std::snprintf(t, sizeof t, " %zu %.6f %.6f %.6f", k, f.pose.x, f.pose.y, f.pose.yaw);
+          std::snprintf(t, sizeof t, " %zu %.6f %.6f %.6f", k,
+                        f.pose.x + c * offset[0] - sn * offset[1],
+                        f.pose.y + sn * offset[0] + c * offset[1], f.pose.yaw + offset[2]);
           frame << t;
         }
       }

@@ -59,12 +59,12 @@ def stop(launch):
 
 class RigLap(unittest.TestCase):
     def start(self, robot, port, wiring=None, up="y", launch_args=(), version="3.0",
-              stream="natnet"):
+              stream="natnet", plant="plant_default.yaml", kind="prism", body_offset=(0, 0, 0)):
         """The rig and experiment.launch sim:=false under it; (rig, tracking, launch, log)."""
         # The figure-8 starts at its right lobe's tip heading +y.
-        rig = Rig(share.config("plant_default.yaml"), body=robot, start=(0.3, 0.0, math.pi / 2),
+        rig = Rig(share.config(plant), body=robot, start=(0.3, 0.0, math.pi / 2), kind=kind,
                   wiring=wiring, up=up, version=version, command_port=port, data_port=port + 1,
-                  stream=stream, vrpn_port=port)
+                  stream=stream, vrpn_port=port, body_offset=body_offset)
         if stream == "vrpn":
             launch_args = ["mocap_stream:=vrpn", "vrpn_port:=%d" % port] + list(launch_args)
         tracking = TopicLog("/%s/tracking" % robot, Tracking)
@@ -184,6 +184,43 @@ class RigLap(unittest.TestCase):
         off, log = self.drive("rig6", test_port(94), 40, stream="vrpn")
         rms = float((off ** 2).mean() ** 0.5)
         print("rig, Motive over VRPN: the body %.2f mm RMS off the path in 40 s" % (1e3 * rms))
+        self.assertLess(rms, 0.005, open(log).read()[-2000:])
+
+
+    def test_the_listener_must_be_told_the_rigid_bodys_axes(self):
+        # Motive's rigid body made with its x axis a quarter turn left of the
+        # robot's forward (its axes are the room's when it is made), and its
+        # pivot 5 mm ahead of the robot's centre. Left untold, every heading
+        # is a quarter turn off: the diff drive still follows, crabwise, more
+        # than 5 mm RMS off the path in 40 s; told (yaw_offset:=1.5708, as
+        # scripts/calibrate_body would find), it is within the few mm of the
+        # right settings' laps.
+        offset = (0.005, 0.0, math.pi / 2)
+        wrong, log = self.drive("rig8", test_port(98), 40, body_offset=offset)
+        wrong_rms = float((wrong ** 2).mean() ** 0.5)
+        print("rig, the rigid body turned a quarter turn, untold: the body %.2f mm RMS off the "
+              "path in 40 s" % (1e3 * wrong_rms))
+        self.assertGreater(wrong_rms, 0.005, open(log).read()[-2000:])
+        right, log = self.drive("rig9", test_port(98), 40, body_offset=offset,
+                                launch_args=["yaw_offset:=%.6f" % (math.pi / 2)])
+        rms = float((right ** 2).mean() ** 0.5)
+        print("rig, the rigid body turned a quarter turn, told: the body %.2f mm RMS off the "
+              "path in 40 s" % (1e3 * rms))
+        self.assertLess(rms, 0.005, open(log).read()[-2000:])
+
+    def test_a_stock_firmware_four_motor_robot_drives_the_rig(self):
+        # The four-motor robot on stock firmware (motorPowerSet writes by name,
+        # M1-M4 as config/robots/prism_four.yaml wires them), driven by the MDP
+        # on its learned network: the body stays on the path.
+        four = share.config("robots", "prism_four.yaml")
+        off, log = self.drive("rig7", test_port(96), 40, plant="plant_four.yaml", kind="stock",
+                              wiring=(3, 1, 4, 2), launch_args=[
+                                  "robot_file:=" + four, "controller:=mdp",
+                                  "params_file:=" + share.config("mdp_any_robot.yaml"),
+                                  "model_file:=" + share.config("models", "prism_four_mlp.yaml")])
+        rms = float((off ** 2).mean() ** 0.5)
+        print("rig, four motors on stock firmware: the body %.2f mm RMS off the path in 40 s"
+              % (1e3 * rms))
         self.assertLess(rms, 0.005, open(log).read()[-2000:])
 
 

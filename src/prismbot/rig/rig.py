@@ -21,6 +21,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import time
 
 from prismbot import built, share
 from prismbot.rig import robot as firmware
@@ -83,7 +84,8 @@ class Rig:
     def __init__(self, plant, body="prismbot", address="E7E7E7E7E7", kind="prism",
                  wiring=None, start=(0.0, 0.0, 0.0), seed=1, version="3.0", up="y",
                  command_port=1510, data_port=1511, log=None, quiet=True, robots=None,
-                 stream="natnet", vrpn_port=3883):
+                 stream="natnet", vrpn_port=3883, body_offset=(0.0, 0.0, 0.0),
+                 ready_timeout=900.0):
         robots = robots or [RigRobot(body, address, kind, wiring, start)]
         kinds = {r.kind for r in robots}
         if len(kinds) > 1:
@@ -95,6 +97,9 @@ class Rig:
         motors_ports, poses_port = [free_port() for _ in robots], free_port()
         self.poses_port = poses_port
         out = subprocess.DEVNULL if quiet else None
+        # The plant's own words, for the error when it cannot start.
+        self.plant_output = tempfile.NamedTemporaryFile(prefix="rig_plant_", suffix=".log",
+                                                        delete=False).name
         self.procs = []
         try:
             bodies = ",".join(r.body for r in robots)
@@ -116,7 +121,10 @@ class Rig:
                  ";".join(",".join("%g" % v for v in r.start) for r in robots),
                  "--motors-port", ",".join(map(str, motors_ports)), "--poses-port",
                  str(poses_port), "--watchdog", "2" if kinds == {"prism"} else "0",
-                 "--log", ",".join(self.logs)], stdout=out, stderr=out))
+                 "--log", ",".join(self.logs)] +
+                (["--body-offset", ",".join("%g" % v for v in body_offset)]
+                 if any(body_offset) else []), stdout=out,
+                stderr=open(self.plant_output, "w") if quiet else None))
             self.robots = []
             for r, port in zip(robots, motors_ports):
                 link = firmware.PlantLink(port)
@@ -128,9 +136,25 @@ class Rig:
             self.radio = Crazyradio({r.address: f for r, f in zip(robots, self.robots)},
                                     everyone=False)
             self.bed = Testbed(description(), DEVICE, self.radio)
+            self._wait_for_the_bodies(ready_timeout)
         except Exception:
             self.stop()
             raise
+
+    def _wait_for_the_bodies(self, timeout):
+        """Until every body steps (its first true pose logged): a plant file
+        solved for the first time on this machine takes a minute or more
+        (prismbot_solve_plant), and Motive is silent until then."""
+        plant = self.procs[-1]
+        deadline = time.monotonic() + timeout
+        while not all(os.path.getsize(log) > 0 for log in self.logs):
+            if plant.poll() is not None:
+                with open(self.plant_output) as f:
+                    raise RuntimeError("prismbot_rig_plant ended (%d): %s"
+                                       % (plant.returncode, f.read()[-2000:]))
+            if time.monotonic() > deadline:
+                raise RuntimeError("the rig's bodies did not start within %g s" % timeout)
+            time.sleep(0.1)  # polling the plant's log: it has no other signal
 
     def env(self, base=None):
         return self.bed.env(os.environ if base is None else base)
@@ -182,6 +206,10 @@ def main(argv=None):
     ap.add_argument("--command-port", type=int, default=1510)
     ap.add_argument("--data-port", type=int, default=1511)
     ap.add_argument("--log", help="the body's true pose and motors [a temporary file]")
+    ap.add_argument("--body-offset", default="0,0,0",
+                    help="Motive's rigid body against the robot: its pivot DX,DY (m, the "
+                         "robot's frame) and its x axis DYAW (rad) left of the robot's forward "
+                         "[0,0,0]")
     ap.add_argument("--fleet", help="a fleet file (config/fleet*.yaml): its robots, each at its "
                                     "address, start and rigid body, in place of --body, "
                                     "--address, --firmware, --wiring and --start")
@@ -198,7 +226,8 @@ def main(argv=None):
     rig = Rig(args.plant, args.body, args.address, args.firmware, wiring,
               tuple(float(v) for v in args.start.split(",")), version=args.version, up=args.up,
               command_port=args.command_port, data_port=args.data_port, log=args.log,
-              quiet=False, robots=robots, stream=args.stream, vrpn_port=args.vrpn_port)
+              quiet=False, robots=robots, stream=args.stream, vrpn_port=args.vrpn_port,
+              body_offset=tuple(float(v) for v in args.body_offset.split(",")))
     for r, log in zip(robots or [RigRobot(args.body, args.address, args.firmware)], rig.logs):
         print("rig: %s %s at %s on the emulated Crazyradio; its body's poses in %s"
               % (r.body, r.kind, r.address, log), flush=True)
