@@ -90,7 +90,10 @@ bool RobotLink::setCommand(const MotorPwm& pwm, SteadyClock::time_point now) {
                                 " motors");
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  bool clamped = false, changed = !have_command_;
+  // New to the robot: none before, or the last one aged out (zeros went out since).
+  bool clamped = false,
+       changed = !have_command_ || std::chrono::duration<double>(now - command_time_).count() >
+                                       config_.command_timeout_s;
   for (int i = 0; i < motors(); ++i) {
     clamped = clamped || pwm[i] > config_.max_pwm;
     const unsigned v = std::min<unsigned>(pwm[i], config_.max_pwm);

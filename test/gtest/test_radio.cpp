@@ -253,6 +253,17 @@ TEST_F(LinkFixture, ZerosUntilACommandThenTheCommandThenZerosWhenStale) {
   EXPECT_EQ(d.packets().back(), motorPacket(0, 0));
 }
 
+TEST_F(LinkFixture, ACommandIsNewWhenItDiffersOrTheLastAgedOut) {
+  EXPECT_TRUE(link->setCommand(MotorPwm{20000, 30000}, at(0)));     // the first
+  EXPECT_FALSE(link->setCommand(MotorPwm{20000, 30000}, at(50)));   // the same, fresh
+  EXPECT_TRUE(link->setCommand(MotorPwm{20000, 30001}, at(100)));   // another
+  EXPECT_FALSE(link->setCommand(MotorPwm{20000, 30001}, at(300)));  // 0.2 s: still fresh
+  EXPECT_TRUE(link->setCommand(MotorPwm{20000, 30001}, at(501)));   // aged out: zeros went out
+  // Clamped to max_pwm (60000) before the comparison: the same command.
+  EXPECT_TRUE(link->setCommand(MotorPwm{65000, 0}, at(510)));
+  EXPECT_FALSE(link->setCommand(MotorPwm{60000, 0}, at(520)));
+}
+
 TEST(RobotLinkStart, ACommandFromBeforeTheFirstOpenIsNotSent) {
   FakeDongle d;
   auto dongle = std::make_shared<SharedDongle>(DongleSelector{}, fakeOpener(d), Logger{});

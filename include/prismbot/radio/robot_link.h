@@ -101,7 +101,8 @@ class RobotLink {
 
   // Throws std::invalid_argument for a command of another motor count (nothing changes).
   // True when the PWMs (after clamping) differ from the last command's, or
-  // there was none: a command the robot has not been sent yet.
+  // there was none, or it aged out (command_timeout): a command the robot
+  // has not been sent yet.
   bool setCommand(const MotorPwm& pwm, SteadyClock::time_point now);
   int motors() const { return static_cast<int>(config_.outputs.size()); }
   LinkTick tick(SteadyClock::time_point now);
