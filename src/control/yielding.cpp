@@ -4,21 +4,19 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "prismbot/common/checks.h"
+
 namespace prismbot {
 namespace control {
 
 void validate(const YieldParams& p) {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("yield/") + name + ": must be > 0");
-  };
-  positive(p.horizon, "horizon");
-  positive(p.step, "step");
-  positive(p.cruise_speed, "cruise_speed");
-  positive(p.velocity_window, "velocity_window");
-  positive(p.stale_after, "stale_after");
-  positive(p.imminent, "imminent");
-  positive(p.stand_horizon, "stand_horizon");
+  requirePositive(p.horizon, "yield/horizon");
+  requirePositive(p.step, "yield/step");
+  requirePositive(p.cruise_speed, "yield/cruise_speed");
+  requirePositive(p.velocity_window, "yield/velocity_window");
+  requirePositive(p.stale_after, "yield/stale_after");
+  requirePositive(p.imminent, "yield/imminent");
+  requirePositive(p.stand_horizon, "yield/stand_horizon");
   if (!(p.margin >= 0)) throw std::invalid_argument("yield/margin: must be >= 0");
   if (!(p.standing_speed >= 0)) throw std::invalid_argument("yield/standing_speed: must be >= 0");
   if (p.step > p.horizon) throw std::invalid_argument("yield/step: must not exceed yield/horizon");

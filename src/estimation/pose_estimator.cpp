@@ -7,24 +7,20 @@
 #include <stdexcept>
 #include <string>
 
+#include "prismbot/common/checks.h"
 #include "prismbot/common/twist.h"
 
 namespace prismbot {
 namespace estimation {
 
 void validate(const EstimatorConfig& c) {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string(name) + " must be positive and finite");
-    }
-  };
-  positive(c.pose_sd, "pose_sd");
-  positive(c.yaw_sd, "yaw_sd");
-  positive(c.yaw_rate_sd, "yaw_rate_sd");
-  positive(c.yaw_rate_timeout, "yaw_rate_timeout");
-  positive(c.motion_spread_scale, "motion_spread_scale");
-  positive(c.history, "history");
-  positive(c.gate, "gate");
+  requirePositive(c.pose_sd, "pose_sd");
+  requirePositive(c.yaw_sd, "yaw_sd");
+  requirePositive(c.yaw_rate_sd, "yaw_rate_sd");
+  requirePositive(c.yaw_rate_timeout, "yaw_rate_timeout");
+  requirePositive(c.motion_spread_scale, "motion_spread_scale");
+  requirePositive(c.history, "history");
+  requirePositive(c.gate, "gate");
   if (c.reset_after < 1) throw std::invalid_argument("reset_after must be at least 1");
 }
 
