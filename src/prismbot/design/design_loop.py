@@ -68,10 +68,11 @@ def run_loop(design, task, out, binary, sim_collect, seed=1, log=print, baseline
         % (plant, motors, ",".join(str(v) for v in levels), repeats))
     collect(sim_collect, plant, bag, seed, sim_options(motors))
     report = []  # fit_models logs its report (models/fit_report.txt) whole
+    run = read_bags([bag])  # read once: for the fit and for its robot time
     fit_models([bag], os.path.join(out, "models"), plots=False, reference=plant,
-               log=report.append)
+               log=report.append, run=run)
     fit_text = "\n".join(report)
-    minutes = read_bags([bag]).command_seconds() / 60.0
+    minutes = run.command_seconds() / 60.0
     fitted_model = os.path.join(out, "models", "gaussian_table.yaml")
     params = params_for(motors, task["regime"])
     gains = None

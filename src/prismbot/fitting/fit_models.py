@@ -45,9 +45,11 @@ def missing_pairs(cells, too_few):
 
 
 def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_samples=5,
-               mlp_settings=None, plots=True, reference=None, log=print, gp_settings=None):
+               mlp_settings=None, plots=True, reference=None, log=print, gp_settings=None,
+               run=None):
     """Checks every input first, fits both models, and only then writes the
-    folder's files, so a bad input leaves no half-written folder."""
+    folder's files, so a bad input leaves no half-written folder. run: the
+    bags already read (read_bags), for a caller that needs them too."""
     default_reference = default_thesis_table()
     reference = reference or default_reference
     ref = read_reference(reference) if reference else None
@@ -55,7 +57,7 @@ def fit_models(bags, out, dt=0.5, command_topic="cmd", pose_topic="pose", min_sa
                 os.path.realpath(reference) == os.path.realpath(default_reference)
                 else ("the table of " if reference.endswith((".yaml", ".yml")) else "")
                 + os.path.basename(reference or ""))
-    run = read_bags(bags, command_topic, pose_topic)
+    run = run or read_bags(bags, command_topic, pose_topic)
     extractor = StepExtractor(dt)
     steps = extractor.extract(run)
     log("%d steps from %s; dropped: %s" % (len(steps.t0), ", ".join(bags),
