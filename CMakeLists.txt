@@ -146,7 +146,8 @@ add_library(prismbot_mocap_core
   src/mocap/vrpn_client.cpp
   src/mocap/body_map.cpp
   src/mocap/latency_stats.cpp
-  src/mocap/mocap_params.cpp)
+  src/mocap/mocap_params.cpp
+  src/mocap/rig_frames.cpp)
 target_link_libraries(prismbot_mocap_core prismbot_common Threads::Threads)
 
 # The evaluator: closed-loop episodes of a strategy on the simulated robot.
@@ -324,6 +325,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_natnet_session.cpp
     test/gtest/test_pose_stream_stats.cpp
     test/gtest/test_natnet_foreign.cpp
+    test/gtest/test_rig_frames.cpp
     test/gtest/test_body_map.cpp)
   target_link_libraries(test_mocap prismbot_mocap_core)
   catkin_add_gtest(test_estimation test/gtest/gtest_main.cpp test/gtest/test_pose_estimator.cpp)

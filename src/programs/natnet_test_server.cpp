@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cstring>
 #include <set>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,6 +19,7 @@
 #include "prismbot/mocap/natnet.h"
 #include "prismbot/mocap/net.h"
 #include "prismbot/mocap/pcapng.h"
+#include "prismbot/mocap/rig_frames.h"
 
 using namespace prismbot::mocap;
 using namespace prismbot::mocap::natnet;
@@ -47,7 +47,7 @@ struct Options {
   double exposure_to_transmit_ms = 4.0;
   bool occlude_last = false;
   double radius = 0.5;
-  int poses_port = 0;    // the first body's pose from UDP datagrams "x y yaw" (the rig)
+  int poses_port = 0;    // the rig's frames of every body (mocap/rig_frames.h)
   std::string up = "y";  // Motive's streaming up axis: y (its default) or z
 };
 
@@ -250,25 +250,17 @@ int main(int argc, char** argv) {
     if (o.poses_port > 0) {
       net::Datagram p;
       while (net::receive({&poses}, 0, p) == 0) {
-        std::istringstream m(std::string(p.data.begin(), p.data.end()));
-        std::string kind;
-        m >> kind;
-        if (kind == "occlude") {
-          std::size_t k = 0;
-          int on = 0;
-          if (m >> k >> on && k < rig_bodies.size()) rig_bodies[k].occluded = on != 0;
-        } else if (kind == "frame") {
-          double age = 0;  // s from its exposure to its datagram
-          if (!(m >> age)) continue;
+        const RigMessage m = parseRigMessage(std::string(p.data.begin(), p.data.end()));
+        if (m.kind == RigMessage::Kind::Occlude) {
+          if (m.body < rig_bodies.size()) rig_bodies[m.body].occluded = m.occluded;
+        } else if (m.kind == RigMessage::Kind::Frame) {
           for (RigBody& r : rig_bodies) r.in_frame = false;
-          std::size_t k = 0;
-          double x = 0, y = 0, yaw = 0;
-          while (m >> k >> x >> y >> yaw) {
-            if (k >= rig_bodies.size()) continue;
-            rig_bodies[k] = {x, y, yaw, true, rig_bodies[k].occluded};
+          for (const RigBodyPose& b : m.poses) {
+            if (b.body < rig_bodies.size())
+              rig_bodies[b.body] = {b.x, b.y, b.yaw, true, rig_bodies[b.body].occluded};
           }
           rig_exposed = Clock::now() - std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(age));
+                                           std::chrono::duration<double>(m.age));
           rig_fresh = true;
         }
       }

@@ -12,10 +12,9 @@
 // radio path is real): the plant, and a motion capture with Motive's noise,
 // latency and dropped frames. The bodies' frames are exposed together, on one
 // clock, as Motive's cameras expose every body at once. Each frame goes to
-// the rig's Motive (natnet_test_server --poses-port) as
-//   "frame AGE K X Y YAW [K X Y YAW ...]"
-// (AGE: s since its exposure; K: the robot's index, for each body the frame
-// holds; m, m, rad, world Z-up). A body dropped from a frame is not listed.
+// the rig's Motive (natnet_test_server --poses-port) as a frame message of
+// mocap/rig_frames.h, K being the robot's index; a body dropped from a frame
+// is not listed.
 // At --rate Hz each body's true pose is appended to its --log as
 // "t x y yaw pwm...", t the wall clock's (s since the epoch, as a test's
 // time.time()).
@@ -34,6 +33,7 @@
 
 #include "prismbot/common/command_line.h"
 #include "prismbot/mocap/net.h"
+#include "prismbot/mocap/rig_frames.h"
 #include "prismbot/sim/plant_solver.h"
 #include "prismbot/sim/sim_rig.h"
 
@@ -76,14 +76,6 @@ struct Body {
   std::ofstream log;
 };
 
-std::vector<double> numbers(const std::string& v, const char* what) {
-  std::vector<double> out;
-  std::stringstream s(v);
-  for (std::string item; std::getline(s, item, ',');) out.push_back(std::stod(item));
-  if (out.empty()) throw std::invalid_argument(std::string(what) + ": no numbers in '" + v + "'");
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -125,11 +117,11 @@ int main(int argc, char** argv) {
     if (!logs.empty() && logs.size() != n)
       throw std::invalid_argument("--log: one file for each of the " + std::to_string(n) +
                                   " robots of --start");
-    const std::vector<double> offset = numbers(body_offset, "--body-offset");
+    const std::vector<double> offset = numberList("--body-offset", body_offset);
     if (offset.size() != 3) throw std::invalid_argument("--body-offset: must be DX,DY,DYAW");
     std::vector<std::unique_ptr<Body>> bodies;
     for (std::size_t k = 0; k < n; ++k) {
-      const std::vector<double> s = numbers(start[k], "--start");
+      const std::vector<double> s = numberList("--start", start[k]);
       if (s.size() != 3) throw std::invalid_argument("--start: must be X,Y,YAW for each robot");
       sim::PlantConfig config = sim::loadSolvedPlant(plant.size() == 1 ? plant[0] : plant[k]);
       // The command's way to the motors is real here (the driver, the dongle,
@@ -161,7 +153,7 @@ int main(int argc, char** argv) {
     double now = 0;  // s of plant time, the same for every body
     while (!g_stop) {
       // Every message that came, then one physics step, held to the wall clock.
-      std::ostringstream frame;
+      std::vector<mocap::RigBodyPose> frame;
       double frame_age = -1;
       for (std::size_t k = 0; k < n; ++k) {
         Body& b = *bodies[k];
@@ -198,18 +190,13 @@ int main(int argc, char** argv) {
           frame_age = std::max(0.0, b.rig.time() - f.stamp);
           // What Motive reports: the rigid body's pivot and axes.
           const double c = std::cos(f.pose.yaw), sn = std::sin(f.pose.yaw);
-          char t[96];
-          std::snprintf(t, sizeof t, " %zu %.6f %.6f %.6f", k,
-                        f.pose.x + c * offset[0] - sn * offset[1],
-                        f.pose.y + sn * offset[0] + c * offset[1], f.pose.yaw + offset[2]);
-          frame << t;
+          frame.push_back({k, f.pose.x + c * offset[0] - sn * offset[1],
+                           f.pose.y + sn * offset[0] + c * offset[1], f.pose.yaw + offset[2]});
         }
       }
       now = bodies.front()->rig.time();
       if (frame_age >= 0) {
-        char a[32];
-        std::snprintf(a, sizeof a, "frame %.6f", frame_age);
-        const std::string text = a + frame.str();
+        const std::string text = mocap::formatRigFrame(frame_age, frame);
         mocap::net::sendTo(out, std::vector<std::uint8_t>(text.begin(), text.end()), motive);
       }
       if (now >= next_pose) {

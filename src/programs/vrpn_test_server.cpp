@@ -11,13 +11,13 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "prismbot/common/command_line.h"
 #include "prismbot/mocap/net.h"
+#include "prismbot/mocap/rig_frames.h"
 #include "prismbot/mocap/vrpn.h"
 
 using namespace prismbot::mocap;
@@ -141,6 +141,19 @@ int main(int argc, char** argv) {
       }
       net::sendAll(client, hello);
       std::uint32_t sequence = 0;
+      // Tracker k at x, y, heading (m, m, rad; Z-up world) as Motive sends
+      // it, Y-up, stamped `stamp` (s on this server's clock).
+      auto sendPose = [&](std::size_t k, double x, double y, double heading, double stamp) {
+        vrpn::TrackerPose p;
+        p.position = {{x, 0.02, -y}};
+        p.orientation = {{0, std::sin(heading / 2), 0, std::cos(heading / 2)}};
+        vrpn::Message m = at(stamp);
+        m.sender = static_cast<std::int32_t>(k);
+        m.type = 3;
+        m.sequence = sequence++;
+        m.payload = vrpn::encodePosQuat(p);
+        net::sendAll(client, vrpn::encodeMessage(m));
+      };
       auto next = std::chrono::steady_clock::now();
       std::vector<std::uint8_t> incoming;
       while (!g_stop && (duration <= 0 || net::wallNow() - start < duration)) {
@@ -149,47 +162,22 @@ int main(int argc, char** argv) {
         if (poses.valid()) {
           // The rig's next frame, as it comes: a message for each body in it.
           if (net::receive({&poses}, 1, frame) != 0) continue;
-          std::istringstream in(std::string(frame.data.begin(), frame.data.end()));
-          std::string kind;
-          if (!(in >> kind)) continue;
-          if (kind == "occlude") {  // "occlude K 1": Motive sends nothing of body K
-            std::size_t k = 0;
-            int on = 0;
-            if (in >> k >> on && k < occluded.size()) occluded[k] = on != 0;
-            continue;
-          }
-          double age = 0;
-          if (kind != "frame" || !(in >> age)) continue;
-          const double exposed = net::wallNow() - age + offset;
-          std::size_t k = 0;
-          double x = 0, y = 0, yaw = 0;
-          while (in >> k >> x >> y >> yaw) {
-            if (k >= trackers.size() || occluded[k]) continue;
-            vrpn::TrackerPose p;
-            p.position = {{x, 0.02, -y}};  // Z-up world to Motive's Y-up
-            p.orientation = {{0, std::sin(yaw / 2), 0, std::cos(yaw / 2)}};
-            vrpn::Message m = at(exposed);
-            m.sender = static_cast<std::int32_t>(k);
-            m.type = 3;
-            m.sequence = sequence++;
-            m.payload = vrpn::encodePosQuat(p);
-            net::sendAll(client, vrpn::encodeMessage(m));
+          const RigMessage m = parseRigMessage(std::string(frame.data.begin(), frame.data.end()));
+          if (m.kind == RigMessage::Kind::Occlude && m.body < occluded.size()) {
+            occluded[m.body] = m.occluded;  // Motive sends nothing of that body
+          } else if (m.kind == RigMessage::Kind::Frame) {
+            const double exposed = net::wallNow() - m.age + offset;
+            for (const RigBodyPose& b : m.poses) {
+              if (b.body < trackers.size() && !occluded[b.body])
+                sendPose(b.body, b.x, b.y, b.yaw, exposed);
+            }
           }
           continue;
         }
         const double t = net::wallNow() + offset;
         for (std::size_t k = 0; k < trackers.size(); ++k) {
-          vrpn::TrackerPose p;
           const double a = 0.5 * (t - offset - start) + 2.0 * M_PI * k / trackers.size();
-          p.position = {{0.5 * std::cos(a), 0.02, -0.5 * std::sin(a)}};
-          const double heading = a + M_PI / 2;
-          p.orientation = {{0, std::sin(heading / 2), 0, std::cos(heading / 2)}};
-          vrpn::Message m = at(t);
-          m.sender = static_cast<std::int32_t>(k);
-          m.type = 3;
-          m.sequence = sequence++;
-          m.payload = vrpn::encodePosQuat(p);
-          net::sendAll(client, vrpn::encodeMessage(m));
+          sendPose(k, 0.5 * std::cos(a), 0.5 * std::sin(a), a + M_PI / 2, t);
         }
         next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
             std::chrono::duration<double>(1.0 / rate));
