@@ -48,6 +48,22 @@ def off_path(poses):
     return np.sqrt(((xy[:, None, :] - path[None, ::1, :]) ** 2).sum(-1)).min(axis=1)
 
 
+def simulated_spread(what, args):
+    """The bounds a rig lap's RMS cross-track must lie within: the same
+    controller's laps on the same plant in simulation (prismbot_eval ARGS, 10
+    seeds), from the least less one sd to the most plus one sd (m)."""
+    sim = json.loads(subprocess.run(
+        [built_tool("prismbot_eval"), "--seeds", "10", "--plant",
+         share.config("plant_default.yaml"), "--json"] + list(args), check=True,
+        capture_output=True, text=True).stdout)["runs"][0]["per_seed"]
+    laps = [r["rms_cross_track_m"] for r in sim]
+    mean = sum(laps) / len(laps)
+    sd = math.sqrt(sum((x - mean) ** 2 for x in laps) / (len(laps) - 1))
+    print("%s: simulated laps %.2f-%.2f mm (mean %.2f, sd %.2f)"
+          % (what, 1e3 * min(laps), 1e3 * max(laps), 1e3 * mean, 1e3 * sd))
+    return min(laps) - sd, max(laps) + sd
+
+
 def stop(launch):
     if launch.poll() is None:
         launch.send_signal(2)
@@ -98,18 +114,11 @@ class RigLap(unittest.TestCase):
               "%d packets" % (controller, tracking.msgs[-1].progress, travelled, 1e3 * rms,
                               rig.robot.packets))
         self.assertGreater(travelled, 0.95 * LAP)
-        sim = json.loads(subprocess.run(
-            [built_tool("prismbot_eval"), "--controller", controller, "--seeds", "10",
-             "--plant", share.config("plant_default.yaml"), "--json"] +
-            (["--model", model] if model else []), check=True,
-            capture_output=True, text=True).stdout)["runs"][0]["per_seed"]
-        laps = [r["rms_cross_track_m"] for r in sim]
-        mean = sum(laps) / len(laps)
-        sd = math.sqrt(sum((x - mean) ** 2 for x in laps) / (len(laps) - 1))
-        print("rig lap (%s): %.2f mm; simulated laps %.2f-%.2f mm (mean %.2f, sd %.2f)"
-              % (controller, 1e3 * rms, 1e3 * min(laps), 1e3 * max(laps), 1e3 * mean, 1e3 * sd))
-        self.assertGreater(rms, min(laps) - sd)
-        self.assertLess(rms, max(laps) + sd)
+        low, high = simulated_spread("rig lap (%s): %.2f mm" % (controller, 1e3 * rms),
+                                     ["--controller", controller] +
+                                     (["--model", model] if model else []))
+        self.assertGreater(rms, low)
+        self.assertLess(rms, high)
         off = off_path(poses[::12])
         print("rig lap (%s): the body %.2f mm RMS off the path (its true poses)"
               % (controller, 1e3 * float((off ** 2).mean() ** 0.5)))

@@ -32,10 +32,9 @@ import rospy
 import rostest
 
 from prismbot import share
-from prismbot.bags.bag_steps import StepExtractor, read_bags
+from prismbot.bags.bag_steps import StepExtractor, Steps, read_bags
 from prismbot.bench.bench_radio import free_port
 from prismbot.fitting.gaussian_fit import fit_gaussian_table, read_reference, reproduction
-from prismbot.bags.bag_steps import Steps
 from prismbot.rig.crazyradio import setpoint
 from prismbot.rig.rig import Rig
 from prismbot_test_tools import port as test_port

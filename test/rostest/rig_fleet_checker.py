@@ -16,7 +16,6 @@ the same plant in simulation (prismbot_eval, 10 seeds: from the least less
 one sd to the most plus one sd), so no robot was driven by another's
 commands or poses.
 """
-import json
 import os
 import subprocess
 import sys
@@ -27,9 +26,9 @@ import numpy as np
 import rospy
 import rostest
 import yaml
-from prismbot_test_tools import TopicLog, built_tool
+from prismbot_test_tools import TopicLog
 from prismbot_test_tools import port as test_port
-from rig_checker import LAP, off_path, stop
+from rig_checker import LAP, off_path, simulated_spread, stop
 
 from prismbot import share
 from prismbot.fleet import fleet_launch
@@ -83,20 +82,15 @@ class RigFleet(unittest.TestCase):
                   % (n, travelled, 1e3 * rms, 1e3 * float(np.sqrt(np.mean(np.square(cte)))),
                      rig.robots[k].packets))
             results.append((n, travelled, rms, float(np.sqrt(np.mean(np.square(cte))))))
-        sim = json.loads(subprocess.run(
-            [built_tool("prismbot_eval"), "--controller", "mdp", "--command-period", "0.5",
-             "--model", share.config("models", "recovered_table_5_1_gaussian_table.yaml"),
-             "--params", share.config("mdp_step.yaml"), "--seeds", "10", "--plant",
-             share.config("plant_default.yaml"), "--json"], check=True, capture_output=True,
-            text=True).stdout)["runs"][0]["per_seed"]
-        laps = np.array([r["rms_cross_track_m"] for r in sim])
-        print("rig fleet: simulated laps %.2f-%.2f mm (mean %.2f, sd %.2f)"
-              % (1e3 * laps.min(), 1e3 * laps.max(), 1e3 * laps.mean(), 1e3 * laps.std(ddof=1)))
+        low, high = simulated_spread("rig fleet", [
+            "--controller", "mdp", "--command-period", "0.5", "--model",
+            share.config("models", "recovered_table_5_1_gaussian_table.yaml"), "--params",
+            share.config("mdp_step.yaml")])
         for n, travelled, rms, tracked in results:
             self.assertGreater(travelled, 0.95 * LAP, n)
             self.assertLess(rms, 0.005, n)
-            self.assertGreater(tracked, laps.min() - laps.std(ddof=1), n)
-            self.assertLess(tracked, laps.max() + laps.std(ddof=1), n)
+            self.assertGreater(tracked, low, n)
+            self.assertLess(tracked, high, n)
         self.assertEqual(rig.bed.handler.errors, [])
 
 
