@@ -7,10 +7,12 @@ handler, the driver's own libusb path), whose every packet is kept with the
 time it reached the dongle.
 
 Expectations, from the issue and the Prism firmware: every robot's first
-packet after the kill is the zero setpoint (the Prism motor packet with both
-PWMs 0, written here with struct.pack, not the driver's encoder), within
-0.5 s, in each of 10 kills, while both cores are taken by two busy loops this
-test starts (and ends); after each respawn the robots drive again.
+packet from the respawned manager (a new client of the dongle; the killed
+one's packets still in flight are not its) is the zero setpoint (the Prism
+motor packet with both PWMs 0, written here with struct.pack, not the
+driver's encoder), within 0.5 s, in each of 10 kills, while both cores are
+taken by two busy loops this test starts (and ends); after each respawn the
+robots drive again.
 """
 import os
 import signal
@@ -111,17 +113,26 @@ class ZerosFirst(unittest.TestCase):
             self.assertEqual(len(managers), 1, managers)
             os.kill(managers[0], signal.SIGKILL)
             died = time.time()
+            # The killed manager's clients: a packet it submitted just before
+            # the kill can reach the air after it (sent before the kill, as a
+            # real dongle would); the respawned manager is a new client.
+            killed = {p.sender for p in self.radio.packets()}
+
+            def respawned(wire):
+                return [p for p in wire if p.time > died and p.sender not in killed]
             self.assertTrue(self.radio.wait_for(
-                lambda w: len({p.address for p in w if p.time > died}) == ROBOTS, 30),
+                lambda w: len({p.address for p in respawned(w)}) == ROBOTS, 30),
                 "kill %d: not every robot heard from the respawned manager" % kill)
+            late = [p for p in self.radio.packets(since=died) if p.sender in killed]
             first = {}
-            for p in self.radio.packets(since=died):
+            for p in respawned(self.radio.packets(since=died)):
                 first.setdefault(p.address, p)
             for a, p in first.items():
                 self.assertEqual(p.data, ZEROS, "kill %d: %s's first packet %r" % (kill, a, p))
             worst.append(max(p.time for p in first.values()) - died)
             print("kill %d: every robot's first zeros %.3f s after the kill (the first robot's "
-                  "%.3f s)" % (kill, worst[-1], min(p.time for p in first.values()) - died))
+                  "%.3f s; %d packets of the killed manager after it)"
+                  % (kill, worst[-1], min(p.time for p in first.values()) - died, len(late)))
             self.drive_until(time.time(), "after kill %d" % kill)
         print("over %d kills under load: worst %.3f s, median %.3f s"
               % (KILLS, max(worst), sorted(worst)[KILLS // 2]))

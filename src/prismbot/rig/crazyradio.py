@@ -24,15 +24,17 @@ DEFAULT_ADDRESS = "E7E7E7E7E7"
 class Packet:
     """One radio packet as it left the dongle."""
 
-    __slots__ = ("time", "channel", "rate", "address", "data", "acked")
+    __slots__ = ("time", "channel", "rate", "address", "data", "acked", "sender")
 
-    def __init__(self, time_s, channel, rate, address, data, acked):
+    def __init__(self, time_s, channel, rate, address, data, acked, sender=None):
         self.time, self.channel, self.rate = time_s, channel, rate
         self.address, self.data, self.acked = address, data, acked
+        self.sender = sender  # which client of the dongle sent it (prismbot.rig.usbfs)
 
     def __repr__(self):
-        return "Packet(%.3f, %d/%s/%s, %s, acked=%s)" % (
-            self.time, self.channel, self.rate, self.address, self.data.hex(), self.acked)
+        return "Packet(%.3f, %d/%s/%s, %s, acked=%s, sender=%s)" % (
+            self.time, self.channel, self.rate, self.address, self.data.hex(), self.acked,
+            self.sender)
 
 
 def setpoint(data):
@@ -75,7 +77,7 @@ class Crazyradio:
     def control_in(self, _request, _value, _index, length):
         return bytes(length)
 
-    def bulk_out(self, _endpoint, data):
+    def bulk_out(self, _endpoint, data, sender=None):
         now = time.time()
         robot = self.robots.get(self.address)
         payload = robot.receive(now, bytes(data)) if robot is not None else (
@@ -84,7 +86,7 @@ class Crazyradio:
         self._reply = (b"\x01" + payload) if acked else b"\x00"
         with self.lock:
             self.wire.append(Packet(now, self.channel, self.rate, self.address, bytes(data),
-                                    acked))
+                                    acked, sender))
             self.lock.notify_all()
 
     def bulk_in(self, _endpoint, length):

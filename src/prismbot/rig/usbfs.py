@@ -9,8 +9,12 @@ and reaps them; here each URB completes at once, answered by `device`:
 
   device.control_out(request, value, index, data)  -> None      (vendor OUT)
   device.control_in(request, value, index, length) -> bytes     (vendor IN)
-  device.bulk_out(endpoint, data)                  -> None
+  device.bulk_out(endpoint, data, sender)          -> None
   device.bulk_in(endpoint, length)                 -> bytes
+
+`sender` numbers the client (1, 2, ... in the order they first submitted):
+a packet a driver submitted just before it was killed is answered after
+the kill, and only its sender tells it from the next driver's.
 
 The layouts below are linux/usbdevice_fs.h's on a 64-bit host.
 """
@@ -60,6 +64,7 @@ class UsbfsHandler(UMockdev.IoctlBase):
         self.device = device
         self.lock = threading.Lock()
         self.done = {}  # client -> URBs completed, not yet reaped: [(urb, buffer)]
+        self.senders = {}  # client -> its number, for the device (see bulk_out)
         self.errors = []  # what the handler could not answer, for the owner to report
         self.vanished = 0  # ioctls whose client died before they were answered
         self.gone = False  # unplugged: every ioctl fails as on a device removed from the bus
@@ -130,7 +135,9 @@ class UsbfsHandler(UMockdev.IoctlBase):
                 buffer.update(0, reply)
                 actual = len(reply)
             else:
-                self.device.bulk_out(endpoint, data)
+                with self.lock:
+                    sender = self.senders.setdefault(client, len(self.senders) + 1)
+                self.device.bulk_out(endpoint, data, sender)
                 actual = length
         else:
             client.complete(-1, errno.EINVAL)
