@@ -105,6 +105,7 @@ add_library(prismbot_control_core
   src/control/diff_drive.cpp
   src/control/path_follower.cpp
   src/control/strategy_factory.cpp
+  src/control/mdp_decision.cpp
   src/control/mdp_strategy.cpp
   src/control/async_strategy.cpp
   src/control/yielding.cpp

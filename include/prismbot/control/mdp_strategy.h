@@ -6,6 +6,7 @@
 // of the policy at the robot's state is sent.
 #pragma once
 
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -138,23 +139,23 @@ class MdpStrategy : public Strategy {
  public:
   MdpStrategy(const MdpParams& params, std::shared_ptr<const planner::MotionModel> model);
   const planner::MotionModel& model() const { return *model_; }
-  // The planning problem of the last decision (its grid, kernels and costs).
-  const planner::GridProblem& problem() const { return problem_; }
+  // The planning problem of the last decision's values (its grid, kernels and costs).
+  const planner::GridProblem& problem() const { return front_->problem; }
   MotorPwm decide(double t, const Pose2D& pose, const TrackingError& error,
                   const Path& path) override;
   // With replan_period: the solve for the next decisions, at the last
   // decision's pose, once the values in hand are replan_ahead of the way to
-  // either limit; and the stencils' rebuild a decision put off. Between decisions (the planner's
-  // worker when it has no pose waiting), so a decision seldom waits for a solve.
+  // either limit or planned on steps or costs since changed. It solves into
+  // values of its own, which the first decision after it takes up; so it may
+  // run on another thread while decisions go on (preparesConcurrently):
+  // decide() on one thread, prepareNext() on one other.
   bool prepareNext() override;
+  bool preparesConcurrently() const override { return params_.replan_period > 0; }
   std::string name() const override { return "mdp"; }
   int motors() const override { return model_->robot().motors; }
-  // The session model is kept: it describes the robot, not the run.
-  void reset() override {
-    bias_ = 0.0, last_t_ = NAN, last_decision_t_ = NAN;
-    frame_.valid = false, last_request_.reset();
-    session_window_.restart();
-  }
+  // The session model is kept: it describes the robot, not the run. The
+  // decisions' thread, as decide().
+  void reset() override;
   // The planner's thread only; sessionSnapshot() from any thread.
   const planner::SessionModel* session() const { return session_.get(); }
   SessionSnapshot sessionSnapshot() const {
@@ -166,7 +167,7 @@ class MdpStrategy : public Strategy {
   void setCostWeights(const MdpCostWeights& w);
   MdpCostWeights costWeights() const;
   // The planner's steps now (the session model's and learning's applied), in action order.
-  const std::vector<planner::StepGaussian>& steps() const { return steps_; }
+  const std::vector<planner::StepGaussian>& steps() const { return steps_->steps; }
   // The commands planned over, in action order (the scores' order).
   const std::vector<MotorPwm>& actions() const { return params_.actions; }
   // decision instant: every action's score at the robot in the last decision
@@ -180,82 +181,116 @@ class MdpStrategy : public Strategy {
   std::vector<Pose2D> plan() const override { return plan_; }
 
  private:
+  // The planner's steps as a solve plans on them: each action's Gaussian, the
+  // fastest one's travel and the heading error's reference; `version` counts
+  // the changes (the session model's and learning's).
+  struct StepSet {
+    std::vector<planner::StepGaussian> steps;
+    double mean_travel = 0.0;    // m per step of the fastest action
+    double travel_offset = 0.0;  // rad: the heading error's reference from the body x axis
+    unsigned long version = 0;
+  };
+  // A solve's planning frame: world position of cell (ix, iy) is
+  // (ox, oy) + R(rot) (ix, iy) cell; the robot was placed at (x, y, h).
+  struct Frame {
+    bool valid = false;
+    double t = 0, ox = 0, oy = 0, rot = 0, c = 1, s = 0;
+    int x = 0, y = 0, h = 0;
+  };
+  // What a solve makes and a decision reads: the steps it planned on, its
+  // problem (stencils, costs), its solver's values and its frame. Two with
+  // replan_period: the decisions read the front one while a solve ahead fills
+  // the back one (its solver refers to its problem: never moved).
+  struct Solution {
+    std::shared_ptr<const StepSet> steps;
+    unsigned long costs_version = 0;  // of the cost weights its costs were made with
+    double w2 = NAN;                  // of problem.action_cost
+    planner::GridProblem problem;
+    std::unique_ptr<planner::TwoScaleSolver> solver;
+    Frame frame;
+    // Per grid cell at its solve: path cost, path heading, progress.
+    std::vector<double> cell_off_path, cell_heading, cell_progress;
+  };
+  // What a solve needs of a decision: its pose and path, the aim's shift,
+  // the cost weights and the steps then.
+  struct SolveInput {
+    double t = 0;
+    Pose2D pose;
+    TrackingError error;
+    const Path* path = nullptr;
+    double bias = 0;  // m
+    MdpCostWeights weights;
+    unsigned long costs_version = 0;
+    std::shared_ptr<const StepSet> steps;
+    Frame front;  // the frame of the values the decision read
+  };
+
   MdpParams params_;
   std::shared_ptr<const planner::MotionModel> model_;
-  // The speed term of each action, exp(w2 / sum of its PWM), from params_.w2.
-  void setActionCosts();
   mutable std::mutex weights_mutex_;
   std::optional<MdpCostWeights> new_weights_;  // under weights_mutex_, until the next decide()
   MdpCostWeights weights_;                     // under weights_mutex_: the latest set
-  std::vector<planner::StepGaussian> steps_;
-  planner::GridProblem problem_;
-  std::unique_ptr<planner::TwoScaleSolver> solver_;
-  double mean_travel_ = 0.0;    // m per step of the fastest action
-  double travel_offset_ = 0.0;  // rad: the heading error's reference from the body x axis
+  MdpCostWeights costs_;                       // the decisions': the weights they plan with
+  unsigned long costs_version_ = 0;            // the decisions': changes of the cost weights
+  std::shared_ptr<const StepSet> steps_;       // the decisions': the steps now
+  std::unique_ptr<Solution> front_, back_;
+  // A solution's steps (stencils and solver) and action costs made the input's.
+  void makeCurrent(Solution& s, const SolveInput& in) const;
   std::vector<Pose2D> plan_;
-  // Per grid cell at the last decision: path cost, path heading, progress.
-  std::vector<double> cell_off_path_, cell_heading_, cell_progress_;
   double bias_ = 0.0;  // m, the integrated cross-track error: the aim's shift
   double last_t_ = NAN;
   // Learning while it runs: the last decision's time, pose and action; true
   // when enough was learnt to plan on it.
   bool learnFrom(double t, const Pose2D& pose);
   // The planner's steps from the model's (learnt, and through the session
-  // model), and its stencils and solver on them; `learnt`: learning changed
-  // them (else only a session estimate that moved a step far enough rebuilds).
-  void rebuildSteps(bool learnt);
+  // model), a new StepSet when they changed; `learnt`: learning changed them
+  // (else only a session estimate that moved a step far enough counts).
+  void updateSteps(bool learnt);
   std::vector<planner::StepGaussian> nominal_steps_;  // the model's, for the kept actions
-  double base_travel_offset_ = 0.0;                   // rad: travel_offset_ of the model itself
+  double base_travel_offset_ = 0.0;                   // rad: travel_offset of the model itself
   std::unique_ptr<planner::SessionModel> session_;
   planner::SessionWindow session_window_;
   mutable std::mutex snapshot_mutex_;
   SessionSnapshot snapshot_;
-  // decision instant: the action at grid cell (x, y) and heading bin h (every
-  // action's score there into scores_).
-  int instantAction(int x, int y, int h) const;
+  // decision instant: the action at grid cell (x, y) and heading bin h of a
+  // solution (every action's score there into scores_).
+  int instantAction(const Solution& s, int x, int y, int h) const;
   // The stage-0 value's gradient and curvature at a state (cells, heading bins).
   struct ValueSlope {
     double gx = 0, gy = 0, gh = 0, hxx = 0, hyy = 0, hhh = 0, hxy = 0;
   };
-  ValueSlope slopeAt(int x, int y, int h) const;
+  ValueSlope slopeAt(const Solution& s, int x, int y, int h) const;
   // Every action's score from a slope, the robot at `heading` (rad, planning
   // frame), into scores_; returns the lowest's action.
-  int bestAction(const ValueSlope& d, double heading) const;
-  // The last solve's planning frame: world position of cell (ix, iy) is
-  // (ox, oy) + R(rot) (ix, iy) cell; the robot was placed at (x, y, h).
-  struct Frame {
-    bool valid = false;
-    double t = 0, ox = 0, oy = 0, rot = 0, c = 1, s = 0;
-    int x = 0, y = 0, h = 0;
-  } frame_;
-  // The instant action at `pose` from the last solve's values, or -1 when
-  // the pose is too far from where that solve placed the robot.
+  int bestAction(const Solution& s, const ValueSlope& d, double heading) const;
+  // The instant action at `pose` from the front solution's values, or -1
+  // when the pose is too far from where that solve placed the robot.
   int reusedAction(const Pose2D& pose) const;
   // The rest of a decision: the predicted plan, the last decision's record, the command.
   MotorPwm finishDecision(double t, const Pose2D& pose, int action);
-  // A solve with the robot at `pose` (a new frame); returns the action there.
-  int solveAt(double t, const Pose2D& pose, const TrackingError& error, const Path& path);
-  // A pose in the last solve's frame: cells, the heading bin (continuous,
-  // bin ih's centre at ih, within half a turn of the solve's), and the
-  // heading (rad).
+  // A solve into `s` with the robot at the input's pose (a new frame).
+  void solveAt(Solution& s, const SolveInput& in);
+  // A solve in the decision (front): its action at the robot.
+  int solveNow(const SolveInput& in);
+  // A pose in a solve's frame: cells, the heading bin (continuous, bin ih's
+  // centre at ih, within half a turn of the solve's), and the heading (rad).
   struct FramePose {
     double x = 0, y = 0, h = 0, heading = 0;
   };
-  FramePose inFrame(const Pose2D& pose) const;
-  // How far it lies from where the last solve placed the robot: the largest
-  // of its offsets in cells and heading bins.
-  double frameDistance(const FramePose& f) const;
-  struct Request {
-    double t;
-    Pose2D pose;
-    TrackingError error;
-    const Path* path;
-  };
-  std::optional<Request> last_request_;                    // the last decision's
-  bool pending_rebuild_ = false, pending_learnt_ = false;  // for prepareNext()
-  unsigned long ahead_ = 0;
+  FramePose inFrame(const Frame& f, const Pose2D& pose) const;
+  // How far it lies from where that solve placed the robot: the largest of
+  // its offsets in cells and heading bins.
+  double frameDistance(const Frame& f, const FramePose& p) const;
+  SolveInput inputNow(double t, const Pose2D& pose, const TrackingError& error,
+                      const Path& path) const;
+  // Between the decisions' thread and the solves ahead: the last decision's
+  // input, and the back solution's state.
+  mutable std::mutex ahead_mutex_;
+  std::optional<SolveInput> last_input_;  // under ahead_mutex_
+  bool back_ready_ = false;               // under ahead_mutex_: solved, not yet taken up
+  std::atomic<unsigned long> ahead_{0}, solves_{0};
+  unsigned long reuses_ = 0;
   mutable std::vector<double> scores_;  // per action: the last decision's scores
-  unsigned long solves_ = 0, reuses_ = 0;
   std::unique_ptr<planner::OnlineSteps> online_;
   double last_decision_t_ = NAN;
   Pose2D last_pose_;

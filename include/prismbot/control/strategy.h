@@ -25,6 +25,9 @@ class Strategy {
   // need); the planner's worker calls it when no pose waits. Returns whether
   // it did any.
   virtual bool prepareNext() { return false; }
+  // Whether prepareNext() may run on a thread of its own while decide() runs
+  // on another (the planner's worker then never waits for it).
+  virtual bool preparesConcurrently() const { return false; }
   // The path the strategy predicts from its last decision (world frame); empty if none.
   virtual std::vector<Pose2D> plan() const { return {}; }
   virtual std::string name() const = 0;

@@ -107,6 +107,7 @@ class YieldingStrategy : public Strategy {
                   const Path& path) override;
   void reset() override { inner_->reset(); }
   bool prepareNext() override { return inner_->prepareNext(); }
+  bool preparesConcurrently() const override { return inner_->preparesConcurrently(); }
   std::vector<Pose2D> plan() const override;
   std::string name() const override { return inner_->name(); }
   int motors() const override { return inner_->motors(); }
