@@ -1,5 +1,8 @@
 #include "prismbot/control/async_strategy.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -38,7 +41,9 @@ AheadGate& aheadGate() {
 }  // namespace
 
 AsyncStrategy::AsyncStrategy(std::unique_ptr<Strategy> inner, ResultCallback on_result)
-    : inner_(std::move(inner)), on_result_(std::move(on_result)), worker_([this] { work(); }) {}
+    : inner_(std::move(inner)), on_result_(std::move(on_result)), worker_([this] { work(); }) {
+  if (concurrent_) ahead_ = std::thread([this] { prepareAhead(); });
+}
 
 AsyncStrategy::~AsyncStrategy() {
   {
@@ -47,6 +52,48 @@ AsyncStrategy::~AsyncStrategy() {
   }
   wake_.notify_all();
   worker_.join();
+  if (ahead_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(ahead_mutex_);
+      ahead_quit_ = true;
+    }
+    ahead_wake_.notify_all();
+    ahead_.join();
+  }
+}
+
+bool AsyncStrategy::prepareOnce() {
+  if (!aheadGate().tryEnter()) return false;
+  const auto p0 = std::chrono::steady_clock::now();
+  const bool did = inner_->prepareNext();
+  const double prepare_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+  aheadGate().leave();
+  if (did) {
+    std::lock_guard<std::mutex> lock(prepare_stats_mutex_);
+    ++prepares_;
+    total_prepare_s_ += prepare_s;
+    max_prepare_s_ = std::max(max_prepare_s_, prepare_s);
+  }
+  return did;
+}
+
+void AsyncStrategy::prepareAhead() {
+  // The idle class: any thread of the normal class that wakes (a decision,
+  // the pose callback, the radio) takes the core at once. Where it cannot be
+  // set, the solves ahead run at the normal class (still never in a
+  // decision's way but for the core).
+  sched_param none{};
+  none.sched_priority = 0;
+  pthread_setschedparam(pthread_self(), SCHED_IDLE, &none);
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(ahead_mutex_);
+      ahead_wake_.wait(lock, [this] { return ahead_quit_ || ahead_wanted_.exchange(false); });
+      if (ahead_quit_) return;
+    }
+    prepareOnce();
+  }
 }
 
 MotorPwm AsyncStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
@@ -70,8 +117,14 @@ void AsyncStrategy::reset() {
 }
 
 PlannerStats AsyncStrategy::stats() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return stats_;
+  PlannerStats s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    s = stats_;
+  }
+  std::lock_guard<std::mutex> lock(prepare_stats_mutex_);
+  s.prepares = prepares_, s.total_prepare_s = total_prepare_s_, s.max_prepare_s = max_prepare_s_;
+  return s;
 }
 
 void AsyncStrategy::work() {
@@ -100,23 +153,19 @@ void AsyncStrategy::work() {
       on_result_(action, plan, seconds, r.t);
       lock.lock();
     }
+    if (concurrent_) {
+      ahead_wanted_ = true;  // on the second thread, while the decisions go on
+      ahead_wake_.notify_one();
+      continue;
+    }
     // No pose waiting: the strategy's work for the next decisions (a pose
     // that comes meanwhile waits for it, as for a solve).
-    if (!quit_ && !waiting_ && aheadGate().tryEnter()) {
+    if (!quit_ && !waiting_) {
       busy_ = preparing_ = true;
       lock.unlock();
-      const auto p0 = std::chrono::steady_clock::now();
-      const bool did = inner_->prepareNext();
-      const double prepare_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
-      aheadGate().leave();
+      prepareOnce();
       lock.lock();
       busy_ = preparing_ = false;
-      if (did) {
-        ++stats_.prepares;
-        stats_.total_prepare_s += prepare_s;
-        stats_.max_prepare_s = std::max(stats_.max_prepare_s, prepare_s);
-      }
     }
   }
 }

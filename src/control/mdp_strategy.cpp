@@ -275,6 +275,7 @@ void MdpStrategy::updateSteps(bool learnt) {
 
 void MdpStrategy::reset() {
   bias_ = 0.0, last_t_ = NAN, last_decision_t_ = NAN;
+  had_values_ = false, first_pose_t_ = NAN;
   front_->frame.valid = false;
   ++costs_version_;  // a solve ahead still running is not taken up
   {
@@ -309,9 +310,11 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
   }
   if (back_) {
     // The solve ahead's values, once made (on the steps and costs now, and
-    // newer than the values in hand), are the decisions' from here on.
-    std::lock_guard<std::mutex> lock(ahead_mutex_);
-    if (back_ready_) {
+    // newer than the values in hand), are the decisions' from here on. Never
+    // waits for the solve ahead's thread (it may be held off a core with the
+    // lock): a decision that finds it taken leaves the values to the next.
+    std::unique_lock<std::mutex> lock(ahead_mutex_, std::try_to_lock);
+    if (lock.owns_lock() && back_ready_) {
       back_ready_ = false;
       if (back_->frame.valid && back_->steps == steps_ && back_->costs_version == costs_version_ &&
           (!front_->frame.valid || back_->frame.t >= front_->frame.t))
@@ -353,6 +356,21 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
     bias_ = std::clamp(bias_, -params_.bias_limit, params_.bias_limit);
     last_t_ = t;
   }
+  if (back_ && !front_->frame.valid && !had_values_) {
+    // No values yet since the start (or a reset): the robot stands still
+    // until the first solve ahead ends (a pose or two), where a decision
+    // would make the pose after it wait for a full solve; past replan_period
+    // without one, a decision solves.
+    if (!std::isfinite(first_pose_t_)) first_pose_t_ = t;
+    if (t - first_pose_t_ < params_.replan_period) {
+      ++stills_;
+      plan_.assign(1, pose);
+      last_decision_t_ = t, last_pose_ = pose, last_action_ = -1;
+      std::unique_lock<std::mutex> lock(ahead_mutex_, std::try_to_lock);
+      if (lock.owns_lock()) last_input_ = inputNow(t, pose, error, path);
+      return MotorPwm::zeros(motors());
+    }
+  }
   int action = -1;
   if (params_.replan_period > 0 && front_->frame.valid &&
       t - front_->frame.t < params_.replan_period) {
@@ -360,11 +378,12 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
     if (action >= 0) ++reuses_;
   }
   if (action < 0) action = solveNow(inputNow(t, pose, error, path));
+  had_values_ = true;
   const MotorPwm command = finishDecision(t, pose, action);
   if (back_) {
     SolveInput in = inputNow(t, pose, error, path);  // with the frame this decision left
-    std::lock_guard<std::mutex> lock(ahead_mutex_);
-    last_input_ = std::move(in);
+    std::unique_lock<std::mutex> lock(ahead_mutex_, std::try_to_lock);  // as above
+    if (lock.owns_lock()) last_input_ = std::move(in);
   }
   return command;
 }

@@ -55,8 +55,8 @@ MotorPwm ChargedPlanner::solve(const Request& r, double start) {
                             : (time_.mode == PlannerTime::Mode::kBudget ? time_.budget : 0.0);
   timing_.charged_s += charge;
   // The worker's work for the next decisions, right after (AsyncStrategy
-  // does it when no pose waits): charged as the worker's busy time, not to
-  // this action.
+  // does it when no pose waits, or on its second thread): charged as the
+  // worker's busy time (unless on its own thread), not to this action.
   const auto p0 = std::chrono::steady_clock::now();
   double prepare = 0.0;
   if (inner_->prepareNext()) {
@@ -69,11 +69,14 @@ MotorPwm ChargedPlanner::solve(const Request& r, double start) {
   // waited for a solve ahead has it from its asking (or from when its own
   // decision ends, if later), and the worker is free when its measured work
   // ends, as on the live worker.
+  // A strategy that prepares on a thread of its own (AsyncStrategy's second
+  // thread) keeps the worker free meanwhile.
+  const double busy = inner_->preparesConcurrently() ? 0.0 : prepare;
   double at = start + charge;
-  free_at_ = start + std::max(charge, wall + prepare);
+  free_at_ = start + std::max(charge, wall + busy);
   if (time_.mode == PlannerTime::Mode::kBudget && r.behind_ahead) {
     at = std::max(r.asked + charge, start + wall);
-    free_at_ = start + wall + prepare;
+    free_at_ = start + wall + busy;
   }
   if (time_.mode == PlannerTime::Mode::kInstant) free_at_ = start;
   if (time_.mode != PlannerTime::Mode::kInstant) running_ = std::make_pair(at, action);

@@ -109,3 +109,68 @@ TEST_F(GatedPlanner, ResetForgetsTheHeldAction) {
   EXPECT_EQ(async.decide(0.1, Pose2D{200, 0, 0}, TrackingError{}, path), (MotorPwm{0, 0}));
   results.waitFor(2);
 }
+
+namespace {
+
+// A strategy that prepares concurrently: its decision answers at once (the
+// pose's x as the left PWM), its work between decisions waits until the test
+// releases it.
+class SlowAheadStrategy : public Strategy {
+ public:
+  MotorPwm decide(double, const Pose2D& pose, const TrackingError&, const Path&) override {
+    return MotorPwm{static_cast<unsigned>(pose.x), 0};
+  }
+  bool prepareNext() override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ++preparing_;
+    changed_.notify_all();
+    changed_.wait(lock, [this] { return released_; });
+    return true;
+  }
+  bool preparesConcurrently() const override { return true; }
+  std::string name() const override { return "slow ahead"; }
+  int motors() const override { return 2; }
+  void waitPreparing() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return preparing_ > 0; });
+  }
+  void release() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    released_ = true;
+    changed_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  int preparing_ = 0;
+  bool released_ = false;
+};
+
+}  // namespace
+
+// A strategy that prepares concurrently has it done on a second thread: the
+// decisions go on, answered, while its work between them has not ended.
+TEST(AsyncStrategy, DecisionsGoOnWhileAConcurrentPreparationRuns) {
+  auto slow = std::make_unique<SlowAheadStrategy>();
+  SlowAheadStrategy* inner = slow.get();
+  Results results;
+  const Path path = Path::figureEight(0.3, 0.3);
+  {
+    AsyncStrategy async(std::move(slow), [&](const MotorPwm& a, const std::vector<Pose2D>&, double,
+                                             double) { results.add(a); });
+    async.decide(0.0, Pose2D{100, 0, 0}, TrackingError{}, path);
+    results.waitFor(1);
+    inner->waitPreparing();  // after the first decision, on the second thread; held there
+    for (int k = 2; k <= 5; ++k) {
+      async.decide(0.1 * k, Pose2D{100.0 * k, 0, 0}, TrackingError{}, path);
+      results.waitFor(static_cast<std::size_t>(k));  // answered while it prepares
+    }
+    const PlannerStats s = async.stats();
+    EXPECT_EQ(s.solves, 5u);
+    EXPECT_EQ(s.waits, 0u);
+    EXPECT_EQ(s.overruns, 0u);
+    inner->release();  // so the destructor can join the second thread
+  }
+  EXPECT_EQ(results.actions, (std::vector<unsigned>{100, 200, 300, 400, 500}));
+}

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "prismbot/control/mdp_strategy.h"
 #include "prismbot/control/tracking.h"
@@ -234,7 +236,11 @@ TEST(MdpStrategy, AReusedSolveDecidesAsAFreshOneWould) {
             << 100 * late_lost / (poses - 1) << " %; solves " << b.solves() << " ("
             << b.solvesAhead() << " ahead)\n";
   EXPECT_GT(progress, 0.6) << "m along the path in 30 s: it follows it";
-  EXPECT_EQ(b.reuses() + (b.solves() - b.solvesAhead()), static_cast<unsigned long>(poses));
+  // Every decision reused a solve, solved, or (the first, before any solve
+  // ahead) stood still.
+  EXPECT_EQ(b.stills(), 1u);
+  EXPECT_EQ(b.reuses() + (b.solves() - b.solvesAhead()) + b.stills(),
+            static_cast<unsigned long>(poses));
   // Two cells at some 25 mm/s take 0.2 s, and a solve ahead comes at half
   // of either: some 10 a second, against 120 at every pose.
   EXPECT_LT(b.solves(), static_cast<unsigned long>(poses / 8)) << b.solves();
@@ -246,4 +252,44 @@ TEST(MdpStrategy, AReusedSolveDecidesAsAFreshOneWould) {
   // the lap's error is what decides, measured there: no worse).
   EXPECT_GE(same, 0.4 * poses);
   EXPECT_LE(lost, 0.12 * poses);
+}
+
+// The same drive with the solves ahead on a thread of their own, as the
+// planner's worker runs them (AsyncStrategy, preparesConcurrently): prepareNext
+// called over and over on a second thread while the decisions go on. Every
+// decision still reused a solve, solved, or stood still for the first values,
+// the second thread's solves were taken up, and the robot follows the path.
+TEST(MdpStrategy, SolvesAheadOnAnotherThreadAreTakenUp) {
+  const auto model = thesisTable();
+  MdpParams p = params("instant");
+  p.w1_squared = 1e5, p.coarse.from = 3, p.min_travel = 0.004;
+  p.replan_period = 0.2, p.replan_cells = 2;
+  MdpStrategy b(p, model);
+  ASSERT_TRUE(b.preparesConcurrently());
+  const Path path = Path::figureEight(0.3, 0.3);
+  PathTracker tracker(path);
+  Pose2D pose{0.3, 0.0, M_PI / 2};
+  const double dt = 1.0 / 120, share = dt / p.step;
+  const int poses = 30 * 120;
+  std::atomic<bool> done{false};
+  std::thread ahead([&] {
+    while (!done) b.prepareNext();
+  });
+  double progress = 0;
+  for (int k = 0; k < poses; ++k) {
+    const TrackingError e = tracker.update(pose);
+    progress = e.progress;
+    const planner::StepGaussian step = model->predict(b.decide(k * dt, pose, e, path));
+    pose = afterStep(pose, share * step.mean.x(), share * step.mean.y(), share * step.mean.z());
+  }
+  done = true;
+  ahead.join();
+  std::cout << "solves " << b.solves() << " (" << b.solvesAhead() << " ahead), reuses "
+            << b.reuses() << ", stood still " << b.stills() << "\n";
+  EXPECT_GE(b.stills(), 1u);
+  EXPECT_EQ(b.reuses() + (b.solves() - b.solvesAhead()) + b.stills(),
+            static_cast<unsigned long>(poses));
+  EXPECT_GT(b.solvesAhead(), 0u);
+  EXPECT_GT(b.reuses(), 0u);
+  EXPECT_GT(progress, 0.6) << "m along the path in 30 s: it follows it";
 }

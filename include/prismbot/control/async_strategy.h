@@ -8,11 +8,16 @@
 // waiting (only the newest pose is worth solving) and is counted. When no pose
 // waits, the worker does the strategy's work for the next decisions
 // (Strategy::prepareNext, the MDP's solve ahead); a pose that comes meanwhile
-// waits for it and is counted apart (waits). The solves ahead of all the
-// planners of a process run at most one per core at a time: one whose turn
-// is taken waits for its next decision.
+// waits for it and is counted apart (waits). A strategy that prepares
+// concurrently (Strategy::preparesConcurrently: the MDP's solve ahead fills
+// values of its own) does it on a second thread instead, after each
+// decision, at the idle scheduling class (SCHED_IDLE): a decision never waits
+// for it, nor for a core it holds. The solves ahead of all the planners of a
+// process run at most one per core at a time: one whose turn is taken waits
+// for its next decision.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <memory>
@@ -61,6 +66,8 @@ class AsyncStrategy : public Strategy {
     const Path* path;
   };
   void work();
+  void prepareAhead();  // the second thread's loop (concurrent preparation)
+  bool prepareOnce();   // the strategy's work between decisions, counted; whether it did any
 
   std::unique_ptr<Strategy> inner_;
   ResultCallback on_result_;
@@ -71,7 +78,20 @@ class AsyncStrategy : public Strategy {
   bool preparing_ = false;  // busy with the strategy's work between decisions
   MotorPwm held_ = MotorPwm::zeros(inner_->motors());  // stopped until the first solve
   PlannerStats stats_;
-  std::thread worker_;  // last: starts after everything it uses
+  const bool concurrent_ = inner_->preparesConcurrently();
+  // The second thread's: the decisions never wait for a lock it holds (at the
+  // idle class it may be held off a core for long): they set the flag and
+  // notify without its mutex (a wake lost in the gap is made by the next
+  // decision), and its counts are under a mutex of their own.
+  std::mutex ahead_mutex_;
+  std::condition_variable ahead_wake_;
+  std::atomic<bool> ahead_wanted_{false};  // a decision since the last preparation
+  std::atomic<bool> ahead_quit_{false};
+  mutable std::mutex prepare_stats_mutex_;
+  unsigned long prepares_ = 0;  // under prepare_stats_mutex_, as PlannerStats'
+  double total_prepare_s_ = 0.0, max_prepare_s_ = 0.0;
+  std::thread worker_;  // last: start after everything they use
+  std::thread ahead_;   // concurrent_ only
 };
 
 }  // namespace control

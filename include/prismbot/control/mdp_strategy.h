@@ -148,7 +148,8 @@ class MdpStrategy : public Strategy {
   // either limit or planned on steps or costs since changed. It solves into
   // values of its own, which the first decision after it takes up; so it may
   // run on another thread while decisions go on (preparesConcurrently):
-  // decide() on one thread, prepareNext() on one other.
+  // decide() on one thread, prepareNext() on one other. The first solve too:
+  // until it ends (at most replan_period) the robot stands still (zeros).
   bool prepareNext() override;
   bool preparesConcurrently() const override { return params_.replan_period > 0; }
   std::string name() const override { return "mdp"; }
@@ -177,6 +178,9 @@ class MdpStrategy : public Strategy {
   unsigned long solves() const { return solves_; }  // every solve, ahead or in a decision
   unsigned long solvesAhead() const { return ahead_; }
   unsigned long reuses() const { return reuses_; }
+  // Decisions that stood still for the first values (replan_period: the
+  // first solve is made ahead, not in a decision).
+  unsigned long stills() const { return stills_; }
   // The mean path predicted under the policy from the last decision (world frame).
   std::vector<Pose2D> plan() const override { return plan_; }
 
@@ -289,7 +293,11 @@ class MdpStrategy : public Strategy {
   std::optional<SolveInput> last_input_;  // under ahead_mutex_
   bool back_ready_ = false;               // under ahead_mutex_: solved, not yet taken up
   std::atomic<unsigned long> ahead_{0}, solves_{0};
-  unsigned long reuses_ = 0;
+  // Since the start or a reset: whether a decision has had values, and the
+  // first pose's time (the robot stands still until the first solve ahead).
+  bool had_values_ = false;
+  double first_pose_t_ = NAN;
+  unsigned long reuses_ = 0, stills_ = 0;
   mutable std::vector<double> scores_;  // per action: the last decision's scores
   std::unique_ptr<planner::OnlineSteps> online_;
   double last_decision_t_ = NAN;
