@@ -36,10 +36,23 @@ int MdpStrategy::reusedAction(const Pose2D& pose) const {
   const planner::GridSpec& g = params_.grid;
   const FramePose f = inFrame(s.frame, pose);
   if (frameDistance(s.frame, f) > params_.replan_cells) return -1;
-  const int x0 = static_cast<int>(std::floor(f.x)), y0 = static_cast<int>(std::floor(f.y));
+  // The cell below the pose on an axis of n cells and its fraction of the
+  // way to the next. Up to half a cell outside the window it is the edge
+  // cell's (a fresh solve would place the robot on that cell: the lookahead
+  // puts it at the window's back edge, and a robot standing there drifts out
+  // by a hair); further out, none.
+  auto below = [](double v, int n, int& i0, double& frac) {
+    if (v < -0.5 || v > n - 0.5) return false;
+    v = std::clamp(v, 0.0, n - 1.0);
+    i0 = std::min(static_cast<int>(std::floor(v)), n - 2);
+    frac = v - i0;
+    return true;
+  };
+  int x0 = 0, y0 = 0;
+  double tx = 0, ty = 0;
+  if (!below(f.x, g.nx, x0, tx) || !below(f.y, g.ny, y0, ty)) return -1;  // off the window
   const int h0 = static_cast<int>(std::floor(f.h));
-  if (x0 < 0 || x0 + 1 >= g.nx || y0 < 0 || y0 + 1 >= g.ny) return -1;  // the window's edge
-  const double tx = f.x - x0, ty = f.y - y0, th = f.h - h0;
+  const double th = f.h - h0;
   // The value's slope at the pose: the slopes at the eight cells around it,
   // blended trilinearly (the solve's values hold there: solveFrom's
   // margin); each action's step turned by the robot's own heading.

@@ -396,18 +396,21 @@ bool MdpStrategy::prepareNext() {
     if (!last_input_ || back_ready_) return false;  // none yet, or one not yet taken up
     in = *last_input_;
   }
-  // Solved again once the values are replan_ahead as old, or the robot that
-  // far from where they placed it, of what a decision may use.
-  const Frame& f = in.front;
-  if (f.valid && in.t - f.t < params_.replan_ahead * params_.replan_period &&
-      frameDistance(f, inFrame(f, in.pose)) < params_.replan_ahead * params_.replan_cells)
-    return false;
+  if (!solveDue(in)) return false;
   makeCurrent(*back_, in);
   solveAt(*back_, in);
   ++ahead_;
   std::lock_guard<std::mutex> lock(ahead_mutex_);
   back_ready_ = true;
   return true;
+}
+
+bool MdpStrategy::solveDue(const SolveInput& in) const {
+  // Solved again once the values are replan_ahead as old, or the robot that
+  // far from where they placed it, of what a decision may use.
+  const Frame& f = in.front;
+  return !f.valid || in.t - f.t >= params_.replan_ahead * params_.replan_period ||
+         frameDistance(f, inFrame(f, in.pose)) >= params_.replan_ahead * params_.replan_cells;
 }
 
 int MdpStrategy::solveNow(const SolveInput& in) {

@@ -285,6 +285,8 @@ class MdpStrategy : public Strategy {
   // How far it lies from where that solve placed the robot: the largest of
   // its offsets in cells and heading bins.
   double frameDistance(const Frame& f, const FramePose& p) const;
+  // Whether values solved at the input's front frame are due for a solve ahead.
+  bool solveDue(const SolveInput& in) const;
   SolveInput inputNow(double t, const Pose2D& pose, const TrackingError& error,
                       const Path& path) const;
   // Between the decisions' thread and the solves ahead: the last decision's
