@@ -125,7 +125,8 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
   double end = 0.0;
   for (const FleetMember& m : members) end = std::max(end, m.start_delay + options.duration);
   using Clock = std::chrono::steady_clock;
-  const auto wall0 = Clock::now();
+  const auto started = Clock::now();
+  auto wall0 = started;  // the wall time of simulated time 0, later by every pause
   const double cpu0 = cpuSeconds();
   FleetOutcome outcome;
   double now = 0.0;
@@ -206,8 +207,15 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
       }
     }
     if (options.real_time) {
-      const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+      double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
       outcome.max_lag = std::max(outcome.max_lag, wall - now);
+      if (options.stall_pause > 0 && wall - now > options.stall_pause) {
+        ++outcome.stalls;
+        outcome.stalled_s += wall - now;
+        wall0 +=
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wall - now));
+        wall = now;
+      }
       // Never ahead of the wall clock: a deadline on the simulated clock is
       // then never met before it is met on the wall clock.
       if (now > wall)
@@ -215,7 +223,7 @@ FleetOutcome runFleet(const std::vector<FleetMember>& members, const FleetRunOpt
                                                   std::chrono::duration<double>(now)));
     }
   }
-  outcome.wall_time = std::chrono::duration<double>(Clock::now() - wall0).count();
+  outcome.wall_time = std::chrono::duration<double>(Clock::now() - started).count();
   outcome.cpu_time = cpuSeconds() - cpu0;
   outcome.sim_time = now;
   for (Runner& r : runners) {

@@ -30,6 +30,7 @@ std::vector<eval::FleetMember> readRun(const std::string& file, eval::FleetRunOp
     root["format"].fail("must be prismbot-fleet-run/1");
   options.duration = root["duration"].asDouble(1, 1e5);
   if (root.has("deadline")) options.deadline = root["deadline"].asDouble(1e-4, 1);
+  if (root.has("stall_pause")) options.stall_pause = root["stall_pause"].asDouble(0, 1);
   if (root.has("shared_floor")) {
     // The robots give way to each other (control/yielding.h), by their order here.
     const YamlField y = root["shared_floor"];
@@ -98,8 +99,8 @@ void printMember(const eval::MemberOutcome& m) {
 void printOutcome(const std::vector<eval::FleetMember>& members, const eval::FleetOutcome& o) {
   std::printf(
       "{\"sim_time\": %.6g, \"wall_time\": %.6g, \"cpu_time\": %.6g, \"max_lag_s\": %.6g, "
-      "\"contact_seconds\": %.6g,\n \"members\": [\n",
-      o.sim_time, o.wall_time, o.cpu_time, o.max_lag, o.contact_seconds);
+      "\"stalls\": %lu, \"stalled_s\": %.6g, \"contact_seconds\": %.6g,\n \"members\": [\n",
+      o.sim_time, o.wall_time, o.cpu_time, o.max_lag, o.stalls, o.stalled_s, o.contact_seconds);
   for (std::size_t i = 0; i < o.members.size(); ++i) {
     std::printf("  ");
     printMember(o.members[i]);

@@ -27,6 +27,10 @@ def test_two_robots_in_real_time_are_each_robot_alone(tmp_path, capsys):
     assert len(pair["members"]) == 2 and pair["contacts"] == []
     assert pair["closest"]["distance"] > 0.5
     assert pair["max_lag_s"] < 0.05 and pair["sim_time"] >= 6
+    # Real time: the wall clock is the simulated one and the world's pauses
+    # (each a stall of the simulator's clock past 2 ms) together.
+    assert abs(pair["wall_time"] - pair["sim_time"] - pair["stalled_s"]) < 0.1, pair
+    assert (pair["stalls"] == 0) == (pair["stalled_s"] == 0)
     for m in pair["members"]:
         assert m["late_actions"] == 0 and m["overruns"] == 0
         assert m["solves"] >= 11  # one per 0.5 s step

@@ -45,6 +45,12 @@ struct FleetRunOptions {
   // so that the same robot sees the same commands alone and in a fleet as long
   // as every solve is ready in time. One 120 Hz frame: the planner's bar.
   double deadline = 1.0 / 120.0;
+  // Real time: s the simulated clock may fall behind the wall clock before
+  // the world pauses for as long (the simulator's own thread was held off
+  // its core, or the whole host stalled). Catching up instead delivers the
+  // frames missed in a burst, poses that no motion capture would send so,
+  // which a planner cannot take one by one. 0: never pause (catch up).
+  double stall_pause = 0.002;
   // A shared floor (control/yielding.h): every robot gives way by the
   // members' order (the first has priority over all), from every robot's
   // motion-capture poses. false: each robot drives as if alone.
@@ -80,6 +86,8 @@ struct FleetOutcome {
   double wall_time = 0.0;      // s
   double cpu_time = 0.0;       // s of CPU (user + system) the process used meanwhile
   double max_lag = 0.0;        // s the simulated clock fell behind the wall clock (real time)
+  unsigned long stalls = 0;    // times the world paused for a stall (stall_pause)
+  double stalled_s = 0.0;      // s it paused, summed
 };
 
 // Throws std::invalid_argument for members whose plants step differently.

@@ -8,9 +8,14 @@ each N asked (default 1, 5, 10, 20, 50).
 
 Real time holds when the simulated clock never falls behind the wall clock by
 more than --max-lag, no planner overruns its step and no action is late. A
-pose that comes while a planner solves ahead (the MDP reusing its solves,
-mdp/replan_period) waits for that solve and is then answered: it is counted
-apart, and is late only if the wait makes it miss its deadline. The fleet's robots
+planner that solves ahead on a thread of its own (the MDP reusing its
+solves, mdp/replan_period) has no pose wait for it; one that solves ahead on
+its decisions' thread has a pose that comes meanwhile wait for that solve:
+counted apart, and late only if the wait makes it miss its deadline. Where
+the simulator's own clock stalls by more than 2 ms (its thread held off a
+core, or the host stalled), the world pauses as long, instead of catching
+up with a burst of frames no motion capture would send; the pauses are
+reported beside the lag. The fleet's robots
 start their command grids staggered over one command period (at every pose,
 over one 0.5 s planning step), as a fleet's controllers would, so that their
 solves do not all fall on one instant.
@@ -149,12 +154,13 @@ def summarise(n, together, alone, max_lag, tolerance):
     closest = together.get("closest")
     overall = (
         "N=%d: wall %.1f s for %.1f s simulated, CPU %.1f s (%.2f of %d cores), sim clock at "
-        "most %.1f ms behind, %d overruns, %d late actions (%d poses waited for a solve "
-        "ahead), %d contacts%s; worst RMS heading "
+        "most %.1f ms behind (the world paused %d times, %.0f ms in all), %d overruns, %d late "
+        "actions (%d poses waited for a solve ahead), %d contacts%s; worst RMS heading "
         "ratio together/alone %.3f, worst RMS cross-track ratio "
         "%.3f (%s): real time %s, errors %s" % (
             n, together["wall_time"], together["sim_time"], together["cpu_time"], cpu_share,
-            cores, 1e3 * together["max_lag_s"], overruns, late, waits,
+            cores, 1e3 * together["max_lag_s"], together["stalls"],
+            1e3 * together["stalled_s"], overruns, late, waits,
             len(together["contacts"]),
             (", closest pair %s-%s %.3f m (clearance %.3f m)" % (
                 closest["a"], closest["b"], closest["distance"], closest["clearance"])
