@@ -62,8 +62,7 @@ AsyncStrategy::~AsyncStrategy() {
   }
 }
 
-bool AsyncStrategy::prepareOnce() {
-  if (!aheadGate().tryEnter()) return false;
+void AsyncStrategy::prepareOnce() {
   const auto p0 = std::chrono::steady_clock::now();
   const bool did = inner_->prepareNext();
   const double prepare_s =
@@ -75,7 +74,6 @@ bool AsyncStrategy::prepareOnce() {
     total_prepare_s_ += prepare_s;
     max_prepare_s_ = std::max(max_prepare_s_, prepare_s);
   }
-  return did;
 }
 
 void AsyncStrategy::prepareAhead() {
@@ -92,7 +90,7 @@ void AsyncStrategy::prepareAhead() {
       ahead_wake_.wait(lock, [this] { return ahead_quit_ || ahead_wanted_.exchange(false); });
       if (ahead_quit_) return;
     }
-    prepareOnce();
+    if (aheadGate().tryEnter()) prepareOnce();
   }
 }
 
@@ -160,7 +158,7 @@ void AsyncStrategy::work() {
     }
     // No pose waiting: the strategy's work for the next decisions (a pose
     // that comes meanwhile waits for it, as for a solve).
-    if (!quit_ && !waiting_) {
+    if (!quit_ && !waiting_ && aheadGate().tryEnter()) {
       busy_ = preparing_ = true;
       lock.unlock();
       prepareOnce();

@@ -269,7 +269,6 @@ void MdpStrategy::updateSteps(bool learnt) {
     for (const planner::StepGaussian& st : set->steps)
       set->mean_travel = std::max(set->mean_travel, st.mean.head<2>().norm());
   }
-  ++set->version;
   steps_ = std::move(set);
 }
 
@@ -291,10 +290,14 @@ MdpStrategy::SolveInput MdpStrategy::inputNow(double t, const Pose2D& pose,
   SolveInput in;
   in.t = t, in.pose = pose, in.error = error, in.path = &path, in.bias = bias_;
   in.weights = costs_, in.costs_version = costs_version_, in.steps = steps_;
-  in.front = front_->frame;
-  // Values planned on other steps or costs than these are due for a solve.
-  if (front_->steps != steps_ || front_->costs_version != costs_version_) in.front.valid = false;
+  in.front = currentFrame();
   return in;
+}
+
+MdpStrategy::Frame MdpStrategy::currentFrame() const {
+  Frame f = front_->frame;
+  if (front_->steps != steps_ || front_->costs_version != costs_version_) f.valid = false;
+  return f;
 }
 
 MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& error,
@@ -371,17 +374,18 @@ MotorPwm MdpStrategy::decide(double t, const Pose2D& pose, const TrackingError& 
       return MotorPwm::zeros(motors());
     }
   }
+  SolveInput in = inputNow(t, pose, error, path);
   int action = -1;
   if (params_.replan_period > 0 && front_->frame.valid &&
       t - front_->frame.t < params_.replan_period) {
     action = reusedAction(pose);
     if (action >= 0) ++reuses_;
   }
-  if (action < 0) action = solveNow(inputNow(t, pose, error, path));
+  if (action < 0) action = solveNow(in);
   had_values_ = true;
   const MotorPwm command = finishDecision(t, pose, action);
   if (back_) {
-    SolveInput in = inputNow(t, pose, error, path);  // with the frame this decision left
+    in.front = currentFrame();  // the frame this decision left
     std::unique_lock<std::mutex> lock(ahead_mutex_, std::try_to_lock);  // as above
     if (lock.owns_lock()) last_input_ = std::move(in);
   }
@@ -397,7 +401,6 @@ bool MdpStrategy::prepareNext() {
     in = *last_input_;
   }
   if (!solveDue(in)) return false;
-  makeCurrent(*back_, in);
   solveAt(*back_, in);
   ++ahead_;
   std::lock_guard<std::mutex> lock(ahead_mutex_);
@@ -414,7 +417,6 @@ bool MdpStrategy::solveDue(const SolveInput& in) const {
 }
 
 int MdpStrategy::solveNow(const SolveInput& in) {
-  makeCurrent(*front_, in);
   solveAt(*front_, in);
   const Frame& f = front_->frame;
   return params_.decision == "instant"
@@ -423,6 +425,7 @@ int MdpStrategy::solveNow(const SolveInput& in) {
 }
 
 void MdpStrategy::solveAt(Solution& sol, const SolveInput& in) {
+  makeCurrent(sol, in);
   const planner::GridSpec& g = sol.problem.grid;
   const Pose2D& pose = in.pose;
   const Path& path = *in.path;

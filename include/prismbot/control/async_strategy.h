@@ -67,7 +67,9 @@ class AsyncStrategy : public Strategy {
   };
   void work();
   void prepareAhead();  // the second thread's loop (concurrent preparation)
-  bool prepareOnce();   // the strategy's work between decisions, counted; whether it did any
+  // The strategy's work between decisions, counted; the caller has entered
+  // the process's gate for solves ahead, and this leaves it.
+  void prepareOnce();
 
   std::unique_ptr<Strategy> inner_;
   ResultCallback on_result_;

@@ -186,13 +186,12 @@ class MdpStrategy : public Strategy {
 
  private:
   // The planner's steps as a solve plans on them: each action's Gaussian, the
-  // fastest one's travel and the heading error's reference; `version` counts
-  // the changes (the session model's and learning's).
+  // fastest one's travel and the heading error's reference. Never changed
+  // once made: a change (the session model's, learning's) is a new one.
   struct StepSet {
     std::vector<planner::StepGaussian> steps;
     double mean_travel = 0.0;    // m per step of the fastest action
     double travel_offset = 0.0;  // rad: the heading error's reference from the body x axis
-    unsigned long version = 0;
   };
   // A solve's planning frame: world position of cell (ix, iy) is
   // (ox, oy) + R(rot) (ix, iy) cell; the robot was placed at (x, y, h).
@@ -272,7 +271,8 @@ class MdpStrategy : public Strategy {
   int reusedAction(const Pose2D& pose) const;
   // The rest of a decision: the predicted plan, the last decision's record, the command.
   MotorPwm finishDecision(double t, const Pose2D& pose, int action);
-  // A solve into `s` with the robot at the input's pose (a new frame).
+  // A solve into `s` with the robot at the input's pose (a new frame), its
+  // steps and costs made the input's first (makeCurrent).
   void solveAt(Solution& s, const SolveInput& in);
   // A solve in the decision (front): its action at the robot.
   int solveNow(const SolveInput& in);
@@ -289,6 +289,9 @@ class MdpStrategy : public Strategy {
   bool solveDue(const SolveInput& in) const;
   SolveInput inputNow(double t, const Pose2D& pose, const TrackingError& error,
                       const Path& path) const;
+  // The front solution's frame, not valid where its values were planned on
+  // other steps or costs than the decisions' now (then due for a solve).
+  Frame currentFrame() const;
   // Between the decisions' thread and the solves ahead: the last decision's
   // input, and the back solution's state.
   mutable std::mutex ahead_mutex_;
